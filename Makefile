@@ -1,0 +1,43 @@
+# Two commands for a fresh machine: `make demo` and `make test`.
+PY      ?= python3.11
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.installed
+SYSPKGS := libusb-1.0-0 espeak-ng sox
+PYTEST_ARGS ?=
+
+.PHONY: demo test venv syspkgs bench clean
+
+demo: venv
+	MPLBACKEND=Agg $(BIN)/robot-assistant demo --out out/demo
+
+test: venv
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q $(PYTEST_ARGS)
+
+bench: venv
+	MPLBACKEND=Agg $(BIN)/robot-assistant bench --out out/bench
+
+venv: syspkgs $(STAMP)
+
+$(STAMP): pyproject.toml
+	@command -v $(PY) >/dev/null 2>&1 || { echo "error: $(PY) not found; install Python 3.11 (e.g. apt-get install python3.11-venv) or run make PY=/path/to/python3.11"; exit 2; }
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -e '.[test]'
+	touch $(STAMP)
+
+# System packages: installed with apt-get when missing and we are root; named otherwise.
+syspkgs:
+	@missing=""; for p in $(SYSPKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
+	    echo "installing system packages:$$missing"; \
+	    apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing >/dev/null || { echo "error: apt-get could not install$$missing"; exit 2; }; \
+	  else \
+	    echo "error: missing system packages:$$missing (Open3D needs libusb-1.0-0; speech tests need espeak-ng and sox)."; \
+	    echo "       install them as root: sudo apt-get install$$missing"; exit 2; \
+	  fi; \
+	fi
+
+clean:
+	rm -rf $(VENV) out .pytest_cache

@@ -1,0 +1,1 @@
+"""assistant layer of robot-assistant."""

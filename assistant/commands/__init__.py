@@ -1,0 +1,1 @@
+"""CLI subcommands: each a thin wrapper over importable functions; `run(args, config) -> exit code`."""

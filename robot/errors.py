@@ -1,0 +1,76 @@
+"""The one exceptions module: every user-caused failure is a RobotAssistantError.
+
+The CLI prints ``str(error)`` without a traceback and exits with ``error.exit_code``.
+Messages name the file, key or word at fault and say how to fix it.
+"""
+from __future__ import annotations
+
+
+class RobotAssistantError(Exception):
+    """Base class; ``exit_code`` is what the CLI returns (2 = bad input)."""
+
+    exit_code = 2
+
+
+class ConfigError(RobotAssistantError):
+    """config.yaml has an unknown key or a bad value."""
+
+
+class SceneError(RobotAssistantError):
+    """A scene file breaks the scene contract (unknown key or label, overlap, outside workspace)."""
+
+
+class CatalogueError(RobotAssistantError):
+    """An object name, color, shape or material is not in the catalogue."""
+
+
+class SimulationError(RobotAssistantError):
+    """The simulator did not settle or behaved unexpectedly within its step cap."""
+
+    exit_code = 1
+
+
+class UnreachableError(RobotAssistantError):
+    """A pose the arm cannot reach (reported, never executed)."""
+
+    exit_code = 1
+
+
+class PerceptionError(RobotAssistantError):
+    """An RGB-D frame could not be read or segmented (e.g. no support plane found)."""
+
+
+class ModelError(RobotAssistantError):
+    """A trained model is missing, stale or unreadable."""
+
+
+class LanguageError(RobotAssistantError):
+    """A sentence could not be parsed, or uses a word the lexicon does not know."""
+
+    def __init__(self, message: str, word: str | None = None) -> None:
+        super().__init__(message)
+        self.word = word
+
+
+class GroundingError(RobotAssistantError):
+    """Nothing in the scene fits a reference."""
+
+    exit_code = 1
+
+
+class SkillError(RobotAssistantError):
+    """A skill's precondition failed (empty hand, full hand, unreachable target)."""
+
+    exit_code = 1
+
+
+class TaskLibraryError(RobotAssistantError):
+    """The task library file is corrupt or unwritable."""
+
+
+class DialogScriptError(RobotAssistantError):
+    """A dialog script breaks the dialog-script contract."""
+
+
+class SpeechError(RobotAssistantError):
+    """A speech back end is unavailable or an audio file cannot be read."""

@@ -1,0 +1,1 @@
+"""skills layer of robot-assistant."""

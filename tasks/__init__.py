@@ -1,0 +1,1 @@
+"""tasks layer of robot-assistant."""

@@ -1,0 +1,33 @@
+"""Config validation: unknown keys and bad values name the file and the key."""
+from __future__ import annotations
+
+import pytest
+
+from robot.config import load_config
+from robot.errors import ConfigError
+
+
+def test_repository_config_loads(config):
+    assert config.camera.width == 640
+    assert config.perception.segmentation.mode in ("paper", "fast")
+
+
+def test_unknown_key_names_file_and_key(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("camera:\n  widht: 640\n")
+    with pytest.raises(ConfigError, match=r"c\.yaml.*camera\.widht"):
+        load_config(f)
+
+
+def test_bad_value_names_key(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("perception:\n  segmentation:\n    mode: slow\n")
+    with pytest.raises(ConfigError, match=r"perception\.segmentation\.mode.*paper, fast"):
+        load_config(f)
+
+
+def test_wrong_type(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("world:\n  settle_max_steps: many\n")
+    with pytest.raises(ConfigError, match="world.settle_max_steps.*integer"):
+        load_config(f)
