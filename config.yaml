@@ -24,6 +24,11 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
   depth_sigma_coeff: 0.001425
   baseline: 0.075
   disparity_step: 0.125
+  render_near: 0.05          # m, renderer clip planes (depth outside near..far above reads 0)
+  render_far: 8.0
+  shadows: true              # TinyRenderer shadow map (about doubles render time)
+  light_direction: [0.4, -0.5, 1.0]
+  glass_dropout: 0.15        # fraction of glass pixels without a depth reading (real Kinects lose them)
 
 perception:
   segmentation:
@@ -41,6 +46,9 @@ perception:
     delta_height: 0.01
     delta_width: 0.01
     delta_volume: 0.00002    # m^3
+    cone_deg: 55.0           # improved: half-angle of the left/right/front/behind direction cone
+    distance_scale: 0.1      # m, improved: nearer landmarks preferred as exp(-distance / scale)
+    size_ratio: 1.2          # improved: sizes within this ratio are soft ties for superlatives
   attributes:
     regularization_c: 1.0    # inverse L2 strength of the logistic regressions
     train_views: 240         # rendered training frames for `robot-assistant train`
@@ -55,6 +63,8 @@ grounding:
   solver: factorized         # exhaustive: all M^N assignments (paper); factorized: exact max-product
   ambiguity_ratio: 0.6       # runner-up / best posterior above this: ask which one
   min_probability: 1.0e-06   # best belief below this: nothing fits
+  min_cue_probability: 0.05  # an attribute word no object matches above this: nothing fits
+  posterior: marginal        # marginal (sum-product) or max_marginal (max-product) over the target
 
 skills:
   approach_height: 0.15      # m above the grasp point

@@ -46,6 +46,11 @@ class CameraConfig:
     depth_sigma_coeff: float = 1.425e-3  # sigma_z = coeff * z^2 (Khoshelham & Elberink 2012)
     baseline: float = 0.075              # m, for disparity quantisation
     disparity_step: float = 0.125        # px
+    render_near: float = 0.05            # m, OpenGL clip planes of the renderer (not the valid range)
+    render_far: float = 8.0
+    shadows: bool = True
+    light_direction: list[float] = field(default_factory=lambda: [0.4, -0.5, 1.0])
+    glass_dropout: float = 0.15          # fraction of glass pixels with no depth reading
 
 
 @dataclass(frozen=True)
@@ -67,6 +72,9 @@ class RelationsConfig:
     delta_height: float = 0.01
     delta_width: float = 0.01
     delta_volume: float = 0.00002
+    cone_deg: float = 55.0               # improved: half-angle of the direction cone of left/right/front/behind
+    distance_scale: float = 0.1          # improved: m, nearer landmarks preferred as exp(-d / scale)
+    size_ratio: float = 1.2              # improved: sizes within this ratio are (soft) ties for superlatives
 
 
 @dataclass(frozen=True)
@@ -95,6 +103,8 @@ class GroundingConfig:
     solver: Literal["exhaustive", "factorized"] = "factorized"
     ambiguity_ratio: float = 0.6         # runner-up / best above this: ambiguous
     min_probability: float = 1e-6        # best joint belief below this: nothing fits
+    min_cue_probability: float = 0.05    # an attribute word no object matches above this: nothing fits
+    posterior: Literal["marginal", "max_marginal"] = "marginal"   # target posterior reported
 
 
 @dataclass(frozen=True)
