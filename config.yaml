@@ -39,6 +39,10 @@ perception:
     plane_distance: 0.008    # m, points within this of the support plane are removed
     min_cluster_points: 60
     max_range: 2.5           # m, ignore depth beyond this
+    gravity_angle_deg: 15.0  # normals within this of up are support-plane candidates
+    max_object_height: 0.6   # m above the plane; taller clusters are not objects of interest
+    edge_jump: 0.02          # m, fast mode: neighbour pixels farther apart are not joined
+    split_color_delta: 20.0  # colour distance (a*, b*, 0.3 L*) that splits a stacked cluster
   relations:
     mode: improved           # paper: Alg. 1 and 2 as published; improved: ours (see perception/relations.py)
     delta_x: 0.02            # m, Alg. 2 thresholds
@@ -78,3 +82,11 @@ speech:
 
 tasks:
   library: tasks.yaml        # learned tasks (YAML, written atomically)
+  in_margin: 0.01            # m a centroid may stick out of a container footprint and still be in it
+  on_tolerance: 0.02         # m slack on heights for the in / on relations
+  on_overlap: 0.5            # xy centroid distance / larger width below which a rests on b
+  min_explained: 0.75        # share of taught objects a grouping rule must explain
+  preference: [color, shape, material, name]   # tie-break between equally good grouping attributes
+  size_step: 0.1             # relative size change per level for a stack order rule (largest at the bottom)
+  keep_within: 0.08          # m: a container or tower base is re-found in a new frame by position
+  max_replans: 3             # failed or unconfirmed moves tolerated during replay

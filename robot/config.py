@@ -62,6 +62,10 @@ class SegmentationConfig:
     plane_distance: float = 0.008
     min_cluster_points: int = 60
     max_range: float = 2.5
+    gravity_angle_deg: float = 15.0      # normals within this of up count as support candidates
+    max_object_height: float = 0.6       # m above the plane; taller clusters are not objects
+    edge_jump: float = 0.02              # m, fast mode: neighbour pixels farther apart are not joined
+    split_color_delta: float = 20.0      # colour distance (a*, b*, 0.3 L*) that splits a cluster
 
 
 @dataclass(frozen=True)
@@ -124,6 +128,14 @@ class SpeechConfig:
 @dataclass(frozen=True)
 class TasksConfig:
     library: str = "tasks.yaml"
+    in_margin: float = 0.01              # m a centroid may stick out of a container footprint
+    on_tolerance: float = 0.02           # m slack on heights for in / on relations
+    on_overlap: float = 0.5              # xy centroid distance / larger width below which a rests on b
+    min_explained: float = 0.75          # share of taught objects a grouping rule must explain
+    preference: list[str] = field(default_factory=lambda: ["color", "shape", "material", "name"])
+    size_step: float = 0.1               # relative size change per level for a stack order rule
+    keep_within: float = 0.08            # m: a container re-found in a new frame by position
+    max_replans: int = 3                 # failed or unconfirmed moves tolerated during replay
 
 
 @dataclass(frozen=True)
