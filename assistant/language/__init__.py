@@ -1,0 +1,1 @@
+"""Language: lexicon, spaCy parse + domain grammar -> action frame (Command), annotation, Alg. 3 chain."""

@@ -1,0 +1,154 @@
+# The robot's vocabulary (paper §4.4): every catalogue label with the words people use for it.
+# Loaded by assistant/language/lexicon.py (path: config.yaml language.lexicon); unknown keys are
+# an error naming this file and the key. A word not listed here is reported back by name.
+#
+# Per attribute kind, each entry is   canonical: {words: [...], covers: {label: weight}}
+#   words   surface forms (single words or phrases; plurals of single words are generated)
+#   covers  catalogue labels the word refers to with a weight (default {canonical: 1.0});
+#           hypernyms (fruit, container) cover several labels, colour neighbours people confuse
+#           (gray/silver, brown/orange) cover each other with a lower weight.
+# Phrases may use alternations: "{nearest|closest} to {you|me}" expands to 4 phrases.
+
+labels:                      # the catalogue (DESIGN.md, paper Table 3); checked against robot.catalogue
+  name: [apple, bag, banana, block, bottle, bowl, box, bucket, can, cup, jar, mug, orange, pear, tape]
+  color: [red, orange, yellow, green, dark green, blue, light blue, purple, pink, brown, black, white, gray, silver, transparent]
+  shape: [arch, bag, bowl, circular, cuboid, cylinder, ellipsoid, rectangle, triangular]
+  material: [ceramic, fabric, foam, glass, metal, natural, paper, plastic, wood]
+
+name:
+  apple: {words: [apple]}
+  bag: {words: [bag, sack, pouch, bean bag, beanbag]}
+  banana: {words: [banana]}
+  block: {words: [block, cube, brick, building block, toy block]}
+  bottle: {words: [bottle, water bottle, flask]}
+  bowl: {words: [bowl, dish]}
+  box: {words: [box, cardboard box, food box, carton, crate, cereal box]}
+  bucket: {words: [bucket, pail]}
+  can: {words: [can, soda, coke, pepsi, tin, tin can, soda can, coke can, pepsi can, drink can, beer can, tin of soda]}
+  cup: {words: [cup, beaker, tumbler]}
+  jar: {words: [jar, pot]}
+  mug: {words: [mug, coffee mug, tea mug]}
+  orange: {words: [orange]}
+  pear: {words: [pear]}
+  tape: {words: [tape, roll of tape, tape roll, duct tape, sticky tape, scotch tape, rolls of tape]}
+  fruit:
+    words: [fruit, piece of fruit, pieces of fruit]
+    covers: {apple: 1.0, banana: 1.0, orange: 1.0, pear: 1.0}
+  container:
+    words: [container, receptacle, vessel]
+    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0}
+
+color:
+  red: {words: [red, scarlet, crimson], covers: {red: 1.0, pink: 0.2, orange: 0.2}}
+  orange: {words: [orange], covers: {orange: 1.0, brown: 0.3, red: 0.2, yellow: 0.2}}
+  yellow: {words: [yellow, golden], covers: {yellow: 1.0, orange: 0.2}}
+  green: {words: [green], covers: {green: 1.0, dark green: 0.5}}
+  dark green: {words: [dark green, deep green, forest green, olive], covers: {dark green: 1.0, green: 0.4}}
+  blue: {words: [blue], covers: {blue: 1.0, light blue: 0.5}}
+  light blue: {words: [light blue, sky blue, pale blue, cyan, turquoise], covers: {light blue: 1.0, blue: 0.4}}
+  purple: {words: [purple, violet, lilac], covers: {purple: 1.0, pink: 0.3}}
+  pink: {words: [pink, magenta, rose], covers: {pink: 1.0, purple: 0.3, red: 0.2}}
+  brown: {words: [brown, tan, beige], covers: {brown: 1.0, orange: 0.3}}
+  black: {words: [black, dark], covers: {black: 1.0, gray: 0.2}}
+  white: {words: [white], covers: {white: 1.0, gray: 0.2, transparent: 0.2}}
+  gray: {words: [gray, grey], covers: {gray: 1.0, silver: 0.4}}
+  silver: {words: [silver, silvery, chrome], covers: {silver: 1.0, gray: 0.4}}
+  transparent: {words: [transparent, clear, see through, translucent], covers: {transparent: 1.0, white: 0.2}}
+
+shape:
+  arch: {words: [arch, arched, arch shaped, bridge shaped]}
+  bag: {words: [bag shaped, baggy]}
+  bowl: {words: [bowl shaped]}
+  circular: {words: [circular, round, ring shaped, ring, circle, disc shaped, donut shaped]}
+  cuboid: {words: [cuboid, cuboidal, cubic, boxy, box shaped, cube shaped, square, block shaped]}
+  cylinder: {words: [cylinder, cylindrical, tube, tubular, cylinder shaped]}
+  ellipsoid: {words: [ellipsoid, ellipsoidal, oval, egg shaped, elliptical, spherical, ball shaped, ball, sphere]}
+  rectangle: {words: [rectangle, rectangular, oblong]}
+  triangular: {words: [triangular, triangle, triangle shaped, wedge, wedge shaped, prism, pyramid]}
+
+material:
+  ceramic: {words: [ceramic, porcelain, china, pottery, clay]}
+  fabric: {words: [fabric, cloth, textile, cotton, woven]}
+  foam: {words: [foam, sponge, spongy, styrofoam, foamy]}
+  glass: {words: [glass, glassy]}
+  metal: {words: [metal, metallic, steel, aluminium, aluminum, iron]}
+  natural: {words: [natural, organic]}
+  paper: {words: [paper, cardboard, carton, papery]}
+  plastic: {words: [plastic]}
+  wood: {words: [wood, wooden, timber]}
+
+# Group-based relations (Alg. 2). words: adjectives before the head ("the leftmost block", "the
+# left one"); phrases: after the head, when NOT followed by "of" ("the block on the left").
+group:
+  leftmost:
+    words: [leftmost, left most, left, farthest left, furthest left, most left, far left, lefthand, left hand]
+    phrases: ["{on|at|to|in} the {left|far left|left side|left hand side|left end|left edge}", "{farthest|furthest} to the left", "most to the left"]
+  rightmost:
+    words: [rightmost, right most, right, farthest right, furthest right, most right, far right, righthand, right hand]
+    phrases: ["{on|at|to|in} the {right|far right|right side|right hand side|right end|right edge}", "{farthest|furthest} to the right", "most to the right"]
+  foremost:
+    words: [foremost, frontmost, front most, front, nearest, closest, nearer, closer, near, front row]
+    phrases: ["{in|at|on} the front", "{nearest|closest|nearer|closer} {to you|to me|to us|to the robot|to the camera}", "{in|at} front"]
+  backmost:
+    words: [backmost, back most, rearmost, hindmost, back, rear, farthest, furthest, farther, further, far, back row]
+    phrases: ["{in|at|on} the {back|rear}", "{farthest|furthest|farther|further} {from you|from me|from us|from the robot|from the camera|away}", "at back"]
+  highest:
+    words: [highest, tallest, higher, taller, tall, high]
+  lowest:
+    words: [lowest, shortest, flattest, lower, shorter, flatter, low, short, flat]
+  widest:
+    words: [widest, broadest, thickest, fattest, wider, broader, thicker, fatter, wide, broad, thick, fat]
+  narrowest:
+    words: [narrowest, thinnest, slimmest, skinniest, slenderest, narrower, thinner, slimmer, narrow, thin, slim, skinny, slender]
+  largest:
+    words: [largest, biggest, greatest, hugest, larger, bigger, large, big, huge, giant]
+  smallest:
+    words: [smallest, tiniest, littlest, smaller, tinier, small, tiny, little, mini]
+
+# Binary relations (Alg. 1): phrases that take a landmark after them.
+binary:
+  left: ["{to|on|at|in} the {left|left side|left hand side} of", "left of", "leftward of", "to the left side of"]
+  right: ["{to|on|at|in} the {right|right side|right hand side} of", "right of", "rightward of", "to the right side of"]
+  in_front_of: ["in front of", "{in|at|on|to} the front of", "before", "nearer than", "closer than"]
+  behind: ["behind", "{at|in|on|to} the {back|rear} of", "in back of", "back of", "behind of", "beyond", "farther than", "further than"]
+
+# Action verbs (the paper's PickUp(src), PutDown(dest) and move = both). Anything else in verb
+# position is a task word ("sort", "stack", "put away") the robot may learn.
+verbs:
+  pick: [pick up, pick, grab, take, lift, get, fetch, grasp, seize, collect, hold, raise, pick out]
+  put: [put down, put, place, drop, set down, set, lay down, lay, release, leave, deposit, position]
+  move: [move, bring, carry, transfer, shift, relocate, transport, slide, push]
+
+# Phrasal task words: verb + particle that is a task, not an action ("put away").
+task_particles: [away, together, up, out, aside, back, in order]
+
+nameless: [object, thing, one, item, piece, stuff, toy, entity]
+anaphora:
+  singular: [it, that, this, that one, this one, the same one, the same, same one, the one you are holding, what you are holding, the one in your hand]
+  plural: [them, those, these, they, those ones, these ones]
+determiners: [the, a, an, this, that, these, those, my, your, any, some, our]
+quantifiers:
+  all: [all, all of, all the, every, everything, all of the]
+  each: [each, each of, each of the]
+  both: [both, both of, both of the]
+ground: [ground, floor, table, surface, tabletop, table top, ground plane, bare floor]
+# Relative-clause markers before a relation or attribute: "the cup that is to the right of ...".
+relative: ["{that|which|who} {is|are|sits|sit|stands|stand|lies|lie|rests|rest}", "{that|which|who} {is|are} {sitting|standing|lying|placed|located|positioned|situated|resting|currently}", "{located|placed|sitting|standing|lying|positioned|situated|resting}"]
+destination:
+  on: [on top of, on, onto, upon, atop, on to, over, on the top of]
+  in: [in, into, inside, inside of, in to, within]
+  to: [to, toward, towards, next to, beside, by, near, at]
+criterion:
+  name: [type, kind, name, category, class, sort]
+  color: [color, colour, colors, colours]
+  shape: [shape, shapes, form]
+  material: [material, materials]
+# Words that carry no meaning for the robot and are skipped anywhere.
+fillers: [please, kindly, now, then, just, robot, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very"]
+
+# Whole-utterance forms of the dialog (checked before the command grammar).
+cancel: [cancel, forget it, forget about it, never mind, nevermind, stop, abort, stop teaching, cancel that, cancel it, forget that, quit teaching]
+affirm: [yes, yeah, yep, correct, exactly, sure, affirmative, that is right, that is correct, yes please]
+deny: ["no", nope, wrong, not that one, that is wrong, incorrect, negative]
+teach_end: ["now you {achieve|do|complete|perform|finish|accomplish} the {task} action", "that is how {you|to} {task}", "this is how {you|to} {task}", "that is how you do {task}", "now you know how to {task}", "now you can {task}", "done", "i am done", "finished", "that is it", "that is all", "all done", "we are done", "the end", "task complete", "end of teaching"]
+query: ["what does {task} mean", "what is {task}", "what do you mean by {task}", "how do you {task}", "what is the {task} task", "what does it mean to {task}", "tell me what {task} means", "do you know how to {task}", "explain {task}"]
