@@ -179,6 +179,21 @@ def improved_group(name: str, m: ObjectMetrics, cfg: RelationsConfig,
     return np.prod(factor, axis=1)
 
 
+def binary_predicate(m: ObjectMetrics, cfg: RelationsConfig) -> dict[str, np.ndarray]:
+    """Crisp "i is r of j" (bool (M, M)): at least 1 cm along r and within the ``cone_deg`` cone.
+
+    For plurals ("the blocks to the left of the box": all of them, no nearest-first preference).
+    """
+    dx = m.x[:, None] - m.x[None, :]
+    dy = m.y[:, None] - m.y[None, :]
+    cone = np.radians(cfg.cone_deg)
+    out: dict[str, np.ndarray] = {}
+    for name, along, across in (("left", -dx, dy), ("right", dx, dy),
+                                ("in_front_of", -dy, dx), ("behind", dy, dx)):
+        out[name] = (along >= 0.01) & (np.arctan2(np.abs(across), along) <= cone)
+    return out
+
+
 GroupFn = Callable[[str, ObjectMetrics, RelationsConfig, "np.ndarray | None"], np.ndarray]
 BinaryFn = Callable[[ObjectMetrics, RelationsConfig], dict[str, np.ndarray]]
 BINARY_MODES: dict[str, BinaryFn] = {"paper": paper_binary, "improved": improved_binary}

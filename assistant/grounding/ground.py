@@ -1,0 +1,236 @@
+"""Ground a reference in a Percept: Eq. 3 solved, the target's posterior, and a reason if nothing fits.
+
+``ground_chain`` is the entry point for a singular reference; ``ground_plural`` returns every
+object a plural reference ("the green blocks") covers. The target posterior is, per
+``grounding.posterior``, the marginal (sum-product: sum of b(g) over the other references'
+groundings, normalised over the target; the default) or the max-marginal (max-product: the
+best joint belief with the target fixed, normalised; its argmax is the paper's Eq. 2 answer).
+Both solvers give the same numbers for either choice.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from assistant.grounding.likelihood import ChainTables, LabelWeights, chain_tables, node_words
+from assistant.grounding.solver import Factors, solve
+from perception.records import PerceivedObject, Percept
+from perception.relations import Relations, binary_predicate, compute_relations
+from robot.config import Config
+from robot.errors import GroundingError
+
+RELATION_PHRASES = {"left": "to the left of", "right": "to the right of",
+                    "in_front_of": "in front of", "behind": "behind"}
+CANDIDATE_FLOOR = 1e-3          # candidates below this posterior are not listed
+
+
+@dataclass
+class Candidate:
+    """One object the target may be, with its posterior probability."""
+
+    segment: int
+    id: str | None
+    probability: float
+
+
+@dataclass
+class VariableGrounding:
+    """Which object one reference X_n was grounded to (the JSON ``references`` entries)."""
+
+    variable: str
+    segment: int
+    id: str | None
+    labels: list[str]
+    landmark: str | None = None
+
+    def to_json(self) -> dict:
+        out = {"variable": self.variable, "id": self.id, "labels": list(self.labels)}
+        if self.landmark is not None:
+            out["landmark"] = self.landmark
+        return out
+
+
+@dataclass
+class Grounding:
+    """The answer to "which object does this reference mean?"."""
+
+    target: PerceivedObject | None           # None when nothing fits (see reason)
+    probability: float                       # posterior of the target
+    posterior: np.ndarray                    # (M,) over the percept's objects, sums to 1 (or all 0)
+    candidates: list[Candidate]              # posterior >= CANDIDATE_FLOOR, best first
+    ambiguous: bool                          # runner-up / best > grounding.ambiguity_ratio
+    references: list[VariableGrounding]      # per variable, innermost first
+    best_belief: float                       # max over assignments of b(g) (Eq. 3)
+    solver: str
+    posterior_kind: str                      # "marginal" | "max_marginal"
+    reason: str | None = None
+    timing_ms: float = 0.0
+    annotation: str = ""
+
+    @property
+    def target_id(self) -> str | None:
+        return None if self.target is None else self.target.id
+
+    @property
+    def segment(self) -> int | None:
+        return None if self.target is None else self.target.segment
+
+    @property
+    def runner_up(self) -> Candidate | None:
+        return self.candidates[1] if len(self.candidates) > 1 else None
+
+    def ambiguous_candidates(self, ratio: float) -> list[Candidate]:
+        """Candidates whose posterior is within ``ratio`` of the best (the ones to ask about)."""
+        if not self.candidates:
+            return []
+        best = self.candidates[0].probability
+        return [c for c in self.candidates if c.probability >= ratio * best]
+
+    def to_json(self) -> dict:
+        """The grounding part of the ``ground --json`` contract."""
+        out: dict = {"target": self.target_id, "probability": round(float(self.probability), 6),
+                     "ambiguous": bool(self.ambiguous),
+                     "candidates": [{"id": c.id if c.id is not None else f"segment{c.segment}",
+                                     "probability": round(c.probability, 6)} for c in self.candidates],
+                     "references": [r.to_json() for r in self.references]}
+        if self.reason is not None:
+            out["reason"] = self.reason
+        return out
+
+
+def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
+                 relations: Relations | None = None, candidates: Sequence[PerceivedObject] | None = None,
+                 solver: str | None = None) -> Grounding:
+    """Solve Eq. 3 for a ReferenceChain over the percept's objects.
+
+    ``candidates`` restricts the target (and its superlatives) to those objects.
+    """
+    t0 = time.perf_counter()
+    g = config.grounding
+    objects = percept.objects
+    if not objects:
+        return _nothing(chain, "I see no objects at all.", t0, solver or g.solver, g.posterior)
+    if relations is None:
+        relations = compute_relations(objects, config.perception.relations)
+    mask = None
+    if candidates is not None:
+        keep = {o.segment for o in candidates}
+        mask = np.array([1.0 if o.segment in keep else 0.0 for o in objects])
+    tables = chain_tables(chain, objects, relations, lexicon, mask)
+    result = solve(tables.factors, solver or g.solver)
+    raw = result.marginal if g.posterior == "marginal" else result.max_marginal
+    total = float(raw.sum())
+    posterior = raw / total if total > 0 else np.zeros_like(raw)
+    reason = failure_reason(chain, tables, result.best_belief, g.min_probability, g.min_cue_probability)
+    order = np.argsort(-posterior, kind="stable")
+    cands = [Candidate(objects[i].segment, objects[i].id, float(posterior[i]))
+             for i in order if posterior[i] >= CANDIDATE_FLOOR]
+    if reason is not None:
+        return _nothing(chain, reason, t0, result.solver, g.posterior, posterior, cands, result.best_belief)
+    best = int(order[0])
+    ambiguous = len(cands) > 1 and cands[1].probability > g.ambiguity_ratio * cands[0].probability
+    refs = [VariableGrounding(node.variable, objects[j].segment, objects[j].id, list(node.labels), node.landmark)
+            for node, j in zip(chain.nodes, result.assignments[best])]
+    return Grounding(target=objects[best], probability=float(posterior[best]), posterior=posterior,
+                     candidates=cands, ambiguous=ambiguous, references=refs, best_belief=result.best_belief,
+                     solver=result.solver, posterior_kind=g.posterior, reason=None,
+                     timing_ms=(time.perf_counter() - t0) * 1e3, annotation=chain.annotation)
+
+
+def _nothing(chain, reason: str, t0: float, solver: str, kind: str, posterior=None, cands=None,
+             best_belief: float = 0.0) -> Grounding:
+    return Grounding(target=None, probability=0.0, posterior=np.zeros(0) if posterior is None else posterior,
+                     candidates=cands or [], ambiguous=False, references=[], best_belief=best_belief,
+                     solver=solver, posterior_kind=kind, reason=reason,
+                     timing_ms=(time.perf_counter() - t0) * 1e3, annotation=chain.annotation)
+
+
+def describe_node(node, with_group: bool = False) -> str:
+    """Words of one reference, e.g. "purple object", "leftmost red block"."""
+    words: list[str] = list(node.most) if with_group else []
+    for kind in ("color", "material", "shape"):
+        words += node_words(node, kind)
+    names = node_words(node, "name")
+    words.append(names[0] if names else "object")
+    return " ".join(words)
+
+
+def failure_reason(chain, tables: ChainTables, best_belief: float, min_probability: float,
+                   min_cue: float) -> str | None:
+    """A sentence naming the cue nothing satisfies, or None when the reference can be grounded."""
+    nodes = chain.nodes
+    for k, node in enumerate(nodes):          # a word no object fits, then a combination none fits
+        cues = [c for c in tables.cues if c.variable == k and c.kind in ("name", "color", "shape", "material")]
+        if any(float(c.values.max(initial=0.0)) < min_cue for c in cues) or \
+                (cues and float(tables.attributes[k].max(initial=0.0)) < min_cue):
+            return f"I see no {describe_node(node)}."
+    if best_belief >= min_probability:
+        return None
+    for c in tables.cues:                     # relations: name the first that cannot hold
+        if c.kind == "binary":
+            child, land = nodes[c.variable], nodes[c.landmark]
+            pair = tables.attributes[c.variable][:, None] * c.values * tables.attributes[c.landmark][None, :]
+            np.fill_diagonal(pair, 0.0)
+            if float(pair.max(initial=0.0)) < min_probability:
+                return (f"I see no {describe_node(child)} {RELATION_PHRASES[c.word]} "
+                        f"the {describe_node(land, with_group=True)}.")
+    return f"Nothing I see fits '{chain.annotation}'."
+
+
+def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Config,
+                  relations: Relations | None = None) -> list[PerceivedObject]:
+    """Every object a plural reference covers ("the green blocks", "the blocks left of the box").
+
+    An object is in when its attribute likelihood is at least half the best one (and above
+    ``grounding.min_cue_probability``); a superlative keeps the half of them on that side
+    (Alg. 2 restricted to them, >= 0.5); a binary relation keeps those in its direction cone from
+    the (singularly grounded) landmark. Raises GroundingError with a sentence when none is.
+    """
+    chain = reference.chain if hasattr(reference, "chain") else reference
+    if chain is None:
+        raise GroundingError("I don't know which objects you mean.")
+    objects = percept.objects
+    if relations is None:
+        relations = compute_relations(objects, config.perception.relations)
+    tables = chain_tables(chain, objects, relations, lexicon)
+    t = tables.factors.target
+    node = chain.nodes[t]
+    attrs = tables.attributes[t]
+    top = float(attrs.max(initial=0.0))
+    keep = (attrs >= 0.5 * top) & (attrs >= config.grounding.min_cue_probability) if top > 0 else attrs > 1
+    from perception.relations import paper_group   # restricted Alg. 2 count among the kept set
+    for g in node.most or []:
+        frac = paper_group(g, relations.metrics, relations.config, keep.astype(float))
+        keep &= frac >= 0.5
+    if node.relation is not None:
+        land = _ground_landmark(chain, tables, config)
+        if land is None:
+            keep[:] = False
+        else:
+            pred = binary_predicate(relations.metrics, relations.config)[node.relation]
+            keep &= pred[:, land]
+            keep[land] = False
+    picked = [o for o, k in zip(objects, keep) if k]
+    if not picked:
+        raise GroundingError(f"I see no {describe_node(node, with_group=True)}s"
+                             + (f" {RELATION_PHRASES[node.relation]} the "
+                                f"{describe_node(chain.node(node.landmark), with_group=True)}" if node.relation else "")
+                             + ".")
+    return picked
+
+
+def _ground_landmark(chain, tables: ChainTables, config: Config) -> int | None:
+    """Index of the object the target's landmark is grounded to (the target left out)."""
+    f = tables.factors
+    t = f.target
+    land = [e for e in f.edges if e.child == t][0].parent
+    edges = [e for e in f.edges if t not in (e.child, e.parent)]
+    unary = f.unary.copy()
+    unary[t] = 1.0
+    result = solve(Factors(unary=unary, edges=edges, target=land), config.grounding.solver)
+    if result.best_belief < config.grounding.min_probability:
+        return None
+    return int(result.marginal.argmax())
