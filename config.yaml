@@ -90,3 +90,17 @@ tasks:
   size_step: 0.1             # relative size change per level for a stack order rule (largest at the bottom)
   keep_within: 0.08          # m: a container or tower base is re-found in a new frame by position
   max_replans: 3             # failed or unconfirmed moves tolerated during replay
+
+bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
+  seed: 2016                 # scenes and instruction writers
+  data_dir: bench/data       # generated scenes + instructions (python -m bench.dataset --regenerate)
+  group_margin: 0.05         # m a superlative's winner must lead every other object by
+  pair_slack: 0.02           # m "leftmost and foremost": nobody further out than this on either axis
+  size_ratio: 1.4            # "biggest" / "tallest": at least this times every other object
+  size_margin: 0.02          # m and at least this much taller / wider
+  binary_margin: 0.04        # m "left of": at least this far in that direction
+  cone_ratio: 0.8            # lateral offset <= ratio x offset along the direction
+  nearest_gap: 0.05          # m the nearest object in that direction leads the runner-up by
+  quick_scenes: 10           # bench --quick: scenes (2 per subset)
+  quick_writers: 3           # bench --quick: writers per scene
+  workers: 0                 # processes (0: one per core)

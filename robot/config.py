@@ -139,6 +139,22 @@ class TasksConfig:
 
 
 @dataclass(frozen=True)
+class BenchConfig:
+    seed: int = 2016                     # RBT-SCENE-sim scenes and NL-INST writers
+    data_dir: str = "bench/data"
+    group_margin: float = 0.05           # m a superlative's winner must lead every other object by
+    pair_slack: float = 0.02             # m "leftmost and foremost": nobody further out than this
+    size_ratio: float = 1.4              # "biggest"/"tallest": at least this times every other one
+    size_margin: float = 0.02            # m, and at least this much taller/wider
+    binary_margin: float = 0.04          # m "left of": at least this far in that direction
+    cone_ratio: float = 0.8              # lateral offset <= ratio x offset along the direction
+    nearest_gap: float = 0.05            # m the nearest object in that direction leads the next one by
+    quick_scenes: int = 10               # `bench --quick`: scenes (2 per subset)
+    quick_writers: int = 3               # `bench --quick`: writers per scene
+    workers: int = 0                     # processes for `bench` (0: one per core)
+
+
+@dataclass(frozen=True)
 class Config:
     seed: int = 0
     world: WorldConfig = field(default_factory=WorldConfig)
@@ -149,6 +165,7 @@ class Config:
     skills: SkillsConfig = field(default_factory=SkillsConfig)
     speech: SpeechConfig = field(default_factory=SpeechConfig)
     tasks: TasksConfig = field(default_factory=TasksConfig)
+    bench: BenchConfig = field(default_factory=BenchConfig)
     source: str = "<defaults>"           # the file this came from (not a YAML key)
 
     def resolve(self, relative: str) -> Path:
