@@ -109,3 +109,36 @@ def test_plurals(config, lexicon):
     assert sorted(o.id for o in right_of) == ["b_right", "c_far", "c_near"]
     with pytest.raises(GroundingError, match="purple"):
         ground_plural(build_chain("purple(block)", lexicon), scene, lexicon, config)
+
+
+def test_describe_and_resolve_clarification(config, lexicon):
+    from assistant.grounding.describe import clarification_question, describe_candidates, resolve_answer
+
+    scene = Percept(objects=[
+        labelled(0, "far_left_cup", -0.28, 0.70, "cup", "green", shape="cylinder"),
+        labelled(1, "red_l", -0.10, 0.72, "block", "red"),
+        labelled(2, "red_r", 0.12, 0.69, "block", "red"),
+    ])
+    g = ground_chain(build_chain("red(block)", lexicon), scene, lexicon, config)
+    assert g.ambiguous
+    cands = g.ambiguous_candidates(config.grounding.ambiguity_ratio)
+    phrases = describe_candidates(cands, scene, config)
+    by_id = dict(zip([c.id for c in cands], phrases))
+    assert by_id == {"red_l": "the one on the left", "red_r": "the one on the right"}
+    q = clarification_question("red block", sorted(cands, key=lambda c: c.id), scene, config)
+    assert q == "Which red block: the one on the left or the one on the right?"
+    # "the one on the left" -> leftmost(object), among the two red blocks (not the far-left cup)
+    answer = resolve_answer(build_chain("leftmost(object)", lexicon), cands, scene, lexicon, config)
+    assert answer.target_id == "red_l" and not answer.ambiguous
+    answer = resolve_answer(build_chain("rightmost(object)", lexicon), cands, scene, lexicon, config)
+    assert answer.target_id == "red_r"
+
+
+def test_describe_three_in_a_row_and_depth(config, lexicon):
+    from assistant.grounding.describe import describe_candidates
+
+    row = Percept(objects=[labelled(i, f"b{i}", x, 0.7, "block", "red") for i, x in enumerate([-0.2, 0.0, 0.2])])
+    assert describe_candidates(row.objects, row, config) == [
+        "the one on the left", "the one in the middle", "the one on the right"]
+    col = Percept(objects=[labelled(0, "near", 0.0, 0.55, "block", "red"), labelled(1, "far", 0.01, 0.85, "block", "red")])
+    assert describe_candidates(col.objects, col, config) == ["the one in front", "the one at the back"]
