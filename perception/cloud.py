@@ -1,0 +1,155 @@
+"""RGB-D frame → organised point cloud, support-plane frames and colour spaces.
+
+Everything here works on any RGB-D frame (simulated Kinect or a real camera): the camera frame
+is the optical one (x right, y down, z forward, metres). Nothing reads the simulator.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from robot.kinect import Intrinsics
+
+
+@dataclass
+class RGBDFrame:
+    """A frame that did not come from the simulator (``perceive --color/--depth``).
+
+    It has the attributes perception reads from ``robot.kinect.Frame``; ``segmentation`` and
+    ``camera_to_base`` are unknown (None), so ids are null and results are reported in a frame
+    aligned to the estimated gravity.
+    """
+
+    rgb: np.ndarray                       # (H, W, 3) uint8
+    depth: np.ndarray                     # (H, W) float32 metres, 0 = invalid
+    intrinsics: Intrinsics
+    camera_to_base: np.ndarray | None = None
+    segmentation: np.ndarray | None = None
+    body_ids: dict = field(default_factory=dict)
+
+
+def backproject(depth: np.ndarray, intr) -> np.ndarray:
+    """(H, W) depth in metres → (H, W, 3) float32 camera-frame points (invalid depth gives z=0)."""
+    h, w = depth.shape
+    z = depth.astype(np.float32, copy=False)
+    us = (np.arange(w, dtype=np.float32) - np.float32(intr.cx)) / np.float32(intr.fx)
+    vs = (np.arange(h, dtype=np.float32) - np.float32(intr.cy)) / np.float32(intr.fy)
+    pts = np.empty((h, w, 3), np.float32)
+    pts[..., 0] = z * us[None, :]
+    pts[..., 1] = z * vs[:, None]
+    pts[..., 2] = z
+    return pts
+
+
+def valid_depth(depth: np.ndarray, max_range: float) -> np.ndarray:
+    """Pixels with a usable depth reading."""
+    return (depth > 0) & (depth < max_range) & np.isfinite(depth)
+
+
+def block_points(points: np.ndarray, valid: np.ndarray, stride: int) -> tuple[np.ndarray, np.ndarray]:
+    """Average ``stride``x``stride`` blocks of valid points (denoises and downsamples).
+
+    Returns the (h/stride, w/stride, 3) mean points and a mask of blocks that were fully valid.
+    """
+    h, w, _ = points.shape
+    hh, ww = h // stride, w // stride
+    p = points[: hh * stride, : ww * stride].reshape(hh, stride, ww, stride, 3)
+    v = valid[: hh * stride, : ww * stride].reshape(hh, stride, ww, stride)
+    count = v.sum(axis=(1, 3))
+    summed = (p * v[..., None]).sum(axis=(1, 3))
+    mean = summed / np.maximum(count, 1)[..., None]
+    return mean.astype(np.float32), count == stride * stride
+
+
+def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,
+                 max_jump: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
+    """Normals of an organised point grid by central differences (cross product).
+
+    Normals point towards the camera; a normal is valid when its four neighbours are valid and
+    no neighbour jumps by more than ``max_jump`` metres in depth (no normals across edges).
+    """
+    h, w, _ = grid.shape
+    n = np.zeros_like(grid)
+    nok = np.zeros((h, w), bool)
+    o = offset
+    if h <= 2 * o or w <= 2 * o:
+        return n, nok
+    c = grid[o:-o, o:-o]
+    left, right = grid[o:-o, : -2 * o], grid[o:-o, 2 * o:]
+    up, down = grid[: -2 * o, o:-o], grid[2 * o:, o:-o]
+    dx = right - left
+    dy = down - up
+    cr = np.cross(dx, dy)
+    norm = np.linalg.norm(cr, axis=-1)
+    good = (ok[o:-o, o:-o] & ok[o:-o, : -2 * o] & ok[o:-o, 2 * o:] & ok[: -2 * o, o:-o] & ok[2 * o:, o:-o]
+            & (np.abs(dx[..., 2]) < max_jump) & (np.abs(dy[..., 2]) < max_jump) & (norm > 1e-12))
+    cr = cr / np.maximum(norm, 1e-12)[..., None]
+    flip = (cr * c).sum(-1) > 0                       # orient towards the camera (origin)
+    cr[flip] *= -1
+    n[o:-o, o:-o] = cr
+    nok[o:-o, o:-o] = good
+    return n, nok
+
+
+def plane_heights(points: np.ndarray, plane: np.ndarray) -> np.ndarray:
+    """Signed distance of points (..., 3) above the plane (a, b, c, d), unit normal pointing up."""
+    return points @ plane[:3] + plane[3]
+
+
+def gravity_aligned_transform(plane: np.ndarray) -> np.ndarray:
+    """4x4 camera → support frame: z up the plane normal, y the optical axis on the plane, origin
+    at the camera's foot on the plane. Used when no calibrated camera-to-base is known; it has
+    the same axes as the robot's world frame (x right, y ahead, z up)."""
+    n = plane[:3] / np.linalg.norm(plane[:3])
+    ahead = np.array([0.0, 0.0, 1.0]) - n[2] * n
+    if np.linalg.norm(ahead) < 1e-6:                  # camera looking straight down
+        ahead = np.array([0.0, -1.0, 0.0]) - n[1] * n
+    y = ahead / np.linalg.norm(ahead)
+    x = np.cross(y, n)
+    foot = -plane[3] * n
+    t = np.eye(4)
+    t[:3, :3] = np.stack([x, y, n])
+    t[:3, 3] = -t[:3, :3] @ foot
+    return t
+
+
+def transform(points: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Apply a 4x4 rigid transform to (..., 3) points."""
+    return points @ t[:3, :3].T + t[:3, 3]
+
+
+def transform_plane(plane: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Express a plane (a, b, c, d) given in frame A in frame B, where ``t`` maps A → B."""
+    n = t[:3, :3] @ plane[:3]
+    p0 = t[:3, :3] @ (-plane[3] * plane[:3]) + t[:3, 3]
+    return np.array([*n, -float(n @ p0)])
+
+
+def rgb_to_lab(rgb: np.ndarray) -> np.ndarray:
+    """sRGB uint8 (..., 3) → CIELAB (D65) float32 (..., 3): L in [0, 100]."""
+    c = rgb.astype(np.float32) / 255.0
+    c = np.where(c > 0.04045, ((c + 0.055) / 1.055) ** 2.4, c / 12.92)
+    m = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]],
+                 np.float32)
+    xyz = c @ m.T / np.array([0.95047, 1.0, 1.08883], np.float32)
+    f = np.where(xyz > 0.008856, np.cbrt(xyz), 7.787 * xyz + 16.0 / 116.0)
+    lab = np.empty_like(f)
+    lab[..., 0] = 116.0 * f[..., 1] - 16.0
+    lab[..., 1] = 500.0 * (f[..., 0] - f[..., 1])
+    lab[..., 2] = 200.0 * (f[..., 1] - f[..., 2])
+    return lab
+
+
+def rgb_to_hsv(rgb: np.ndarray) -> np.ndarray:
+    """sRGB uint8 (..., 3) → HSV float32 in [0, 1] (hue as a fraction of a turn)."""
+    c = rgb.astype(np.float32) / 255.0
+    mx = c.max(-1)
+    mn = c.min(-1)
+    d = mx - mn
+    s = np.where(mx > 0, d / np.maximum(mx, 1e-6), 0.0)
+    r, g, b = c[..., 0], c[..., 1], c[..., 2]
+    dd = np.maximum(d, 1e-6)
+    h = np.where(mx == r, (g - b) / dd % 6.0, np.where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0))
+    h = np.where(d > 0, h / 6.0, 0.0)
+    return np.stack([h, s, mx], -1).astype(np.float32)

@@ -1,0 +1,181 @@
+"""Segments → PerceivedObject records with the paper's metrics (§4.1-4.2).
+
+All metrics are computed in the support frame (z = height above the estimated plane), then the
+object is expressed in the world frame through the calibrated ``camera_to_base`` (or, for a
+real frame without one, in the gravity-aligned support frame itself).
+
+Hidden parts: a single view sees only the top and the camera-facing sides, so the object is
+completed as in the paper's "estimate the hidden parts": every 3 mm footprint cell is filled as
+a column of voxels from the highest visible surface point down to the plane. ``volume`` is that
+voxel count x voxel volume; the centroid is the centroid of that filled model (not of the
+visible surface, which is biased towards the camera); containers keep their visible interior
+floor, so their volume counts walls and floor, not the empty inside.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import ConvexHull, QhullError
+
+from perception.cloud import backproject, gravity_aligned_transform, transform, transform_plane
+from perception.records import PerceivedObject
+from perception.segmentation.common import Segment, SegmentationResult
+
+EDGE_TRIM = 1.0            # % of surface points trimmed per side when measuring extents
+TOP_LAYER = 0.01           # m below the highest surface that still counts as the top
+
+
+@dataclass
+class SegmentView:
+    """What features need of one segment: support-frame points, colours, image crop."""
+
+    local: np.ndarray = field(repr=False)    # (P, 3) support frame: x, y on the plane, z height
+    colors: np.ndarray = field(repr=False)   # (P, 3) uint8
+    pixels: np.ndarray = field(repr=False)   # (P,) flat pixel indices
+    bbox: tuple[int, int, int, int]
+    rgb_crop: np.ndarray = field(repr=False)     # (h, w, 3) uint8
+    mask_crop: np.ndarray = field(repr=False)    # (h, w) bool
+    height: float
+    width: float
+    volume: float
+    footprint: tuple[float, float]           # long and short side of the min-area rectangle
+    cells: int                               # occupied footprint cells
+
+
+@dataclass
+class FrameGeometry:
+    """Per-frame context: the organised cloud and the frame transforms."""
+
+    points: np.ndarray                       # (H*W, 3) camera frame
+    rgb: np.ndarray                          # (H, W, 3)
+    to_plane: np.ndarray                     # 4x4 camera → support frame
+    to_world: np.ndarray                     # 4x4 camera → world (or support) frame
+    plane_world: np.ndarray                  # (4,) support plane in the output frame
+
+
+def frame_geometry(frame, result: SegmentationResult) -> FrameGeometry:
+    pts = backproject(frame.depth, frame.intrinsics).reshape(-1, 3)
+    to_plane = gravity_aligned_transform(result.plane)
+    cam = getattr(frame, "camera_to_base", None)
+    to_world = np.asarray(cam, float) if cam is not None else to_plane
+    return FrameGeometry(pts, frame.rgb, to_plane, to_world, transform_plane(result.plane, to_world))
+
+
+def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
+    """Sides (long, short) and angle of the minimum-area rectangle around 2-D points."""
+    if len(xy) < 3:
+        ext = np.ptp(xy, 0) if len(xy) else np.zeros(2)
+        return float(ext.max()), float(ext.min()), 0.0
+    try:
+        hull = xy[ConvexHull(xy).vertices]
+    except QhullError:
+        ext = np.ptp(xy, 0)
+        return float(ext.max()), float(ext.min()), 0.0
+    edges = np.diff(np.vstack([hull, hull[:1]]), axis=0)
+    ang = np.arctan2(edges[:, 1], edges[:, 0])
+    c, s = np.cos(ang), np.sin(ang)
+    rx = hull @ np.stack([c, s])                   # (V, E) coordinates along each edge direction
+    ry = hull @ np.stack([-s, c])
+    w = np.ptp(rx, 0)
+    h = np.ptp(ry, 0)
+    k = int(np.argmin(w * h))
+    long_, short = (w[k], h[k]) if w[k] >= h[k] else (h[k], w[k])
+    return float(long_), float(short), float(ang[k] if w[k] >= h[k] else ang[k] + np.pi / 2)
+
+
+def robust_extents(xy: np.ndarray, angle: float, trim: float = 0.5) -> tuple[float, float]:
+    """Long and short extents along ``angle`` and its normal, trimming ``trim`` % per side
+    (a few noisy edge points must not widen the object)."""
+    c, s = np.cos(angle), np.sin(angle)
+    a = np.ptp(np.percentile(xy @ np.array([c, s]), [trim, 100 - trim]))
+    b = np.ptp(np.percentile(xy @ np.array([-s, c]), [trim, 100 - trim]))
+    return (float(a), float(b)) if a >= b else (float(b), float(a))
+
+
+def columns(local: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
+    """Footprint cells (C, 2) int and the highest visible surface height over each.
+
+    Cells the sampling missed inside the footprint (pixels are sparser than 3 mm far away) are
+    filled by closing the footprint and taking the neighbours' maximum height.
+    """
+    cell = np.floor(local[:, :2] / voxel).astype(np.int64)
+    lo = cell.min(0) - 2
+    ij = cell - lo
+    shape = tuple(ij.max(0) + 3)
+    grid = np.full(shape, -np.inf)
+    np.maximum.at(grid, (ij[:, 0], ij[:, 1]), local[:, 2])
+    occ = np.isfinite(grid)
+    filled = ndimage.binary_fill_holes(ndimage.binary_closing(occ, np.ones((3, 3), bool)))
+    near_max = ndimage.maximum_filter(np.where(occ, grid, -np.inf), size=3)
+    near_max = np.where(np.isfinite(near_max), near_max, 0.0)
+    hmax = np.where(occ, grid, near_max)
+    i, j = np.nonzero(filled)
+    return np.stack([i, j], 1) + lo, np.maximum(hmax[i, j], 0.0)
+
+
+def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
+            frame=None) -> tuple[PerceivedObject, SegmentView]:
+    """Metrics of one segment: world centroid, height, width, volume, top, bbox, mask, id."""
+    pix = seg.pixels
+    cam_pts = geo.points[pix]
+    local = transform(cam_pts, geo.to_plane)
+    z = local[:, 2]
+    zmax = float(np.percentile(z, 99))
+    top_layer = z >= zmax - TOP_LAYER
+    height = float(np.median(z[top_layer]))
+    cells, hmax = columns(local, voxel)
+    n_vox = np.maximum(np.ceil(hmax / voxel - 0.5), 1)          # voxels per column, rounded
+    volume = float(n_vox.sum() * voxel ** 3)
+    centres = (cells + 0.5) * voxel
+    wts = n_vox / n_vox.sum()
+    centroid_local = np.array([*(centres * wts[:, None]).sum(0), float((n_vox * voxel / 2 * wts).sum())])
+    long_, short = robust_extents(local[:, :2], min_area_rectangle(centres)[2], EDGE_TRIM)
+    width = long_
+    top_xy = local[top_layer, :2].mean(0)
+    back = np.linalg.inv(geo.to_plane)
+    cam_to_out = geo.to_world @ back                         # support frame → output frame
+    centroid = transform(centroid_local, cam_to_out)
+    top = transform(np.array([*top_xy, height]), cam_to_out)
+    h_img, w_img = geo.rgb.shape[:2]
+    rows, cols = pix // w_img, pix % w_img
+    bbox = (int(cols.min()), int(rows.min()), int(cols.max()) + 1, int(rows.max()) + 1)
+    mask = np.zeros(h_img * w_img, bool)
+    mask[pix] = True
+    mask = mask.reshape(h_img, w_img)
+    colors = geo.rgb.reshape(-1, 3)[pix]
+    obj = PerceivedObject(segment=index, centroid=centroid, height=height, width=float(width),
+                          volume=volume, points=transform(cam_pts, geo.to_world), colors=colors, bbox=bbox,
+                          pixel_mask=mask, top=top, id=true_id(frame, pix) if frame is not None else None)
+    x0, y0, x1, y1 = bbox
+    view = SegmentView(local=local, colors=colors, pixels=pix, bbox=bbox,
+                       rgb_crop=geo.rgb[y0:y1, x0:x1], mask_crop=mask[y0:y1, x0:x1], height=height,
+                       width=float(width), volume=volume, footprint=(long_, short),
+                       cells=len(cells))
+    return obj, view
+
+
+def true_id(frame, pix: np.ndarray) -> str | None:
+    """Scene id of the true object covering most of the segment's pixels (scoring only)."""
+    seg = getattr(frame, "segmentation", None)
+    ids = getattr(frame, "body_ids", None) or {}
+    if seg is None or not ids:
+        return None
+    uids = seg.reshape(-1)[pix]
+    known = np.isin(uids, list(ids))
+    if not known.any():
+        return None
+    vals, counts = np.unique(uids[known], return_counts=True)
+    return ids[int(vals[np.argmax(counts)])]
+
+
+def build_objects(frame, result: SegmentationResult, voxel: float) -> tuple[list[PerceivedObject], list[SegmentView], FrameGeometry]:
+    """Measure every segment of a frame; objects are numbered in segment order."""
+    geo = frame_geometry(frame, result)
+    objs, views = [], []
+    for i, seg in enumerate(result.segments):
+        o, v = measure(seg, geo, voxel, i, frame)
+        objs.append(o)
+        views.append(v)
+    return objs, views, geo

@@ -1,0 +1,173 @@
+"""Pieces both segmenters share: records, gravity and support-plane estimation, colour split.
+
+Gravity and the plane come from the cloud only (paper §4.1, after Gupta et al. 2015): the up
+direction is the one most surface normals agree with; the support plane is the dominant
+surface among the points whose normals agree with it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from perception.cloud import rgb_to_lab, transform
+from robot.errors import PerceptionError
+
+
+@dataclass
+class Segment:
+    """One cluster: its full-resolution pixel indices (flat, row-major). Points, colours and
+    metrics are looked up from the frame's organised cloud by these indices."""
+
+    pixels: np.ndarray                      # (K,) int64 flat indices into the image
+
+
+@dataclass
+class SegmentationResult:
+    """Segments plus the support plane (camera frame, unit normal pointing up) and up vector."""
+
+    segments: list[Segment]
+    plane: np.ndarray                       # (4,) a, b, c, d with n.p + d = height above plane
+    up: np.ndarray                          # (3,) unit, minus gravity, camera frame
+    timing_ms: dict[str, float] = field(default_factory=dict)
+
+
+def estimate_up(normals: np.ndarray, rng: np.random.Generator, angle_deg: float,
+                candidates: int = 64, sample: int = 4000) -> np.ndarray:
+    """The direction most local normals align with (minus gravity), refined by inlier means."""
+    if len(normals) < 10:
+        raise PerceptionError("too few valid depth pixels to estimate gravity; "
+                              "check the depth image (units: --depth-scale) and max_range")
+    cos = np.cos(np.radians(angle_deg))
+    cand = normals[rng.choice(len(normals), min(candidates, len(normals)), replace=False)]
+    sub = normals[rng.choice(len(normals), min(sample, len(normals)), replace=False)]
+    g = cand[int(np.argmax((sub @ cand.T > cos).sum(0)))]
+    for _ in range(3):
+        inl = normals[normals @ g > cos]
+        g = inl.mean(0)
+        g = g / np.linalg.norm(g)
+    return g
+
+
+def fit_support_plane(points: np.ndarray, up: np.ndarray, distance: float,
+                      bin_size: float = 0.01) -> np.ndarray:
+    """Dominant plane perpendicular to ``up`` among candidate points (those whose normals agree).
+
+    The offset is the mode of the points' heights along ``up`` (the surface most of them lie
+    on); the plane is then refitted by least squares on its inliers, in a shrinking band.
+    Returns (a, b, c, d), unit normal pointing up (towards the camera).
+    """
+    if len(points) < 50:
+        raise PerceptionError("no support plane found: too few points face up; "
+                              "is a floor or table visible in the frame?")
+    h = points @ up
+    lo, hi = float(h.min()), float(h.max())
+    hist, edges = np.histogram(h, bins=max(1, int(np.ceil((hi - lo) / bin_size))), range=(lo, hi + 1e-9))
+    k = int(np.argmax(hist))
+    plane = np.array([*up, -0.5 * (edges[k] + edges[k + 1])])
+    for band in (3 * bin_size, 2 * distance, distance):
+        inl = points[np.abs(points @ plane[:3] + plane[3]) < band]
+        if len(inl) < 3:
+            break
+        c = inl.mean(0)
+        _, _, vt = np.linalg.svd(inl[:: max(1, len(inl) // 20000)] - c, full_matrices=False)
+        n = vt[2] if vt[2] @ up > 0 else -vt[2]
+        plane = np.array([*n, -float(n @ c)])
+    if plane[3] < 0:                                   # camera must be on the up side
+        raise PerceptionError("the support plane found lies above the camera; check the depth image")
+    return plane
+
+
+def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
+    """Group point sets whose closest points are within ``tolerance`` (Euclidean clustering of
+    already-connected parts). Returns lists of part indices."""
+    n = len(parts)
+    parent = list(range(n))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    lo = np.array([p.min(0) for p in parts]) if n else np.zeros((0, 3))
+    hi = np.array([p.max(0) for p in parts]) if n else np.zeros((0, 3))
+    trees: dict[int, cKDTree] = {}
+    for i in range(n):
+        for j in range(i + 1, n):
+            if np.any(lo[i] - tolerance > hi[j]) or np.any(lo[j] - tolerance > hi[i]):
+                continue
+            if find(i) == find(j):
+                continue
+            a, b = (i, j) if len(parts[i]) >= len(parts[j]) else (j, i)
+            if a not in trees:
+                trees[a] = cKDTree(parts[a])
+            d, _ = trees[a].query(parts[b], k=1, distance_upper_bound=tolerance)
+            if np.isfinite(d).any():
+                parent[find(i)] = find(j)
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(find(i), []).append(i)
+    return list(groups.values())
+
+
+def _kmeans2(x: np.ndarray, iters: int = 10) -> tuple[np.ndarray, np.ndarray]:
+    """Deterministic 2-means (farthest-point init): labels and centres."""
+    c0 = x[np.argmax(np.linalg.norm(x - x.mean(0), axis=1))]
+    c1 = x[np.argmax(np.linalg.norm(x - c0, axis=1))]
+    centres = np.stack([c0, c1])
+    lab = np.zeros(len(x), int)
+    for _ in range(iters):
+        d = ((x[:, None, :] - centres[None]) ** 2).sum(-1)
+        lab = np.argmin(d, 1)
+        for k in range(2):
+            if np.any(lab == k):
+                centres[k] = x[lab == k].mean(0)
+    return lab, centres
+
+
+def colour_code(rgb: np.ndarray, l_weight: float = 0.3) -> np.ndarray:
+    """Shading-tolerant colour coordinates: CIELAB a*, b* plus a down-weighted L*."""
+    lab = rgb_to_lab(rgb)
+    lab[..., 0] *= l_weight
+    return lab
+
+
+def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarray,
+                    delta: float, min_fraction: float = 0.12, depth: int = 2) -> list[Segment]:
+    """Split a cluster into differently coloured objects that are stacked or side by side.
+
+    2-means in shading-tolerant colour space; the split is kept only when the two colours
+    differ by more than ``delta`` AND the groups are separable in space: one lies above the
+    other (stack) or their footprints barely overlap. Recurses ``depth`` times.
+    ``to_plane`` (4x4) maps camera points to the support frame (z = height above the plane).
+    """
+    pix = seg.pixels
+    if depth <= 0 or len(pix) < 80:
+        return [seg]
+    step = max(1, len(pix) // 1500)
+    code = colour_code(rgb_flat[pix[::step]])
+    lab, centres = _kmeans2(code)
+    if np.linalg.norm(centres[0] - centres[1]) < delta:
+        return [seg]
+    frac = np.bincount(lab, minlength=2) / len(lab)
+    if frac.min() < min_fraction:
+        return [seg]
+    full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
+    q = transform(points_flat[pix], to_plane)
+    h = q[:, 2]
+    ha, hb = h[full == 0], h[full == 1]
+    upper, lower = (ha, hb) if np.median(ha) > np.median(hb) else (hb, ha)
+    stacked = np.percentile(upper, 10) > np.percentile(lower, 90) - 0.005
+    xy = q[:, :2]
+    cells = [set(map(tuple, np.floor(xy[full == k] / 0.01).astype(int))) for k in range(2)]
+    inter = len(cells[0] & cells[1])
+    apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
+    if not (stacked or apart):
+        return [seg]
+    out = []
+    for k in range(2):
+        m = full == k
+        out.extend(split_by_colour(Segment(pix[m]), rgb_flat, points_flat, to_plane, delta, min_fraction, depth - 1))
+    return out
