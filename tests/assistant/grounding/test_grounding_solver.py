@@ -86,3 +86,14 @@ def test_exhaustive_refuses_huge_tables_and_unknown_solver():
     assert solve(f, "factorized").marginal.shape == (100,)
     with pytest.raises(GroundingError, match="grounding.solver"):
         solve(f, "greedy")
+
+
+def test_benchmark_rows_shape_and_agreement(config):
+    from assistant.grounding.timing import benchmark_solvers
+
+    rows = benchmark_solvers(rows=((6, 3), (100, 5)), repeats=3, config=config)
+    assert [(r.objects, r.references, r.solver, r.feasible) for r in rows] == [
+        (6, 3, "exhaustive", True), (6, 3, "factorized", True),
+        (100, 5, "exhaustive", False), (100, 5, "factorized", True)]
+    assert rows[0].agree is True and rows[1].agree is True
+    assert rows[2].median_ms is None and rows[3].median_ms > 0
