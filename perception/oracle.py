@@ -1,0 +1,65 @@
+"""Oracle perception: a Percept built from the simulator's true state, not from pixels.
+
+**This reads the simulator** (true poses, dimensions and catalogue labels via
+``robot.state.true_state``). It exists only to isolate language and grounding from perception
+errors (``robot-assistant ground --perception oracle``, the benchmark's oracle rows); the
+robot's own perception (perception.pipeline) never uses it.
+
+Per object: centroid = centre of its axis-aligned bounding box, height = top above the support
+surface (the lowest object bottom), width = largest horizontal extent, volume = product of its
+extents; labels are one-hot smoothed, ``p(true) = 0.98`` and the rest shared by the other
+catalogue labels of that kind, so Eq. 3 products never hit exact zeros.
+"""
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from perception.records import ATTRIBUTE_KINDS, PerceivedObject, Percept
+
+TRUE_PROBABILITY = 0.98
+
+
+def catalogue_labels() -> dict[str, tuple[str, ...]]:
+    """All labels of each attribute kind (the object catalogue, paper Table 3)."""
+    from robot.catalogue import NAMES
+    from robot.materials import COLORS, MATERIALS, SHAPES
+
+    return {"name": tuple(NAMES), "color": tuple(COLORS), "shape": tuple(SHAPES), "material": tuple(MATERIALS)}
+
+
+def smoothed(true_label: str, labels: tuple[str, ...], p: float = TRUE_PROBABILITY) -> dict[str, float]:
+    """``{true: p, every other label: (1 - p) / (K - 1)}``."""
+    others = [label for label in labels if label != true_label]
+    rest = (1.0 - p) / len(others) if others else 0.0
+    out = {label: rest for label in others}
+    out[true_label] = p if others else 1.0
+    return out
+
+
+def oracle_from_states(states: Mapping[str, object], p: float = TRUE_PROBABILITY) -> Percept:
+    """Percept of true object states (robot.state.ObjectState records), in id order."""
+    labels = catalogue_labels()
+    items = sorted(states.items())
+    surface = min((float(np.asarray(s.aabb_min)[2]) for _, s in items), default=0.0)
+    objects = []
+    for segment, (sid, s) in enumerate(items):
+        lo, hi = np.asarray(s.aabb_min, float), np.asarray(s.aabb_max, float)
+        size = np.asarray(s.size, float)
+        centre = (lo + hi) / 2
+        objects.append(PerceivedObject(
+            segment=segment, centroid=centre, height=float(hi[2] - surface),
+            width=float(max(size[0], size[1])), volume=float(np.prod(size)),
+            points=np.zeros((0, 3)), colors=np.zeros((0, 3), np.uint8),
+            top=np.array([centre[0], centre[1], hi[2]]),
+            labels={k: smoothed(str(getattr(s, k)), labels[k], p) for k in ATTRIBUTE_KINDS},
+            id=str(sid)))
+    return Percept(objects=objects, timing_ms={"capture": 0.0, "segmentation": 0.0, "attributes": 0.0})
+
+
+def oracle_percept(world) -> Percept:
+    """The oracle Percept of a World with a built scene (reads the simulator; see module doc)."""
+    from robot.state import true_state
+
+    return oracle_from_states(true_state(world))
