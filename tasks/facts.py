@@ -1,0 +1,237 @@
+"""World facts: what the robot believes about the scene, derived from one ``Percept``.
+
+Tasks reason over symbols (top attribute labels, ``in`` / ``on`` relations), not pixels. The
+facts are built from perceived centroids, heights, widths and point clouds only, never from
+the scene file, so the same goal check works on a real RGB-D frame. Each object is keyed by
+``s<segment>``; keys are only valid inside the facts they come from (segments are renumbered
+every frame), which is why replay re-plans on every fresh perception.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Literal
+
+import numpy as np
+
+from perception.records import ATTRIBUTE_KINDS, Percept, PerceivedObject
+from robot.config import TasksConfig
+
+RelationKind = Literal["in", "on"]
+LocationKind = Literal["in", "on", "ground"]
+FALLBACK_CONTAINER_NAMES = frozenset({"box", "bowl", "bucket"})
+
+
+def container_names() -> frozenset[str]:
+    """Names of open containers: the catalogue's container flag when present, else box/bowl/bucket."""
+    try:
+        from robot import catalogue  # type: ignore[attr-defined]
+    except ImportError:
+        return FALLBACK_CONTAINER_NAMES
+    names = getattr(catalogue, "CONTAINER_NAMES", None)
+    if names:
+        return frozenset(names)
+    specs = getattr(catalogue, "NAMES", None) or getattr(catalogue, "CATALOGUE", None)
+    if isinstance(specs, dict):
+        found = {n for n, s in specs.items() if getattr(s, "container", False)}
+        if found:
+            return frozenset(found)
+    return FALLBACK_CONTAINER_NAMES
+
+
+@dataclass(frozen=True)
+class ObjectFacts:
+    """One perceived object as symbols plus the geometry the goal checks need."""
+
+    key: str
+    labels: dict[str, str]                  # kind -> most probable label
+    confidence: dict[str, float]            # kind -> probability of that label
+    position: tuple[float, float, float]    # centroid, world frame (m)
+    height: float                           # top above the support plane (m)
+    width: float                            # largest horizontal extent (m)
+    volume: float                           # m^3
+    bottom: float                           # lowest perceived point (m)
+    footprint: tuple[float, float, float, float]   # x0, y0, x1, y1 of the points (m)
+    container: bool = False
+    scene_id: str | None = None             # true scene id: scoring and reports only
+
+    def label(self, kind: str) -> str | None:
+        return self.labels.get(kind)
+
+    def describe(self) -> str:
+        """'the red block' (colour + name as perceived)."""
+        parts = [self.labels.get("color"), self.labels.get("name") or "object"]
+        return "the " + " ".join(p for p in parts if p)
+
+    def xy(self) -> np.ndarray:
+        return np.array(self.position[:2])
+
+
+@dataclass(frozen=True)
+class Relation:
+    """``subject`` is in / on ``target`` (keys of the same facts)."""
+
+    kind: RelationKind
+    subject: str
+    target: str
+
+
+@dataclass(frozen=True)
+class Location:
+    """Where an object is: inside a container, on another object, or on the ground."""
+
+    kind: LocationKind
+    target: str | None = None
+
+
+@dataclass
+class WorldFacts:
+    """Objects and perceived relations of one frame; ``percept`` keeps the source objects."""
+
+    objects: dict[str, ObjectFacts]
+    relations: tuple[Relation, ...] = ()
+    percept: Percept | None = field(default=None, repr=False, compare=False)
+
+    def get(self, key: str) -> ObjectFacts:
+        return self.objects[key]
+
+    def keys(self) -> list[str]:
+        return list(self.objects)
+
+    def containers(self) -> list[str]:
+        return [k for k, o in self.objects.items() if o.container]
+
+    def location(self, key: str) -> Location:
+        """``in`` wins over ``on`` (a block on a block inside a box is in the box)."""
+        inside = [r.target for r in self.relations if r.kind == "in" and r.subject == key]
+        if inside:
+            return Location("in", inside[0])
+        below = [r.target for r in self.relations if r.kind == "on" and r.subject == key]
+        if below:
+            return Location("on", below[0])
+        return Location("ground")
+
+    def support(self, key: str) -> str | None:
+        """The object ``key`` rests on directly, if any."""
+        return next((r.target for r in self.relations if r.kind == "on" and r.subject == key), None)
+
+    def above(self, key: str) -> list[str]:
+        """Objects resting directly on ``key``."""
+        return [r.subject for r in self.relations if r.kind == "on" and r.target == key]
+
+    def inside(self, container: str) -> list[str]:
+        return [r.subject for r in self.relations if r.kind == "in" and r.target == container]
+
+    def holds(self, kind: LocationKind, subject: str, target: str | None) -> bool:
+        if kind == "ground":
+            return self.location(subject).kind == "ground"
+        return Relation(kind, subject, target) in self.relations
+
+    def perceived(self, key: str) -> PerceivedObject:
+        """The perceived object behind ``key`` (what skills act on)."""
+        if self.percept is None:
+            raise KeyError(f"these facts were not built from a percept; no perceived object for {key}")
+        segment = int(key[1:])
+        for o in self.percept.objects:
+            if o.segment == segment:
+                return o
+        raise KeyError(f"no perceived segment {segment} in this percept")
+
+    def nearest(self, position: Iterable[float], labels: dict[str, str] | None = None,
+                within: float = 0.08) -> str | None:
+        """Key of the object closest (xy) to ``position`` whose labels agree, within ``within`` m."""
+        target = np.asarray(list(position), dtype=float)[:2]
+        best, best_d = None, within
+        for k, o in self.objects.items():
+            if labels and any(o.labels.get(kd) != v for kd, v in labels.items() if v is not None):
+                continue
+            d = float(np.linalg.norm(o.xy() - target))
+            if d <= best_d:
+                best, best_d = k, d
+        return best
+
+
+def object_key(obj: PerceivedObject) -> str:
+    """The facts key of a perceived object (its segment in that frame)."""
+    return f"s{obj.segment}"
+
+
+def _top_labels(obj: PerceivedObject) -> tuple[dict[str, str], dict[str, float]]:
+    labels: dict[str, str] = {}
+    conf: dict[str, float] = {}
+    for kind in ATTRIBUTE_KINDS:
+        dist = obj.labels.get(kind) or {}
+        if dist:
+            label, p = max(dist.items(), key=lambda kv: (kv[1], kv[0]))
+            labels[kind], conf[kind] = label, float(p)
+    return labels, conf
+
+
+def _object_facts(obj: PerceivedObject, containers: frozenset[str]) -> ObjectFacts:
+    labels, conf = _top_labels(obj)
+    c = np.asarray(obj.centroid, dtype=float)
+    pts = np.asarray(obj.points, dtype=float).reshape(-1, 3) if obj.points is not None else np.empty((0, 3))
+    if len(pts):
+        x0, y0 = pts[:, 0].min(), pts[:, 1].min()
+        x1, y1 = pts[:, 0].max(), pts[:, 1].max()
+        bottom = float(pts[:, 2].min())
+    else:
+        half = obj.width / 2.0
+        x0, y0, x1, y1 = c[0] - half, c[1] - half, c[0] + half, c[1] + half
+        bottom = float(max(0.0, 2 * c[2] - obj.height))
+    return ObjectFacts(
+        key=object_key(obj), labels=labels, confidence=conf,
+        position=(float(c[0]), float(c[1]), float(c[2])), height=float(obj.height),
+        width=float(obj.width), volume=float(obj.volume), bottom=bottom,
+        footprint=(float(x0), float(y0), float(x1), float(y1)),
+        container=labels.get("name") in containers, scene_id=obj.id)
+
+
+def _inside(a: ObjectFacts, c: ObjectFacts, s: TasksConfig) -> bool:
+    x0, y0, x1, y1 = c.footprint
+    m = s.in_margin
+    x, y, _ = a.position
+    return (x0 - m <= x <= x1 + m and y0 - m <= y <= y1 + m
+            and a.bottom < c.height + s.on_tolerance and a.height > c.bottom)
+
+
+def _on(a: ObjectFacts, b: ObjectFacts, s: TasksConfig) -> bool:
+    reach = s.on_overlap * max(a.width, b.width)
+    close = float(np.linalg.norm(a.xy() - b.xy())) <= reach
+    return close and a.height > b.height + s.on_tolerance / 2 and a.bottom >= b.height - 2 * s.on_tolerance
+
+
+def relations(objects: dict[str, ObjectFacts], settings: TasksConfig) -> tuple[Relation, ...]:
+    """Perceived ``in(a, container)`` and direct ``on(a, b)`` relations."""
+    out: list[Relation] = []
+    items = list(objects.values())
+    for a in items:
+        if a.container:
+            continue
+        homes = [c for c in items if c.container and c.key != a.key and _inside(a, c, settings)]
+        if homes:
+            home = min(homes, key=lambda c: float(np.linalg.norm(a.xy() - c.xy())))
+            out.append(Relation("in", a.key, home.key))
+        supports = [b for b in items if not b.container and b.key != a.key and _on(a, b, settings)]
+        if supports:
+            top = max(supports, key=lambda b: b.height)
+            out.append(Relation("on", a.key, top.key))
+    return tuple(out)
+
+
+def facts_from_objects(objects: Iterable[ObjectFacts], settings: TasksConfig | None = None) -> WorldFacts:
+    """Facts from already-symbolic objects (relations recomputed)."""
+    s = settings or TasksConfig()
+    objs = {o.key: o for o in objects}
+    return WorldFacts(objs, relations(objs, s))
+
+
+def facts_from_percept(percept: Percept, settings: TasksConfig | None = None) -> WorldFacts:
+    """Symbols and relations of every perceived object of one frame."""
+    s = settings or TasksConfig()
+    names = container_names()
+    objs = {object_key(o): _object_facts(o, names) for o in percept.objects}
+    return WorldFacts(objs, relations(objs, s), percept)
+
+
+def as_facts(value: Percept | WorldFacts, settings: TasksConfig | None = None) -> WorldFacts:
+    return value if isinstance(value, WorldFacts) else facts_from_percept(value, settings)

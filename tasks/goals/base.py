@@ -1,0 +1,127 @@
+"""The goal-kind interface and the records inference, planning and verification exchange."""
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+
+from robot.config import TasksConfig
+from tasks.definition import ObjectFilter, TaskDefinition
+from tasks.facts import Location, ObjectFacts, WorldFacts
+
+
+@dataclass(frozen=True)
+class StepEvidence:
+    """One taught step: ``moved`` was put ``relation`` ``destination`` (facts before the step)."""
+
+    verb: str
+    relation: Literal["in", "on", "ground"] | None
+    moved: ObjectFacts | None
+    destination: ObjectFacts | None
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """Everything inference may use: the task word, the quantifier, the steps, the final state."""
+
+    word: str
+    objects: ObjectFilter
+    criterion: str | None
+    steps: tuple[StepEvidence, ...]
+    final: WorldFacts
+
+    def quantified(self) -> list[str]:
+        return [k for k, o in self.final.objects.items() if self.objects.matches(o)]
+
+    def relations_used(self) -> set[str]:
+        return {s.relation for s in self.steps if s.relation is not None}
+
+
+@dataclass(frozen=True)
+class Inference:
+    """The outcome of closing a teaching episode: a task (or None) and what to tell the teacher."""
+
+    task: TaskDefinition | None
+    sentence: str
+    ties: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Binding:
+    """A role bound in one frame (a group's container, the collect container, the tower base).
+
+    Kept across re-perception by position so a replay does not change its mind mid-way.
+    """
+
+    role: str
+    position: tuple[float, float, float]
+    labels: dict[str, str] = field(default_factory=dict)
+
+    def find(self, facts: WorldFacts, within: float) -> str | None:
+        return facts.nearest(self.position, {k: v for k, v in self.labels.items() if k == "name"}, within)
+
+
+@dataclass(frozen=True)
+class Targets:
+    """Where each quantified object must end up, in one frame's keys; or why that is impossible."""
+
+    placements: dict[str, Location]
+    sentence: str
+    bindings: tuple[Binding, ...] = ()
+    rank: dict[str, int] = field(default_factory=dict)   # preferred order (lower first)
+    impossible: bool = False
+
+    @staticmethod
+    def refuse(sentence: str) -> "Targets":
+        return Targets({}, sentence, impossible=True)
+
+
+@dataclass(frozen=True)
+class GoalCheck:
+    """Does the goal hold in these facts? ``violations`` says what does not."""
+
+    ok: bool
+    sentence: str
+    violations: tuple[str, ...] = ()
+
+
+def binding_of(role: str, obj: ObjectFacts) -> Binding:
+    return Binding(role, obj.position, dict(obj.labels))
+
+
+def xy_distance(a: ObjectFacts, b: ObjectFacts) -> float:
+    return float(np.linalg.norm(a.xy() - b.xy()))
+
+
+def criterion_attribute(task: TaskDefinition, criterion: str | None) -> str | None:
+    return criterion or task.group_by
+
+
+class GoalKind(ABC):
+    """One kind of goal state (an extension point: register new kinds in ``GOAL_KINDS``)."""
+
+    name: str
+
+    @abstractmethod
+    def infer(self, evidence: Evidence, settings: TasksConfig) -> Inference | None:
+        """A task explaining the teaching, a refusal sentence, or None if this kind does not apply."""
+
+    @abstractmethod
+    def targets(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
+                keep: tuple[Binding, ...], settings: TasksConfig, container: str | None = None) -> Targets:
+        """Ground the task in ``facts``: the placement every quantified object must reach.
+
+        ``keep``: bindings of an earlier frame of the same replay; ``container``: a container key
+        the caller bound to the task's container role ("put away the blocks in the bucket").
+        """
+
+    @abstractmethod
+    def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
+               settings: TasksConfig) -> GoalCheck:
+        """Whether the goal holds in re-perceived facts."""
+
+    @abstractmethod
+    def describe(self, task: TaskDefinition) -> str:
+        """The task read back in one sentence."""

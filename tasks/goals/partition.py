@@ -1,0 +1,184 @@
+"""Partition goals ("sort"): objects that share an attribute value share a container.
+
+Inference picks the attribute whose values are constant inside each destination container and
+differ across containers (scored with a one-to-one value/container matching, so one misread
+label costs one object, not the rule). Replay assigns value groups to containers: the taught
+mapping where the same value and container reappear, the rest by minimal travel
+(``scipy.optimize.linear_sum_assignment``).
+"""
+from __future__ import annotations
+
+from collections import defaultdict
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from robot.config import TasksConfig
+from tasks.definition import GROUPING_KINDS, ContainerRef, MappingEntry, TaskDefinition, plural
+from tasks.facts import Location, WorldFacts
+from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,
+                              criterion_attribute, xy_distance)
+
+_ATTRIBUTE_PLURALS = {"color": "colors", "shape": "shapes", "material": "materials", "name": "kinds"}
+
+
+def group_noun(attribute: str, value: str, name: str | None) -> str:
+    """'the red blocks', 'the triangular blocks', 'the cups' (grouping by name)."""
+    if attribute == "name":
+        return "the " + plural(value)
+    return f"the {value} {plural(name) if name else 'objects'}"
+
+
+def explain(groups: list[list[dict[str, str]]], attribute: str) -> tuple[float, list[str | None]]:
+    """Share of objects whose ``attribute`` matches a distinct per-group value, and those values.
+
+    ``groups`` holds each container's objects' labels. Values are matched one-to-one to groups
+    (no two containers may claim the same value) maximising the objects explained.
+    """
+    values = sorted({lab.get(attribute) for g in groups for lab in g if lab.get(attribute)})
+    total = sum(len(g) for g in groups)
+    if not values or total == 0:
+        return 0.0, [None] * len(groups)
+    counts = np.array([[sum(1 for lab in g if lab.get(attribute) == v) for v in values] for g in groups])
+    rows, cols = linear_sum_assignment(-counts)
+    chosen: list[str | None] = [None] * len(groups)
+    explained = 0
+    for r, c in zip(rows, cols):
+        if counts[r, c] > 0:
+            chosen[r] = values[c]
+            explained += int(counts[r, c])
+    return explained / total, chosen
+
+
+class PartitionGoal(GoalKind):
+    name = "partition"
+
+    def infer(self, evidence: Evidence, settings: TasksConfig) -> Inference | None:
+        if "in" not in evidence.relations_used():
+            return None
+        final = evidence.final
+        by_container: dict[str, list[str]] = defaultdict(list)
+        for key in evidence.quantified():
+            loc = final.location(key)
+            if loc.kind == "in":
+                by_container[loc.target].append(key)
+        if len(by_container) < 2:
+            return None
+        containers = sorted(by_container, key=lambda c: final.get(c).position[0])
+        groups = [[final.get(k).labels for k in by_container[c]] for c in containers]
+        kinds = [k for k in GROUPING_KINDS if k not in evidence.objects.constrained()]
+        scores = {k: explain(groups, k) for k in kinds}
+        best = max(s for s, _ in scores.values())
+        noun = evidence.objects.noun()
+        if best < settings.min_explained:
+            return Inference(None, f"I could not tell what {noun} in each container have in common; "
+                                   "please teach me again with one kind of object per container.")
+        tied = [k for k in kinds if scores[k][0] >= best - 1e-9]
+        named = evidence.criterion
+        if named in scores and scores[named][0] >= settings.min_explained:
+            attribute, why = named, f"because you said by {named}"
+        else:
+            order = [k for k in settings.preference if k in tied] + [k for k in tied if k not in settings.preference]
+            attribute = order[0]
+            why = "" if len(tied) == 1 else "by default"
+        ties = tuple(k for k in tied if k != attribute)
+        values = scores[attribute][1]
+        mapping = tuple(MappingEntry(attribute, v, ContainerRef.of(final.get(c)))
+                        for c, v in zip(containers, values) if v is not None)
+        task = TaskDefinition(word=evidence.word, goal="partition", objects=evidence.objects, relation="in",
+                              group_by=attribute, alternatives=ties, named_criterion=named,
+                              mapping=mapping, taught_objects=sum(len(g) for g in groups))
+        sentence = f"I see. To {evidence.word} {noun}: {self.describe(task)}"
+        if ties:
+            other = " and ".join(ties)
+            sentence += (f" The objects in each container also share their {other}; I chose {attribute}"
+                         f" {why}. Say \"{evidence.word} {noun} by {ties[0]}\" to use {ties[0]} instead.")
+        elif named and attribute != named:
+            sentence += f" (You said by {named}, but what you showed me is grouped by {attribute}.)"
+        return Inference(task, sentence, ties)
+
+    def targets(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
+                keep: tuple[Binding, ...], settings: TasksConfig, container: str | None = None) -> Targets:
+        attribute = criterion_attribute(task, criterion)
+        noun = task.objects.noun()
+        if attribute not in GROUPING_KINDS:
+            return Targets.refuse(f"I can't {task.word} {noun} by {attribute}: "
+                                  f"I can only group by {', '.join(GROUPING_KINDS)}.")
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        if not objs:
+            return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
+        boxes = [c for c in facts.containers() if c not in objs]
+        if not boxes:
+            return Targets.refuse(f"I can't {task.word} {noun}: I see no containers.")
+        groups: dict[str, list[str]] = defaultdict(list)
+        for k in objs:
+            groups[facts.get(k).labels.get(attribute) or "unknown"].append(k)
+        values = sorted(groups)
+        if len(values) > len(boxes):
+            n, m = len(values), len(boxes)
+            return Targets.refuse(f"I can't {task.word} {noun} by {attribute}: there are {n} "
+                                  f"{_ATTRIBUTE_PLURALS[attribute]} but only {m} "
+                                  f"container{'s' if m != 1 else ''}.")
+        fixed: dict[str, str] = {}
+        for b in keep:
+            kind, _, value = b.role.partition("=")
+            c = b.find(facts, settings.keep_within) if kind == attribute and value in groups else None
+            if c in boxes and c not in fixed.values():
+                fixed[value] = c
+        for entry in task.mapping:
+            if entry.attribute != attribute or entry.value not in groups or entry.value in fixed:
+                continue
+            same = [c for c in boxes if entry.container.matches(facts.get(c)) and c not in fixed.values()]
+            if len(same) == 1:
+                fixed[entry.value] = same[0]
+        free_values = [v for v in values if v not in fixed]
+        free_boxes = [c for c in boxes if c not in fixed.values()]
+        if free_values:
+            cost = np.array([[sum(0.0 if facts.location(k) == Location("in", c) else
+                                  xy_distance(facts.get(k), facts.get(c)) for k in groups[v])
+                              for c in free_boxes] for v in free_values])
+            rows, cols = linear_sum_assignment(cost)
+            fixed.update({free_values[r]: free_boxes[c] for r, c in zip(rows, cols)})
+        placements = {k: Location("in", fixed[v]) for v in values for k in groups[v]}
+        rank = {k: i for i, k in enumerate(sorted(objs, key=lambda k: (values.index(
+            facts.get(k).labels.get(attribute) or "unknown"), facts.get(k).position[0])))}
+        bindings = tuple(binding_of(f"{attribute}={v}", facts.get(fixed[v])) for v in values)
+        parts = [f"{group_noun(attribute, v, task.objects.name)} in {facts.get(fixed[v]).describe()}"
+                 for v in values]
+        sentence = "I'll put " + (", ".join(parts[:-1]) + " and " + parts[-1] if len(parts) > 1 else parts[0]) + "."
+        return Targets(placements, sentence, bindings, rank)
+
+    def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
+               settings: TasksConfig) -> GoalCheck:
+        attribute = criterion_attribute(task, criterion)
+        noun = task.objects.noun()
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        problems: list[str] = []
+        holds: dict[str, set[str]] = defaultdict(set)
+        homes: dict[str, set[str]] = defaultdict(set)
+        for k in objs:
+            o = facts.get(k)
+            loc = facts.location(k)
+            value = o.labels.get(attribute) or "unknown"
+            if loc.kind != "in":
+                problems.append(f"{o.describe()} at x={o.position[0]:.2f} m is not in a container")
+                continue
+            holds[loc.target].add(value)
+            homes[value].add(loc.target)
+        for c, vals in holds.items():
+            if len(vals) > 1:
+                problems.append(f"{facts.get(c).describe()} holds {' and '.join(sorted(vals))} {plural(task.objects.name or 'object')}")
+        for v, cs in homes.items():
+            if len(cs) > 1:
+                problems.append(f"{group_noun(attribute, v, task.objects.name)} are split over "
+                                + " and ".join(sorted(facts.get(c).describe() for c in cs)))
+        if not objs:
+            problems.append(f"I see no {task.objects.bare()}")
+        if problems:
+            return GoalCheck(False, f"{noun.capitalize()} are not sorted by {attribute}: " + "; ".join(problems) + ".",
+                             tuple(problems))
+        return GoalCheck(True, f"{noun.capitalize()} are sorted by {attribute}.")
+
+    def describe(self, task: TaskDefinition) -> str:
+        return (f"Put {task.objects.noun()} into containers so that each container holds one "
+                f"{task.group_by}.")

@@ -1,0 +1,106 @@
+"""Replay: execute a plan move by move, re-perceiving and re-planning after every move.
+
+Object keys are only valid in the frame they come from, so after each move the scene is
+perceived again and the task re-planned, keeping the roles already bound (containers, tower
+base) by position. A failed or unconfirmed move counts against ``tasks.max_replans``; the
+total number of moves is capped too. The goal is verified on the last perception.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+from perception.records import Percept
+from robot.config import TasksConfig
+from robot.errors import RobotAssistantError
+from tasks.definition import TaskDefinition
+from tasks.facts import WorldFacts, as_facts
+from tasks.goals import GoalCheck
+from tasks.planner import Move, Plan, plan
+from tasks.verify import verify
+
+
+@dataclass(frozen=True)
+class StepOutcome:
+    """What the caller's step function reports for one move."""
+
+    ok: bool
+    sentence: str = ""
+
+
+StepFn = Callable[[Move, WorldFacts], "StepOutcome | bool"]
+PerceiveFn = Callable[[], "Percept | WorldFacts"]
+
+
+@dataclass
+class ReplayResult:
+    """How a replay went: goal reached?, moves made, re-plans, the final check, failures."""
+
+    ok: bool
+    sentence: str
+    moves: list[Move] = field(default_factory=list)
+    replans: int = 0
+    check: GoalCheck | None = None
+    failures: list[str] = field(default_factory=list)
+    planned_moves: int = 0          # moves of the first plan (the minimum it found)
+
+
+def _confirmed(move: Move, before: WorldFacts, after: WorldFacts, settings: TasksConfig) -> bool:
+    """Does the new frame show the move's effect (moved object's labels at the destination)?"""
+    if move.dest_kind == "ground" or move.dest is None:
+        return True
+    dest = before.get(move.dest)
+    new_dest = after.nearest(dest.position, {"name": dest.labels.get("name")}, settings.keep_within)
+    if new_dest is None:
+        return False
+    moved = before.get(move.obj)
+    kind = move.dest_kind
+    near = after.inside(new_dest) if kind == "in" else after.above(new_dest)
+    return any(after.get(k).labels.get("name") == moved.labels.get("name") for k in near)
+
+
+def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: PerceiveFn,
+            settings: TasksConfig | None = None) -> ReplayResult:
+    """Run ``first`` with ``step_fn`` (binds a move to PickUp + PutDown), closing the loop with ``perceive_fn``."""
+    s = settings or TasksConfig()
+    if first.impossible:
+        return ReplayResult(False, first.sentence, planned_moves=0)
+    criterion = first.criterion
+    facts = first.facts if first.facts is not None else as_facts(perceive_fn(), s)
+    current = first
+    done: list[Move] = []
+    failures: list[str] = []
+    replans = 0
+    cap = 2 * len(first.moves) + s.max_replans + 2
+    while current.moves:
+        if len(done) >= cap:
+            failures.append(f"stopped after {len(done)} moves (cap {cap})")
+            break
+        move = current.moves[0]
+        try:
+            outcome = step_fn(move, facts)
+        except RobotAssistantError as e:
+            outcome = StepOutcome(False, str(e))
+        if isinstance(outcome, bool):
+            outcome = StepOutcome(outcome)
+        done.append(move)
+        new_facts = as_facts(perceive_fn(), s)
+        if not outcome.ok or not _confirmed(move, facts, new_facts, s):
+            replans += 1
+            failures.append(outcome.sentence or f"could not confirm: {move.describe(facts)}")
+            if replans > s.max_replans:
+                facts = new_facts
+                break
+        facts = new_facts
+        current = plan(task, facts, criterion, keep=current.bindings, settings=s)   # roles kept by position
+        if current.impossible:
+            failures.append(current.sentence)
+            break
+    check = verify(task, facts, criterion, s)
+    if check.ok:
+        sentence = f"Done: {check.sentence[0].lower()}{check.sentence[1:]}"
+    elif failures:
+        sentence = f"I could not finish: {failures[-1]}. {check.sentence}"
+    else:
+        sentence = check.sentence
+    return ReplayResult(check.ok, sentence, done, replans, check, failures, len(first.moves))

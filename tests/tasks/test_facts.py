@@ -1,0 +1,45 @@
+"""Perceived relations from hand-built objects: in(container), on(object), ground."""
+from __future__ import annotations
+
+from task_helpers import block, box, key_of
+
+from tasks.facts import Location, facts_from_percept
+from tasks.symbolic import SymbolicWorld
+
+
+def _facts(items):
+    return facts_from_percept(SymbolicWorld(items).percept())
+
+
+def test_top_labels_and_container_flag():
+    f = _facts([block("a", "red", 0.0), box("b", "brown", 0.2)])
+    a, b = f.get(key_of(f, "a")), f.get(key_of(f, "b"))
+    assert a.labels == {"name": "block", "color": "red", "shape": "cuboid", "material": "wood"}
+    assert a.confidence["color"] == 0.9 and not a.container and b.container
+    assert a.describe() == "the red block"
+
+
+def test_block_inside_box_is_in_it_and_next_to_it_is_not():
+    f = _facts([box("b", "brown", 0.0, 0.7), block("in", "red", 0.03, 0.7, z0=0.01),
+                block("out", "green", 0.15, 0.7)])
+    assert f.location(key_of(f, "in")) == Location("in", key_of(f, "b"))
+    assert f.location(key_of(f, "out")) == Location("ground")
+    assert f.inside(key_of(f, "b")) == [key_of(f, "in")]
+
+
+def test_stack_gives_direct_support_only():
+    f = _facts([block("a", "red", 0.0), block("b", "green", 0.0, z0=0.05), block("c", "blue", 0.0, z0=0.10),
+                block("d", "red", 0.07)])
+    a, b, c, d = (key_of(f, i) for i in "abcd")
+    assert f.location(b) == Location("on", a) and f.location(c) == Location("on", b)
+    assert f.location(a) == Location("ground") and f.location(d) == Location("ground")
+    assert f.above(a) == [b] and f.support(c) == b
+
+
+def test_perceived_object_recovered_from_key():
+    w = SymbolicWorld([block("a", "red", 0.0), block("b", "red", 0.1)], seed=3)
+    p = w.percept()
+    f = facts_from_percept(p)
+    k = key_of(f, "b")
+    assert f.perceived(k).id == "b"
+    assert f.nearest((0.1, 0.62)) == k and f.nearest((0.1, 0.9)) is None
