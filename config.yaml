@@ -24,7 +24,7 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
   depth_sigma_coeff: 0.001425
   baseline: 0.075
   disparity_step: 0.125
-  render_near: 0.05          # m, renderer clip planes (depth outside near..far above reads 0)
+  render_near: 0.2           # m, renderer clip planes (depth outside near..far above reads 0)
   render_far: 8.0
   shadows: true              # TinyRenderer shadow map (about doubles render time)
   light_direction: [0.4, -0.5, 1.0]
@@ -70,6 +70,23 @@ grounding:
   min_cue_probability: 0.05  # an attribute word no object matches above this: nothing fits
   posterior: marginal        # marginal (sum-product) or max_marginal (max-product) over the target
 
+arm:                         # mobile LWA3 + PG70 (robot/lwa3.py builds the URDF)
+  urdf: robot/urdf/lwa3_mobile.urdf
+  ik_position_tolerance: 0.005   # m, every IK answer is verified by forward kinematics
+  ik_angle_tolerance_deg: 5.0    # gripper axis from vertical, and yaw error
+  ik_max_iterations: 100     # damped-least-squares iterations per start
+  ik_restarts: 6             # seeded random starts after the analytic and current-pose seeds
+  ik_damping: 0.02
+  reach_radius: 0.53         # m, horizontal shoulder-to-target distance the base drives to
+  joint_speed: 1.5           # rad/s commanded (URDF limit 2.0)
+  base_speed: 0.3            # m/s
+  finger_force: 40.0         # N per finger
+  cartesian_step: 0.02       # m between IK waypoints of a straight-line segment
+  motion_tolerance: 0.002    # rad (m for the base) to count a target as reached
+  settle_steps: 480          # cap on waiting for a motion or the gripper to finish
+  floor_clearance: 0.002     # m, lowest allowed point of any arm or gripper link
+  park: [-0.6, 0.5, 0.0, 1.95, 0.0, 0.69, 0.0]   # rad, parking pose clear of the camera's view
+
 skills:
   approach_height: 0.15      # m above the grasp point
   lift_height: 0.15          # m an object must rise for a grasp to count
@@ -79,6 +96,9 @@ speech:
   backend: pocketsphinx      # or vosk (needs vosk_model)
   vosk_model: null           # path to an unpacked Vosk model directory
   sample_rate: 16000
+  task_words: [sort, stack, arrange, tidy up, clean up, organize, put away]   # task verbs the grammar knows
+  min_confidence: 0.5        # acoustic agreement below this: the robot repeats what it heard and asks
+  silence_db: -50.0          # dBFS floor of the energy VAD (quieter audio is silence: no action)
 
 tasks:
   library: tasks.yaml        # learned tasks (YAML, written atomically)

@@ -1,0 +1,357 @@
+"""Scene files (DESIGN.md contract): parse, validate, save and build them in a World.
+
+Everything is validated before anything is spawned, so a bad file never leaves a half-loaded
+world: unknown keys or labels, duplicate ids, ``on:`` to a missing id, overlapping footprints
+and positions outside the workspace raise SceneError naming the file, the object id and the key.
+``on: X`` stacks on X, or puts the object inside X when X is an open container (box, bowl, bucket).
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pybullet as p
+import yaml
+
+from robot.catalogue import NAMES, build_geometry, resolve, spawn_object
+from robot.errors import CatalogueError, SceneError, SimulationError
+from robot.textures import load_texture
+
+WORKSPACE_X = (-0.30, 0.30)     # object centres, world frame (m)
+WORKSPACE_Y = (0.50, 0.92)
+SURFACES = ("ground", "table")
+SCENE_KEYS = ("surface", "table_height", "objects")
+OBJECT_KEYS = ("id", "name", "color", "material", "shape", "size", "at", "on", "yaw_deg")
+DROP_GAP = 0.0005               # m, spawn gap above the support so nothing starts interpenetrating
+
+
+class ContractLoader(yaml.SafeLoader):
+    """YAML 1.1 safe loader whose booleans are only true/false: ``on: o1`` keeps the key 'on'."""
+
+
+ContractLoader.yaml_implicit_resolvers = {
+    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
+    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+ContractLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
+
+
+def yaml_load(text: str) -> Any:
+    """Parse contract YAML (scene files, dialog scripts): ``on``/``yes``/``no`` stay strings."""
+    return yaml.load(text, Loader=ContractLoader)
+
+
+@dataclass
+class ObjectSpec:
+    """One object line of a scene file; optional fields stay None (catalogue defaults)."""
+
+    id: str
+    name: str
+    color: str
+    material: str | None = None
+    shape: str | None = None
+    size: tuple[float, float, float] | None = None
+    at: tuple[float, float] | None = None
+    on: str | None = None
+    yaw_deg: float = 0.0
+
+    def resolved(self) -> tuple[str, str, tuple[float, float, float]]:
+        """(material, shape, size) with catalogue defaults filled in."""
+        _, material, shape, size = resolve(self.name, self.color, self.material, self.shape, self.size)
+        return material, shape, size
+
+
+@dataclass
+class SceneSpec:
+    surface: str = "ground"
+    table_height: float = 0.4
+    objects: list[ObjectSpec] = field(default_factory=list)
+    source: str = "<scene>"
+
+    @property
+    def surface_z(self) -> float:
+        return self.table_height if self.surface == "table" else 0.0
+
+    def by_id(self, object_id: str) -> ObjectSpec:
+        return next(o for o in self.objects if o.id == object_id)
+
+
+def _fail(src: str, msg: str, oid: str | None = None) -> SceneError:
+    return SceneError(f"{src}: object {oid}: {msg}" if oid is not None else f"{src}: {msg}")
+
+
+def _numbers(value: Any, n: int, src: str, oid: str, key: str) -> tuple[float, ...]:
+    ok = isinstance(value, (list, tuple)) and len(value) == n and all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    if not ok:
+        raise _fail(src, f"'{key}' must be a list of {n} numbers, got {value!r}", oid)
+    return tuple(float(v) for v in value)
+
+
+def _parse_object(item: Any, index: int, src: str) -> ObjectSpec:
+    if not isinstance(item, dict):
+        raise _fail(src, f"objects[{index}] must be a mapping with id, name, color and at or on, got {item!r}")
+    oid = item.get("id")
+    if oid is None or isinstance(oid, (dict, list, bool)) or str(oid).strip() == "":
+        raise _fail(src, f"objects[{index}] has no 'id'; give every object a unique id such as o{index + 1}")
+    oid = str(oid)
+    for key in item:
+        if key not in OBJECT_KEYS:
+            raise _fail(src, f"unknown key '{key}' (known keys: {', '.join(OBJECT_KEYS)})", oid)
+    for key in ("name", "color"):
+        if key not in item:
+            raise _fail(src, f"missing '{key}'", oid)
+    for key in ("name", "color", "material", "shape", "on"):
+        if key in item and item[key] is not None and not isinstance(item[key], str):
+            raise _fail(src, f"'{key}' must be a word, got {item[key]!r}", oid)
+    if ("at" in item) == ("on" in item):
+        raise _fail(src, "give exactly one of 'at: [x, y]' or 'on: <object id>'", oid)
+    yaw = item.get("yaw_deg", 0.0)
+    if isinstance(yaw, bool) or not isinstance(yaw, (int, float)) or not math.isfinite(yaw):
+        raise _fail(src, f"'yaw_deg' must be a number of degrees, got {yaw!r}", oid)
+    spec = ObjectSpec(
+        id=oid, name=item["name"], color=item["color"], material=item.get("material"), shape=item.get("shape"),
+        size=_numbers(item["size"], 3, src, oid, "size") if item.get("size") is not None else None,
+        at=_numbers(item["at"], 2, src, oid, "at") if "at" in item else None,
+        on=str(item["on"]) if "on" in item else None, yaw_deg=float(yaw))
+    try:
+        spec.resolved()
+    except CatalogueError as e:
+        raise _fail(src, str(e), oid) from None
+    return spec
+
+
+def parse_scene(data: Any, source: str = "<scene>") -> SceneSpec:
+    """Validate a scene mapping (as loaded from YAML) into a SceneSpec, or raise SceneError."""
+    src = source
+    if not isinstance(data, dict):
+        raise _fail(src, "a scene must be a mapping with 'surface' and 'objects'")
+    for key in data:
+        if key not in SCENE_KEYS:
+            raise _fail(src, f"unknown key '{key}' (known keys: {', '.join(SCENE_KEYS)})")
+    surface = data.get("surface", "ground")
+    if surface not in SURFACES:
+        raise _fail(src, f"unknown surface {surface!r} (known: {', '.join(SURFACES)})")
+    th = data.get("table_height", 0.4)
+    if isinstance(th, bool) or not isinstance(th, (int, float)) or not 0.05 <= th <= 1.0:
+        raise _fail(src, f"'table_height' must be a number of metres in [0.05, 1.0], got {th!r}")
+    items = data.get("objects")
+    if not isinstance(items, list):
+        raise _fail(src, "'objects' must be a list of objects")
+    objects = [_parse_object(it, i, src) for i, it in enumerate(items)]
+    spec = SceneSpec(surface, float(th), objects, src)
+    validate_layout(spec)
+    return spec
+
+
+def _footprint(o: ObjectSpec) -> np.ndarray:
+    """(4, 2) corners of an object's footprint rectangle on the surface."""
+    _, _, size = o.resolved()
+    hx, hy = size[0] / 2, size[1] / 2
+    c, s = math.cos(math.radians(o.yaw_deg)), math.sin(math.radians(o.yaw_deg))
+    corners = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
+    return corners @ np.array([[c, s], [-s, c]]) + np.asarray(o.at)
+
+
+def rectangles_overlap(a: np.ndarray, b: np.ndarray, tol: float = 1e-6) -> bool:
+    """Separating-axis test of two convex quadrilaterals (touching does not count)."""
+    for poly in (a, b):
+        for i in range(4):
+            edge = poly[(i + 1) % 4] - poly[i]
+            axis = np.array([-edge[1], edge[0]])
+            axis /= np.linalg.norm(axis)
+            pa, pb = a @ axis, b @ axis
+            if pa.max() <= pb.min() + tol or pb.max() <= pa.min() + tol:
+                return False
+    return True
+
+
+def validate_layout(spec: SceneSpec) -> None:
+    """Ids unique, ``on:`` targets exist without cycles, centres in the workspace, no overlaps."""
+    src = spec.source
+    ids: dict[str, ObjectSpec] = {}
+    for o in spec.objects:
+        if o.id in ids:
+            raise _fail(src, "duplicate id (every object needs its own id)", o.id)
+        ids[o.id] = o
+    for o in spec.objects:
+        if o.on is not None:
+            if o.on not in ids:
+                raise _fail(src, f"'on: {o.on}' names no object in this scene (ids: {', '.join(ids)})", o.id)
+            seen, cur = {o.id}, o
+            while cur.on is not None:
+                if cur.on in seen:
+                    raise _fail(src, f"'on:' chain loops back to {cur.on}", o.id)
+                seen.add(cur.on)
+                cur = ids[cur.on]
+    stacked = {}
+    for o in spec.objects:
+        if o.on is not None and not NAMES[ids[o.on].name].container:
+            if o.on in stacked:
+                raise _fail(src, f"'on: {o.on}' but {stacked[o.on]} is already stacked on {o.on}; "
+                                 "only containers hold several objects", o.id)
+            stacked[o.on] = o.id
+    ground = [o for o in spec.objects if o.at is not None]
+    for o in ground:
+        x, y = o.at
+        if not (WORKSPACE_X[0] - 1e-9 <= x <= WORKSPACE_X[1] + 1e-9 and WORKSPACE_Y[0] - 1e-9 <= y <= WORKSPACE_Y[1] + 1e-9):
+            raise _fail(src, f"'at: [{x:g}, {y:g}]' is outside the workspace x in [{WORKSPACE_X[0]}, "
+                             f"{WORKSPACE_X[1]}], y in [{WORKSPACE_Y[0]}, {WORKSPACE_Y[1]}]", o.id)
+    feet = {o.id: _footprint(o) for o in ground}
+    for i, a in enumerate(ground):
+        for b in ground[i + 1:]:
+            if rectangles_overlap(feet[a.id], feet[b.id]):
+                raise _fail(src, f"'at' footprint overlaps object {b.id}; move one of them apart", a.id)
+    placements(spec)          # containers: contents must fit
+
+
+@dataclass
+class Placement:
+    """Where an object is spawned: bottom-centre position and yaw (radians)."""
+
+    position: tuple[float, float, float]
+    yaw: float
+
+
+def placements(spec: SceneSpec) -> dict[str, Placement]:
+    """Spawn pose of every object (stacks on tops, contents laid out on container floors)."""
+    ids = {o.id: o for o in spec.objects}
+    out: dict[str, Placement] = {}
+    contents: dict[str, list[ObjectSpec]] = {}
+    for o in spec.objects:
+        if o.on is not None and NAMES[ids[o.on].name].container:
+            contents.setdefault(o.on, []).append(o)
+
+    def place(o: ObjectSpec) -> Placement:
+        if o.id in out:
+            return out[o.id]
+        yaw = math.radians(o.yaw_deg)
+        if o.at is not None:
+            pl = Placement((o.at[0], o.at[1], spec.surface_z + DROP_GAP), yaw)
+        else:
+            base = ids[o.on]
+            bp = place(base)
+            _, bshape, bsize = base.resolved()
+            if NAMES[base.name].container:
+                dx, dy = _slot(spec.source, base, bshape, bsize, contents[base.id], o)
+                c, s = math.cos(bp.yaw), math.sin(bp.yaw)
+                floor = build_geometry(base.name, bshape, bsize).floor or 0.0
+                pl = Placement((bp.position[0] + c * dx - s * dy, bp.position[1] + s * dx + c * dy,
+                                bp.position[2] + floor + DROP_GAP), yaw)
+            else:
+                pl = Placement((bp.position[0], bp.position[1], bp.position[2] + bsize[2] + DROP_GAP), yaw)
+        out[o.id] = pl
+        return pl
+
+    for o in spec.objects:
+        place(o)
+    return out
+
+
+def _slot(src: str, box: ObjectSpec, shape: str, size, items: list[ObjectSpec], item: ObjectSpec) -> tuple[float, float]:
+    """Offset of ``item`` among a container's contents: one row along x, then two rows."""
+    geo = build_geometry(box.name, shape, size)
+    wall = geo.floor or 0.0
+    inner_x = size[0] - 2 * wall - 0.004
+    inner_y = size[1] - 2 * wall - 0.004
+    if box.name == "bowl":
+        inner_x, inner_y = 0.7 * size[0], 0.7 * size[1]
+    elif box.name == "bucket":
+        inner_x, inner_y = 1.6 * size[0] / 2 - 0.01, 1.6 * size[1] / 2 - 0.01
+    feet = [it.resolved()[2] for it in items]
+    for rows in (1, 2, 3):
+        per_row = math.ceil(len(items) / rows)
+        row_w = [sum(f[0] for f in feet[r * per_row:(r + 1) * per_row]) + 0.004 * (per_row - 1) for r in range(rows)]
+        row_d = [max((f[1] for f in feet[r * per_row:(r + 1) * per_row]), default=0.0) for r in range(rows)]
+        if max(row_w) <= inner_x and sum(row_d) + 0.004 * (rows - 1) <= inner_y:
+            k = items.index(item)
+            r, j = divmod(k, per_row)
+            row = feet[r * per_row:(r + 1) * per_row]
+            x = -row_w[r] / 2 + sum(f[0] for f in row[:j]) + 0.004 * j + row[j][0] / 2
+            y = -(sum(row_d) + 0.004 * (rows - 1)) / 2 + sum(row_d[:r]) + 0.004 * r + row_d[r] / 2
+            return x, y
+    raise SceneError(f"{src}: object {item.id}: does not fit in {box.name} {box.id} together with "
+                     f"{', '.join(i.id for i in items if i is not item)}; use a bigger {box.name} or fewer objects")
+
+
+def load_scene(path: str | Path) -> SceneSpec:
+    """Read and validate a scene file."""
+    pth = Path(path)
+    if not pth.is_file():
+        raise SceneError(f"{path}: no such scene file")
+    try:
+        data = yaml_load(pth.read_text())
+    except yaml.YAMLError as e:
+        raise SceneError(f"{path}: not valid YAML ({str(e).splitlines()[0]}); fix the syntax") from None
+    return parse_scene(data, str(path))
+
+
+def scene_to_dict(spec: SceneSpec) -> dict:
+    data: dict[str, Any] = {"surface": spec.surface}
+    if spec.surface == "table":
+        data["table_height"] = spec.table_height
+    data["objects"] = []
+    for o in spec.objects:
+        d: dict[str, Any] = {"id": o.id, "name": o.name, "color": o.color}
+        for key in ("material", "shape"):
+            if getattr(o, key) is not None:
+                d[key] = getattr(o, key)
+        if o.size is not None:
+            d["size"] = [round(v, 5) for v in o.size]
+        if o.at is not None:
+            d["at"] = [round(v, 5) for v in o.at]
+        else:
+            d["on"] = o.on
+        if o.yaw_deg:
+            d["yaw_deg"] = round(o.yaw_deg, 3)
+        data["objects"].append(d)
+    return data
+
+
+def save_scene(spec: SceneSpec, path: str | Path) -> None:
+    Path(path).write_text(yaml.safe_dump(scene_to_dict(spec), sort_keys=False, default_flow_style=None))
+
+
+def clear_scene(world) -> None:
+    """Remove the bodies of a previously built scene (and its table) from ``world``."""
+    for uid in list((getattr(world, "objects", None) or {}).values()) + list(getattr(world, "scene_fixtures", [])):
+        p.removeBody(uid, physicsClientId=world.client)
+    world.objects, world.scene, world.scene_fixtures = {}, None, []
+    world.__dict__.pop("glass_bodies", None)
+
+
+def _table(world, height: float) -> int:
+    c = world.client
+    half = [0.45, 0.36, height / 2]
+    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[1, 1, 1, 1], specularColor=[0.05] * 3,
+                              physicsClientId=c)
+    uid = p.createMultiBody(0, col, vis, basePosition=[0, 0.71, height / 2], physicsClientId=c)
+    p.changeVisualShape(uid, -1, textureUniqueId=load_texture(world, "wood", "white"), physicsClientId=c)
+    p.changeDynamics(uid, -1, lateralFriction=0.9, physicsClientId=c)
+    return uid
+
+
+def build_scene(world, spec: SceneSpec) -> dict[str, int]:
+    """Spawn ``spec`` into ``world`` (replacing any previous scene), settle, return id -> uid."""
+    poses = placements(spec)          # raises before anything is spawned
+    clear_scene(world)
+    if spec.surface == "table":
+        world.scene_fixtures = [_table(world, spec.table_height)]
+    objects: dict[str, int] = {}
+    try:
+        for o in spec.objects:
+            material, shape, size = o.resolved()
+            pl = poses[o.id]
+            objects[o.id] = spawn_object(world, o.name, o.color, material, shape, size, pl.position, pl.yaw)
+        world.objects, world.scene = objects, spec
+        world.settle(list(objects.values()), what=f"scene {spec.source}")
+    except (CatalogueError, SimulationError):
+        world.objects = objects
+        clear_scene(world)
+        raise
+    return dict(objects)
