@@ -27,7 +27,7 @@ def container_names() -> frozenset[str]:
         from robot import catalogue  # type: ignore[attr-defined]
     except ImportError:
         return FALLBACK_CONTAINER_NAMES
-    names = getattr(catalogue, "CONTAINER_NAMES", None)
+    names = getattr(catalogue, "CONTAINERS", None) or getattr(catalogue, "CONTAINER_NAMES", None)
     if names:
         return frozenset(names)
     specs = getattr(catalogue, "NAMES", None) or getattr(catalogue, "CATALOGUE", None)

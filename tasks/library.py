@@ -111,11 +111,15 @@ class TaskLibrary:
         if target is None:
             raise TaskLibraryError("this task library has no file; pass a path to save it")
         text = self.to_yaml()
-        target.parent.mkdir(parents=True, exist_ok=True)
-        if self.corrupt and target.exists():
-            os.replace(target, target.with_name(target.name + ".corrupt"))
-            self.corrupt = False
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        try:
+            target.parent.mkdir(parents=True, exist_ok=True)
+            if self.corrupt and target.exists():
+                os.replace(target, target.with_name(target.name + ".corrupt"))
+                self.corrupt = False
+            fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        except OSError as e:
+            raise TaskLibraryError(f"{target}: cannot write the task library ({e.strerror}); "
+                                   "check the directory or pass another --tasks FILE") from None
         try:
             with os.fdopen(fd, "w") as f:
                 f.write(text)

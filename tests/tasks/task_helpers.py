@@ -12,8 +12,8 @@ def block(iid: str, color: str, x: float, y: float = 0.62, shape: str = "cuboid"
     return Item(iid, "block", color, shape, "wood", size, (x, y), z0)
 
 
-def box(iid: str, color: str, x: float, y: float = 0.82, name: str = "box") -> Item:
-    return Item(iid, name, color, "cuboid", "paper", (0.16, 0.12, 0.06), (x, y))
+def box(iid: str, color: str, x: float, y: float = 0.80, name: str = "box") -> Item:
+    return Item(iid, name, color, "cuboid", "paper", (0.20, 0.16, 0.06), (x, y))
 
 
 def fig12a() -> SymbolicWorld:

@@ -1,0 +1,198 @@
+"""Planning and replay on new symbolic setups: assignment, ordering, impossible goals, verification."""
+from __future__ import annotations
+
+from task_helpers import block, box, fig12a, key_of, teach
+from test_teaching import FIG12_STEPS
+
+from tasks.definition import ObjectFilter, TaskDefinition
+from tasks.facts import Location, facts_from_percept
+from tasks.planner import Move, plan
+from tasks.replay import execute
+from tasks.symbolic import SymbolicWorld
+from tasks.verify import verify
+
+
+def _sort_task():
+    return teach(fig12a(), "sort", FIG12_STEPS).close().task
+
+
+def _replay(task, world, criterion=None, container=None):
+    facts = facts_from_percept(world.percept())
+    p = plan(task, facts, criterion, container)
+    return p, execute(task, p, world.apply, world.percept)
+
+
+def _contents(world):
+    """container id -> set of colors inside, from the symbolic geometry."""
+    f = facts_from_percept(world.percept())
+    out = {}
+    for k in f.keys():
+        loc = f.location(k)
+        if loc.kind == "in":
+            out.setdefault(f.get(loc.target).scene_id, set()).add(f.get(k).scene_id)
+    return out
+
+
+def test_sort_replays_on_new_colors_with_three_of_one_color():
+    w = SymbolicWorld([block("y1", "yellow", -0.25), block("y2", "yellow", -0.1), block("b1", "blue", 0.0),
+                       block("y3", "yellow", 0.2), box("rb", "red", -0.15), box("kb", "black", 0.15)], seed=4)
+    p, r = _replay(_sort_task(), w)
+    assert not p.impossible and len(p.moves) == 4
+    assert r.ok and r.replans == 0 and len(r.moves) == 4, r.sentence
+    c = _contents(w)
+    assert sorted(map(sorted, c.values())) == [["b1"], ["y1", "y2", "y3"]]
+
+
+def test_taught_mapping_kept_when_same_values_and_containers_appear():
+    # white box nearer the red blocks: minimal travel alone would put red in white
+    w = SymbolicWorld([block("r1", "red", -0.2), block("r2", "red", -0.1), block("g1", "green", 0.1),
+                       box("wb", "white", -0.15), box("bb", "brown", 0.15)], seed=5)
+    p, r = _replay(_sort_task(), w)
+    assert r.ok
+    assert _contents(w) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
+    assert "the red blocks in the brown box" in p.sentence
+
+
+def test_minimal_travel_assignment_for_new_containers():
+    w = SymbolicWorld([block("r1", "red", -0.25), block("r2", "red", -0.15), block("g1", "green", 0.2),
+                       box("pb", "pink", -0.18), box("ob", "orange", 0.18)], seed=6)
+    _, r = _replay(_sort_task(), w)
+    assert r.ok and _contents(w) == {"pb": {"r1", "r2"}, "ob": {"g1"}}
+
+
+def test_sort_by_shape_reuses_task_with_attribute_replaced():
+    w = SymbolicWorld([block("a", "red", -0.25, shape="cuboid"), block("b", "green", -0.1, shape="triangular"),
+                       block("c", "green", 0.05, shape="cuboid"), block("d", "red", 0.2, shape="triangular"),
+                       box("bb", "brown", -0.15), box("wb", "white", 0.15)], seed=7)
+    task = _sort_task()
+    _, r = _replay(task, w, criterion="shape")
+    assert r.ok, r.sentence
+    assert sorted(map(sorted, _contents(w).values())) == [["a", "c"], ["b", "d"]]
+    assert verify(task, w.percept(), "shape").ok and not verify(task, w.percept()).ok
+
+
+def test_impossible_goals_give_a_sentence_and_no_motion():
+    task = _sort_task()
+    w = SymbolicWorld([block("a", "red", -0.2), block("b", "green", 0.0), block("c", "blue", 0.2),
+                       box("bb", "brown", -0.15), box("wb", "white", 0.15)])
+    p, r = _replay(task, w)
+    assert p.impossible and p.moves == []
+    assert p.sentence == "I can't sort the blocks by color: there are 3 colors but only 2 containers."
+    assert not r.ok and w.moves == 0
+    empty = SymbolicWorld([box("bb", "brown", -0.15)])
+    p2 = plan(task, facts_from_percept(empty.percept()))
+    assert p2.impossible and p2.sentence == "I see no blocks to sort."
+    nobox = SymbolicWorld([block("a", "red", 0.0)])
+    assert plan(task, facts_from_percept(nobox.percept())).sentence == "I can't sort the blocks: I see no containers."
+
+
+def test_objects_already_in_place_are_skipped():
+    w = SymbolicWorld([box("bb", "brown", -0.15), box("wb", "white", 0.15),
+                       block("r1", "red", -0.15, 0.82, z0=0.01), block("r2", "red", 0.0), block("g1", "green", 0.2)])
+    p, r = _replay(_sort_task(), w)
+    assert len(p.moves) == 2 and r.ok and _contents(w) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
+
+
+def test_what_is_stacked_on_an_object_moves_first():
+    w = SymbolicWorld([block("r1", "red", -0.1), block("g1", "green", -0.1, z0=0.05), block("r2", "red", 0.1),
+                       box("bb", "brown", -0.15), box("wb", "white", 0.15)], seed=8)
+    facts = facts_from_percept(w.percept())
+    p = plan(_sort_task(), facts)
+    order = [facts.get(m.obj).scene_id for m in p.moves]
+    assert order.index("g1") < order.index("r1")
+    _, r = _replay(_sort_task(), w)
+    assert r.ok
+
+
+def test_foreign_object_on_a_block_is_cleared_to_the_ground():
+    from tasks.symbolic import Item
+    cup = Item("cup", "cup", "white", "cylinder", "ceramic", (0.04, 0.04, 0.06), (-0.1, 0.62), 0.05)
+    w = SymbolicWorld([block("r1", "red", -0.1), cup, block("g1", "green", 0.1),
+                       box("bb", "brown", -0.15), box("wb", "white", 0.15)], seed=9)
+    facts = facts_from_percept(w.percept())
+    p = plan(_sort_task(), facts)
+    assert p.moves[0] == Move(key_of(facts, "cup"), "ground", key_of(facts, "r1"), "clear")
+    _, r = _replay(_sort_task(), w)
+    assert r.ok and len(r.moves) == 3
+
+
+def test_put_away_replays_with_another_container():
+    w = SymbolicWorld([block("a", "red", -0.2), block("b", "green", 0.0), box("bb", "brown", 0.15)])
+    task = teach(w, "put away", [("a", "in", "bb"), ("b", "in", "bb")]).close().task
+    w2 = SymbolicWorld([block("x", "blue", -0.2), block("y", "yellow", -0.05), block("z", "blue", 0.05),
+                        box("bk", "black", 0.18, name="bucket")], seed=10)
+    p, r = _replay(task, w2)
+    assert r.ok and _contents(w2) == {"bk": {"x", "y", "z"}} and "black bucket" in p.sentence
+    # two containers: the one named by the caller wins; otherwise one looking like the taught box
+    w3 = SymbolicWorld([block("x", "blue", -0.2), box("bk", "black", 0.18, name="bucket"),
+                        box("wb", "white", -0.1)], seed=11)
+    f3 = facts_from_percept(w3.percept())
+    assert plan(task, f3).moves[0].dest == key_of(f3, "wb")
+    assert plan(task, f3, container=key_of(f3, "bk")).moves[0].dest == key_of(f3, "bk")
+
+
+def _stack_task(sizes=None):
+    sizes = sizes or [(0.05, 0.05, 0.05)] * 3
+    w = SymbolicWorld([block("a", "red", -0.2, size=sizes[0]), block("b", "green", 0.0, size=sizes[1]),
+                       block("c", "blue", 0.15, size=sizes[2])])
+    return teach(w, "stack", [("b", "on", "a"), ("c", "on", "b")]).close().task
+
+
+def _tower(world):
+    f = facts_from_percept(world.percept())
+    from tasks.goals.stack import towers
+    return [[f.get(k).scene_id for k in t] for t in towers(f, [k for k in f.keys() if not f.get(k).container])]
+
+
+def test_stack_taught_on_three_replays_on_four():
+    task = _stack_task()
+    w = SymbolicWorld([block("p", "red", -0.2), block("q", "yellow", -0.05), block("r", "green", 0.1),
+                       block("s", "blue", 0.25)], seed=12)
+    p, r = _replay(task, w)
+    assert r.ok and len(r.moves) == 3 and r.planned_moves == 3, r.sentence
+    assert len(_tower(w)) == 1 and len(_tower(w)[0]) == 4
+
+
+def test_stack_keeps_an_existing_tower_and_orders_by_size():
+    task = _stack_task([(0.07, 0.07, 0.05), (0.055, 0.055, 0.05), (0.04, 0.04, 0.04)])
+    assert task.order == "largest_bottom"
+    # a wrong two-level tower (small under big) must be rebuilt big-first
+    w = SymbolicWorld([block("s", "red", -0.2, size=(0.04, 0.04, 0.04)),
+                       block("b", "green", -0.2, size=(0.07, 0.07, 0.05), z0=0.04),
+                       block("m", "blue", 0.1, size=(0.055, 0.055, 0.05)),
+                       block("h", "pink", 0.25, size=(0.065, 0.065, 0.05))], seed=13)
+    _, r = _replay(task, w)
+    assert r.ok, r.sentence
+    assert _tower(w) == [["b", "h", "m", "s"]]
+
+
+def test_tower_rebuild_breaks_the_dependency_cycle():
+    task = TaskDefinition("stack", "stack", ObjectFilter("block"), relation="on", order="largest_bottom")
+    # a(big) b(mid) c(small) stacked the wrong way: c bottom, a top -> needs a trip to the ground
+    w = SymbolicWorld([block("c", "red", 0.0, size=(0.04, 0.04, 0.04)),
+                       block("b", "green", 0.0, size=(0.055, 0.055, 0.05), z0=0.04),
+                       block("a", "blue", 0.0, size=(0.07, 0.07, 0.05), z0=0.09)], seed=14)
+    facts = facts_from_percept(w.percept())
+    p = plan(task, facts)
+    assert not p.impossible
+    assert [(facts.get(m.obj).scene_id, m.dest_kind) for m in p.moves][0] == ("a", "ground")
+    _, r = _replay(task, w)
+    assert r.ok and _tower(w) == [["a", "b", "c"]]
+
+
+def test_already_done_is_nothing_to_do():
+    task = _stack_task()
+    w = SymbolicWorld([block("a", "red", 0.0), block("b", "green", 0.0, z0=0.05)])
+    p = plan(task, facts_from_percept(w.percept()))
+    assert p.moves == [] and p.sentence.startswith("Nothing to do")
+
+
+def test_failed_moves_are_capped_and_reported():
+    task = _sort_task()
+    w = SymbolicWorld([block("r1", "red", -0.2), box("bb", "brown", -0.15)])
+    facts = facts_from_percept(w.percept())
+    from tasks.replay import StepOutcome
+    r = execute(task, plan(task, facts), lambda m, f: StepOutcome(False, "the block slipped"), w.percept)
+    assert not r.ok and r.replans == 4 and len(r.moves) == 4
+    assert "the block slipped" in r.sentence and w.moves == 0
+    assert Location("ground") == facts.location(key_of(facts, "r1"))
