@@ -112,6 +112,27 @@ class GroundingConfig:
 
 
 @dataclass(frozen=True)
+class ArmConfig:
+    """The mobile LWA3: IK tolerances, motion speeds, base placement (robot/arm.py, robot/ik.py)."""
+
+    urdf: str = "robot/urdf/lwa3_mobile.urdf"
+    ik_position_tolerance: float = 0.005     # m, every IK answer is verified by FK against this
+    ik_angle_tolerance_deg: float = 5.0      # gripper axis from vertical, and yaw error
+    ik_max_iterations: int = 100             # DLS iterations per start
+    ik_restarts: int = 6                     # seeded random starts after the analytic/current seeds
+    ik_damping: float = 0.02
+    reach_radius: float = 0.53               # m, shoulder-to-target horizontal distance the base drives to
+    joint_speed: float = 1.5                 # rad/s commanded (URDF limit 2.0)
+    base_speed: float = 0.3                  # m/s
+    finger_force: float = 40.0               # N per finger
+    cartesian_step: float = 0.02             # m between IK waypoints of a straight-line segment
+    motion_tolerance: float = 0.002          # rad (and m for the base) to count a target as reached
+    settle_steps: int = 480                  # cap on waiting for a motion or the gripper to finish
+    floor_clearance: float = 0.002           # m, lowest allowed point of any arm/gripper link
+    park: list[float] = field(default_factory=lambda: [-0.6, 0.5, 0.0, 1.95, 0.0, 0.69, 0.0])
+
+
+@dataclass(frozen=True)
 class SkillsConfig:
     approach_height: float = 0.15
     lift_height: float = 0.15
@@ -162,6 +183,7 @@ class Config:
     perception: PerceptionConfig = field(default_factory=PerceptionConfig)
     language: LanguageConfig = field(default_factory=LanguageConfig)
     grounding: GroundingConfig = field(default_factory=GroundingConfig)
+    arm: ArmConfig = field(default_factory=ArmConfig)
     skills: SkillsConfig = field(default_factory=SkillsConfig)
     speech: SpeechConfig = field(default_factory=SpeechConfig)
     tasks: TasksConfig = field(default_factory=TasksConfig)
