@@ -1,0 +1,34 @@
+"""`robot-assistant dialog SCRIPT.yaml...`: run scripted dialogs and check every expectation."""
+from __future__ import annotations
+
+import json
+import sys
+
+from assistant.dialog.script import format_report, load_script, report_json, run_script
+from assistant.dialog.session import Session
+from robot.config import Config
+
+
+def run(args, config: Config) -> int:
+    scripts = [load_script(p) for p in args.scripts]      # validate all before running any
+    reports = []
+    with Session(config, tasks_path=args.tasks) as session:
+        for warning in session.warnings:
+            print(f"warning: {warning}", file=sys.stderr)
+        for script in scripts:
+            echo = None if args.json else _echo
+            report = run_script(script, session, echo=echo)
+            reports.append(report)
+            if args.json:
+                print(json.dumps(report_json(report)))
+            else:
+                print(format_report(report))
+    return 0 if all(r.ok for r in reports) else 1
+
+
+def _echo(turn_report) -> None:
+    t = turn_report.turn
+    if t.say is not None:
+        print(f"  > {t.say}\n    {turn_report.reply}")
+    else:
+        print(f"  [scene {t.scene.name}]")

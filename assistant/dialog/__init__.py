@@ -1,0 +1,1 @@
+"""Dialog manager, scripted dialogs and their expectations."""

@@ -1,0 +1,249 @@
+"""The dialog manager: one utterance in, one short reply out, the world changed accordingly.
+
+It perceives anew before grounding each command, maps the action frame to the skills
+(pick up / put down; move = both; plurals act on each object), resolves "it" to the held or
+last-moved object, asks which one when a reference is ambiguous and resolves the follow-up,
+and refuses in a sentence (moving nothing) on unknown words, no match, empty or full hand.
+Task words go to ``teaching.TaskDesk`` (teach, replay, describe).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+import numpy as np
+
+from assistant.dialog.expect import TurnOutcome
+from assistant.dialog.resolve import Resolved, Resolver, name_of
+from assistant.language.command import Command, Destination, Reference
+from assistant.language.parser import parse
+from perception.records import PerceivedObject, Percept
+from robot.config import Config
+from robot.errors import LanguageError
+
+
+@dataclass
+class Place:
+    """Where a put goes: on / in a perceived object, or the ground (near a landmark, or a region)."""
+
+    relation: str                               # "on" | "in" | "ground"
+    landmark: PerceivedObject | None = None
+    spatial: str | None = None                  # ground: left | right | in_front_of | behind
+    region: str | None = None                   # ground without landmark: "leftmost" ...
+
+
+@dataclass
+class ActResult:
+    ok: bool
+    sentence: str = ""
+    place: np.ndarray | None = None             # where the object ended up (world xyz)
+
+
+class Body(Protocol):
+    """The robot as the dialog sees it (implemented in session.py over skills + perception)."""
+
+    held: PerceivedObject | None
+
+    def perceive(self) -> Percept: ...
+    def pick(self, obj: PerceivedObject, percept: Percept) -> ActResult: ...
+    def put(self, place: Place, percept: Percept) -> ActResult: ...
+
+
+@dataclass
+class Pending:
+    """A question we asked: which candidate did the user mean, for which role of which command."""
+
+    command: Command
+    role: str                                   # "target" | "landmark"
+    candidates: list[PerceivedObject]
+    percept: Percept
+    chosen: dict[str, list[PerceivedObject]] = field(default_factory=dict)
+
+
+StepHook = Callable[[str, PerceivedObject, Place | None, Percept, Percept], None]
+
+
+class DialogManager:
+    """Turns utterances into skill calls; ``on_step`` sees every executed move (for teaching)."""
+
+    def __init__(self, config: Config, body: Body, lexicon, task_desk=None) -> None:
+        self.config = config
+        self.body = body
+        self.lexicon = lexicon
+        self.resolver = Resolver(config, lexicon)
+        self.tasks = task_desk
+        self.pending: Pending | None = None
+        self.last_place: np.ndarray | None = None
+        self.on_step: StepHook | None = None
+        self._pick_before: tuple[PerceivedObject, Percept] | None = None
+
+    # ------------------------------------------------------------------ entry point
+    def handle(self, text: str) -> TurnOutcome:
+        try:
+            cmd = parse(text, self.lexicon)
+        except LanguageError as e:
+            return TurnOutcome(reply=str(e))
+        if self.pending is not None:
+            if cmd.kind == "answer" or (cmd.kind in ("pick", "move", "put") and cmd.target is not None
+                                        and cmd.destination is None and self.pending.role == "target"
+                                        and cmd.kind == self.pending.command.kind):
+                return self._answer(cmd)
+            if cmd.kind == "cancel":
+                self.pending = None
+                return TurnOutcome(reply="OK, never mind.")
+            self.pending = None
+        if cmd.kind in ("pick", "put", "move"):
+            return self._act(cmd, self.body.perceive(), {})
+        if cmd.kind in ("task", "teach_end", "cancel", "query_task") and self.tasks is not None:
+            return self.tasks.handle(cmd, self)
+        if cmd.kind == "answer":
+            return TurnOutcome(reply="I wasn't asking about anything; what should I do with it?")
+        if cmd.kind in ("affirm", "deny"):
+            return TurnOutcome(reply="OK.")
+        return TurnOutcome(reply=f"Sorry, I don't understand \"{text.strip()}\".")
+
+    # ------------------------------------------------------------------ clarification
+    def _answer(self, cmd: Command) -> TurnOutcome:
+        p = self.pending
+        assert p is not None
+        r = self.resolver.answer(cmd.target, p.candidates, p.percept)
+        if r.question:
+            return TurnOutcome(reply=r.question)
+        if r.refusal:
+            return TurnOutcome(reply=r.refusal)
+        self.pending = None
+        chosen = dict(p.chosen)
+        chosen[p.role] = r.objects
+        return self._act(p.command, p.percept, chosen)
+
+    def _ask(self, cmd: Command, role: str, r: Resolved, percept: Percept,
+             chosen: dict[str, list[PerceivedObject]]) -> TurnOutcome:
+        self.pending = Pending(cmd, role, r.candidates, percept, chosen)
+        return TurnOutcome(reply=r.question or "Which one?")
+
+    # ------------------------------------------------------------------ actions
+    def _act(self, cmd: Command, percept: Percept, chosen: dict[str, list[PerceivedObject]]) -> TurnOutcome:
+        held = self.body.held
+        picking = cmd.kind == "pick" or cmd.kind == "move" or (
+            cmd.kind == "put" and cmd.target is not None and not cmd.target.anaphora and held is None)
+        if cmd.kind == "pick" and held is not None:
+            return TurnOutcome(reply=f"I'm already holding {name_of(held)}; tell me where to put it first.")
+        if cmd.kind == "put" and not picking and held is None:
+            return TurnOutcome(reply="I'm not holding anything; my hand is empty.")
+        if picking and held is not None and cmd.kind != "pick":
+            if cmd.target is not None and cmd.target.anaphora:
+                picking = False
+            else:
+                return TurnOutcome(reply=f"I'm already holding {name_of(held)}; tell me where to put it first.")
+        targets: list[PerceivedObject] = []
+        if picking:
+            if "target" in chosen:
+                targets = chosen["target"]
+            else:
+                r = self.resolver.resolve(cmd.target, percept, self.last_place)
+                if r.question:
+                    return self._ask(cmd, "target", r, percept, chosen)
+                if not r.ok:
+                    return TurnOutcome(reply=r.refusal or "I can't find that.")
+                targets = r.objects
+        place = None
+        if cmd.kind in ("put", "move"):
+            dest = cmd.destination or Destination(relation="ground")
+            exclude = {o.segment for o in targets}
+            place_or_reply = self._place(cmd, dest, percept, chosen, exclude)
+            if isinstance(place_or_reply, TurnOutcome):
+                return place_or_reply
+            place = place_or_reply
+        if not picking:
+            return self._put_held(place, percept)
+        return self._pick_and_place(targets, place, percept, cmd)
+
+    def _place(self, cmd: Command, dest: Destination, percept: Percept, chosen, exclude: set[int]):
+        if dest.landmark is None:
+            if dest.relation != "ground":
+                return TurnOutcome(reply="Where should I put it?")
+            return Place("ground", region=dest.region)
+        if "landmark" in chosen:
+            landmark = chosen["landmark"][0]
+        else:
+            ref = dest.landmark
+            if ref.plural:
+                ref = Reference(ref.text, ref.annotation, ref.chain, plural=False)
+            r = self.resolver.resolve(ref, percept, self.last_place, exclude=exclude)
+            if r.question:
+                return self._ask(cmd, "landmark", r, percept, chosen)
+            if not r.ok:
+                return TurnOutcome(reply=r.refusal or "I can't find where to put it.")
+            landmark = r.objects[0]
+        return Place(dest.relation, landmark=landmark, spatial=dest.spatial)
+
+    def _put_held(self, place: Place, percept: Percept) -> TurnOutcome:
+        held = self.body.held
+        assert held is not None and place is not None
+        res = self.body.put(place, percept)
+        if not res.ok:
+            return TurnOutcome(reply=res.sentence)
+        self.last_place = res.place
+        before = self._pick_before
+        self._pick_before = None
+        after = self.body.perceive() if self.on_step else None
+        if self.on_step and before is not None:
+            self.on_step("put", before[0], place, before[1], after)
+        return TurnOutcome(reply=f"I put {name_of(held)} {self._where(place)}.", grounded=None,
+                           moved=[held.id] if held.id else [])
+
+    def _pick_and_place(self, targets: list[PerceivedObject], place: Place | None, percept: Percept,
+                        cmd: Command) -> TurnOutcome:
+        done: list[str] = []
+        moved: list[str] = []
+        current = percept
+        for i, obj in enumerate(targets):
+            if i > 0:   # re-perceive between objects; follow the object by position
+                current = self.body.perceive()
+                obj = _nearest(current, obj) or obj
+                if place is not None and place.landmark is not None:
+                    place = Place(place.relation, _nearest(current, place.landmark) or place.landmark,
+                                  place.spatial, place.region)
+            res = self.body.pick(obj, current)
+            if not res.ok:
+                return TurnOutcome(reply=" ".join(done + [res.sentence]), grounded=targets[0].id, moved=moved)
+            self.last_place = None
+            if place is None:
+                self._pick_before = (obj, current)
+                return TurnOutcome(reply=f"I picked up {name_of(obj)}.", grounded=obj.id)
+            res = self.body.put(place, current)
+            if not res.ok:
+                return TurnOutcome(reply=" ".join(done + [f"I picked up {name_of(obj)}, but {res.sentence[0].lower()}{res.sentence[1:]}"]),
+                                   grounded=targets[0].id, moved=moved)
+            self.last_place = res.place
+            if obj.id:
+                moved.append(obj.id)
+            if self.on_step:
+                self.on_step(cmd.verb or cmd.kind, obj, place, current, self.body.perceive())
+            done.append(f"I put {name_of(obj)} {self._where(place)}.")
+        if len(done) > 1:
+            reply = f"I put {len(done)} objects {self._where(place)}."
+        else:
+            reply = done[0] if done else "Done."
+        return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved)
+
+    @staticmethod
+    def _where(place: Place | None) -> str:
+        if place is None:
+            return ""
+        if place.relation in ("on", "in") and place.landmark is not None:
+            return f"{'on' if place.relation == 'on' else 'in'} {name_of(place.landmark)}"
+        if place.landmark is not None and place.spatial:
+            phrase = {"left": "to the left of", "right": "to the right of",
+                      "in_front_of": "in front of", "behind": "behind"}[place.spatial]
+            return f"on the ground {phrase} {name_of(place.landmark)}"
+        return "on the ground"
+
+
+def _nearest(percept: Percept, obj: PerceivedObject, within: float = 0.06) -> PerceivedObject | None:
+    best, dist = None, within
+    for o in percept.objects:
+        d = float(np.linalg.norm(o.centroid[:2] - obj.centroid[:2]))
+        if d < dist:
+            best, dist = o, d
+    return best

@@ -1,0 +1,105 @@
+"""Turning parsed references into perceived objects: grounding, anaphora, plurals, clarification."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from assistant.grounding.describe import clarification_question, resolve_answer
+from assistant.grounding.ground import Grounding, describe_node, ground_chain, ground_plural
+from assistant.language.command import Reference
+from perception.records import PerceivedObject, Percept
+from robot.config import Config
+from robot.errors import GroundingError
+
+ANAPHORA_RADIUS = 0.08   # m: "it" is the perceived object nearest where we last put something
+
+
+@dataclass
+class Resolved:
+    """The objects a reference picked out, or a question / refusal to say instead."""
+
+    objects: list[PerceivedObject] = field(default_factory=list)
+    question: str | None = None          # ambiguous: ask this, keep ``candidates``
+    candidates: list[PerceivedObject] = field(default_factory=list)
+    refusal: str | None = None           # nothing fits: say this
+    grounding: Grounding | None = None
+
+    @property
+    def ok(self) -> bool:
+        return bool(self.objects) and self.question is None and self.refusal is None
+
+
+def head_words(ref: Reference) -> str:
+    """'red block' for the target node of a reference (for questions and replies)."""
+    if ref.chain is None:
+        return "one"
+    return describe_node(ref.chain.target_node)
+
+
+class Resolver:
+    """Grounds references in the current percept with the configured solver."""
+
+    def __init__(self, config: Config, lexicon) -> None:
+        self.config = config
+        self.lexicon = lexicon
+
+    def resolve(self, ref: Reference, percept: Percept, last_place: np.ndarray | None,
+                exclude: set[int] = frozenset()) -> Resolved:
+        if ref.anaphora or ref.chain is None:
+            return self._anaphora(percept, last_place)
+        if ref.plural:
+            try:
+                objs = ground_plural(ref, percept, self.lexicon, self.config)
+            except GroundingError as e:
+                return Resolved(refusal=str(e))
+            objs = [o for o in objs if o.segment not in exclude]
+            return Resolved(objects=objs) if objs else Resolved(refusal=f"I see no {head_words(ref)}s.")
+        candidates = [o for o in percept.objects if o.segment not in exclude] if exclude else None
+        g = ground_chain(ref.chain, percept, self.lexicon, self.config, candidates=candidates)
+        if g.target is None:
+            return Resolved(refusal=g.reason or f"I can't tell which {head_words(ref)} you mean.", grounding=g)
+        if g.ambiguous:
+            cands = g.ambiguous_candidates(self.config.grounding.ambiguity_ratio)
+            objs = [o for c in cands for o in percept.objects if o.segment == c.segment]
+            if len(objs) > 1:
+                q = clarification_question(head_words(ref), objs, percept, self.config)
+                return Resolved(question=q, candidates=objs, grounding=g)
+        return Resolved(objects=[g.target], grounding=g)
+
+    def answer(self, ref: Reference, candidates: list[PerceivedObject], percept: Percept) -> Resolved:
+        """A follow-up ("the one on the left") chooses among the candidates asked about."""
+        try:
+            g = resolve_answer(ref, candidates, percept, self.lexicon, self.config)
+        except GroundingError as e:
+            return Resolved(refusal=str(e), candidates=candidates)
+        if g.target is None:
+            return Resolved(refusal=g.reason or "I still can't tell which one you mean.", candidates=candidates)
+        if g.ambiguous:
+            q = clarification_question(head_words(ref) if ref.chain and ref.chain.target_node.name else "one",
+                                       candidates, percept, self.config)
+            return Resolved(question=q, candidates=candidates, grounding=g)
+        return Resolved(objects=[g.target], grounding=g)
+
+    @staticmethod
+    def _anaphora(percept: Percept, last_place: np.ndarray | None) -> Resolved:
+        if last_place is None:
+            return Resolved(refusal="I don't know what 'it' refers to yet; please name the object.")
+        best, dist = None, ANAPHORA_RADIUS
+        for o in percept.objects:
+            d = float(np.linalg.norm(o.centroid[:2] - last_place[:2]))
+            if d < dist:
+                best, dist = o, d
+        if best is None:
+            return Resolved(refusal="I can't see the object I moved last any more; please name it.")
+        return Resolved(objects=[best])
+
+
+def name_of(obj: PerceivedObject) -> str:
+    """'the red block' from the perceived top labels (what the robot believes it is)."""
+    words = []
+    for kind in ("color", "name"):
+        probs = obj.labels.get(kind) or {}
+        if probs:
+            words.append(max(probs.items(), key=lambda kv: kv[1])[0])
+    return "the " + " ".join(words) if words else f"object {obj.segment + 1}"
