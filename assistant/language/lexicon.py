@@ -27,14 +27,14 @@ NAMELESS = "object"          # annotation word for a nameless head ("the red one
 
 _TOP_KEYS = {"labels", *ATTRIBUTE_KINDS, "group", "binary", "verbs", "task_particles", "nameless",
              "anaphora", "determiners", "quantifiers", "ground", "relative", "destination",
-             "criterion", "fillers", "cancel", "affirm", "deny", "teach_end", "query"}
+             "criterion", "fillers", "task_words", "cancel", "affirm", "deny", "teach_end", "query"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 
 def expand(pattern: str) -> list[str]:
     """All phrases of an alternation pattern: "{a|b} c" -> ["a c", "b c"] (lowercase, single spaces)."""
     parts = re.split(r"(\{[^}]*\})", pattern.lower())
-    choices = [p[1:-1].split("|") if p.startswith("{") else [p] for p in parts]
+    choices = [p[1:-1].split("|") if p.startswith("{") and p != "{task}" else [p] for p in parts]
     out = []
     for combo in itertools.product(*choices):
         phrase = " ".join("".join(combo).split())
@@ -63,7 +63,7 @@ class Entry:
     phrases: tuple[str, ...] = ()          # group relations: forms after the head ("on the left")
 
 
-@dataclass
+@dataclass(eq=False)
 class Lexicon:
     """Validated lexicon; see lexicon.yaml for the meaning of each section."""
 
@@ -127,6 +127,22 @@ class Lexicon:
         words.update(GROUP_ORDER)
         return {w.replace("{task}", "").strip() for w in words if w.strip()} - {""}
 
+    def reference_words(self) -> set[str]:
+        """Words that can occur in an object reference (names, attributes, relations, pronouns)."""
+        words: set[str] = set()
+        for kind in KINDS:
+            for table in (self.surface[kind], self.plurals.get(kind, {})):
+                for phrase in table:
+                    words.update(phrase.split())
+        for section in ("nameless", "determiners"):
+            for phrase in self.list(section):
+                words.update(phrase.split())
+                words.add(plural(phrase))
+        for section in ("anaphora", "quantifiers"):
+            for phrase in _flatten(self.table(section)):
+                words.update(phrase.split())
+        return words
+
     def phrases(self, kind: str) -> dict[str, str]:
         """Surface phrase -> canonical label for one kind (plurals included)."""
         self._check_kind(kind)
@@ -163,6 +179,19 @@ def _flatten(value: object) -> list[str]:
     return [str(value)]
 
 
+def _check_strings(value: object, src: str, key: str) -> None:
+    """Every key and word must be a string (YAML reads bare yes/no/on as booleans: quote them)."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            if not isinstance(k, str):
+                raise _fail(src, f"{key}.{k}", "not a string (quote yes/no/on/off in YAML)")
+            _check_strings(v, src, f"{key}.{k}".lstrip("."))
+    elif isinstance(value, list):
+        for v in value:
+            if not isinstance(v, (str, int, float)) or isinstance(v, bool):
+                raise _fail(src, key, f"{v!r} is not a word (quote yes/no/on/off in YAML)")
+
+
 def _fail(src: str, key: str, what: str) -> ConfigError:
     return ConfigError(f"{src}: key '{key}': {what}. Fix the lexicon file.")
 
@@ -171,6 +200,7 @@ def parse_lexicon(data: dict, source: str) -> Lexicon:
     """Validate a lexicon mapping (as read from YAML) and index its phrases."""
     if not isinstance(data, dict):
         raise _fail(source, "<top>", "expected a mapping")
+    _check_strings(data, source, "")
     unknown = set(data) - _TOP_KEYS
     if unknown:
         raise _fail(source, sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")

@@ -115,12 +115,15 @@ binary:
 # Action verbs (the paper's PickUp(src), PutDown(dest) and move = both). Anything else in verb
 # position is a task word ("sort", "stack", "put away") the robot may learn.
 verbs:
-  pick: [pick up, pick, grab, take, lift, get, fetch, grasp, seize, collect, hold, raise, pick out]
+  pick: [pick up, pick, grab, take, lift, get, fetch, grasp, seize, collect, hold, raise, pick out, give, hand]
   put: [put down, put, place, drop, set down, set, lay down, lay, release, leave, deposit, position]
   move: [move, bring, carry, transfer, shift, relocate, transport, slide, push]
 
+# Task words people are likely to teach (only for the speech grammar: any unknown leading verb is a task).
+task_words: [sort, stack, arrange, organize, organise, tidy up, clean up, put away, group, line up, gather, pile up, clear away]
+
 # Phrasal task words: verb + particle that is a task, not an action ("put away").
-task_particles: [away, together, up, out, aside, back, in order]
+task_particles: [away, together, aside, out, in order, up]   # "put away"; "up" only after unknown verbs ("tidy up")
 
 nameless: [object, thing, one, item, piece, stuff, toy, entity]
 anaphora:
@@ -135,11 +138,12 @@ ground: [ground, floor, table, surface, tabletop, table top, ground plane, bare 
 # Relative-clause markers before a relation or attribute: "the cup that is to the right of ...".
 relative: ["{that|which|who} {is|are|sits|sit|stands|stand|lies|lie|rests|rest}", "{that|which|who} {is|are} {sitting|standing|lying|placed|located|positioned|situated|resting|currently}", "{located|placed|sitting|standing|lying|positioned|situated|resting}"]
 destination:
-  on: [on top of, on, onto, upon, atop, on to, over, on the top of]
+  "on": [on top of, "on", onto, upon, atop, on to, over, on the top of]
   in: [in, into, inside, inside of, in to, within]
-  to: [to, toward, towards, next to, beside, by, near, at]
+  to: [to, toward, towards]
+  near: [next to, beside, by, near, close to, near to, nearby, alongside]
 criterion:
-  name: [type, kind, name, category, class, sort]
+  name: [type, kind, name, category, class, types, kinds, names, categories]
   color: [color, colour, colors, colours]
   shape: [shape, shapes, form]
   material: [material, materials]
@@ -148,7 +152,7 @@ fillers: [please, kindly, now, then, just, robot, ok, okay, hey, again, too, als
 
 # Whole-utterance forms of the dialog (checked before the command grammar).
 cancel: [cancel, forget it, forget about it, never mind, nevermind, stop, abort, stop teaching, cancel that, cancel it, forget that, quit teaching]
-affirm: [yes, yeah, yep, correct, exactly, sure, affirmative, that is right, that is correct, yes please]
+affirm: ["yes", yeah, yep, correct, exactly, sure, affirmative, that is right, that is correct, yes please]
 deny: ["no", nope, wrong, not that one, that is wrong, incorrect, negative]
 teach_end: ["now you {achieve|do|complete|perform|finish|accomplish} the {task} action", "that is how {you|to} {task}", "this is how {you|to} {task}", "that is how you do {task}", "now you know how to {task}", "now you can {task}", "done", "i am done", "finished", "that is it", "that is all", "all done", "we are done", "the end", "task complete", "end of teaching"]
 query: ["what does {task} mean", "what is {task}", "what do you mean by {task}", "how do you {task}", "what is the {task} task", "what does it mean to {task}", "tell me what {task} means", "do you know how to {task}", "explain {task}"]

@@ -1,0 +1,251 @@
+"""parse(text) -> Command: utterance patterns, verb routing and the target/destination split.
+
+Order: whole-utterance forms of the dialog (cancel, yes/no, teaching closers, "what does sort
+mean?"), then the command grammar: an action verb (pick/put/move wordings from the lexicon) or
+an unknown leading verb (a task word, "sort"), then the target reference and, for put/move, the
+destination. Where the target ends and the destination begins is found by trying every split
+and keeping the latest one that parses completely ("move [the red block on the right] [to the
+brown box]"), so no single spaCy parse decides it. A bare reference is a clarification answer.
+"""
+from __future__ import annotations
+
+import functools
+import re
+
+from assistant.language.command import Command, Destination, Reference
+from assistant.language.lexicon import Lexicon, load_lexicon
+from assistant.language.rules import Grammar
+from assistant.language.tokens import CONTENT_POS, Tok, match, normalise, spacy_model, strip_phrases, tokenize
+from robot.errors import LanguageError
+
+_TASK_SLOT = r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
+_NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done"}
+_CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respect to", "per"}
+_RECIPIENTS = {"me", "us", "to me", "to us"}
+_CRITERION_DETS = {"the", "their", "its", "his", "her", "our"}
+
+
+@functools.lru_cache(maxsize=8)
+def _grammar(lexicon: Lexicon) -> Grammar:
+    return Grammar(lexicon)
+
+
+def _patterns(lexicon: Lexicon, section: str) -> list[re.Pattern]:
+    """Regexes of an utterance section, longest first; "{task}" captures the task word."""
+    out = []
+    for phrase in sorted(lexicon.list(section), key=len, reverse=True):
+        body = re.escape(phrase).replace(re.escape("{task}"), _TASK_SLOT)
+        if phrase.endswith("{task}"):
+            body += r"(?: .*)?"
+        out.append(re.compile(body))
+    return out
+
+
+def task_lemma(word: str) -> str:
+    """sorting -> sort, putting away -> put away, stacks -> stack (task words are verb lemmas)."""
+    first, _, rest = word.partition(" ")
+    if first.endswith("ing") and len(first) > 5:
+        first = first[:-3]
+        if len(first) > 2 and first[-1] == first[-2] and first[-1] not in "ls":
+            first = first[:-1]
+    elif first.endswith("es") and first[:-2].endswith(("sh", "ch", "x")):
+        first = first[:-2]
+    elif first.endswith("s") and not first.endswith("ss") and len(first) > 3:
+        first = first[:-1]
+    return (first + " " + rest).strip()
+
+
+class Parser:
+    """The command parser for one lexicon and spaCy model (see module docstring)."""
+
+    def __init__(self, lexicon: Lexicon, model: str) -> None:
+        self.lex = lexicon
+        self.model = model
+        self.g = _grammar(lexicon)
+        self.fillers = set(lexicon.list("fillers"))
+        self.verbs = {p: kind for kind, ps in lexicon.table("verbs").items() for p in ps}
+        self.task_particles = set(lexicon.list("task_particles"))
+        self.criteria = {p: kind for kind, ps in lexicon.table("criterion").items() for p in ps}
+        self.section = {s: set(lexicon.list(s)) for s in ("cancel", "affirm", "deny")}
+        self.teach_end = _patterns(lexicon, "teach_end")
+        self.query = _patterns(lexicon, "query")
+        self.vocab = lexicon.vocabulary()
+        self.np_words = lexicon.reference_words()
+
+    # -- entry point ---------------------------------------------------------------------------
+    def parse(self, text: str) -> Command:
+        norm = normalise(text)
+        words = norm.split()
+        kept = " ".join(words[i] for i in strip_phrases(words, self.fillers))
+        for candidate in dict.fromkeys((norm, kept)):
+            cmd = self._utterance(candidate, text)
+            if cmd is not None:
+                return cmd
+        toks = tokenize(kept, spacy_model(self.model))
+        if not toks:
+            return Command("unknown", "", text=text)
+        return self._command(toks, text)
+
+    def _utterance(self, s: str, text: str) -> Command | None:
+        for kind in ("cancel", "affirm", "deny"):
+            if s in self.section[kind]:
+                return Command(kind, "", text=text)
+        for kind, pats in (("teach_end", self.teach_end), ("query_task", self.query)):
+            for pat in pats:
+                m = pat.fullmatch(s)
+                if m is None:
+                    continue
+                task = m.groupdict().get("task")
+                if task is not None:
+                    if task.split()[0] in _NOT_TASKS or self.lex.kind_of(task.split()[0]) is not None:
+                        if kind == "query_task":
+                            continue
+                        task = None
+                    else:
+                        task = task_lemma(task)
+                return Command(kind, "", task=task, text=text)
+        return None
+
+    # -- command grammar -----------------------------------------------------------------------
+    def _command(self, toks: list[Tok], text: str) -> Command:
+        w = [t.text for t in toks]
+        criterion, keep = self._criterion(w)
+        toks = [toks[i] for i in keep]
+        w = [t.text for t in toks]
+        verb_hit = match(w, 0, self.verbs)
+        if verb_hit is None:
+            np = self.g.full_reference(w, 0, len(w))
+            if np is not None:
+                ref = self.g.to_reference(w, np)
+                return Command("answer", "", target=ref, text=text, references=[ref])
+            first = toks[0]
+            if self._is_task_verb(toks):
+                self._check_unknown(toks[1:], text)
+                return self._task(toks, task_lemma(first.lemma or first.text), 1, criterion, text)
+            self._check_unknown(toks, text)
+            if not any(t.pos in CONTENT_POS for t in toks):
+                return Command("unknown", "", text=text)
+            raise LanguageError(f"I did not understand '{' '.join(w)}'.")
+        verb, kind, n = verb_hit
+        hit = match(w, n, _RECIPIENTS)
+        if hit:                                        # "bring me the apple", "give us the cup"
+            toks = toks[:n] + toks[n + hit[2]:]
+            w = [t.text for t in toks]
+        if n < len(w) and w[n] in self.task_particles - {"up"}:
+            self._check_unknown(toks[n + 1:], text)
+            return self._task(toks, f"{w[0]} {w[n]}", n + 1, criterion, text)
+        self._check_unknown(toks[n:], text)
+        return self._action(toks, kind, verb, n, criterion, text)
+
+    def _is_task_verb(self, toks: list[Tok]) -> bool:
+        """An unknown first word is a task word when a phrase follows or spaCy sees a verb.
+
+        (spaCy tags a lone imperative such as "sort" as ADV, so that counts too.)"""
+        first = toks[0]
+        known = first.text in self.np_words or first.lemma in self.np_words
+        return not known and (len(toks) > 1 or first.pos in ("VERB", "ADV"))
+
+    def _criterion(self, w: list[str]) -> tuple[str | None, list[int]]:
+        """Find and remove "by colour" / "according to their shape"; returns (kind, kept indices)."""
+        for i in range(len(w)):
+            prep = match(w, i, _CRITERION_PREPS)
+            if not prep:
+                continue
+            j = i + prep[2]
+            if j < len(w) and w[j] in _CRITERION_DETS:
+                j += 1
+            crit = match(w, j, self.criteria)
+            if crit:
+                end = j + crit[2]
+                return crit[1], [k for k in range(len(w)) if not i <= k < end]
+        return None, list(range(len(w)))
+
+    def _check_unknown(self, toks: list[Tok], text: str) -> None:
+        """Raise LanguageError naming the first content word the lexicon does not know."""
+        for t in toks:
+            if t.pos in CONTENT_POS and t.text not in self.vocab and t.lemma not in self.vocab:
+                raise LanguageError(f"I don't know the word '{t.text}'.", word=t.text)
+
+    def _split(self, w: list[str], start: int, prefer_destination: bool):
+        """(target NP | None, Destination | None, particles) for w[start:], or None if nothing fits."""
+        n = len(w)
+        with_dest = []
+        for s in range(n - 1, start - 1, -1):
+            got = self.g.destination(w, s, n)
+            if got is None:
+                continue
+            if s == start:
+                with_dest.append((None, got))
+                continue
+            np = self.g.full_reference(w, start, s)
+            if np is not None:
+                with_dest.append((np, got))
+        no_dest = self.g.full_reference(w, start, n) if start < n else None
+        options = []
+        if no_dest is not None or start == n:
+            options.append((no_dest, (None, [])))
+        options = (with_dest + options) if prefer_destination else (options + with_dest)
+        if not options:
+            return None
+        np, (dest, particles) = options[0]
+        return np, dest, particles
+
+    def _action(self, toks: list[Tok], kind: str, verb: str, start: int, criterion, text: str) -> Command:
+        w = [t.text for t in toks]
+        got = self._split(w, start, prefer_destination=kind != "pick")
+        if got is None:
+            away = [i for i in range(start, len(w)) if w[i] in self.task_particles - {"up"}]
+            if away:                                   # "put the fruit away": a phrasal task word
+                i = away[0]
+                rest = toks[:i] + toks[i + 1:]
+                return self._task(rest, f"{w[0]} {w[i]}", start, criterion, text)
+            raise LanguageError(f"I did not understand '{' '.join(w[start:])}' after '{verb}'.")
+        np, dest, _ = got
+        target = self.g.to_reference(w, np) if np is not None else None
+        if kind == "pick" and dest is not None:
+            kind = "move"
+        if verb == "put down" and dest is None:
+            dest = Destination("ground")
+        refs = [r for r in (target, dest.landmark if dest else None) if r is not None]
+        return Command(kind, verb, target=target, destination=dest, criterion=criterion, text=text,
+                       references=refs)
+
+    def _task(self, toks: list[Tok], task: str, start: int, criterion, text: str) -> Command:
+        w = [t.text for t in toks]
+        if start < len(w) and w[start] in self.task_particles and " " not in task:
+            task, start = f"{task} {w[start]}", start + 1
+        got = self._split(w, start, prefer_destination=False)
+        if got is None:
+            raise LanguageError(f"I did not understand '{' '.join(w[start:])}' after '{task}'.")
+        np, dest, _ = got
+        target = self.g.to_reference(w, np) if np is not None else None
+        refs = [r for r in (target, dest.landmark if dest else None) if r is not None]
+        return Command("task", task, target=target, destination=dest, task=task, criterion=criterion,
+                       text=text, references=refs)
+
+
+@functools.lru_cache(maxsize=8)
+def _parser(lexicon: Lexicon, model: str) -> Parser:
+    return Parser(lexicon, model)
+
+
+def parse(text: str, lexicon: Lexicon | None = None, config=None) -> Command:
+    """The action frame of an utterance; LanguageError names an unknown word."""
+    config = config or _default_config()
+    lexicon = lexicon or load_lexicon(config)
+    return _parser(lexicon, config.language.spacy_model).parse(text)
+
+
+@functools.lru_cache(maxsize=1)
+def _default_config():
+    from robot.config import load_config
+
+    return load_config()
+
+
+def parse_reference(text: str, lexicon: Lexicon | None = None, config=None) -> Reference:
+    """Parse a bare noun phrase ("the cup that is to the right of the leftmost block")."""
+    cmd = parse(text, lexicon, config)
+    if cmd.kind != "answer" or cmd.target is None:
+        raise LanguageError(f"'{text}' is not a description of an object.")
+    return cmd.target

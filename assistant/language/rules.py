@@ -1,0 +1,292 @@
+"""Domain grammar over the token sequence: noun phrases (object references) and destinations.
+
+A deterministic recursive grammar, not a reading of spaCy's dependency tree (which attaches
+"to the brown box" under "right" and tags "leftmost" as a noun, NOTES.md):
+
+  reference   := [quantifier] ( anaphora | [det] premod* [head] post* )
+  premod      := colour | shape | material | group word ("leftmost", "left", "biggest") [and]
+  head        := object name ("block", "soda can", "fruit") | nameless ("object", "thing", "one")
+  post        := [and] [relative marker] ( binary phrase reference   "to the right of the block"
+                                         | group phrase              "on the left", "nearest to you"
+                                         | premod* [head] )          "that is red"
+  destination := [down|back] ( [on|to|in] ground [rel] (binary reference | group phrase | near reference)?
+                             | binary reference | group phrase | near reference
+                             | on reference | in reference | to reference (in if a container, else on) )
+
+A word that could be a name or a modifier ("orange", "bowl") is the head unless another
+modifier or head follows it. Landmarks take their own post-modifiers (closest attachment).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from assistant.language.annotation import Annotation, Part
+from assistant.language.chain import build_chain
+from assistant.language.command import Destination, Reference
+from assistant.language.lexicon import GROUP_ORDER, Lexicon, plural
+from assistant.language.tokens import match
+from robot.errors import LanguageError
+
+_DEMONSTRATIVES = {"that", "this", "these", "those"}
+_PARTICLES = {"down", "back", "up"}
+
+
+@dataclass
+class NounPhrase:
+    """A parsed reference before it becomes an annotation."""
+
+    start: int
+    end: int = 0
+    quantifier: str | None = None
+    plural: bool = False
+    anaphora: str | None = None          # "it" | "them"
+    head: str | None = None              # canonical name; None = nameless
+    colors: list[str] = field(default_factory=list)
+    shapes: list[str] = field(default_factory=list)
+    materials: list[str] = field(default_factory=list)
+    groups: list[str] = field(default_factory=list)
+    relation: str | None = None
+    landmark: "NounPhrase | None" = None
+
+    def parts(self) -> list[Part]:
+        """Annotation parts outermost first (order documented in annotation.py)."""
+        if self.anaphora:
+            raise LanguageError(f"I can't use '{self.anaphora}' as a landmark: please name the object.")
+        groups = sorted(dict.fromkeys(self.groups), key=GROUP_ORDER.index)
+        out = [Part("group", g) for g in groups]
+        out += [Part("color", c) for c in dict.fromkeys(self.colors)]
+        out += [Part("shape", s) for s in dict.fromkeys(self.shapes)]
+        out += [Part("material", m) for m in dict.fromkeys(self.materials)]
+        out.append(Part("name", self.head))
+        if self.relation is not None and self.landmark is not None:
+            out.append(Part("binary", self.relation))
+            out += self.landmark.parts()
+        return out
+
+
+class Grammar:
+    """Phrase tables from one lexicon and the recursive-descent rules over a word list."""
+
+    def __init__(self, lexicon: Lexicon) -> None:
+        self.lex = lexicon
+        self.names = lexicon.phrases("name")
+        self.plural_names = set(lexicon.plurals["name"])
+        self.modifiers: dict[str, tuple[str, str]] = {}
+        for kind in ("group", "material", "shape", "color"):       # later kinds win a tie
+            for phrase, canon in lexicon.phrases(kind).items():
+                self.modifiers[phrase] = (kind, canon)
+        self.group_phrases = lexicon.group_phrases()
+        self.binary = {p: e.canonical for e in lexicon.entries["binary"].values() for p in e.words}
+        self.nameless = {w: False for w in lexicon.list("nameless")}
+        self.nameless.update({plural(w): True for w in lexicon.list("nameless")})
+        ana = lexicon.table("anaphora")
+        self.anaphora = {**{p: "it" for p in ana["singular"]}, **{p: "them" for p in ana["plural"]}}
+        self.determiners = set(lexicon.list("determiners"))
+        self.quantifiers = {p: q for q, ps in lexicon.table("quantifiers").items() for p in ps}
+        self.relative = set(lexicon.list("relative"))
+        self.ground = set(lexicon.list("ground"))
+        dest = lexicon.table("destination")
+        self.dest = {p: rel for rel, ps in dest.items() for p in ps}
+
+    # -- noun phrases ------------------------------------------------------------------------
+    def starts_np_core(self, w: list[str], i: int) -> bool:
+        """True when a modifier or a head starts at w[i]."""
+        return i < len(w) and bool(match(w, i, self.modifiers) or match(w, i, self.names)
+                                   or match(w, i, self.nameless))
+
+    def _starts_post(self, w: list[str], i: int) -> bool:
+        return i < len(w) and bool(match(w, i, self.relative) or match(w, i, self.binary)
+                                   or match(w, i, self.group_phrases))
+
+    def reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
+        """The longest noun phrase starting at w[i] and ending by ``end`` (None: no reference)."""
+        w = w[:end]
+        np = NounPhrase(start=i)
+        hit = match(w, i, self.quantifiers)
+        if hit:
+            np.quantifier = hit[1]
+            i += hit[2]
+        hit = match(w, i, self.anaphora)
+        if hit:
+            phrase, kind, n = hit
+            j = i + n
+            if phrase in _DEMONSTRATIVES and self.starts_np_core(w, j):
+                i = j                                           # "that block": a determiner
+            elif phrase.endswith(" one") and phrase.split()[0] in _DEMONSTRATIVES and self._starts_post(w, j):
+                i = j - 1                                       # "that one on the left": det + "one"
+            elif phrase.endswith(" ones") and self._starts_post(w, j):
+                i = j - 1
+            else:
+                np.anaphora, np.plural, np.end = kind, kind == "them", j
+                return np
+        if i < len(w) and w[i] in self.determiners:
+            i += 1
+        if i < len(w) and w[i] == "one" and match(w, i + 1, self.names):
+            i += 1                                              # "one block": a number
+        i = self._core(w, i, np)
+        if i is None:
+            return None
+        i = self._partitive(w, i, np)
+        i = self._posts(w, i, np)
+        np.end = i
+        if np.quantifier:
+            np.plural = True
+        return np
+
+    def _core(self, w: list[str], i: int, np: NounPhrase) -> int | None:
+        """premod* [head]; None when neither a modifier nor a head is there."""
+        seen = False
+        while i < len(w):
+            if w[i] in ("and", "or") and seen and self.starts_np_core(w, i + 1):
+                i += 1
+                continue
+            mod = match(w, i, self.modifiers)
+            name = match(w, i, self.names)
+            nameless = match(w, i, self.nameless)
+            mlen = mod[2] if mod else 0
+            nlen = max(name[2] if name else 0, nameless[2] if nameless else 0)
+            if nlen and nlen >= mlen and not (nlen == mlen and self.starts_np_core(w, i + nlen)):
+                if name and name[2] == nlen:
+                    np.head = name[1]
+                    np.plural = np.plural or name[0] in self.plural_names
+                else:
+                    np.plural = np.plural or self.nameless[nameless[0]]
+                return i + nlen
+            if not mod:
+                break
+            kind, canon = mod[1]
+            {"color": np.colors, "shape": np.shapes, "material": np.materials, "group": np.groups}[kind].append(canon)
+            seen = True
+            i += mlen
+        return i if (seen or np.quantifier) else None
+
+    def _partitive(self, w: list[str], i: int, np: NounPhrase) -> int:
+        """"the leftmost (one) of the red blocks": the group words apply to the inner phrase."""
+        if not (i < len(w) and w[i] == "of" and np.head is None and np.groups):
+            return i
+        inner = self.reference(w, i + 1, len(w))
+        if inner is None or inner.anaphora or inner.relation and np.relation:
+            return i
+        np.head = inner.head
+        for attr in ("colors", "shapes", "materials", "groups"):
+            getattr(np, attr).extend(getattr(inner, attr))
+        np.relation, np.landmark = inner.relation, inner.landmark
+        np.plural = False
+        return inner.end
+
+    def _posts(self, w: list[str], i: int, np: NounPhrase) -> int:
+        """Post-modifiers: relative clauses, binary relations with landmarks, group phrases."""
+        while i < len(w):
+            j = i + 1 if w[i] == "and" and i + 1 < len(w) else i
+            rel = match(w, j, self.relative)
+            if rel:
+                j += rel[2]
+            got = self._post(w, j, np, predicate=bool(rel))
+            if got is None:
+                break
+            i = got
+        return i
+
+    def _post(self, w: list[str], i: int, np: NounPhrase, predicate: bool) -> int | None:
+        if i >= len(w):
+            return None
+        binary = match(w, i, self.binary)
+        if binary and np.relation is None:
+            landmark = self.reference(w, i + binary[2], len(w))
+            if landmark is not None:
+                np.relation, np.landmark = binary[1], landmark
+                return landmark.end
+        group = match(w, i, self.group_phrases)
+        if group and not (i + group[2] < len(w) and w[i + group[2]] == "of"):
+            np.groups.append(group[1])
+            return i + group[2]
+        if predicate:                                   # "that is red", "which is the biggest one"
+            j = i + 1 if w[i] in self.determiners else i
+            sub = NounPhrase(start=j)
+            k = self._core(w, j, sub)
+            if k is not None and (sub.head is None or np.head in (None, sub.head)):
+                np.head = np.head or sub.head
+                np.colors += sub.colors
+                np.shapes += sub.shapes
+                np.materials += sub.materials
+                np.groups += sub.groups
+                return k
+        return None
+
+    def to_reference(self, w: list[str], np: NounPhrase) -> Reference:
+        """A Reference (annotation + Alg. 3 chain) from a parsed noun phrase."""
+        text = " ".join(w[np.start:np.end])
+        if np.anaphora:
+            return Reference(text, np.anaphora, None, plural=np.plural, anaphora=True, quantifier=np.quantifier)
+        ann = Annotation(tuple(np.parts()))
+        return Reference(text, str(ann), build_chain(ann), plural=np.plural, quantifier=np.quantifier)
+
+    def full_reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
+        """A noun phrase covering exactly w[i:end], or None."""
+        if i >= end:
+            return None
+        np = self.reference(w, i, end)
+        return np if np is not None and np.end == end else None
+
+    # -- destinations ------------------------------------------------------------------------
+    def destination(self, w: list[str], i: int, end: int):
+        """Parse w[i:end] as a destination: (Destination | None, particles) or None when it is not one."""
+        particles: list[str] = []
+        while i < end and w[i] in _PARTICLES:
+            particles.append(w[i])
+            i += 1
+        if i == end:
+            return (Destination("ground") if "down" in particles else None), particles
+        dest = self._place(w, i, end)
+        return (dest, particles) if dest is not None else None
+
+    def _place(self, w: list[str], i: int, end: int) -> Destination | None:
+        ground = self._ground(w, i, end)
+        if ground is not None:
+            j = ground
+            if j == end:
+                return Destination("ground")
+            rel = match(w[:end], j, self.relative)
+            if rel:
+                j += rel[2]
+            return self._relative_place(w, j, end)
+        spatial = self._relative_place(w, i, end)
+        if spatial is not None:
+            return spatial
+        prep = match(w[:end], i, self.dest)
+        if prep and prep[1] in ("on", "in", "to"):
+            np = self.full_reference(w, i + prep[2], end)
+            if np is None:
+                return None
+            ref = self.to_reference(w, np)
+            relation = prep[1]
+            if relation == "to":
+                relation = "in" if (self.lex.is_container(np.head) or np.head == "container") else "on"
+            return Destination(relation, None, ref)
+        return None
+
+    def _relative_place(self, w: list[str], i: int, end: int) -> Destination | None:
+        """Ground places: binary phrase + landmark, group phrase (region), near + landmark."""
+        binary = match(w[:end], i, self.binary)
+        if binary:
+            np = self.full_reference(w, i + binary[2], end)
+            if np is not None:
+                return Destination("ground", binary[1], self.to_reference(w, np))
+        group = match(w[:end], i, self.group_phrases)
+        if group and i + group[2] == end:
+            return Destination("ground", None, None, region=group[1])
+        near = match(w[:end], i, self.dest)
+        if near and near[1] == "near":
+            np = self.full_reference(w, i + near[2], end)
+            if np is not None:
+                return Destination("ground", None, self.to_reference(w, np))
+        return None
+
+    def _ground(self, w: list[str], i: int, end: int) -> int | None:
+        """End of "[on|onto|to|in] [the] ground/floor/table" at w[i], or None."""
+        prep = match(w[:end], i, self.dest)
+        j = i + prep[2] if prep and prep[1] in ("on", "in", "to") else i
+        if j < end and w[j] in self.determiners:
+            j += 1
+        hit = match(w[:end], j, self.ground)
+        return j + hit[2] if hit else None

@@ -1,0 +1,155 @@
+"""Each construction of the command grammar parses to the expected annotation and action frame."""
+from __future__ import annotations
+
+import pytest
+
+from assistant.language.command import Command
+from assistant.language.parser import parse, parse_reference, task_lemma
+from robot.errors import LanguageError
+
+
+@pytest.fixture(scope="module")
+def p(config):
+    return lambda text: parse(text, config=config)
+
+
+# (sentence, Command.summary()) — the summary lists kind, task, criterion, target, destination.
+CASES = [
+    # the paper's sentences (§4.4, Fig. 11)
+    ("pick up the cup that is to the right of the leftmost block", "pick target=cup(right(leftmost(block)))"),
+    ("Pick up the red object.", "pick target=red(object)"),
+    ("Put it down to the rightmost green block.", "put target=it dest=on(rightmost(green(block)))"),
+    ("Pick up the yellow block.", "pick target=yellow(block)"),
+    ("Put it down to the ground that is in front of the blue block.",
+     "put target=it dest=ground:in_front_of(blue(block))"),
+    ("Put it down to the leftmost red block.", "put target=it dest=on(leftmost(red(block)))"),
+    # group relations and their wordings
+    ("pick up the red block on the right", "pick target=rightmost(red(block))"),
+    ("grab the block at the back", "pick target=backmost(block)"),
+    ("take the cup in the front", "pick target=foremost(cup)"),
+    ("lift the block nearest to you", "pick target=foremost(block)"),
+    ("get the farthest block", "pick target=backmost(block)"),
+    ("pick up the biggest bowl", "pick target=largest(bowl)"),
+    ("pick up the tallest bottle", "pick target=highest(bottle)"),
+    ("pick up the shortest bottle", "pick target=lowest(bottle)"),
+    ("pick up the thinnest can", "pick target=narrowest(can)"),
+    ("pick up the widest box", "pick target=widest(box)"),
+    ("pick up the tiniest apple", "pick target=smallest(apple)"),
+    ("the leftmost and foremost object", "answer target=leftmost(foremost(object))"),
+    ("pick up the leftmost one of the red blocks", "pick target=leftmost(red(block))"),
+    # binary relations, relative clauses, chains of landmarks
+    ("pick up the block on the left of the cup", "pick target=block(left(cup))"),
+    ("pick up the block which is behind the bowl", "pick target=block(behind(bowl))"),
+    ("pick up the mug that's in front of the jar", "pick target=mug(in_front_of(jar))"),
+    ("grab the one behind the box", "pick target=object(behind(box))"),
+    ("pick up the cup which is behind the red block that is to the right of the leftmost bowl",
+     "pick target=cup(behind(red(block(right(leftmost(bowl))))))"),
+    ("the block which is red", "answer target=red(block)"),
+    ("the cup that is the leftmost one", "answer target=leftmost(cup)"),
+    # attributes, synonyms, nameless heads
+    ("pick up the wooden cube", "pick target=wood(block)"),
+    ("pick up the grey metal can", "pick target=gray(metal(can))"),
+    ("take the soda can", "pick target=can"),
+    ("pick up the roll of tape", "pick target=tape"),
+    ("pick up the dark green block", "pick target=dark green(block)"),
+    ("pick up the cylinder", "pick target=cylinder(object)"),
+    ("pick up the round thing", "pick target=circular(object)"),
+    ("pick up the orange", "pick target=orange"),
+    ("pick up the orange block", "pick target=orange(block)"),
+    ("pick up a piece of fruit", "pick target=fruit"),
+    ("pick up the container on the right", "pick target=rightmost(container)"),
+    # plurals, quantifiers, anaphora
+    ("Put the green blocks in the white box.", "put target=green(block)[pl] dest=in(white(box))"),
+    ("pick up all the red blocks", "pick target=all:red(block)[pl]"),
+    ("pick it up", "pick target=it"),
+    ("pick up that one", "pick target=it"),
+    ("put them in the bucket", "put target=them[pl] dest=in(bucket)"),
+    ("pick up that block", "pick target=block"),
+    # verbs and destinations
+    ("put it down", "put target=it dest=ground"),
+    ("put it on top of the red block", "put target=it dest=on(red(block))"),
+    ("drop it into the bucket", "put target=it dest=in(bucket)"),
+    ("place it to the left of the cup", "put target=it dest=ground:left(cup)"),
+    ("set it down behind the bowl", "put target=it dest=ground:behind(bowl)"),
+    ("put it on the floor in front of the cup", "put target=it dest=ground:in_front_of(cup)"),
+    ("put it next to the bowl", "put target=it dest=ground(bowl)"),
+    ("put it on the left", "put target=it dest=ground:leftmost"),
+    ("move the red block on the right to the brown box", "move target=rightmost(red(block)) dest=in(brown(box))"),
+    ("move the apple onto the box on the left", "move target=apple dest=on(leftmost(box))"),
+    ("move the block to the left of the cup", "move target=block dest=ground:left(cup)"),
+    ("move the block on the left of the cup to the right of the box",
+     "move target=block(left(cup)) dest=ground:right(box)"),
+    ("take the block to the box", "move target=block dest=in(box)"),
+    ("could you please pick the block up", "pick target=block"),
+    # tasks, teaching, dialog forms
+    ("sort the blocks", "task task=sort target=block[pl]"),
+    ("Sort the blocks by shape.", "task task=sort by=shape target=block[pl]"),
+    ("sort the blocks according to their colour", "task task=sort by=color target=block[pl]"),
+    ("put away the fruit", "task task=put away target=fruit"),
+    ("put the fruit away", "task task=put away target=fruit"),
+    ("stack the blocks", "task task=stack target=block[pl]"),
+    ("Now you achieve the sort action.", "teach_end task=sort"),
+    ("that's how you sort", "teach_end task=sort"),
+    ("that is how you put away the fruit", "teach_end task=put away"),
+    ("done", "teach_end"),
+    ("cancel", "cancel"),
+    ("forget it", "cancel"),
+    ("what does sort mean?", "query_task task=sort"),
+    ("what is sorting", "query_task task=sort"),
+    ("the one on the left", "answer target=leftmost(object)"),
+    ("the left one", "answer target=leftmost(object)"),
+    ("the red one", "answer target=red(object)"),
+    ("left", "answer target=leftmost(object)"),
+    ("yes", "affirm"),
+    ("no", "deny"),
+]
+
+
+@pytest.mark.parametrize("text,summary", CASES)
+def test_construction(p, text, summary):
+    assert p(text).summary() == summary
+
+
+def test_frame_fields(p):
+    cmd = p("move the red block on the right to the brown box")
+    assert isinstance(cmd, Command) and cmd.verb == "move" and cmd.kind == "move"
+    assert cmd.destination.relation == "in" and cmd.destination.landmark.annotation == "brown(box)"
+    x1 = cmd.target.chain.target_node
+    assert (x1.name, x1.color, x1.most) == ("block", "red", ["rightmost"])
+    assert [r.annotation for r in cmd.references] == ["rightmost(red(block))", "brown(box)"]
+    ground = p("put it down to the ground that is in front of the blue block").destination
+    assert (ground.relation, ground.spatial, ground.landmark.annotation) == ("ground", "in_front_of", "blue(block)")
+    it = p("put it down to the rightmost green block").target
+    assert it.anaphora and it.chain is None and not it.plural
+    them = p("put them in the box").target
+    assert them.anaphora and them.plural
+    task = p("Sort the blocks by shape.")
+    assert (task.task, task.criterion, task.target.plural) == ("sort", "shape", True)
+
+
+def test_paper_chain_through_parser(p):
+    chain = p("pick up the cup that is to the right of the leftmost block").target.chain
+    x1, x2 = chain.nodes
+    assert (x1.name, x1.most) == ("block", ["leftmost"])
+    assert (x2.name, x2.relation, x2.landmark, chain.target) == ("cup", "right", "X1", "X2")
+
+
+@pytest.mark.parametrize("text,word", [
+    ("grab the purplish cube", "purplish"), ("purplish", "purplish"), ("pick up the spoon", "spoon"),
+    ("put it in the wardrobe", "wardrobe"),
+])
+def test_unknown_word_named(p, text, word):
+    with pytest.raises(LanguageError) as err:
+        p(text)
+    assert err.value.word == word and f"'{word}'" in str(err.value)
+
+
+def test_not_understood_is_a_sentence(p):
+    with pytest.raises(LanguageError, match="did not understand"):
+        p("pick up the red block and put it on the green block")
+
+
+def test_parse_reference_and_task_lemma(config):
+    assert parse_reference("the red block on the right", config=config).annotation == "rightmost(red(block))"
+    assert task_lemma("sorting") == "sort" and task_lemma("putting away") == "put away"
+    assert task_lemma("stacks") == "stack"
