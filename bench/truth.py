@@ -199,6 +199,15 @@ def picks_out(ref: Ref, target: TrueObject, objects: list[TrueObject], m: TruthM
     return len(got) == 1 and got[0].id == target.id
 
 
+def referents(ref: Ref, objects: list[TrueObject], m: TruthMargins) -> list[tuple[Ref, TrueObject | None]]:
+    """Each node of ``ref`` (target first, then its landmarks) with the object it denotes."""
+    out = []
+    for node in ref.nodes():
+        got = denote(node, objects, m)
+        out.append((node, got[0] if len(got) == 1 else None))
+    return out
+
+
 # --- building the truth from a scene ---------------------------------------------------------
 
 def objects_from_states(states: dict[str, Any]) -> list[TrueObject]:
@@ -213,40 +222,23 @@ def objects_from_states(states: dict[str, Any]) -> list[TrueObject]:
     return sorted(out, key=lambda o: o.id)
 
 
-@dataclass(frozen=True)
-class _Defaults:
-    shape: str
-    material: str
-    size: tuple[float, float, float]
-
-
-def _catalogue_defaults(name: str) -> _Defaults:
-    """Default shape, material and size of a catalogue name (robot.catalogue)."""
-    from robot import catalogue  # noqa: PLC0415 - the catalogue is the only source of defaults
-
-    entry = catalogue.NAMES[name]
-    size = getattr(entry, "default_size", None) or getattr(entry, "size", None)
-    if size is None:
-        lo, hi = entry.size_range
-        size = tuple((a + b) / 2 for a, b in zip(lo, hi))
-    return _Defaults(entry.default_shape, entry.default_material, tuple(float(v) for v in size))
-
-
 def objects_from_spec(spec: Any) -> list[TrueObject]:
-    """From a ``robot.scene.SceneSpec`` (all objects on the ground, as RBT-SCENE has)."""
+    """From a ``robot.scene.SceneSpec`` (all objects on the ground, as RBT-SCENE has).
+
+    Missing material, shape and size take the catalogue defaults (``ObjectSpec.resolved``).
+    """
     out = []
     for o in spec.objects:
         if getattr(o, "at", None) is None:
             raise ValueError(f"benchmark scenes keep every object on the ground; object {o.id} is stacked")
-        need = o.shape is None or o.material is None or o.size is None
-        d = _catalogue_defaults(o.name) if need else None
-        size = [float(v) for v in (o.size if o.size is not None else d.size)]
+        material, shape, size = o.resolved()
+        size = [float(v) for v in size]
         yaw = math.radians(float(getattr(o, "yaw_deg", 0.0) or 0.0))
         c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
         ext_x, ext_y = c * size[0] + s * size[1], s * size[0] + c * size[1]
-        out.append(TrueObject(id=o.id, name=o.name, color=o.color, shape=o.shape or d.shape,
-                              material=o.material or d.material, x=float(o.at[0]), y=float(o.at[1]),
-                              height=size[2], width=max(ext_x, ext_y), volume=size[0] * size[1] * size[2]))
+        out.append(TrueObject(id=o.id, name=o.name, color=o.color, shape=shape, material=material,
+                              x=float(o.at[0]), y=float(o.at[1]), height=size[2], width=max(ext_x, ext_y),
+                              volume=size[0] * size[1] * size[2]))
     return out
 
 
@@ -260,5 +252,5 @@ def margins_from_config(config: Any) -> TruthMargins:
 
 
 __all__ = ["TrueObject", "TruthMargins", "Cue", "Ref", "denote", "picks_out", "is_extreme", "is_pair_extreme",
-           "in_direction", "objects_from_spec", "objects_from_states", "margins_from_config",
+           "in_direction", "referents", "objects_from_spec", "objects_from_states", "margins_from_config",
            "POSITION_GROUPS", "SIZE_GROUPS"]

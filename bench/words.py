@@ -167,7 +167,7 @@ def all_name_tokens() -> set[str]:
     for entries in NAME_WORDS.values():
         for word, _ in entries:
             toks.update(word.text.split())
-    return toks - {"of"}
+    return toks - {"of"} - all_attribute_tokens()
 
 
 def all_attribute_tokens() -> set[str]:

@@ -1,0 +1,225 @@
+"""Tables of a benchmark run: accuracy (Fig. 9), cue frequency (Fig. 8), Table 4, Table 5, failures.
+
+``summarise(results)`` computes the aggregates stored under ``results["summary"]``;
+``write_markdown(results, path)`` writes them as the ``results.md`` report.
+"""
+from __future__ import annotations
+
+from collections import Counter, defaultdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from bench.evaluate import CONDITIONS, HEADLINE
+
+PAPER_ACCURACY = {1: 92.17, 2: 89.42, 3: 87.33}
+PAPER_ATTRIBUTES = {"name": 94.12, "color": 94.69, "shape": 92.53, "material": 94.47}
+PAPER_FRAME_S = 1.88
+CUE_KINDS = ("name", "color", "shape", "material", "group", "binary")
+LEVEL_NAMES = {1: "NL-INST-1 (relations)", 2: "NL-INST-2 (attributes, no names)", 3: "NL-INST-3 (all cues)"}
+
+
+def _instructions(results: dict[str, Any]) -> list[dict[str, Any]]:
+    return [i for s in results["scenes"] for i in s["instructions"]]
+
+
+def _pct(c: int, n: int) -> float | None:
+    return round(100.0 * c / n, 2) if n else None
+
+
+def _stats(values: list[float]) -> dict[str, float | None]:
+    if not values:
+        return {"median": None, "p90": None, "n": 0}
+    a = np.asarray(values, dtype=float)
+    return {"median": round(float(np.median(a)), 2), "p90": round(float(np.percentile(a, 90)), 2), "n": len(values)}
+
+
+def summarise(results: dict[str, Any]) -> dict[str, Any]:
+    ins = _instructions(results)
+    subsets = sorted({i["subset"] for i in ins})
+    accuracy: dict[str, Any] = {}
+    for cond in CONDITIONS:
+        table: dict[str, Any] = {}
+        for level in (1, 2, 3):
+            rows = [i for i in ins if i["level"] == level]
+            per = {str(n): _pct(sum(i["outcomes"][cond]["correct"] for i in rows if i["subset"] == n),
+                                sum(1 for i in rows if i["subset"] == n)) for n in subsets}
+            table[str(level)] = {"all": _pct(sum(i["outcomes"][cond]["correct"] for i in rows), len(rows)),
+                                 "n": len(rows), "subsets": per}
+        table["all"] = _pct(sum(i["outcomes"][cond]["correct"] for i in ins), len(ins))
+        accuracy[cond] = table
+    cues: dict[str, Any] = {}
+    for level in (1, 2, 3):
+        cues[str(level)] = {}
+        for n in subsets + ["all"]:
+            rows = [i for i in ins if i["level"] == level and (n == "all" or i["subset"] == n)]
+            cues[str(level)][str(n)] = {k: round(sum(i["cues"][k] for i in rows) / len(rows), 3) if rows else 0.0
+                                        for k in CUE_KINDS}
+    failures: dict[str, Any] = {}
+    for cond in CONDITIONS:
+        wrong = [i for i in ins if not i["outcomes"][cond]["correct"]]
+        classes = Counter(i["outcomes"][cond]["failure"] or "unclassified" for i in wrong)
+        examples: dict[str, list[str]] = defaultdict(list)
+        details: dict[str, Counter] = defaultdict(Counter)
+        for i in wrong:
+            o = i["outcomes"][cond]
+            cls = o["failure"] or "unclassified"
+            details[cls][_detail_key(cls, o.get("detail"))] += 1
+            if len(examples[cls]) < 3:
+                examples[cls].append(f"{i['id']}: \"{i['text']}\" -> {o['predicted']} ({o.get('detail') or ''})")
+        failures[cond] = {"total": len(wrong), "classes": classes.most_common(),
+                          "details": {k: v.most_common(5) for k, v in details.items()},
+                          "examples": dict(examples)}
+    frames = results["scenes"]
+    per_frame, per_frame_capture = [], []
+    for s in frames:
+        t = s["timing_ms"]
+        parse = [i["parse_ms"] for i in s["instructions"]]
+        ground = [i["outcomes"][HEADLINE]["ground_ms"] for i in s["instructions"]]
+        one = t["segmentation"] + t["attributes"] + (float(np.mean(parse)) if parse else 0.0) + \
+            (float(np.mean(ground)) if ground else 0.0)
+        per_frame.append(one)
+        per_frame_capture.append(one + t["capture"])
+    timing = {"capture": _stats([s["timing_ms"]["capture"] for s in frames]),
+              "segmentation": _stats([s["timing_ms"]["segmentation"] for s in frames]),
+              "attributes": _stats([s["timing_ms"]["attributes"] for s in frames]),
+              "perception": _stats([s["timing_ms"]["segmentation"] + s["timing_ms"]["attributes"] for s in frames]),
+              "parse": _stats([i["parse_ms"] for i in ins]),
+              "grounding": _stats([i["outcomes"][HEADLINE]["ground_ms"] for i in ins]),
+              "per_frame": _stats(per_frame), "per_frame_with_capture": _stats(per_frame_capture)}
+    seg = {"objects": sum(s["objects"] for s in frames), "segments": sum(s["segments"] for s in frames),
+           "missed": sum(len(s["missed"]) for s in frames), "merged": sum(len(s["merged"]) for s in frames),
+           "split": sum(len(s["split"]) for s in frames)}
+    return {"accuracy": accuracy, "cues": cues, "failures": failures, "timing": timing, "segmentation": seg,
+            "truth_changed": sum(not i["truth_ok"] for i in ins), "subsets": subsets,
+            "distinct_texts": len({i["text"] for i in ins})}
+
+
+def _detail_key(cls: str, detail: str | None) -> str:
+    """The part of a failure detail worth counting (the unknown word, the confused labels)."""
+    if not detail:
+        return ""
+    if cls.startswith("attribute") and " seen as " in detail:
+        head, seen = detail.split(" seen as ", 1)
+        return f"{head.split(' ', 1)[-1]} seen as {seen.split(' (')[0]}"
+    if cls.startswith("parse: wrong"):
+        return detail.split(" [")[0]
+    if cls.startswith("segmentation"):
+        return ""
+    return detail
+
+
+def _fmt(v: float | None) -> str:
+    return "–" if v is None else f"{v:.2f}"
+
+
+def write_markdown(results: dict[str, Any], path: Path) -> None:
+    s = results["summary"]
+    meta = results["meta"]
+    lines = [f"# Benchmark results ({'quick subset' if meta['quick'] else 'full run'})", "",
+             f"- date: {meta['date']}; machine: {meta['machine']['cpu']}, {meta['machine']['cores']} cores, "
+             f"Python {meta['machine']['python']}",
+             f"- {meta['scenes']} scenes, {meta['instructions']} instructions ({len(meta['writers'])} writers x 3 types), "
+             f"{s['distinct_texts']} distinct texts; {meta['workers']} worker process(es)",
+             f"- wall time {meta['wall_s']} s (scene evaluation {meta['evaluation_s']} s, extra timing rows "
+             f"{meta['extra_timing_s']} s); segmentation mode `{meta['segmentation_mode']}`, solver `{meta['solver']}`",
+             f"- instructions no longer unique after the scene settled in the simulator: {s['truth_changed']}", "",
+             "## Target-detection accuracy (paper §5.3, Fig. 9)", "",
+             "| condition | NL-INST-1 | NL-INST-2 | NL-INST-3 | all |", "|---|---|---|---|---|"]
+    lines.append(f"| paper (Bao et al. 2016) | {PAPER_ACCURACY[1]:.2f} | {PAPER_ACCURACY[2]:.2f} | "
+                 f"{PAPER_ACCURACY[3]:.2f} | – |")
+    for cond in CONDITIONS:
+        a = s["accuracy"][cond]
+        label = f"**{cond}**" if cond == HEADLINE else cond
+        lines.append(f"| {label} | {_fmt(a['1']['all'])} | {_fmt(a['2']['all'])} | {_fmt(a['3']['all'])} | "
+                     f"{_fmt(a['all'])} |")
+    lines += ["", "Conditions are perception (`full`: Kinect frame -> segmentation -> attribute classifiers; "
+              "`oracle`: simulator truth) / relations mode (`paper`: Alg. 1, 2 as published; `improved`). "
+              "Accuracy in %, the argmax of Eq. 3 against the marked target.", ""]
+    lines += [f"### Per subset ({HEADLINE})", "", "| subset | " + " | ".join(LEVEL_NAMES[l] for l in (1, 2, 3)) + " |",
+              "|---|---|---|---|"]
+    for n in s["subsets"]:
+        a = s["accuracy"][HEADLINE]
+        lines.append(f"| RBT-SCENE-{n} | " + " | ".join(_fmt(a[str(l)]["subsets"][str(n)]) for l in (1, 2, 3)) + " |")
+    lines += ["", "![accuracy](fig9_accuracy.png)", "", "## Cue frequency per instruction (Fig. 8)", "",
+              "| type | subset | " + " | ".join(CUE_KINDS) + " |", "|---|---|" + "---|" * len(CUE_KINDS)]
+    for level in ("1", "2", "3"):
+        for n, row in s["cues"][level].items():
+            lines.append(f"| {level} | {n} | " + " | ".join(f"{row[k]:.2f}" for k in CUE_KINDS) + " |")
+    lines += ["", "Paper, NL-INST-1 over all scenes: group 1.44, binary 0.14 per instruction.", "",
+              "![cues](fig8_cues.png)", ""]
+    lines += _attribute_lines(results.get("attributes"))
+    lines += _timing_lines(s["timing"], results.get("perception_modes"), results.get("solvers"))
+    lines += ["## Failure analysis", ""]
+    for cond in (HEADLINE, "full/paper", "oracle/improved"):
+        f = s["failures"][cond]
+        lines += [f"### {cond}: {f['total']} wrong", "", "| class | count | most frequent details |", "|---|---|---|"]
+        for cls, count in f["classes"]:
+            det = "; ".join(f"{d} ({c})" for d, c in f["details"].get(cls, []) if d)
+            lines.append(f"| {cls} | {count} | {det} |")
+        lines.append("")
+        for cls, _ in f["classes"][:5]:
+            for ex in f["examples"].get(cls, [])[:2]:
+                lines.append(f"- {cls}: {ex}")
+        lines.append("")
+    seg = s["segmentation"]
+    lines += ["## Segmentation", "", f"{seg['objects']} true objects, {seg['segments']} segments; missed "
+              f"{seg['missed']}, merged groups {seg['merged']}, split {seg['split']}.", ""]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def _attribute_lines(att: Any) -> list[str]:
+    lines = ["## Attribute classifiers, held-out accuracy (Table 4)", ""]
+    if not att or "error" in att:
+        return lines + [f"not available: {att.get('error') if att else 'no evaluation stored with the models'}", ""]
+    acc = att.get("accuracy", att)
+    lines += ["| | " + " | ".join(PAPER_ATTRIBUTES) + " |", "|---|" + "---|" * len(PAPER_ATTRIBUTES),
+              "| paper | " + " | ".join(f"{v:.2f}" for v in PAPER_ATTRIBUTES.values()) + " |"]
+    vals = []
+    for k in PAPER_ATTRIBUTES:
+        v = acc.get(k)
+        if isinstance(v, dict):
+            v = v.get("accuracy")
+        vals.append("–" if v is None else f"{100 * v if v <= 1 else v:.2f}")
+    lines += ["| ours (held out) | " + " | ".join(vals) + " |", ""]
+    return lines
+
+
+def _timing_lines(t: dict[str, Any], modes: Any, solvers: Any) -> list[str]:
+    lines = ["## Running time (Table 5)", "", "| stage | median ms | p90 ms | n |", "|---|---|---|---|"]
+    names = {"capture": "capture (simulated Kinect render)", "segmentation": "segmentation",
+             "attributes": "attributes", "perception": "perception (segmentation + attributes)",
+             "parse": "parse (per instruction)", "grounding": "grounding (per instruction)",
+             "per_frame": "**per frame** (perception + parse + grounding)",
+             "per_frame_with_capture": "per frame incl. capture"}
+    for key, label in names.items():
+        row = t[key]
+        lines.append(f"| {label} | {_fmt(row['median'])} | {_fmt(row['p90'])} | {row['n']} |")
+    lines += ["", f"Paper (C++, 2.4 GHz dual core): {PAPER_FRAME_S} s per 640x480 frame. Budget here: perception "
+              "<= 100 ms median.", ""]
+    lines += ["### Perception per frame: paper (Open3D) vs fast segmentation", ""]
+    if isinstance(modes, list) and modes:
+        keys = list(modes[0].keys())
+        lines += ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+        for r in modes:
+            lines.append("| " + " | ".join(_cell(r[k]) for k in keys) + " |")
+    else:
+        lines.append(f"not available: {modes.get('error') if isinstance(modes, dict) else 'no rows'}")
+    lines += ["", "### Grounding solver scaling (M objects, N references)", ""]
+    if isinstance(solvers, list) and solvers:
+        keys = list(solvers[0].keys())
+        lines += ["| " + " | ".join(keys) + " |", "|" + "---|" * len(keys)]
+        for r in solvers:
+            lines.append("| " + " | ".join(_cell(r[k]) for k in keys) + " |")
+    else:
+        lines.append(f"not available: {solvers.get('error') if isinstance(solvers, dict) else 'no rows'}")
+    return lines + [""]
+
+
+def _cell(v: Any) -> str:
+    if isinstance(v, float):
+        return f"{v:.3g}" if abs(v) < 1e4 else f"{v:.2e}"
+    if isinstance(v, dict):
+        return ", ".join(f"{k}={_cell(x)}" for k, x in v.items())
+    return "–" if v is None else str(v)
