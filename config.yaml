@@ -50,7 +50,7 @@ perception:
     delta_height: 0.01
     delta_width: 0.01
     delta_volume: 0.00002    # m^3
-    cone_deg: 55.0           # improved: half-angle of the left/right/front/behind direction cone
+    cone_deg: 45.0           # improved: half-angle of the left/right/front/behind direction cone
     distance_scale: 0.1      # m, improved: nearer landmarks preferred as exp(-distance / scale)
     size_ratio: 1.2          # improved: sizes within this ratio are soft ties for superlatives
   attributes:

@@ -76,7 +76,7 @@ class RelationsConfig:
     delta_height: float = 0.01
     delta_width: float = 0.01
     delta_volume: float = 0.00002
-    cone_deg: float = 55.0               # improved: half-angle of the direction cone of left/right/front/behind
+    cone_deg: float = 45.0               # improved: half-angle of the direction cone of left/right/front/behind
     distance_scale: float = 0.1          # improved: m, nearer landmarks preferred as exp(-d / scale)
     size_ratio: float = 1.2              # improved: sizes within this ratio are (soft) ties for superlatives
 
