@@ -65,6 +65,12 @@ class ObjectFacts:
     def xy(self) -> np.ndarray:
         return np.array(self.position[:2])
 
+    def capacity(self, item_width: float, wall: float = 0.01, gap: float = 0.006) -> int:
+        """Rough count of ``item_width`` objects that fit side by side on this container's floor."""
+        x0, y0, x1, y1 = self.footprint
+        pitch = item_width + gap
+        return max(1, int((x1 - x0 - 2 * wall) // pitch) * int((y1 - y0 - 2 * wall) // pitch))
+
 
 @dataclass(frozen=True)
 class Relation:

@@ -11,6 +11,7 @@ from tasks.definition import ContainerRef, TaskDefinition
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,
                               xy_distance)
+from tasks.goals.partition import overfull
 
 
 class CollectGoal(GoalKind):
@@ -46,9 +47,9 @@ class CollectGoal(GoalKind):
                 return candidates[0]
         pool = [c for c in boxes if ContainerRef(ref.name).matches(facts.get(c))] or boxes
 
-        def travel(c: str) -> tuple[float, float]:
+        def travel(c: str) -> tuple[int, int, float]:
             moves = [k for k in objs if facts.location(k) != Location("in", c)]
-            return (len(moves), sum(xy_distance(facts.get(k), facts.get(c)) for k in moves))
+            return (overfull(facts, c, objs), len(moves), sum(xy_distance(facts.get(k), facts.get(c)) for k in moves))
 
         return min(pool, key=lambda c: (travel(c), facts.get(c).position[0]))
 

@@ -19,6 +19,18 @@ from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,
                               criterion_attribute, xy_distance)
 
+MOVE_COST = 1.0         # per pick-and-place, in metres of travel: fewer moves first, then less travel
+OVERFULL_COST = 10.0    # per object beyond a container's rough capacity (worse than any move count)
+
+
+def overfull(facts: WorldFacts, container: str, keys: list[str]) -> int:
+    """How many of ``keys`` would not fit side by side in ``container`` (0 if they all do)."""
+    if not keys:
+        return 0
+    width = max(facts.get(k).width for k in keys)
+    return max(0, len(keys) - facts.get(container).capacity(width))
+
+
 _ATTRIBUTE_PLURALS = {"color": "colors", "shape": "shapes", "material": "materials", "name": "kinds"}
 
 
@@ -135,8 +147,9 @@ class PartitionGoal(GoalKind):
         free_boxes = [c for c in boxes if c not in fixed.values()]
         if free_values:
             cost = np.array([[sum(0.0 if facts.location(k) == Location("in", c) else
-                                  xy_distance(facts.get(k), facts.get(c)) for k in groups[v])
-                              for c in free_boxes] for v in free_values])
+                                  MOVE_COST + xy_distance(facts.get(k), facts.get(c)) for k in groups[v])
+                              + OVERFULL_COST * overfull(facts, c, groups[v]) for c in free_boxes]
+                             for v in free_values])
             rows, cols = linear_sum_assignment(cost)
             fixed.update({free_values[r]: free_boxes[c] for r, c in zip(rows, cols)})
         placements = {k: Location("in", fixed[v]) for v in values for k in groups[v]}

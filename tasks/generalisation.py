@@ -1,0 +1,226 @@
+"""Generalisation test: teach each task once, replay it on 50 seeded random new setups per type.
+
+    python -m tasks.generalisation [--level plan|sim] [--n 50] [--types sort_color,...] [--out docs/TASKS.md]
+
+Tasks are learned by teaching (never hard-coded): sort on the paper's Fig. 12a setup, put away
+with one box, stack on three blocks; "sort by shape" replays the learned sort with the grouping
+attribute replaced. ``--level plan`` runs on the symbolic tabletop (known labels, geometric
+moves); ``--level sim`` runs pybullet with the real skills and perception (``tasks.simrun``).
+Success is judged on the world's truth after the replay; the report lists every failure's
+cause and the mean number of moves against a lower bound.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Protocol
+
+from perception.records import Percept
+from robot.config import REPO_ROOT, TasksConfig, load_config
+from tasks.definition import ObjectFilter, TaskDefinition
+from tasks.episode import TeachingEpisode
+from tasks.facts import WorldFacts, facts_from_percept
+from tasks.goals import describe
+from tasks.planner import Move, plan
+from tasks.replay import ReplayResult, StepOutcome, execute
+from tasks.setups import TASK_TYPES, Setup, minimum_moves, random_setup, to_items
+from tasks.symbolic import SymbolicWorld
+
+
+class TaskWorld(Protocol):
+    """What the test drives: perceive, carry out a move, and judge the goal on the truth."""
+
+    def percept(self) -> Percept: ...
+
+    def apply(self, move: Move, facts: WorldFacts) -> StepOutcome: ...
+
+    def truth_check(self, task_type: str) -> tuple[bool, str]: ...
+
+
+TEACHING: dict[str, tuple[dict, str, list[tuple[str, str, str]], str | None]] = {
+    # task word, scene, steps (moved id, relation, destination id), criterion said while teaching
+    "sort": ({"surface": "ground", "objects": [
+        {"id": "r1", "name": "block", "color": "red", "shape": "cuboid", "at": [-0.22, 0.58]},
+        {"id": "g1", "name": "block", "color": "green", "shape": "cuboid", "at": [-0.08, 0.60]},
+        {"id": "r2", "name": "block", "color": "red", "shape": "cuboid", "at": [0.06, 0.58]},
+        {"id": "g2", "name": "block", "color": "green", "shape": "cuboid", "at": [0.20, 0.60]},
+        {"id": "bb", "name": "box", "color": "brown", "size": [0.20, 0.16, 0.07], "at": [-0.15, 0.82]},
+        {"id": "wb", "name": "box", "color": "white", "size": [0.20, 0.16, 0.07], "at": [0.15, 0.82]}]},
+        "sort", [("r2", "in", "bb"), ("r1", "in", "bb"), ("g1", "in", "wb"), ("g2", "in", "wb")], None),
+    "put away": ({"surface": "ground", "objects": [
+        {"id": "a", "name": "block", "color": "blue", "shape": "cuboid", "at": [-0.15, 0.58]},
+        {"id": "b", "name": "block", "color": "yellow", "shape": "triangular", "at": [0.05, 0.60]},
+        {"id": "bx", "name": "box", "color": "brown", "size": [0.20, 0.16, 0.07], "at": [0.10, 0.82]}]},
+        "put away", [("a", "in", "bx"), ("b", "in", "bx")], None),
+    "stack": ({"surface": "ground", "objects": [
+        {"id": "s1", "name": "block", "color": "red", "shape": "cuboid", "at": [-0.15, 0.60]},
+        {"id": "s2", "name": "block", "color": "green", "shape": "cuboid", "at": [0.0, 0.62]},
+        {"id": "s3", "name": "block", "color": "blue", "shape": "cuboid", "at": [0.15, 0.60]}]},
+        "stack", [("s2", "on", "s1"), ("s3", "on", "s2")], None),
+}
+REPLAY = {"sort_color": ("sort", None), "sort_shape": ("sort", "shape"), "put_away": ("put away", None),
+          "stack": ("stack", None)}
+
+
+def _key(facts: WorldFacts, scene_id: str) -> str:
+    keys = [k for k, o in facts.objects.items() if o.scene_id == scene_id]
+    if not keys:
+        raise RuntimeError(f"teaching: object {scene_id} is not perceived")
+    return keys[0]
+
+
+def teach(world: TaskWorld, word: str, steps: list[tuple[str, str, str]], criterion: str | None,
+          settings: TasksConfig) -> TeachingEpisode:
+    """Carry out the teacher's instructions in ``world``, recording each like the dialog does."""
+    episode = TeachingEpisode(word, ObjectFilter("block"), criterion, settings)
+    for moved, relation, dest in steps:
+        before = facts_from_percept(world.percept(), settings)
+        move = Move(_key(before, moved), relation, _key(before, dest))
+        outcome = world.apply(move, before)
+        if not outcome.ok:
+            raise RuntimeError(f"teaching step {moved} {relation} {dest} failed: {outcome.sentence}")
+        episode.record("move", move.obj, relation, move.dest, before, facts_from_percept(world.percept(), settings))
+    return episode
+
+
+@dataclass
+class Outcome:
+    task_type: str
+    seed: int
+    ok: bool
+    moves: int
+    minimum: int
+    cause: str = ""
+    seconds: float = 0.0
+
+
+@dataclass
+class Report:
+    level: str
+    learned: dict[str, str] = field(default_factory=dict)      # word -> read-back
+    teach_notes: dict[str, str] = field(default_factory=dict)  # word -> what the robot said
+    outcomes: list[Outcome] = field(default_factory=list)
+
+
+def run_setup(world: TaskWorld, task: TaskDefinition, task_type: str, setup: Setup,
+              settings: TasksConfig) -> Outcome:
+    criterion = REPLAY[task_type][1]
+    t0 = time.perf_counter()
+    facts = facts_from_percept(world.percept(), settings)
+    first = plan(task, facts, criterion, settings=settings)
+    result: ReplayResult = execute(task, first, world.apply, world.percept, settings)
+    ok, why = world.truth_check(task_type)
+    cause = "" if ok else (why if result.ok else f"{result.sentence} | truth: {why}")
+    return Outcome(task_type, setup.seed, ok, len(result.moves), minimum_moves(task_type, setup.objects),
+                   cause, time.perf_counter() - t0)
+
+
+class SymbolicTaskWorld(SymbolicWorld):
+    """The symbolic tabletop with a truth check (its percept is exact)."""
+
+    def truth_check(self, task_type: str) -> tuple[bool, str]:
+        from tasks.verify import verify
+
+        word, criterion = REPLAY[task_type]
+        probe = {"sort": TaskDefinition("sort", "partition", ObjectFilter("block"), group_by="color"),
+                 "put away": TaskDefinition("put away", "collect", ObjectFilter("block")),
+                 "stack": TaskDefinition("stack", "stack", ObjectFilter("block"), "on")}[word]
+        check = verify(probe, self.percept(), criterion)
+        return check.ok, check.sentence
+
+
+def symbolic_world(scene: dict, seed: int) -> SymbolicTaskWorld:
+    return SymbolicTaskWorld(to_items(scene), seed=seed)
+
+
+def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld],
+        settings: TasksConfig, log: Callable[[str], None] = print) -> Report:
+    report = Report(level)
+    tasks: dict[str, TaskDefinition] = {}
+    for word, (scene, _, steps, criterion) in TEACHING.items():
+        if not any(REPLAY[t][0] == word for t in types):
+            continue
+        result = teach(make_world(scene, 0), word, steps, criterion, settings).close()
+        if result.task is None:
+            raise RuntimeError(f"teaching {word} learned nothing: {result.sentence}")
+        tasks[word] = result.task
+        report.learned[word] = describe(result.task)
+        report.teach_notes[word] = result.sentence
+        log(f"learned {word}: {report.learned[word]}")
+    for task_type in types:
+        for seed in range(n):
+            setup = random_setup(task_type, seed)
+            out = run_setup(make_world(setup.scene(), seed), tasks[REPLAY[task_type][0]], task_type, setup, settings)
+            report.outcomes.append(out)
+            if not out.ok:
+                log(f"  FAIL {task_type} seed {seed}: {out.cause}")
+        done = [o for o in report.outcomes if o.task_type == task_type]
+        log(f"{task_type}: {sum(o.ok for o in done)}/{len(done)} reached the goal")
+    return report
+
+
+def markdown(reports: list[Report]) -> str:
+    lines = ["# Task generalisation", "",
+             "Generated by `python -m tasks.generalisation` (seeded; re-run to refresh). Each task is taught",
+             "once by step-by-step instructions, stored as a goal definition, then replayed on new random",
+             "setups (`tasks/setups.py`: other colours, counts, shapes, containers, positions; sometimes a",
+             "block already in a container or stacked; distractor objects). Success is judged on the",
+             "world's truth after replay. Moves: executed pick-and-place moves; minimum: a lower bound",
+             "from the setup's truth (objects not already where an optimal assignment wants them).", ""]
+    for r in reports:
+        lines += [f"## Level: {r.level}", "", "Learned tasks read back:", ""]
+        lines += [f"- **{w}**: {text}" for w, text in r.learned.items()]
+        lines += ["", "| task type | setups | goal reached | rate | mean moves | mean minimum | mean s/setup |",
+                  "|---|---|---|---|---|---|---|"]
+        for t in TASK_TYPES:
+            rows = [o for o in r.outcomes if o.task_type == t]
+            if not rows:
+                continue
+            ok = sum(o.ok for o in rows)
+            lines.append(f"| {t} | {len(rows)} | {ok} | {100.0 * ok / len(rows):.1f} % | "
+                         f"{sum(o.moves for o in rows) / len(rows):.2f} | {sum(o.minimum for o in rows) / len(rows):.2f} | "
+                         f"{sum(o.seconds for o in rows) / len(rows):.2f} |")
+        fails = [o for o in r.outcomes if not o.ok]
+        lines += ["", f"Failures ({len(fails)}):" if fails else "Failures: none.", ""]
+        lines += [f"- {o.task_type} seed {o.seed}: {o.cause}" for o in fails]
+        extra = [o for o in r.outcomes if o.ok and o.moves > o.minimum]
+        if extra:
+            lines += ["", f"Successful setups with more moves than the lower bound: {len(extra)} "
+                          f"({', '.join(f'{o.task_type}/{o.seed}: {o.moves} vs {o.minimum}' for o in extra[:12])})."]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m tasks.generalisation", description=__doc__.splitlines()[0])
+    ap.add_argument("--level", choices=("plan", "sim", "both"), default="both")
+    ap.add_argument("--n", type=int, default=50, help="setups per task type")
+    ap.add_argument("--types", default=",".join(TASK_TYPES))
+    ap.add_argument("--perception", choices=("full", "oracle"), default="full", help="sim level only")
+    ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"))
+    args = ap.parse_args(argv)
+    config = load_config()
+    types = tuple(t for t in args.types.split(",") if t)
+    reports = []
+    if args.level in ("plan", "both"):
+        reports.append(run("plan (symbolic tabletop)", args.n, types, symbolic_world, config.tasks))
+    if args.level in ("sim", "both"):
+        from tasks.simrun import sim_world_factory
+
+        factory = sim_world_factory(config, args.perception)
+        try:
+            reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", args.n, types,
+                               factory, config.tasks))
+        finally:
+            factory.close()
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(markdown(reports))
+    print(f"wrote {out}")
+    return 0 if all(o.ok for r in reports for o in r.outcomes) else 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

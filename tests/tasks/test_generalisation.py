@@ -1,0 +1,38 @@
+"""Generalisation harness at plan level: seeded setups, teaching by steps, replay judged on truth."""
+from __future__ import annotations
+
+from robot.config import TasksConfig
+from tasks.generalisation import markdown, run, symbolic_world
+from tasks.setups import TASK_TYPES, minimum_moves, random_setup, to_items
+
+
+def test_setups_are_seeded_and_varied():
+    a, b = random_setup("sort_color", 3), random_setup("sort_color", 3)
+    assert a == b and a != random_setup("sort_color", 4)
+    for t in TASK_TYPES:
+        for seed in range(5):
+            s = random_setup(t, seed)
+            assert len(to_items(s)) == len(s.objects)
+            assert 0 <= minimum_moves(t, s.objects) <= len(s.objects)
+
+
+def test_minimum_moves_on_known_setups():
+    objs = [{"id": "c1", "name": "box"}, {"id": "c2", "name": "box"},
+            {"id": "a", "name": "block", "color": "red", "shape": "cuboid", "on": "c1"},
+            {"id": "b", "name": "block", "color": "red", "shape": "cuboid", "at": [0, 0.6]},
+            {"id": "c", "name": "block", "color": "blue", "shape": "triangular", "on": "c2"}]
+    assert minimum_moves("sort_color", objs) == 1 and minimum_moves("sort_shape", objs) == 1
+    assert minimum_moves("put_away", objs) == 2
+    tower = [{"id": "a", "name": "block", "at": [0, 0.6]}, {"id": "b", "name": "block", "on": "a"},
+             {"id": "c", "name": "block", "at": [0.1, 0.6]}]
+    assert minimum_moves("stack", tower) == 1
+
+
+def test_every_task_type_generalises_on_a_few_setups():
+    report = run("plan", 3, TASK_TYPES, symbolic_world, TasksConfig(), log=lambda s: None)
+    assert len(report.outcomes) == 12
+    assert all(o.ok for o in report.outcomes), [o.cause for o in report.outcomes if not o.ok]
+    assert all(o.moves >= o.minimum for o in report.outcomes)
+    assert report.learned["sort"] == "Put the blocks into containers so that each container holds one color."
+    text = markdown([report])
+    assert "| sort_shape | 3 | 3 | 100.0 % |" in text
