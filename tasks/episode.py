@@ -35,9 +35,11 @@ class TaughtStep:
     after: WorldFacts
 
     def evidence(self) -> StepEvidence:
+        """The step for inference; "on" an open container counts as "in" it ("put it on the box")."""
         get = self.before.objects.get
-        return StepEvidence(self.verb, self.relation, get(self.moved) if self.moved else None,
-                            get(self.destination) if self.destination else None)
+        dest = get(self.destination) if self.destination else None
+        relation = "in" if self.relation == "on" and dest is not None and dest.container else self.relation
+        return StepEvidence(self.verb, relation, get(self.moved) if self.moved else None, dest)
 
 
 def _key(obj: str | PerceivedObject | None) -> str | None:

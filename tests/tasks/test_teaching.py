@@ -96,3 +96,18 @@ def test_every_goal_kind_is_registered_and_describes_itself():
         from tasks.definition import TaskDefinition
         text = kind.describe(TaskDefinition("t", name, ObjectFilter("cup"), group_by="color"))
         assert "the cups" in text and text.endswith(".")
+
+
+def test_on_a_container_counts_as_in_it():
+    from task_helpers import key_of
+    from tasks.facts import facts_from_percept
+    from tasks.planner import Move
+
+    w = fig12a()
+    ep = TeachingEpisode("sort", ObjectFilter("block"))
+    for moved, _, dest in FIG12_STEPS:
+        before = facts_from_percept(w.percept())
+        m = Move(key_of(before, moved), "in", key_of(before, dest))
+        assert w.apply(m, before).ok
+        ep.record("put", m.obj, "on", m.dest, before, facts_from_percept(w.percept()))
+    assert ep.close().task.group_by == "color"
