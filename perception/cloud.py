@@ -47,19 +47,45 @@ def valid_depth(depth: np.ndarray, max_range: float) -> np.ndarray:
     return (depth > 0) & (depth < max_range) & np.isfinite(depth)
 
 
-def block_points(points: np.ndarray, valid: np.ndarray, stride: int) -> tuple[np.ndarray, np.ndarray]:
-    """Average ``stride``x``stride`` blocks of valid points (denoises and downsamples).
-
-    Returns the (h/stride, w/stride, 3) mean points and a mask of blocks that were fully valid.
-    """
-    h, w, _ = points.shape
+def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tuple[np.ndarray, np.ndarray]:
+    """Average the depth over ``stride``x``stride`` blocks (denoises and downsamples) and
+    back-project each block centre. Returns (h/stride, w/stride, 3) points and a mask of blocks
+    that were fully valid."""
+    h, w = depth.shape
     hh, ww = h // stride, w // stride
-    p = points[: hh * stride, : ww * stride].reshape(hh, stride, ww, stride, 3)
-    v = valid[: hh * stride, : ww * stride].reshape(hh, stride, ww, stride)
-    count = v.sum(axis=(1, 3))
-    summed = (p * v[..., None]).sum(axis=(1, 3))
-    mean = summed / np.maximum(count, 1)[..., None]
-    return mean.astype(np.float32), count == stride * stride
+    d = np.where(valid, depth, 0).astype(np.float32)[: hh * stride, : ww * stride]
+    v = valid[: hh * stride, : ww * stride]
+    count = v.reshape(hh, stride, ww, stride).sum(axis=(1, 3))
+    mean = d.reshape(hh, stride, ww, stride).sum(axis=(1, 3)) / np.maximum(count, 1)
+    off = (stride - 1) / 2.0
+    us = (np.arange(ww, dtype=np.float32) * stride + off - np.float32(intr.cx)) / np.float32(intr.fx)
+    vs = (np.arange(hh, dtype=np.float32) * stride + off - np.float32(intr.cy)) / np.float32(intr.fy)
+    pts = np.empty((hh, ww, 3), np.float32)
+    pts[..., 0] = mean * us[None, :]
+    pts[..., 1] = mean * vs[:, None]
+    pts[..., 2] = mean
+    return pts, count == stride * stride
+
+
+def open3x3(mask: np.ndarray) -> np.ndarray:
+    """Binary opening with a 3x3 square (drops specks and 1-2 px threads), by shifted ANDs/ORs."""
+    def erode(m: np.ndarray) -> np.ndarray:
+        r = np.zeros_like(m)
+        r[:, 1:-1] = m[:, :-2] & m[:, 1:-1] & m[:, 2:]
+        out = np.zeros_like(m)
+        out[1:-1] = r[:-2] & r[1:-1] & r[2:]
+        return out
+
+    def dilate(m: np.ndarray) -> np.ndarray:
+        r = m.copy()
+        r[:, 1:] |= m[:, :-1]
+        r[:, :-1] |= m[:, 1:]
+        out = r.copy()
+        out[1:] |= r[:-1]
+        out[:-1] |= r[1:]
+        return out
+
+    return dilate(erode(mask))
 
 
 def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,

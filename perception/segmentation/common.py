@@ -93,11 +93,10 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
 
     lo = np.array([p.min(0) for p in parts]) if n else np.zeros((0, 3))
     hi = np.array([p.max(0) for p in parts]) if n else np.zeros((0, 3))
+    near = np.all((lo[:, None, :] - tolerance <= hi[None, :, :]) & (lo[None, :, :] - tolerance <= hi[:, None, :]), -1)
     trees: dict[int, cKDTree] = {}
-    for i in range(n):
-        for j in range(i + 1, n):
-            if np.any(lo[i] - tolerance > hi[j]) or np.any(lo[j] - tolerance > hi[i]):
-                continue
+    for i, j in zip(*np.nonzero(np.triu(near, 1))):
+        if True:
             if find(i) == find(j):
                 continue
             a, b = (i, j) if len(parts[i]) >= len(parts[j]) else (j, i)
@@ -112,7 +111,7 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
     return list(groups.values())
 
 
-def _kmeans2(x: np.ndarray, iters: int = 10) -> tuple[np.ndarray, np.ndarray]:
+def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
     """Deterministic 2-means (farthest-point init): labels and centres."""
     c0 = x[np.argmax(np.linalg.norm(x - x.mean(0), axis=1))]
     c1 = x[np.argmax(np.linalg.norm(x - c0, axis=1))]
@@ -127,9 +126,15 @@ def _kmeans2(x: np.ndarray, iters: int = 10) -> tuple[np.ndarray, np.ndarray]:
     return lab, centres
 
 
-def colour_code(rgb: np.ndarray, l_weight: float = 0.3) -> np.ndarray:
-    """Shading-tolerant colour coordinates: CIELAB a*, b* plus a down-weighted L*."""
+def colour_code(rgb: np.ndarray, chroma_cap: float = 30.0, l_weight: float = 0.3) -> np.ndarray:
+    """Shading-tolerant colour coordinates: CIELAB hue at a chroma capped at ``chroma_cap``
+    (lit and shaded faces of one object differ in chroma and lightness, rarely in hue) plus a
+    down-weighted L* (which still tells white from black)."""
     lab = rgb_to_lab(rgb)
+    chroma = np.hypot(lab[..., 1], lab[..., 2])
+    scale = np.minimum(chroma, chroma_cap) / np.maximum(chroma, 1e-6)
+    lab[..., 1] *= scale
+    lab[..., 2] *= scale
     lab[..., 0] *= l_weight
     return lab
 
@@ -146,7 +151,7 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     pix = seg.pixels
     if depth <= 0 or len(pix) < 80:
         return [seg]
-    step = max(1, len(pix) // 1500)
+    step = max(1, len(pix) // 600)
     code = colour_code(rgb_flat[pix[::step]])
     lab, centres = _kmeans2(code)
     if np.linalg.norm(centres[0] - centres[1]) < delta:
@@ -159,10 +164,11 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     h = q[:, 2]
     ha, hb = h[full == 0], h[full == 1]
     upper, lower = (ha, hb) if np.median(ha) > np.median(hb) else (hb, ha)
-    stacked = np.percentile(upper, 10) > np.percentile(lower, 90) - 0.005
-    xy = q[:, :2]
-    cells = [set(map(tuple, np.floor(xy[full == k] / 0.01).astype(int))) for k in range(2)]
-    inter = len(cells[0] & cells[1])
+    stacked = np.percentile(upper, 10) > np.percentile(lower, 90)
+    ij = np.floor(q[:, :2] / 0.01).astype(np.int64)
+    key = ij[:, 0] * 100_003 + ij[:, 1]
+    cells = [np.unique(key[full == k]) for k in range(2)]
+    inter = len(np.intersect1d(cells[0], cells[1], assume_unique=True))
     apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
     if not (stacked or apart):
         return [seg]

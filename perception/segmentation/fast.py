@@ -11,11 +11,10 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy import ndimage
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from perception.cloud import backproject, block_points, gravity_aligned_transform, grid_normals, valid_depth
+from perception.cloud import backproject, block_points, open3x3, gravity_aligned_transform, grid_normals, valid_depth
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             merge_close, split_by_colour)
 from robot.config import SegmentationConfig
@@ -34,7 +33,7 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
     h, w = depth.shape
     pts = backproject(depth, intr)
     valid = valid_depth(depth, cfg.max_range)
-    grid, gok = block_points(pts, valid, NORMAL_STRIDE)
+    grid, gok = block_points(depth, valid, intr, NORMAL_STRIDE)
     offset = max(1, int(round(cfg.normal_radius * intr.fx / max(float(np.median(grid[gok, 2])), 0.3)
                               / NORMAL_STRIDE)))
     nrm, nok = grid_normals(grid, gok, offset=offset)
@@ -47,7 +46,7 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
     t1 = time.perf_counter()
     height = pts @ plane[:3].astype(np.float32) + np.float32(plane[3])
     keep = valid & (height > cfg.plane_distance) & (height < cfg.max_object_height)
-    keep = ndimage.binary_opening(keep, structure=np.ones((3, 3), bool))
+    keep = open3x3(keep)
     flat_idx = np.flatnonzero(keep)
     pts_flat = pts.reshape(-1, 3)
     segments: list[Segment] = []

@@ -1,0 +1,125 @@
+"""`robot-assistant perceive`: segment one RGB-D frame and label its objects.
+
+``--scene F`` builds the scene in a headless world and captures it with the simulated Kinect;
+``--color C.png --depth D.png`` reads a real frame (depth in units of 1/--depth-scale m,
+intrinsics from --fx --fy --cx --cy): no simulator mask, so ids are null, and no calibrated
+camera pose, so results are in a frame aligned to the estimated gravity (x right, y ahead, z up,
+origin under the camera). ``--json`` prints the contract JSON; ``--out DIR`` writes rgb.png,
+depth.png (colourised), overlay.png (paper Fig. 2 style) and objects.ply.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from perception.records import Percept
+from robot.config import Config
+from robot.errors import PerceptionError, SceneError
+
+
+def read_rgbd(color: str, depth: str, depth_scale: float, fx: float, fy: float, cx: float, cy: float):
+    """A real RGB-D frame from two image files; bad files raise PerceptionError naming them."""
+    from PIL import Image, UnidentifiedImageError
+
+    from perception.cloud import RGBDFrame
+    from robot.kinect import Intrinsics
+
+    if depth_scale <= 0:
+        raise PerceptionError(f"--depth-scale must be positive (depth units per metre), got {depth_scale}")
+    images = {}
+    for flag, path in (("--color", color), ("--depth", depth)):
+        try:
+            images[flag] = Image.open(path)
+            images[flag].load()
+        except FileNotFoundError:
+            raise PerceptionError(f"{flag} {path}: file not found") from None
+        except (UnidentifiedImageError, OSError) as e:
+            raise PerceptionError(f"{flag} {path}: not a readable image ({e})") from None
+    rgb = np.asarray(images["--color"].convert("RGB"), np.uint8)
+    d = np.asarray(images["--depth"])
+    if d.ndim != 2:
+        raise PerceptionError(f"--depth {depth}: expected a single-channel depth image (e.g. 16-bit PNG in mm), "
+                              f"got shape {d.shape}")
+    if d.shape != rgb.shape[:2]:
+        raise PerceptionError(f"--color {color} is {rgb.shape[1]}x{rgb.shape[0]} but --depth {depth} is "
+                              f"{d.shape[1]}x{d.shape[0]}; give registered images of the same size")
+    metres = d.astype(np.float32) / np.float32(depth_scale)
+    intr = Intrinsics(int(d.shape[1]), int(d.shape[0]), fx, fy, cx, cy)
+    return RGBDFrame(rgb=rgb, depth=metres, intrinsics=intr)
+
+
+def scene_frame(scene: str, config: Config):
+    """Build the scene headless and capture it with the robot's Kinect."""
+    from robot.kinect import Kinect
+    from robot.scene import build_scene, load_scene
+    from robot.world import World
+
+    path = Path(scene)
+    if not path.exists():
+        raise SceneError(f"scene file {scene} not found; give the path of a scene YAML file")
+    spec = load_scene(path)
+    with World(config, gui=False) as world:
+        build_scene(world, spec)
+        return Kinect(world, config.camera).capture(world.rng)
+
+
+def percept_json(percept: Percept) -> dict:
+    """The `perceive --json` contract (DESIGN.md)."""
+    objs = []
+    for o in percept.objects:
+        objs.append({"segment": o.segment, "id": o.id,
+                     "centroid": [round(float(v), 4) for v in o.centroid],
+                     "height": round(float(o.height), 4), "width": round(float(o.width), 4),
+                     "volume": float(f"{o.volume:.4g}"),
+                     "labels": {k: {lab: round(p, 4) for lab, p in d.items()} for k, d in o.labels.items()}})
+    return {"objects": objs, "timing_ms": {k: round(float(v), 2) for k, v in percept.timing_ms.items()}}
+
+
+def write_outputs(frame, percept: Percept, out: str) -> Path:
+    from perception.overlay import overlay_image, write_ply
+    from robot.images import save_depth_colormap, save_rgb
+
+    d = Path(out)
+    d.mkdir(parents=True, exist_ok=True)
+    save_rgb(frame, d / "rgb.png")
+    save_depth_colormap(frame, d / "depth.png")
+    overlay_image(frame.rgb, percept).save(d / "overlay.png")
+    write_ply(percept, d / "objects.ply")
+    return d
+
+
+def run(args, config: Config) -> int:
+    from perception.pipeline import Perceiver
+
+    if bool(args.scene) == bool(args.color or args.depth):
+        raise PerceptionError("give either --scene FILE or both --color C.png and --depth D.png")
+    t0 = time.perf_counter()
+    if args.scene:
+        frame = scene_frame(args.scene, config)
+        capture_ms = float(getattr(frame, "render_ms", 0.0))
+    else:
+        if not (args.color and args.depth):
+            raise PerceptionError("a real frame needs both --color C.png and --depth D.png")
+        frame = read_rgbd(args.color, args.depth, args.depth_scale, args.fx, args.fy, args.cx, args.cy)
+        capture_ms = (time.perf_counter() - t0) * 1e3
+    percept = Perceiver(config).perceive(frame)
+    percept.timing_ms["capture"] = capture_ms
+    if args.out:
+        write_outputs(frame, percept, args.out)
+    if args.json:
+        print(json.dumps(percept_json(percept)))
+    else:
+        from perception.overlay import internal_name, top_label
+
+        for o in percept.objects:
+            x, y, z = o.centroid
+            print(f"{internal_name(o.segment):7s} id={o.id}  {top_label(o.labels):30s} at ({x:+.3f}, {y:.3f}, {z:.3f}) "
+                  f"h={o.height * 100:.1f} cm w={o.width * 100:.1f} cm V={o.volume * 1e6:.0f} cm3")
+        t = percept.timing_ms
+        print(f"{len(percept.objects)} objects; capture {t['capture']:.0f} ms, segmentation "
+              f"{t['segmentation']:.0f} ms, attributes {t['attributes']:.0f} ms", file=sys.stderr)
+    return 0

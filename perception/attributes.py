@@ -1,0 +1,199 @@
+"""Attribute classifiers (paper §4.3): one L2-regularised logistic regression per kind.
+
+``AttributeModels`` holds a standardise → multinomial logistic regression pipeline for each
+of name, color, shape and material (scikit-learn's lbfgs on the same L2 objective LIBLINEAR
+solves), trained on rendered catalogue objects (perception/training.py). Probabilities are
+floored at ``PROBABILITY_FLOOR`` and renormalised so that Eq. 3's products never hit zero.
+
+Models are cached under ``perception.attributes.cache_dir``, keyed by a hash of the config
+sections that shape the data, the catalogue/renderer sources and the perception code, so any
+change retrains; ``load_or_train`` trains on first use when the cache has no matching model.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import os
+import pickle
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from sklearn.linear_model import LogisticRegression
+from sklearn.metrics import confusion_matrix, log_loss
+from sklearn.pipeline import Pipeline, make_pipeline
+from sklearn.preprocessing import StandardScaler
+
+from perception.records import ATTRIBUTE_KINDS
+from robot.config import REPO_ROOT, Config
+from robot.errors import ModelError
+
+PROBABILITY_FLOOR = 1e-3
+TEST_FRACTION = 0.25           # held-out frames per training frame
+MODEL_VERSION = 1
+CODE_FILES = ("perception/cloud.py", "perception/objects.py", "perception/features.py",
+              "perception/training.py", "perception/attributes.py", "perception/segmentation/common.py",
+              "perception/segmentation/fast.py", "robot/catalogue.py", "robot/materials.py",
+              "robot/textures.py", "robot/geometry.py", "robot/meshes.py", "robot/kinect.py", "robot/world.py")
+
+
+@dataclass
+class KindReport:
+    """Held-out quality of one kind's classifier."""
+
+    accuracy: float
+    log_loss: float
+    ece: float                                     # expected calibration error, 10 bins
+    n_test: int
+    confusions: list[tuple[str, str, int]]        # (true, predicted, count), largest first
+
+
+@dataclass
+class AttributeModels:
+    """The four trained classifiers plus their held-out report."""
+
+    models: dict[str, Pipeline]
+    key: str
+    quick: bool
+    report: dict[str, KindReport] = field(default_factory=dict)
+    stats: dict[str, float] = field(default_factory=dict)
+
+    def classes(self, kind: str) -> list[str]:
+        return list(self.models[kind].classes_)
+
+    def predict_proba(self, X: np.ndarray) -> dict[str, np.ndarray]:
+        """kind -> (N, labels) floored, renormalised probabilities."""
+        X = np.atleast_2d(X)
+        out = {}
+        for kind, m in self.models.items():
+            p = np.maximum(m.predict_proba(X), PROBABILITY_FLOOR)
+            out[kind] = p / p.sum(1, keepdims=True)
+        return out
+
+    def label_dicts(self, X: np.ndarray) -> list[dict[str, dict[str, float]]]:
+        """Per row: {kind: {label: p}} with every label of the kind (sorted by p)."""
+        probs = self.predict_proba(X)
+        rows = []
+        for i in range(len(X)):
+            row = {}
+            for kind in ATTRIBUTE_KINDS:
+                pairs = sorted(zip(self.classes(kind), probs[kind][i]), key=lambda t: -t[1])
+                row[kind] = {lab: float(p) for lab, p in pairs}
+            rows.append(row)
+        return rows
+
+    # -- persistence -----------------------------------------------------------------------
+    @staticmethod
+    def cache_key(config: Config, quick: bool) -> str:
+        """Hash of what determines the models: config sections, catalogue and code sources."""
+        h = hashlib.sha256()
+        parts = {"version": MODEL_VERSION, "quick": quick, "seed": config.seed,
+                 "camera": dataclasses.asdict(config.camera),
+                 "segmentation": dataclasses.asdict(config.perception.segmentation),
+                 "attributes": {k: v for k, v in dataclasses.asdict(config.perception.attributes).items()
+                                if k != "cache_dir"}}
+        h.update(json.dumps(parts, sort_keys=True).encode())
+        for rel in CODE_FILES:
+            f = REPO_ROOT / rel
+            h.update(rel.encode())
+            h.update(f.read_bytes() if f.exists() else b"-")
+        return h.hexdigest()[:16]
+
+    @staticmethod
+    def cache_path(config: Config, quick: bool) -> Path:
+        tag = "quick" if quick else "full"
+        return config.resolve(config.perception.attributes.cache_dir) / \
+            f"attributes-{tag}-{AttributeModels.cache_key(config, quick)}.pkl"
+
+    def save(self, path: Path) -> None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        with open(tmp, "wb") as f:
+            pickle.dump(self, f)
+        os.replace(tmp, path)
+
+    @classmethod
+    def load(cls, path: Path) -> "AttributeModels":
+        try:
+            with open(path, "rb") as f:
+                obj = pickle.load(f)
+        except (OSError, pickle.UnpicklingError, EOFError, AttributeError) as e:
+            raise ModelError(f"{path}: cannot read the attribute models ({e}); "
+                             "delete it and run `robot-assistant train`") from None
+        if not isinstance(obj, cls):
+            raise ModelError(f"{path}: not an attribute-model file; delete it and run `robot-assistant train`")
+        return obj
+
+    @classmethod
+    def load_or_train(cls, config: Config, quick: bool = False, progress: bool = True) -> "AttributeModels":
+        """The cached models matching this config and code, training them first if missing."""
+        path = cls.cache_path(config, quick)
+        if path.exists():
+            return cls.load(path)
+        models = train(config, quick=quick, progress=progress)
+        models.save(path)
+        return models
+
+
+def fit_kind(X: np.ndarray, y: np.ndarray, c: float) -> Pipeline:
+    """Standardise → multinomial L2 logistic regression."""
+    model = make_pipeline(StandardScaler(), LogisticRegression(C=c, max_iter=3000, tol=1e-5))
+    model.fit(X, y)
+    return model
+
+
+def expected_calibration_error(p_max: np.ndarray, correct: np.ndarray, bins: int = 10) -> float:
+    edges = np.linspace(0, 1, bins + 1)
+    k = np.clip(np.digitize(p_max, edges) - 1, 0, bins - 1)
+    ece = 0.0
+    for b in range(bins):
+        m = k == b
+        if m.any():
+            ece += m.mean() * abs(correct[m].mean() - p_max[m].mean())
+    return float(ece)
+
+
+def evaluate(models: AttributeModels, X: np.ndarray, labels: dict[str, np.ndarray]) -> dict[str, KindReport]:
+    """Accuracy, log-loss, calibration error and the largest confusions per kind."""
+    probs = models.predict_proba(X)
+    out = {}
+    for kind in ATTRIBUTE_KINDS:
+        classes = np.array(models.classes(kind))
+        y = labels[kind]
+        p = probs[kind]
+        pred = classes[np.argmax(p, 1)]
+        known = np.isin(y, classes)
+        ll = log_loss(y[known], p[known], labels=classes) if known.any() else float("nan")
+        cm = confusion_matrix(y, pred, labels=classes)
+        conf = [(str(classes[i]), str(classes[j]), int(cm[i, j])) for i in range(len(classes))
+                for j in range(len(classes)) if i != j and cm[i, j] > 0]
+        conf.sort(key=lambda t: -t[2])
+        out[kind] = KindReport(accuracy=float((pred == y).mean()), log_loss=float(ll),
+                               ece=expected_calibration_error(p.max(1), pred == y), n_test=int(len(y)),
+                               confusions=conf[:8])
+    return out
+
+
+def train(config: Config, quick: bool = False, progress: bool = True, workers: int | None = None) -> AttributeModels:
+    """Render, segment and featurise the training and held-out sets, fit and evaluate."""
+    from perception.training import ProgressBar, generate
+
+    cfg = config.perception.attributes
+    n_train = cfg.quick_views if quick else cfg.train_views
+    n_test = max(4, int(round(n_train * TEST_FRACTION)))
+    t0 = time.perf_counter()
+    tr = generate(config, n_train, "train", workers=workers, progress=ProgressBar("train views", progress))
+    te = generate(config, n_test, "test", workers=workers, progress=ProgressBar("held-out views", progress))
+    t_render = time.perf_counter() - t0
+    if len(tr.X) == 0:
+        raise ModelError("no training objects were segmented; check the camera and segmentation config")
+    models = {kind: fit_kind(tr.X, tr.labels[kind], cfg.regularization_c) for kind in ATTRIBUTE_KINDS}
+    am = AttributeModels(models=models, key=AttributeModels.cache_key(config, quick), quick=quick)
+    am.report = evaluate(am, te.X, te.labels) if len(te.X) else {}
+    am.stats = {"train_objects": float(len(tr.X)), "test_objects": float(len(te.X)),
+                "train_frames": float(n_train), "test_frames": float(n_test),
+                "missed_objects": float(tr.missed + te.missed), "render_s": t_render,
+                "total_s": time.perf_counter() - t0}
+    return am

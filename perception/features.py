@@ -1,0 +1,158 @@
+"""Attribute features of one segmented object, from its RGB-D crop and support-frame points.
+
+Our replacement of the paper's 28,000-D hierarchical-matching-pursuit codes (§4.3): a compact
+hand-designed vector (~150 values, ~1 ms per object) in four groups:
+
+* colour: CIELAB statistics, a hue x chroma histogram, a lightness histogram, HSV moments and
+  the colour of the well-lit top (perceptual spaces, so shading moves L* more than hue);
+* texture and specularity: gradient energy, fine-scale residual, local variance, highlight
+  fraction and strength, holes in the silhouette (glass loses depth readings);
+* 3-D shape: sizes and their ratios, footprint fill, column fill, PCA eigenvalue ratios,
+  height histogram, folded height profiles along the footprint axes, radial profile (open
+  tops of containers, domes of fruit), normal-tilt histogram (flat tops vs curved sides);
+* the object's pixel area and point count per footprint area (density).
+
+Every value is finite; the classifiers standardise them.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from perception.cloud import rgb_to_hsv, rgb_to_lab
+from perception.objects import SegmentView, columns, min_area_rectangle
+
+HUE_BINS = 12
+CHROMA_EDGES = (8.0, 25.0)
+L_BINS = 8
+Z_BINS = 8
+PROFILE_BINS = 4
+RADIAL_BINS = 4
+TILT_BINS = 6
+
+
+def _hist(values: np.ndarray, bins: int, lo: float, hi: float, weights=None) -> np.ndarray:
+    h, _ = np.histogram(values, bins=bins, range=(lo, hi), weights=weights)
+    s = h.sum()
+    return h / s if s > 0 else h.astype(float)
+
+
+def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.ndarray:
+    lab = rgb_to_lab(rgb)
+    L, a, b = lab[:, 0], lab[:, 1], lab[:, 2]
+    chroma = np.hypot(a, b)
+    hue = np.arctan2(b, a)
+    hbin = np.floor((hue + np.pi) / (2 * np.pi) * HUE_BINS).astype(int) % HUE_BINS
+    cbin = np.searchsorted(CHROMA_EDGES, chroma)
+    joint = np.bincount(hbin * 3 + cbin, minlength=HUE_BINS * 3).astype(float)
+    joint /= max(joint.sum(), 1.0)
+    hsv = rgb_to_hsv(rgb)
+    top = heights >= 0.7 * height
+    top_lab = np.median(lab[top], 0) if top.sum() >= 5 else np.median(lab, 0)
+    return np.concatenate([
+        lab.mean(0), lab.std(0), np.percentile(L, [10, 50, 90]), np.median(lab[:, 1:], 0),
+        [chroma.mean(), np.median(chroma), np.percentile(chroma, 90), chroma.std()],
+        joint, _hist(L, L_BINS, 0, 100),
+        hsv[:, 1:].mean(0), hsv[:, 1:].std(0), top_lab, [np.hypot(top_lab[1], top_lab[2])],
+    ])
+
+
+def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    L = rgb_to_lab(crop)[..., 0]
+    inner = ndimage.binary_erosion(mask, np.ones((3, 3), bool))
+    if inner.sum() < 10:
+        inner = mask
+    gx = np.zeros_like(L)
+    gy = np.zeros_like(L)
+    gx[:, 1:-1] = L[:, 2:] - L[:, :-2]
+    gy[1:-1] = L[2:] - L[:-2]
+    grad = np.hypot(gx, gy)[inner]
+    blur = ndimage.uniform_filter(L, 3)
+    resid = np.abs(L - blur)[inner]
+    var = (ndimage.uniform_filter(L * L, 5) - ndimage.uniform_filter(L, 5) ** 2)[inner]
+    lin = L[inner]
+    med = np.median(lin)
+    highlight = lin > med + 20
+    filled = ndimage.binary_fill_holes(mask)
+    holes = (filled & ~mask).sum() / max(mask.sum(), 1)
+    return np.array([
+        grad.mean(), grad.std(), np.percentile(grad, 90), resid.mean(), np.sqrt(max(var.mean(), 0.0)),
+        highlight.mean(), (lin > 92).mean(), np.percentile(lin, 99) - med, med - np.percentile(lin, 5),
+        holes, np.log1p(mask.sum()),
+    ])
+
+
+def _folded_profile(coord: np.ndarray, half: float, hmax: np.ndarray, height: float) -> np.ndarray:
+    r = np.clip(np.abs(coord) / max(half, 1e-6), 0, 0.999)
+    k = (r * PROFILE_BINS).astype(int)
+    s = np.bincount(k, weights=hmax, minlength=PROFILE_BINS)
+    c = np.bincount(k, minlength=PROFILE_BINS)
+    return np.where(c > 0, s / np.maximum(c, 1), 0.0) / max(height, 1e-6)
+
+
+def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
+    """Histogram of |normal . up| from the organised crop of support-frame points."""
+    x0, y0, x1, y1 = view.bbox
+    w = x1 - x0
+    img_w = shape[1]
+    r = view.pixels // img_w - y0
+    c = view.pixels % img_w - x0
+    grid = np.full((y1 - y0, w, 3), np.nan)
+    grid[r, c] = view.local
+    o = 2
+    if grid.shape[0] <= 2 * o or grid.shape[1] <= 2 * o:
+        return np.zeros(TILT_BINS)
+    dx = grid[o:-o, 2 * o:] - grid[o:-o, :-2 * o]
+    dy = grid[2 * o:, o:-o] - grid[:-2 * o, o:-o]
+    n = np.cross(dx, dy).reshape(-1, 3)
+    norm = np.linalg.norm(n, axis=1)
+    ok = np.isfinite(norm) & (norm > 1e-12)
+    if ok.sum() < 5:
+        return np.zeros(TILT_BINS)
+    cz = np.abs(n[ok, 2]) / norm[ok]
+    return _hist(cz, TILT_BINS, 0, 1.0000001)
+
+
+def shape_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    loc = view.local
+    h = max(view.height, 1e-3)
+    long_, short = max(view.footprint[0], 1e-3), max(view.footprint[1], 1e-3)
+    cells, hmax = columns(loc, voxel)
+    centres = (cells + 0.5) * voxel
+    area = len(cells) * voxel ** 2
+    ctr = centres.mean(0)
+    ang = min_area_rectangle(centres)[2]
+    ca, sa = np.cos(ang), np.sin(ang)
+    u = (centres - ctr) @ np.array([ca, sa])
+    v = (centres - ctr) @ np.array([-sa, ca])
+    if np.ptp(u) < np.ptp(v):
+        u, v = v, u
+    rad = np.hypot(u / max(long_ / 2, 1e-6), v / max(short / 2, 1e-6))
+    kr = np.clip(rad, 0, 0.999) * RADIAL_BINS
+    kr = kr.astype(int)
+    rs = np.bincount(kr, weights=hmax, minlength=RADIAL_BINS)
+    rc = np.bincount(kr, minlength=RADIAL_BINS)
+    radial = np.where(rc > 0, rs / np.maximum(rc, 1), 0.0) / h
+    pts = loc - loc.mean(0)
+    ev = np.sort(np.linalg.eigvalsh(np.cov(pts.T) + 1e-12 * np.eye(3)))[::-1]
+    obs_cells = np.unique(np.floor(loc[:, :2] / voxel).astype(np.int64), axis=0)
+    observed_frac = len(obs_cells) / max(len(cells), 1)
+    hn = hmax / h
+    return np.concatenate([
+        [h, long_, short, np.cbrt(max(view.volume, 1e-9)), np.log(max(view.volume, 1e-9)),
+         h / long_, short / long_, h / short, area / (long_ * short), view.volume / max(area * h, 1e-9),
+         observed_frac, ev[1] / ev[0], ev[2] / ev[0], np.sqrt(ev[0]),
+         np.percentile(hn, 10), np.percentile(hn, 50), hn.std()],
+        _hist(loc[:, 2] / h, Z_BINS, 0, 1.05), _hist(hn, Z_BINS, 0, 1.05),
+        _folded_profile(u, long_ / 2, hmax, h), _folded_profile(v, short / 2, hmax, h), radial,
+        _tilt_histogram(view, image_shape),
+        [len(view.pixels) / max(area * 1e4, 1e-6)],
+    ])
+
+
+def object_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    """The full feature vector of one segmented object."""
+    f = np.concatenate([colour_features(view.colors, view.local[:, 2], view.height),
+                        texture_features(view.rgb_crop, view.mask_crop),
+                        shape_features(view, image_shape, voxel)])
+    return np.nan_to_num(f.astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)

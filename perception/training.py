@@ -1,0 +1,245 @@
+"""Rendered training and held-out data for the attribute classifiers (paper §4.3, §5.2).
+
+Every frame puts several catalogue objects (random name, shape, colour, material, size, yaw,
+position) on the floor, renders them with the simulated Kinect (noise on) under a random
+light, segments them with the SAME pipeline the robot uses and computes their features; a
+segment's labels come from the object spec covering most of its pixels (the simulator's mask
+is used for labelling only). Train and test differ like the paper's 30°/60° train, 45° test:
+
+* viewpoint: training cameras are mounted 1.10-1.22 m or 1.38-1.50 m high, the held-out test
+  camera at 1.30 m (the robot's own mount), each with jittered aim;
+* instances: fresh sizes, yaws and positions, and a fixed fifth of the (name, colour)
+  combinations is never rendered for training at all (unseen combinations).
+"""
+from __future__ import annotations
+
+import dataclasses
+import multiprocessing as mp
+import os
+import sys
+import time
+import zlib
+from dataclasses import dataclass
+from typing import Callable, Iterable
+
+import numpy as np
+
+from perception.features import object_features
+from perception.objects import build_objects
+from perception.records import ATTRIBUTE_KINDS
+from perception.segmentation import segment
+from robot.config import Config
+
+OBJECTS_PER_FRAME = 6
+TRAIN_HEIGHTS = ((1.10, 1.22), (1.38, 1.50))
+TEST_HEIGHT = 1.30
+ATYPICAL_COLOR = 0.25          # chance of any catalogue colour instead of the name's typical ones
+ATYPICAL_MATERIAL = 0.15
+MIN_PURITY = 0.7               # segment pixels that must belong to its object to be labelled
+
+
+@dataclass(frozen=True)
+class ObjectSpec:
+    """One rendered training object: its labels and placement."""
+
+    name: str
+    shape: str
+    color: str
+    material: str
+    size: tuple[float, float, float]
+    x: float
+    y: float
+    yaw: float
+
+    def label(self, kind: str) -> str:
+        return getattr(self, kind)
+
+
+@dataclass
+class LabelledSet:
+    """Feature rows with their labels per kind."""
+
+    X: np.ndarray                          # (N, F)
+    labels: dict[str, np.ndarray]          # kind -> (N,) str
+    frames: int
+    missed: int                            # rendered objects without a clean segment
+
+    @classmethod
+    def concat(cls, parts: list["LabelledSet"]) -> "LabelledSet":
+        return cls(np.vstack([p.X for p in parts]),
+                   {k: np.concatenate([p.labels[k] for p in parts]) for k in ATTRIBUTE_KINDS},
+                   sum(p.frames for p in parts), sum(p.missed for p in parts))
+
+
+def held_out_combos() -> set[tuple[str, str]]:
+    """(name, colour) pairs reserved for the test set: a fixed fifth by checksum."""
+    from robot.catalogue import NAMES
+    from robot.materials import COLORS
+
+    return {(n, c) for n in NAMES for c in COLORS if zlib.crc32(f"{n}/{c}".encode()) % 5 == 0}
+
+
+def sample_specs(rng: np.random.Generator, split: str, n: int = OBJECTS_PER_FRAME) -> list[ObjectSpec]:
+    """``n`` random objects laid out on a jittered 3x2 grid over the workspace, never touching."""
+    from robot.catalogue import NAMES, random_size
+    from robot.materials import COLORS, MATERIALS
+
+    held = held_out_combos()
+    names = list(NAMES)
+    cells = [(cx, cy) for cy in (0.60, 0.82) for cx in (-0.20, 0.0, 0.20)]
+    order = rng.permutation(len(cells))[:n]
+    specs = []
+    for k in order:
+        for _ in range(50):
+            name = names[int(rng.integers(len(names)))]
+            entry = NAMES[name]
+            shape = list(entry.shapes)[int(rng.integers(len(entry.shapes)))]
+            colors = list(COLORS) if rng.random() < ATYPICAL_COLOR else list(entry.typical_colors)
+            color = colors[int(rng.integers(len(colors)))]
+            if ((name, color) in held) == (split == "test") or (split == "test" and rng.random() < 0.5):
+                break
+        mats = list(MATERIALS) if rng.random() < ATYPICAL_MATERIAL else list(entry.typical_materials)
+        material = mats[int(rng.integers(len(mats)))]
+        size = random_size(name, shape, rng)
+        slack = np.clip((np.array([0.20, 0.22]) - max(size[:2]) * 1.2 - 0.06) / 2, 0.0, None)
+        cx, cy = cells[k]
+        x, y = cx + rng.uniform(-slack[0], slack[0]), cy + rng.uniform(-slack[1], slack[1])
+        specs.append(ObjectSpec(name, shape, color, material, tuple(size), float(x), float(y),
+                                float(rng.uniform(0, 2 * np.pi))))
+    return specs
+
+
+def sample_camera(config: Config, rng: np.random.Generator, split: str):
+    """A camera config for one frame: mount height by split, jittered aim and light."""
+    cam = config.camera
+    if split == "test":
+        height = TEST_HEIGHT
+    else:
+        lo, hi = TRAIN_HEIGHTS[int(rng.integers(len(TRAIN_HEIGHTS)))]
+        height = float(rng.uniform(lo, hi))
+    mount = [float(rng.uniform(-0.04, 0.04)), float(cam.mount_xyz[1] + rng.uniform(-0.04, 0.04)), height]
+    look = [float(rng.uniform(-0.03, 0.03)), float(cam.look_at[1] + rng.uniform(-0.03, 0.03)), 0.0]
+    light = [float(rng.uniform(-0.8, 0.8)), float(rng.uniform(-0.8, 0.4)), float(rng.uniform(0.7, 1.3))]
+    return dataclasses.replace(cam, mount_xyz=mount, look_at=look, light_direction=light)
+
+
+class FrameRenderer:
+    """One pybullet world reused across frames: spawn specs, capture, remove."""
+
+    def __init__(self, config: Config) -> None:
+        from robot.world import World
+
+        self.config = config
+        self.world = World(config)
+
+    def render(self, specs: list[ObjectSpec], cam, rng: np.random.Generator):
+        import pybullet as p
+
+        from robot.catalogue import spawn_object
+        from robot.kinect import Kinect
+
+        uids = {}
+        for s in specs:
+            uid = spawn_object(self.world, s.name, s.color, s.material, s.shape, s.size, (s.x, s.y, 0.0), s.yaw)
+            uids[uid] = s
+        frame = Kinect(self.world, cam).capture(rng)
+        for uid in uids:
+            p.removeBody(uid, physicsClientId=self.world.client)
+        glass = getattr(self.world, "glass_bodies", None)
+        if glass:
+            glass.difference_update(uids)
+        return frame, uids
+
+
+def label_frame(frame, uids: dict, config: Config, rng: np.random.Generator) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
+    """Segment a rendered frame and pair each clean segment's features with its object."""
+    seg_cfg = config.perception.segmentation
+    res = segment(frame, seg_cfg, rng, mode="fast")
+    _, views, _ = build_objects(without_truth(frame), res, seg_cfg.voxel_size)
+    mask = frame.segmentation.reshape(-1)
+    rows, specs, seen = [], [], {}
+    for v in views:
+        u, c = np.unique(mask[v.pixels], return_counts=True)
+        k = int(np.argmax(c))
+        if int(u[k]) in uids and c[k] >= MIN_PURITY * len(v.pixels):
+            seen.setdefault(int(u[k]), []).append(v)
+    for uid, vs in seen.items():
+        if len(vs) == 1:                           # an object split in two is not a clean sample
+            rows.append(object_features(vs[0], frame.depth.shape, seg_cfg.voxel_size))
+            specs.append(uids[uid])
+    return rows, specs, len(uids) - len(specs)
+
+
+def without_truth(frame):
+    """The frame without simulator truth (features never see it)."""
+    return dataclasses.replace(frame, segmentation=None, body_ids={})
+
+
+_WORKER: dict = {}
+
+
+def _work(job: tuple[Config, str, int, int]) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
+    config, split, seed, index = job
+    if _WORKER.get("config") != config:
+        _WORKER.clear()
+        _WORKER["config"] = config
+        _WORKER["renderer"] = FrameRenderer(config)
+    rng = np.random.default_rng([seed, zlib.crc32(split.encode()), index])
+    specs = sample_specs(rng, split)
+    frame, uids = _WORKER["renderer"].render(specs, sample_camera(config, rng, split), rng)
+    return label_frame(frame, uids, config, rng)
+
+
+def generate(config: Config, frames: int, split: str, seed: int | None = None, workers: int | None = None,
+             progress: Callable[[int, int], None] | None = None) -> LabelledSet:
+    """Render and label ``frames`` frames of ``split`` ("train" or "test"); deterministic per seed
+    whatever the number of worker processes."""
+    seed = config.seed if seed is None else seed
+    jobs = [(config, split, seed, i) for i in range(frames)]
+    workers = max(1, min(workers or os.cpu_count() or 1, frames))
+    results = []
+    if workers == 1:
+        it: Iterable = map(_work, jobs)
+        pool = None
+    else:
+        pool = mp.get_context("fork").Pool(workers)
+        it = pool.imap(_work, jobs, chunksize=1)
+    try:
+        for i, r in enumerate(it):
+            results.append(r)
+            if progress:
+                progress(i + 1, frames)
+    finally:
+        if pool is not None:
+            pool.close()
+            pool.join()
+        if workers == 1 and "renderer" in _WORKER:
+            _WORKER["renderer"].world.close()
+            _WORKER.clear()
+    rows = [x for r in results for x in r[0]]
+    specs = [s for r in results for s in r[1]]
+    X = np.array(rows) if rows else np.zeros((0, 0))
+    labels = {k: np.array([s.label(k) for s in specs]) for k in ATTRIBUTE_KINDS}
+    return LabelledSet(X, labels, frames, sum(r[2] for r in results))
+
+
+class ProgressBar:
+    """A one-line text progress bar on stderr (no dependency)."""
+
+    def __init__(self, title: str, enabled: bool = True, stream=None) -> None:
+        self.title = title
+        self.enabled = enabled
+        self.stream = stream or sys.stderr
+        self.t0 = time.perf_counter()
+
+    def __call__(self, done: int, total: int) -> None:
+        if not self.enabled:
+            return
+        frac = done / max(total, 1)
+        bar = "#" * int(frac * 30)
+        el = time.perf_counter() - self.t0
+        eta = el / max(frac, 1e-9) - el
+        self.stream.write(f"\r{self.title:<18} [{bar:<30}] {done}/{total} {el:5.0f}s eta {eta:4.0f}s")
+        if done >= total:
+            self.stream.write("\n")
+        self.stream.flush()
