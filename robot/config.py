@@ -87,6 +87,7 @@ class AttributesConfig:
     train_views: int = 240               # rendered training frames (full train)
     quick_views: int = 40                # rendered frames for `train --quick`
     cache_dir: str = ".cache/models"
+    default_models: Literal["full", "quick"] = "full"   # what Perceiver(config) loads (tests: quick)
 
 
 @dataclass(frozen=True)
