@@ -9,14 +9,14 @@ on the ground.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import networkx as nx
 
 from perception.records import PerceivedObject
 from robot.config import TasksConfig
-from tasks.definition import TaskDefinition
+from tasks.definition import ObjectFilter, TaskDefinition
 from tasks.facts import Location, WorldFacts, object_key
 from tasks.goals import Binding, Targets, goal_kind
 
@@ -56,6 +56,7 @@ class Plan:
     bindings: tuple[Binding, ...] = ()
     criterion: str | None = None
     facts: WorldFacts | None = field(default=None, repr=False, compare=False)
+    definition: TaskDefinition | None = field(default=None, repr=False, compare=False)   # as replayed
 
     @property
     def goal_moves(self) -> int:
@@ -168,23 +169,29 @@ def _container_key(container: str | PerceivedObject | None) -> str | None:
 
 def plan(task: TaskDefinition, facts: WorldFacts, criterion: str | None = None,
          container: str | PerceivedObject | None = None, keep: tuple[Binding, ...] = (),
-         settings: TasksConfig | None = None) -> Plan:
+         settings: TasksConfig | None = None, objects: ObjectFilter | None = None) -> Plan:
     """Moves that reach ``task``'s goal from ``facts``; ``criterion`` replaces the grouping attribute.
 
     ``container`` binds the task's container role ("put away the blocks in the bucket");
-    ``keep`` holds the bindings of an earlier plan of the same replay.
+    ``keep`` holds the bindings of an earlier plan of the same replay; ``objects`` replaces the
+    quantified objects ("sort the cups" with a sort taught on blocks).
     """
     s = settings or TasksConfig()
+    if objects is not None and objects != task.objects:
+        task = replace(task, objects=objects)
     kind = goal_kind(task)
     targets = kind.targets(task, facts, criterion, keep, s, _container_key(container))
+
+    def made(moves: list[Move], sentence: str, impossible: bool = False) -> Plan:
+        return Plan(task.word, moves, sentence, impossible, targets.bindings, criterion, facts, task)
+
     if targets.impossible:
-        return Plan(task.word, [], targets.sentence, True, criterion=criterion, facts=facts)
+        return made([], targets.sentence, True)
     moves = order_moves(facts, targets)
     if moves is None:
-        return Plan(task.word, [], f"I can't find an order of moves to {task.word} {task.objects.noun()}.",
-                    True, targets.bindings, criterion, facts)
+        return made([], f"I can't find an order of moves to {task.word} {task.objects.noun()}.", True)
     if not moves:
         check = kind.verify(task, facts, criterion, s)
-        sentence = f"Nothing to do: {check.sentence[0].lower()}{check.sentence[1:]}" if check.ok else targets.sentence
-        return Plan(task.word, [], sentence, False, targets.bindings, criterion, facts)
-    return Plan(task.word, moves, targets.sentence, False, targets.bindings, criterion, facts)
+        return made([], f"Nothing to do: {check.sentence[0].lower()}{check.sentence[1:]}" if check.ok
+                    else targets.sentence)
+    return made(moves, targets.sentence)

@@ -66,6 +66,7 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
     if first.impossible:
         return ReplayResult(False, first.sentence, planned_moves=0)
     criterion = first.criterion
+    task = first.definition or task          # the task as planned (objects may have been replaced)
     facts = first.facts if first.facts is not None else as_facts(perceive_fn(), s)
     current = first
     done: list[Move] = []

@@ -196,3 +196,18 @@ def test_failed_moves_are_capped_and_reported():
     assert not r.ok and r.replans == 4 and len(r.moves) == 4
     assert "the block slipped" in r.sentence and w.moves == 0
     assert Location("ground") == facts.location(key_of(facts, "r1"))
+
+
+def test_quantified_objects_can_be_replaced_at_replay():
+    from tasks.symbolic import Item
+    cups = [Item(f"u{i}", "cup", c, "cylinder", "ceramic", (0.058, 0.058, 0.08), (x, 0.6))
+            for i, (c, x) in enumerate([("red", -0.2), ("blue", 0.0), ("red", 0.2)])]
+    w = SymbolicWorld(cups + [block("k", "green", 0.1, 0.52), box("bb", "brown", -0.15), box("wb", "white", 0.15)])
+    p, r = _replay_objects(_sort_task(), w, ObjectFilter("cup"))
+    assert r.ok and "the red cups" in p.sentence
+    assert sorted(map(sorted, _contents(w).values())) == [["u0", "u2"], ["u1"]]
+
+
+def _replay_objects(task, world, objects):
+    p = plan(task, facts_from_percept(world.percept()), objects=objects)
+    return p, execute(task, p, world.apply, world.percept)

@@ -1,0 +1,128 @@
+"""The generalisation test's pybullet level: real scenes, the Kinect model, perception, skills.
+
+``SimTaskWorld`` builds one setup in a fresh headless World, perceives it through the camera
+(full perception, or the oracle percept to isolate planning from perception), carries out each
+``Move`` as PickUp + PutDown, and judges the goal on the simulator's true state
+(``robot.state``), which the robot itself never reads.
+"""
+from __future__ import annotations
+
+from collections import defaultdict
+
+from perception.records import Percept
+from robot.arm import Arm
+from robot.config import Config
+from robot.kinect import Kinect
+from robot.scene import build_scene, parse_scene
+from robot.state import inside, on_ground, on_top_of, true_state
+from robot.world import World
+from skills import InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext
+from tasks.facts import WorldFacts
+from tasks.planner import Move
+from tasks.replay import StepOutcome
+
+
+class SimTaskWorld:
+    """One setup in pybullet, driven through perception and the skills."""
+
+    def __init__(self, config: Config, scene: dict, seed: int, perceiver=None) -> None:
+        self.config = config
+        self.perceiver = perceiver
+        self.world = World(config, seed=seed)
+        self.arm = Arm(self.world, config)
+        build_scene(self.world, parse_scene(scene, f"<generalisation setup {seed}>"))
+        self.arm.home()
+        self.kinect = Kinect(self.world, config.camera)
+        self.context = SkillContext(self.world, self.arm, config)
+        self.last: Percept | None = None
+
+    def percept(self) -> Percept:
+        if self.perceiver is None:
+            from perception.oracle import oracle_percept
+
+            self.last = oracle_percept(self.world)
+        else:
+            self.last = self.perceiver.perceive(self.kinect.capture(self.world.rng))
+        return self.last
+
+    def apply(self, move: Move, facts: WorldFacts) -> StepOutcome:
+        obj = facts.perceived(move.obj)
+        picked = PickUp(obj).run(self.context)
+        if not picked.ok:
+            return StepOutcome(False, picked.sentence)
+        others = [o for o in facts.percept.objects if o.segment != obj.segment] if facts.percept else []
+        if move.dest_kind == "in":
+            dest = InContainer(facts.perceived(move.dest))
+        elif move.dest_kind == "on":
+            dest = OnObject(facts.perceived(move.dest))
+        else:
+            landmark = facts.perceived(move.dest) if move.dest else None
+            dest = OnGround(landmark=landmark, others=others)
+        placed = PutDown(dest).run(self.context)
+        if not placed.ok and self.arm.held_body is not None:
+            PutDown(OnGround(others=others)).run(self.context)      # never keep holding it
+        return StepOutcome(placed.ok, placed.sentence)
+
+    def truth_check(self, task_type: str) -> tuple[bool, str]:
+        """The goal on the simulator's truth (DESIGN.md ``sorted_by`` / ``all_in`` semantics, towers)."""
+        state = true_state(self.world)
+        blocks = [s for s in state.values() if s.name == "block"]
+        boxes = [s for s in state.values() if s.container]
+        home = {b.id: next((c.id for c in boxes if inside(b, c)), None) for b in blocks}
+        loose = [b.id for b in blocks if home[b.id] is None]
+        if task_type in ("sort_color", "sort_shape"):
+            attr = "color" if task_type == "sort_color" else "shape"
+            if loose:
+                return False, f"not in a container: {', '.join(loose)}"
+            per_box: dict[str, set[str]] = defaultdict(set)
+            per_value: dict[str, set[str]] = defaultdict(set)
+            for b in blocks:
+                per_box[home[b.id]].add(getattr(b, attr))
+                per_value[getattr(b, attr)].add(home[b.id])
+            mixed = [c for c, v in per_box.items() if len(v) > 1]
+            split = [v for v, c in per_value.items() if len(c) > 1]
+            if mixed or split:
+                return False, f"mixed containers {mixed}, split values {split}"
+            return True, "sorted"
+        if task_type == "put_away":
+            homes = set(home.values())
+            return (not loose and len(homes) == 1), f"loose {loose}, containers {sorted(map(str, homes))}"
+        bases = [b for b in blocks if on_ground(b)]
+        above = {b.id: [a.id for a in blocks if on_top_of(a, b)] for b in blocks}
+        if len(bases) != 1:
+            return False, f"{len(bases)} blocks on the ground"
+        chain, k = [bases[0].id], bases[0].id
+        while above[k] and len(chain) <= len(blocks):
+            k = above[k][0]
+            chain.append(k)
+        return len(chain) == len(blocks), f"tower {chain} of {len(blocks)} blocks"
+
+    def close(self) -> None:
+        self.world.close()
+
+
+class SimWorldFactory:
+    """Makes a SimTaskWorld per setup (closing the previous one) and shares one Perceiver."""
+
+    def __init__(self, config: Config, perception: str = "full") -> None:
+        self.config = config
+        self.perceiver = None
+        if perception == "full":
+            from perception.pipeline import Perceiver
+
+            self.perceiver = Perceiver(config)
+        self.current: SimTaskWorld | None = None
+
+    def __call__(self, scene: dict, seed: int) -> SimTaskWorld:
+        self.close()
+        self.current = SimTaskWorld(self.config, scene, seed, self.perceiver)
+        return self.current
+
+    def close(self) -> None:
+        if self.current is not None:
+            self.current.close()
+            self.current = None
+
+
+def sim_world_factory(config: Config, perception: str = "full") -> SimWorldFactory:
+    return SimWorldFactory(config, perception)
