@@ -83,6 +83,7 @@ arm:                         # mobile LWA3 + PG70 (robot/lwa3.py builds the URDF
   base_speed: 0.3            # m/s
   finger_force: 40.0         # N per finger
   cartesian_step: 0.02       # m between IK waypoints of a straight-line segment
+  cartesian_speed: 0.15      # m/s cap on the TCP along straight-line segments
   motion_tolerance: 0.002    # rad (m for the base) to count a target as reached
   settle_steps: 480          # cap on waiting for a motion or the gripper to finish
   floor_clearance: 0.002     # m, lowest allowed point of any arm or gripper link
@@ -92,6 +93,11 @@ skills:
   approach_height: 0.15      # m above the grasp point
   lift_height: 0.15          # m an object must rise for a grasp to count
   max_motion_steps: 4000     # cap per motion segment
+  transit_height: 0.40       # m, TCP height for moves between the park pose and a target
+  grasp_depth: 0.03          # m, at most this far below the perceived top the pads close
+  place_gap: 0.03            # m, free margin around a spot chosen on the ground
+  place_drop: 0.005          # m, the held object's bottom is this high when released
+  spot_search_radius: 0.25   # m, how far from the landmark a ground spot may be
 
 speech:
   backend: pocketsphinx      # or vosk (needs vosk_model)

@@ -46,6 +46,16 @@ class GraspReport:
         return next(iter(self.both)) if len(self.both) == 1 else None
 
 
+@dataclass(frozen=True)
+class HoldInfo:
+    """What the grasp planner knew about the held object, for placing it again."""
+
+    below_tcp: float        # m from the TCP down to the object's bottom
+    radius: float           # m, horizontal radius of its footprint
+    label: str = "it"       # how to name it in a sentence ("the red block")
+    yaw: float = 0.0        # fingers' closing direction when it was grasped (rad)
+
+
 def geometry_for(config: Config) -> lwa3.MobileLWA3Geometry:
     """Robot geometry with the camera where the config mounts it."""
     return lwa3.MobileLWA3Geometry(camera_xyz=tuple(config.camera.mount_xyz),
@@ -75,11 +85,17 @@ class Arm:
         for f in self.finger_links:
             p.changeDynamics(self.uid, f, lateralFriction=1.2, spinningFriction=0.02, frictionAnchor=1,
                              physicsClientId=self.client)
+        # the two fingers move as one (PG70: one drive, mirrored jaws); without this coupling the
+        # jaws drift together along the closing axis and push a squeezed object across the floor
+        gear = p.createConstraint(self.uid, self.finger_joints[0], self.uid, self.finger_joints[1], p.JOINT_GEAR,
+                                  [1, 0, 0], [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+        p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=100, physicsClientId=self.client)
         self.park_q = np.array(self.cfg.park, float)
         if self.park_q.shape != (7,):
             raise ConfigError(f"{config.source}: 'arm.park' must list 7 joint angles, got {len(self.park_q)}")
         self._constraint: int | None = None
         self.held_body: int | None = None
+        self.held_info: HoldInfo | None = None
         self._finger_target = self.geometry.finger_stroke
         self._reset(JointTarget(np.zeros(2), self.park_q), self.geometry.finger_stroke)
 
@@ -127,11 +143,30 @@ class Arm:
         return self.model.tcp_pose()
 
     # -- planning (no motion) ----------------------------------------------------------------
-    def base_for(self, xyz) -> np.ndarray:
-        """Base offset putting the shoulder ``reach_radius`` straight behind the target (clipped)."""
+    def base_for(self, xyz, z_top: float | None = None) -> np.ndarray:
+        """Base offset putting the shoulder straight behind the target column ``xyz``..``z_top``.
+
+        The horizontal distance is ``reach_radius`` unless the column is far above or below the
+        shoulder; then the distance that keeps the wrist mid-shell at both ends is used. Clipped
+        to the base travel (which keeps the base clear of the workspace).
+        """
         g = self.geometry
-        b = np.array([xyz[0] - g.mount_xy[0], xyz[1] - self.cfg.reach_radius - g.mount_xy[1]])
-        return np.clip(b, self.model.base_lower, self.model.base_upper)
+        lo = float(xyz[2])
+        hi = lo if z_top is None else float(z_top)
+        wrist = g.d_j6_j7 + g.d_j7_flange + g.flange_to_tcp - g.shoulder_height
+        dz = np.array([lo + wrist, hi + wrist])
+        a, b = g.d_j2_j3 + g.d_j3_j4, g.d_j4_j5 + g.d_j5_j6
+        d_min, d_max = math.sqrt(a * a + b * b + 2 * a * b * math.cos(g.pitch_limit)), a + b
+        radii = np.arange(0.20, 0.70, 0.005)
+        d = np.sqrt(radii[:, None] ** 2 + dz[None, :] ** 2)
+        margin = np.minimum(d_max - 0.03 - d.max(axis=1), d.min(axis=1) - d_min - 0.03)
+        ok = margin >= 0
+        if ok[np.argmin(np.abs(radii - self.cfg.reach_radius))]:
+            r = self.cfg.reach_radius
+        else:
+            r = float(radii[np.argmax(margin)])
+        bxy = np.array([xyz[0] - g.mount_xy[0], xyz[1] - r - g.mount_xy[1]])
+        return np.clip(bxy, self.model.base_lower, self.model.base_upper)
 
     def solve_top_down(self, xyz, yaw: float, base=None, seed_q: np.ndarray | None = None) -> IKSolution:
         """A verified configuration with the TCP at ``xyz``, gripper pointing down, closing along ``yaw``."""
@@ -161,19 +196,23 @@ class Arm:
 
     def _command_fingers(self, opening_each: float) -> None:
         self._finger_target = opening_each
-        p.setJointMotorControlArray(self.uid, self.finger_joints, p.POSITION_CONTROL,
-                                    targetPositions=[opening_each] * 2, forces=[self.cfg.finger_force] * 2,
-                                    targetVelocities=[0.0, 0.0], positionGains=[0.05, 0.05],
-                                    physicsClientId=self.client)
+        for j in self.finger_joints:
+            p.setJointMotorControl2(self.uid, j, p.POSITION_CONTROL, targetPosition=opening_each,
+                                    force=self.cfg.finger_force, maxVelocity=self.geometry.finger_speed,
+                                    positionGain=0.05, physicsClientId=self.client)
 
-    def follow(self, path: list[JointTarget], what: str = "the arm") -> int:
-        """Drive through ``path`` at the speed limits, then wait (capped) until the last point is reached."""
+    def follow(self, path: list[JointTarget], what: str = "the arm", linear: bool = False) -> int:
+        """Drive through ``path`` at the speed limits, then wait (capped) until the last point is reached.
+
+        ``linear``: the points are a straight-line TCP segment; also cap the TCP speed.
+        """
         dt = self.config.world.time_step
         cur = self.current()
         steps = 0
+        min_dur = self.cfg.cartesian_step / self.cfg.cartesian_speed if linear else dt
         for wp in path:
             dur = max(float(np.max(np.abs(wp.q - cur.q))) / self.cfg.joint_speed,
-                      float(np.max(np.abs(wp.base - cur.base))) / self.cfg.base_speed, dt)
+                      float(np.max(np.abs(wp.base - cur.base))) / self.cfg.base_speed, min_dur)
             n = int(math.ceil(dur / dt))
             for k in range(1, n + 1):
                 a = k / n
@@ -207,7 +246,7 @@ class Arm:
         """Straight-line TCP motion from here to ``xyz`` with the base still (planned fully first)."""
         cur = self.current()
         path = self.plan_linear(self.tcp_pose().position, xyz, yaw, cur.base, cur.q)
-        self.follow(path)
+        self.follow(path, "the arm", linear=True)
         return path
 
     def home(self) -> None:
@@ -251,7 +290,7 @@ class Arm:
             sides.append(frozenset(c[2] for c in pts if c[2] not in (self.uid, self.world.floor)))
         return GraspReport(sides[0], sides[1], self.opening())
 
-    def attach(self, body: int) -> None:
+    def attach(self, body: int, info: HoldInfo | None = None) -> None:
         """Hold ``body`` with a fixed palm-to-body constraint at their current relative pose."""
         if self._constraint is not None:
             raise SimulationError("attach: the gripper already holds a body; release() it first")
@@ -264,6 +303,7 @@ class Arm:
                                               physicsClientId=self.client)
         p.changeConstraint(self._constraint, maxForce=300.0, physicsClientId=self.client)
         self.held_body = body
+        self.held_info = info
 
     def release(self) -> None:
         """Drop the holding constraint (the fingers still touch until opened)."""
@@ -271,3 +311,4 @@ class Arm:
             p.removeConstraint(self._constraint, physicsClientId=self.client)
         self._constraint = None
         self.held_body = None
+        self.held_info = None

@@ -127,6 +127,7 @@ class ArmConfig:
     base_speed: float = 0.3                  # m/s
     finger_force: float = 40.0               # N per finger
     cartesian_step: float = 0.02             # m between IK waypoints of a straight-line segment
+    cartesian_speed: float = 0.15            # m/s cap on the TCP along straight-line segments
     motion_tolerance: float = 0.002          # rad (and m for the base) to count a target as reached
     settle_steps: int = 480                  # cap on waiting for a motion or the gripper to finish
     floor_clearance: float = 0.002           # m, lowest allowed point of any arm/gripper link
@@ -138,6 +139,11 @@ class SkillsConfig:
     approach_height: float = 0.15
     lift_height: float = 0.15
     max_motion_steps: int = 4000
+    transit_height: float = 0.40             # m, TCP height for moves between the park pose and a target
+    grasp_depth: float = 0.03                # m, at most this far below the perceived top the pads close
+    place_gap: float = 0.03                  # m, free margin around a spot chosen on the ground
+    place_drop: float = 0.005                # m, the held object's bottom is this high when released
+    spot_search_radius: float = 0.25         # m, how far from the landmark a ground spot may be
 
 
 @dataclass(frozen=True)

@@ -211,11 +211,18 @@ class TopDownIK:
         return np.array([q1, q2, 0.0, q4, 0.0, q6, q7])
 
     # -- solver --------------------------------------------------------------------------
-    def _refine(self, q0: np.ndarray, xyz: np.ndarray, rot: np.ndarray, base: np.ndarray,
+    def _refine(self, q0: np.ndarray, xyz: np.ndarray, yaw: float, base: np.ndarray,
                 rest: np.ndarray) -> tuple[np.ndarray, int]:
+        """DLS from ``q0`` toward the top-down pose; of yaw and yaw + pi (the same grip for a
+        parallel gripper) it aims at the one nearer the starting hand heading."""
         m = self.model
         lo, hi = m.arm_lower + self.margin, m.arm_upper - self.margin
         q = np.clip(q0, lo, hi)
+        m.set(base, q)
+        start_yaw = m.tcp_pose().yaw
+        if abs(wrap(start_yaw - yaw)) > math.pi / 2:
+            yaw = wrap(yaw + math.pi)
+        rot = top_down_rotation(yaw)
         lam2 = self.cfg.ik_damping ** 2
         for it in range(self.cfg.ik_max_iterations):
             m.set(base, q)
@@ -271,7 +278,6 @@ class TopDownIK:
         """A verified top-down configuration reaching TCP position ``xyz`` with closing axis ``yaw``."""
         xyz = np.asarray(xyz, float)
         base = np.asarray(base, float)
-        rot = top_down_rotation(yaw)
         analytic = self.analytic_seed(xyz, yaw, base, None if seed_q is None else float(seed_q[6]))
         seeds = [s for s in (analytic, seed_q) if s is not None]
         rest = analytic if analytic is not None else (seed_q if seed_q is not None else np.zeros(7))
@@ -282,7 +288,7 @@ class TopDownIK:
         last: UnreachableError | None = None
         total = 0
         for s in seeds:
-            q, it = self._refine(np.asarray(s, float), xyz, rot, base, rest)
+            q, it = self._refine(np.asarray(s, float), xyz, yaw, base, rest)
             total += it
             try:
                 return self.verify(JointTarget(base.copy(), q), xyz, yaw, total)

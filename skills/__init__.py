@@ -1,1 +1,7 @@
-"""skills layer of robot-assistant."""
+"""Skills: PickUp(src) and PutDown(dest), the paper's two primitives, behind a verb registry."""
+from skills.base import SKILLS, VERBS, Skill, SkillContext, SkillResult, Status, skill_for
+from skills.pick import PickUp
+from skills.place import DESTINATIONS, InContainer, OnGround, OnObject, PutDown, Spot
+
+__all__ = ["SKILLS", "VERBS", "Skill", "SkillContext", "SkillResult", "Status", "skill_for", "PickUp", "PutDown",
+           "OnObject", "InContainer", "OnGround", "Spot", "DESTINATIONS"]

@@ -8,7 +8,7 @@ import pytest
 
 from robot import lwa3
 from robot.errors import UnreachableError
-from robot.ik import JointTarget, KinematicModel, TopDownIK, top_down_rotation
+from robot.ik import JointTarget, KinematicModel, TopDownIK
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +76,7 @@ def test_dls_converges_from_a_perturbed_seed(ik, config):
     base = base_for(ik, xyz, config)
     exact = ik.analytic_seed(xyz, yaw, base)
     rng = np.random.default_rng(3)
-    q, _ = ik._refine(exact + rng.normal(0, 0.25, 7), xyz, top_down_rotation(yaw), base, exact)
+    q, _ = ik._refine(exact + rng.normal(0, 0.25, 7), xyz, yaw, base, exact)
     sol = ik.verify(JointTarget(base, q), xyz, yaw)
     assert sol.position_error < 0.001 and sol.tilt_deg < 0.5
 

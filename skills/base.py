@@ -1,0 +1,105 @@
+"""Skill records and the verb -> skill registry.
+
+A skill gets grounded PerceivedObjects from its caller (the dialog manager or a task replay),
+checks its preconditions, plans every motion (IK verified) before anything moves, runs the arm,
+and returns a SkillResult whose sentence says what happened or why not.
+"""
+from __future__ import annotations
+
+import enum
+import time
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from perception.records import PerceivedObject
+from robot.arm import Arm
+from robot.config import Config
+from robot.world import World
+
+
+class Status(enum.Enum):
+    SUCCESS = "success"
+    FAILURE = "failure"              # the simulation misbehaved (did not settle, blocked)
+    EMPTY_HAND = "empty_hand"        # PutDown with nothing held
+    HAND_FULL = "hand_full"          # PickUp while already holding something
+    UNREACHABLE = "unreachable"      # no verified IK for some pose of the plan
+    TOO_BIG = "too_big"              # wider than the gripper opens
+    GRASP_FAILED = "grasp_failed"    # fingers closed but did not hold it, or it did not rise
+    NO_PLACE = "no_place"            # no free spot for the destination
+
+
+@dataclass
+class SkillContext:
+    """What a skill acts with: the world, the arm in it, the configuration."""
+
+    world: World
+    arm: Arm
+    config: Config
+
+
+@dataclass
+class SkillResult:
+    """Outcome of one skill run; ``sentence`` is the robot's reply (a reason on failure)."""
+
+    status: Status
+    sentence: str
+    object: PerceivedObject | None = None      # what was picked up / put down
+    body: int | None = None                    # its pybullet body (sensed by the fingers)
+    position: np.ndarray | None = None         # where it was put (world xyz of its bottom centre)
+    sim_seconds: float = 0.0
+    wall_seconds: float = 0.0
+
+    @property
+    def ok(self) -> bool:
+        return self.status is Status.SUCCESS
+
+
+class Skill:
+    """Base class: ``check`` returns a failing status (or None) without moving; ``run`` acts."""
+
+    name: ClassVar[str] = ""
+
+    def check(self, context: SkillContext) -> SkillResult | None:
+        raise NotImplementedError
+
+    def execute(self, context: SkillContext) -> SkillResult:
+        raise NotImplementedError
+
+    def run(self, context: SkillContext) -> SkillResult:
+        """Check preconditions, then plan and execute; times the whole run."""
+        t0, s0 = time.perf_counter(), context.world.sim_time
+        result = self.check(context)
+        if result is None:
+            result = self.execute(context)
+        result.wall_seconds = time.perf_counter() - t0
+        result.sim_seconds = context.world.sim_time - s0
+        return result
+
+
+SKILLS: dict[str, type[Skill]] = {}
+VERBS: dict[str, str] = {}
+
+
+def register(name: str, verbs: tuple[str, ...]):
+    """Class decorator: add a skill under ``name`` and each of its verbs."""
+
+    def deco(cls: type[Skill]) -> type[Skill]:
+        cls.name = name
+        SKILLS[name] = cls
+        for v in verbs:
+            VERBS[v] = name
+        return cls
+
+    return deco
+
+
+def skill_for(verb: str) -> type[Skill]:
+    """The skill class a verb names (``"grab"`` -> PickUp); KeyError names the verb."""
+    key = " ".join(verb.lower().split())
+    if key in SKILLS:
+        return SKILLS[key]
+    if key not in VERBS:
+        raise KeyError(f"no skill for the verb '{verb}'; known verbs: {', '.join(sorted(VERBS))}")
+    return SKILLS[VERBS[key]]

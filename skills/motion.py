@@ -1,0 +1,46 @@
+"""Plan-then-move over one floor spot: transit from park, straight down, straight up.
+
+``plan_column`` solves every pose (FK-verified IK) before the arm moves, so an unreachable spot
+is reported with nothing moved; the ``run_*`` helpers then execute the stored joint targets.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from robot.arm import Arm
+from robot.ik import JointTarget
+
+
+@dataclass(frozen=True)
+class ColumnPlan:
+    """Joint targets over one spot: ``via`` above it, ``down`` to the low point, ``up`` back to via height."""
+
+    xy: np.ndarray
+    yaw: float
+    z_low: float
+    z_via: float
+    via: JointTarget
+    down: list[JointTarget]
+    up: list[JointTarget]
+
+
+def plan_column(arm: Arm, xy, z_low: float, z_via: float, yaw: float) -> ColumnPlan:
+    """Every pose of a vertical visit of ``xy`` (raises UnreachableError, nothing moves)."""
+    x, y = float(xy[0]), float(xy[1])
+    base = arm.base_for([x, y, z_low], z_top=z_via)
+    via = arm.solve_top_down([x, y, z_via], yaw, base=base, seed_q=arm.park_q).target
+    down = arm.plan_linear([x, y, z_via], [x, y, z_low], yaw, base, via.q)
+    up = arm.plan_linear([x, y, z_low], [x, y, z_via], yaw, base, down[-1].q)
+    return ColumnPlan(np.array([x, y]), yaw, z_low, z_via, via, down, up)
+
+
+def run_down(arm: Arm, plan: ColumnPlan) -> None:
+    """Transit (joints and base together) to the via pose, then straight down."""
+    arm.follow([plan.via], "moving over the target")
+    arm.follow(plan.down, "descending", linear=True)
+
+
+def run_up(arm: Arm, plan: ColumnPlan) -> None:
+    arm.follow(plan.up, "rising", linear=True)

@@ -1,0 +1,104 @@
+"""PickUp(src): grasp the perceived object's top centre across its narrow side and lift it.
+
+Approach from above at transit height, descend straight down until the pads straddle the top
+``grasp_depth`` of the object, close, verify the grasp (both pads touch one body), hold it with
+the arm's fixed constraint, rise, verify it rose by ``lift_height``, and park. A stack is
+grasped at its top object: if ``others`` shows objects resting on ``src``, the topmost of them
+is the one taken (``result.object`` says which).
+"""
+from __future__ import annotations
+
+import numpy as np
+import pybullet as p
+
+from perception.records import PerceivedObject
+from robot.arm import HoldInfo
+from robot.errors import SimulationError, UnreachableError
+from skills.base import Skill, SkillContext, SkillResult, Status, register
+from skills.geometry import describe, footprint, grasp_axis, own_height, stacked_on, top_point
+from skills.motion import ColumnPlan, plan_column, run_down, run_up
+
+PAD_CLEARANCE = 0.004      # m the finger tips stay above anything below the grasped part
+
+
+@register("pick up", verbs=("pick up", "pick", "grab", "take", "lift", "get"))
+class PickUp(Skill):
+    """Pick up a perceived object (the top of its stack)."""
+
+    def __init__(self, src: PerceivedObject, others: list[PerceivedObject] | None = None) -> None:
+        self.src = src
+        self.others = list(others or [])
+        self.target = self._top_of_stack(src)
+        self.plan: ColumnPlan | None = None
+
+    def _top_of_stack(self, obj: PerceivedObject) -> PerceivedObject:
+        current = obj
+        for _ in range(len(self.others) + 1):
+            above = [o for o in self.others if o is not current and o.segment != current.segment
+                     and stacked_on(o, current)]
+            if not above:
+                return current
+            current = max(above, key=lambda o: top_point(o)[2])
+        return current
+
+    def check(self, context: SkillContext) -> SkillResult | None:
+        arm, cfg = context.arm, context.config
+        name = describe(self.target)
+        if arm.held_body is not None:
+            return SkillResult(Status.HAND_FULL, "I'm already holding something.", self.target)
+        yaw, width = grasp_axis(self.target)
+        max_open = 2 * arm.geometry.finger_stroke
+        if width > max_open - 0.006:
+            return SkillResult(Status.TOO_BIG, f"{name.capitalize()} is too big for my gripper "
+                               f"({width * 100:.0f} cm across; it opens {max_open * 100:.1f} cm).", self.target)
+        top = top_point(self.target)
+        own = own_height(self.target)
+        depth = min(cfg.skills.grasp_depth, 0.5 * own)
+        tip = arm.geometry.tcp_above_tip
+        # keep the finger tips above the object's bottom (and the floor) where the object allows it
+        depth = max(0.006, min(depth, own - tip - PAD_CLEARANCE))
+        z_grasp = max(top[2] - depth, tip + cfg.arm.floor_clearance + 0.001)
+        z_via = max(cfg.skills.transit_height, top[2] + cfg.skills.approach_height, z_grasp + cfg.skills.lift_height)
+        centre = footprint(self.target).centre if len(self.target.points) else top[:2]
+        try:
+            self.plan = plan_column(context.arm, centre, z_grasp, z_via, yaw)
+        except UnreachableError:
+            return SkillResult(Status.UNREACHABLE, f"I can't reach {name}.", self.target)
+        self._below_tcp = z_grasp - (top[2] - own)
+        self._radius = footprint(self.target).radius
+        return None
+
+    def execute(self, context: SkillContext) -> SkillResult:
+        arm, world, cfg = context.arm, context.world, context.config
+        plan = self.plan
+        assert plan is not None, "check() plans before execute()"
+        name = describe(self.target)
+        try:
+            arm.open_gripper()
+            run_down(arm, plan)
+            report = arm.close_gripper()
+            body = report.body
+            if body is None:
+                return self._abort(context, f"I couldn't get a grip on {name}.", plan)
+            z0 = p.getBasePositionAndOrientation(body, physicsClientId=world.client)[0][2]
+            arm.attach(body, HoldInfo(self._below_tcp, self._radius, name, plan.yaw))
+            run_up(arm, plan)
+            z1 = p.getBasePositionAndOrientation(body, physicsClientId=world.client)[0][2]
+            still_held = body in arm.grasp_report().both
+            if z1 - z0 < 0.9 * cfg.skills.lift_height or not still_held:
+                arm.release()
+                return self._abort(context, f"{name.capitalize()} slipped out of my gripper.", None)
+            arm.home()
+        except SimulationError as e:
+            return SkillResult(Status.FAILURE, f"Something went wrong while picking up {name}: {e}.", self.target)
+        top = top_point(self.target)
+        return SkillResult(Status.SUCCESS, f"I picked up {name}.", self.target, body,
+                           np.array([top[0], top[1], top[2] - own_height(self.target)]))
+
+    def _abort(self, context: SkillContext, sentence: str, plan: ColumnPlan | None) -> SkillResult:
+        arm = context.arm
+        arm.open_gripper()
+        if plan is not None:
+            run_up(arm, plan)
+        arm.home()
+        return SkillResult(Status.GRASP_FAILED, sentence, self.target)

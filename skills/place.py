@@ -1,0 +1,198 @@
+"""PutDown(dest): on top of an object, into a container, or onto the ground relative to a landmark.
+
+The spot is chosen from perceived objects only (their footprints from points), checked to be
+inside the workspace and free, and every pose is planned (IK verified) before the arm moves:
+a destination with no free spot or no reachable spot fails with NO_PLACE / UNREACHABLE and
+nothing moves. Then: descend until the held object's bottom is ``place_drop`` above the spot,
+release and open, rise, park, and wait (capped) until the object is at rest.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Literal, Union
+
+import numpy as np
+
+from perception.records import PerceivedObject
+from robot.errors import SimulationError, UnreachableError
+from robot.scene import WORKSPACE_X, WORKSPACE_Y
+from skills.base import Skill, SkillContext, SkillResult, Status, register
+from skills.geometry import bottom_z, describe, footprint, top_point
+from skills.motion import ColumnPlan, plan_column, run_down, run_up
+
+Relation = Literal["left", "right", "in_front_of", "behind"]
+DIRECTIONS: dict[str, tuple[float, float]] = {
+    "left": (-1.0, 0.0), "right": (1.0, 0.0), "in_front_of": (0.0, -1.0), "behind": (0.0, 1.0)}
+PHRASES = {"left": "to the left of", "right": "to the right of", "in_front_of": "in front of", "behind": "behind"}
+# ground regions named without a landmark ("put it on the left"): anchor points in the workspace
+REGIONS: dict[str, tuple[float, float]] = {
+    "left": (-0.22, 0.71), "leftmost": (-0.28, 0.71), "right": (0.22, 0.71), "rightmost": (0.28, 0.71),
+    "front": (0.0, 0.54), "foremost": (0.0, 0.51), "in_front": (0.0, 0.54), "in_front_of": (0.0, 0.54),
+    "back": (0.0, 0.88), "backmost": (0.0, 0.91), "behind": (0.0, 0.88),
+    "center": (0.0, 0.71), "centre": (0.0, 0.71), "middle": (0.0, 0.71)}
+
+
+@dataclass
+class OnObject:
+    """Put the held object on top of ``target``."""
+
+    target: PerceivedObject
+
+
+@dataclass
+class InContainer:
+    """Put the held object into an open container (box, bowl, bucket)."""
+
+    container: PerceivedObject
+
+
+@dataclass
+class OnGround:
+    """Put it on the ground: ``relation`` of ``landmark`` (any side if None), or in a named
+    ``region`` of the workspace, clear of every object in ``others``."""
+
+    landmark: PerceivedObject | None = None
+    relation: Relation | None = None
+    others: list[PerceivedObject] = field(default_factory=list)
+    region: str | None = None
+
+
+Destination = Union[OnObject, InContainer, OnGround]
+
+
+@dataclass(frozen=True)
+class Spot:
+    """Where the held object's bottom centre goes, and how to say it."""
+
+    xy: np.ndarray
+    bottom: float
+    phrase: str
+
+
+class NoPlace(Exception):
+    """No spot satisfies the destination; the message is the robot's sentence."""
+
+
+def _circle(obj: PerceivedObject) -> tuple[np.ndarray, float]:
+    fp = footprint(obj)
+    return fp.centre, fp.radius
+
+
+def _inside_workspace(xy: np.ndarray) -> bool:
+    return WORKSPACE_X[0] <= xy[0] <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= xy[1] <= WORKSPACE_Y[1]
+
+
+def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -> list[Spot]:
+    top = top_point(dest.target)
+    centre = footprint(dest.target).centre if len(dest.target.points) else top[:2]
+    return [Spot(np.asarray(centre, float), float(top[2]), f"on {describe(dest.target)}")]
+
+
+def spots_in_container(dest: InContainer, held_radius: float, context: SkillContext) -> list[Spot]:
+    fp = footprint(dest.container)
+    name = describe(dest.container)
+    if 0.5 * min(fp.length, fp.width) - 0.01 < held_radius + 0.01:
+        raise NoPlace(f"It doesn't fit in {name}.")
+    return [Spot(fp.centre, bottom_z(dest.container) + 0.01, f"in {name}")]
+
+
+def spots_on_ground(dest: OnGround, held_radius: float, context: SkillContext) -> list[Spot]:
+    """Free ground spots in the asked direction, nearest first (raises NoPlace if none)."""
+    gap = context.config.skills.place_gap
+    far = context.config.skills.spot_search_radius
+    obstacles = [_circle(o) for o in dest.others]
+    objs = list(dest.others) + ([dest.landmark] if dest.landmark is not None else [])
+    ground = min((bottom_z(o) for o in objs), default=0.0)
+    ground = min(ground, 0.0) if abs(ground) < 0.02 else ground
+    if dest.landmark is not None:
+        obstacles.append(_circle(dest.landmark))
+    candidates: list[tuple[np.ndarray, str]] = []
+    if dest.landmark is not None:
+        lc, lr = _circle(dest.landmark)
+        lname = describe(dest.landmark)
+        relations = [dest.relation] if dest.relation else ["right", "left", "in_front_of", "behind"]
+        for rel in relations:
+            u = np.array(DIRECTIONS[rel])
+            v = np.array([-u[1], u[0]])
+            d0 = lr + held_radius + gap + 1e-6
+            for d in np.arange(d0, d0 + far, 0.02):
+                for lateral in (0.0, 0.03, -0.03, 0.06, -0.06):
+                    if abs(lateral) <= 0.5 * d:
+                        candidates.append((lc + u * d + v * lateral, f"{PHRASES[rel]} {lname}"))
+        where = f"{PHRASES[dest.relation]} {lname}" if dest.relation else f"near {lname}"
+    else:
+        anchor = np.array(REGIONS.get(dest.region or "center", REGIONS["center"]))
+        xs = np.arange(WORKSPACE_X[0], WORKSPACE_X[1] + 1e-9, 0.02)
+        ys = np.arange(WORKSPACE_Y[0], WORKSPACE_Y[1] + 1e-9, 0.02)
+        grid = np.array([(x, y) for x in xs for y in ys])
+        grid = grid[np.argsort(np.linalg.norm(grid - anchor, axis=1), kind="stable")]
+        phrase = f"on the {dest.region} of the ground" if dest.region else "on the ground"
+        candidates = [(g, phrase) for g in grid]
+        where = phrase
+    spots = []
+    for xy, phrase in candidates:
+        if not _inside_workspace(xy):
+            continue
+        if all(np.linalg.norm(xy - c) >= r + held_radius + gap for c, r in obstacles):
+            spots.append(Spot(np.asarray(xy, float), ground, phrase))
+    if not spots:
+        raise NoPlace(f"There is no free place {where}.")
+    return spots
+
+
+DESTINATIONS: dict[type, Callable[..., list[Spot]]] = {
+    OnObject: spots_on_object, InContainer: spots_in_container, OnGround: spots_on_ground}
+
+
+@register("put down", verbs=("put down", "put", "place", "drop", "set down", "lay down"))
+class PutDown(Skill):
+    """Put the held object at ``dest``."""
+
+    max_spot_trials = 6        # candidate spots planned before giving up as unreachable
+
+    def __init__(self, dest: Destination) -> None:
+        if type(dest) not in DESTINATIONS:
+            raise TypeError(f"PutDown needs one of {', '.join(t.__name__ for t in DESTINATIONS)}, got {dest!r}")
+        self.dest = dest
+        self.plan: ColumnPlan | None = None
+        self.spot: Spot | None = None
+
+    def check(self, context: SkillContext) -> SkillResult | None:
+        arm, cfg = context.arm, context.config
+        if arm.held_body is None:
+            return SkillResult(Status.EMPTY_HAND, "My hand is empty.")
+        info = arm.held_info
+        below = info.below_tcp if info is not None else 0.03
+        radius = info.radius if info is not None else 0.04
+        try:
+            spots = DESTINATIONS[type(self.dest)](self.dest, radius, context)
+        except NoPlace as e:
+            return SkillResult(Status.NO_PLACE, str(e))
+        yaw = info.yaw if info is not None else 0.0     # keep the heading it was picked up with
+        for spot in spots[: self.max_spot_trials]:
+            z_tcp = spot.bottom + below + cfg.skills.place_drop
+            z_via = max(cfg.skills.transit_height, z_tcp + cfg.skills.approach_height)
+            try:
+                self.plan = plan_column(arm, spot.xy, z_tcp, z_via, yaw)
+                self.spot = spot
+                return None
+            except UnreachableError:
+                continue
+        return SkillResult(Status.UNREACHABLE, f"I can't reach the place {spots[0].phrase}.")
+
+    def execute(self, context: SkillContext) -> SkillResult:
+        arm, world = context.arm, context.world
+        plan, spot = self.plan, self.spot
+        assert plan is not None and spot is not None, "check() plans before execute()"
+        body = arm.held_body
+        name = arm.held_info.label if arm.held_info is not None else "it"
+        try:
+            run_down(arm, plan)
+            arm.open_gripper()                      # releases the holding constraint first
+            run_up(arm, plan)
+            arm.home()
+            world.settle([body], what=f"{name} after putting it down")
+        except SimulationError as e:
+            return SkillResult(Status.FAILURE, f"Something went wrong while putting {name} down: {e}.", body=body)
+        where = np.array([spot.xy[0], spot.xy[1], spot.bottom])
+        return SkillResult(Status.SUCCESS, f"I put {name} {spot.phrase}.", body=body, position=where)
