@@ -112,7 +112,7 @@ class Lexicon:
 
     def is_container(self, name: str | None) -> bool:
         """True when a canonical name is one of the containers ("put it to the box" = into it)."""
-        return name is not None and name in self.entries["name"]["container"].covers
+        return name is not None and self.entries["name"]["container"].covers.get(name, 0.0) >= 1.0
 
     def vocabulary(self) -> set[str]:
         """Every single word the robot knows (for speech grammars and the unknown-word check)."""
@@ -124,6 +124,8 @@ class Lexicon:
         for value in self.lists.values():
             for phrase in _flatten(value):
                 words.update(w for w in phrase.split() if w != "{task}")
+        for phrase in self.group_phrases():
+            words.update(phrase.split())
         words.update(GROUP_ORDER)
         return {w.replace("{task}", "").strip() for w in words if w.strip()} - {""}
 
@@ -134,6 +136,8 @@ class Lexicon:
             for table in (self.surface[kind], self.plurals.get(kind, {})):
                 for phrase in table:
                     words.update(phrase.split())
+        for phrase in self.group_phrases():
+            words.update(phrase.split())
         for section in ("nameless", "determiners"):
             for phrase in self.list(section):
                 words.update(phrase.split())

@@ -17,7 +17,7 @@ labels:                      # the catalogue (DESIGN.md, paper Table 3); checked
 
 name:
   apple: {words: [apple]}
-  bag: {words: [bag, sack, pouch, bean bag, beanbag]}
+  bag: {words: [bag, sack, pouch, bean bag, beanbag, shopping bag, tote bag, tote]}
   banana: {words: [banana]}
   block: {words: [block, cube, brick, building block, toy block]}
   bottle: {words: [bottle, water bottle, flask]}
@@ -25,9 +25,9 @@ name:
   box: {words: [box, cardboard box, food box, carton, crate, cereal box]}
   bucket: {words: [bucket, pail]}
   can: {words: [can, soda, coke, pepsi, tin, tin can, soda can, coke can, pepsi can, drink can, beer can, tin of soda]}
-  cup: {words: [cup, beaker, tumbler]}
+  cup: {words: [cup, beaker, tumbler], covers: {cup: 1.0, mug: 0.5}}
   jar: {words: [jar, pot]}
-  mug: {words: [mug, coffee mug, tea mug]}
+  mug: {words: [mug, coffee mug, tea mug], covers: {mug: 1.0, cup: 0.5}}
   orange: {words: [orange]}
   pear: {words: [pear]}
   tape: {words: [tape, roll of tape, tape roll, duct tape, sticky tape, scotch tape, rolls of tape]}
@@ -36,7 +36,7 @@ name:
     covers: {apple: 1.0, banana: 1.0, orange: 1.0, pear: 1.0}
   container:
     words: [container, receptacle, vessel]
-    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0}
+    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0, bottle: 0.5}
 
 color:
   red: {words: [red, scarlet, crimson], covers: {red: 1.0, pink: 0.2, orange: 0.2}}
@@ -59,11 +59,17 @@ shape:
   arch: {words: [arch, arched, arch shaped, bridge shaped]}
   bag: {words: [bag shaped, baggy]}
   bowl: {words: [bowl shaped]}
-  circular: {words: [circular, round, ring shaped, ring, circle, disc shaped, donut shaped]}
+  circular: {words: [circular, ring shaped, ring, circle, disc shaped, donut shaped, disc, disk]}
+  round:                     # people's "round" covers circles, balls and cylinders
+    words: [round, rounded]
+    covers: {circular: 1.0, ellipsoid: 1.0, cylinder: 1.0}
   cuboid: {words: [cuboid, cuboidal, cubic, boxy, box shaped, cube shaped, square, block shaped]}
   cylinder: {words: [cylinder, cylindrical, tube, tubular, cylinder shaped]}
   ellipsoid: {words: [ellipsoid, ellipsoidal, oval, egg shaped, elliptical, spherical, ball shaped, ball, sphere]}
-  rectangle: {words: [rectangle, rectangular, oblong]}
+  rectangle: {words: [rectangle, oblong, flat, plate shaped]}
+  rectangular:
+    words: [rectangular]
+    covers: {rectangle: 1.0, cuboid: 1.0}
   triangular: {words: [triangular, triangle, triangle shaped, wedge, wedge shaped, prism, pyramid]}
 
 material:
@@ -82,10 +88,10 @@ material:
 group:
   leftmost:
     words: [leftmost, left most, left, farthest left, furthest left, most left, far left, lefthand, left hand]
-    phrases: ["{on|at|to|in} the {left|far left|left side|left hand side|left end|left edge}", "{farthest|furthest} to the left", "most to the left"]
+    phrases: ["{on|at|to|in} the {left|far left|left side|left hand side|left end|left edge}", "{farthest|furthest} {to the left|left}", "most to the left", "{on|at|in} the {very|extreme} left"]
   rightmost:
     words: [rightmost, right most, right, farthest right, furthest right, most right, far right, righthand, right hand]
-    phrases: ["{on|at|to|in} the {right|far right|right side|right hand side|right end|right edge}", "{farthest|furthest} to the right", "most to the right"]
+    phrases: ["{on|at|to|in} the {right|far right|right side|right hand side|right end|right edge}", "{farthest|furthest} {to the right|right}", "most to the right", "{on|at|in} the {very|extreme} right"]
   foremost:
     words: [foremost, frontmost, front most, front, nearest, closest, nearer, closer, near, front row]
     phrases: ["{in|at|on} the front", "{nearest|closest|nearer|closer} {to you|to me|to us|to the robot|to the camera}", "{in|at} front"]
@@ -95,7 +101,7 @@ group:
   highest:
     words: [highest, tallest, higher, taller, tall, high]
   lowest:
-    words: [lowest, shortest, flattest, lower, shorter, flatter, low, short, flat]
+    words: [lowest, shortest, flattest, lower, shorter, flatter, low, short]
   widest:
     words: [widest, broadest, thickest, fattest, wider, broader, thicker, fatter, wide, broad, thick, fat]
   narrowest:
@@ -148,7 +154,7 @@ criterion:
   shape: [shape, shapes, form]
   material: [material, materials]
 # Words that carry no meaning for the robot and are skipped anywhere.
-fillers: [please, kindly, now, then, just, robot, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very"]
+fillers: [please, kindly, for me, for us, directly, immediately, exactly, right now, now, then, just, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very"]
 
 # Whole-utterance forms of the dialog (checked before the command grammar).
 cancel: [cancel, forget it, forget about it, never mind, nevermind, stop, abort, stop teaching, cancel that, cancel it, forget that, quit teaching]

@@ -21,6 +21,7 @@ from robot.errors import LanguageError
 _TASK_SLOT = r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
 _NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done"}
 _CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respect to", "per"}
+_VOCATIVES = {"robot", "hey", "ok", "okay"}
 _RECIPIENTS = {"me", "us", "to me", "to us"}
 _CRITERION_DETS = {"the", "their", "its", "his", "her", "our"}
 
@@ -76,6 +77,9 @@ class Parser:
     def parse(self, text: str) -> Command:
         norm = normalise(text)
         words = norm.split()
+        while words and words[0] in _VOCATIVES:          # "robot, pick up ..." / "hey robot ..."
+            words = words[1:]
+        norm = " ".join(words)
         kept = " ".join(words[i] for i in strip_phrases(words, self.fillers))
         for candidate in dict.fromkeys((norm, kept)):
             cmd = self._utterance(candidate, text)

@@ -145,7 +145,7 @@ class Grammar:
             nameless = match(w, i, self.nameless)
             mlen = mod[2] if mod else 0
             nlen = max(name[2] if name else 0, nameless[2] if nameless else 0)
-            if nlen and nlen >= mlen and not (nlen == mlen and self.starts_np_core(w, i + nlen)):
+            if nlen and nlen >= mlen and not (nlen == mlen and self._head_follows(w, i + nlen)):
                 if name and name[2] == nlen:
                     np.head = name[1]
                     np.plural = np.plural or name[0] in self.plural_names
@@ -159,6 +159,14 @@ class Grammar:
             seen = True
             i += mlen
         return i if (seen or np.quantifier) else None
+
+    def _head_follows(self, w: list[str], i: int) -> bool:
+        """True when modifiers at w[i:] end in a head: "orange [block]" vs "orange [closest to you]"."""
+        if not self.starts_np_core(w, i):
+            return False
+        probe = NounPhrase(start=i)
+        end = self._core(w, i, probe)
+        return end is not None and (probe.head is not None or bool(match(w, end - 1, self.nameless)))
 
     def _partitive(self, w: list[str], i: int, np: NounPhrase) -> int:
         """"the leftmost (one) of the red blocks": the group words apply to the inner phrase."""

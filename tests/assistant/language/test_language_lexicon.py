@@ -20,7 +20,7 @@ def lex(config):
     ("name", "cardboard box", "box"), ("name", "food box", "box"), ("name", "blocks", "block"),
     ("name", "boxes", "box"), ("color", "grey", "gray"), ("group", "biggest", "largest"),
     ("group", "tallest", "highest"), ("group", "thinnest", "narrowest"), ("shape", "cylindrical", "cylinder"),
-    ("shape", "triangle", "triangular"), ("shape", "rectangular", "rectangle"), ("shape", "round", "circular"),
+    ("shape", "triangle", "triangular"), ("shape", "rectangular", "rectangular"), ("shape", "round", "round"), ("shape", "circle", "circular"),
     ("material", "wooden", "wood"), ("color", "light blue", "light blue"), ("binary", "in front of", "in_front_of"),
 ])
 def test_canonical(lex, kind, word, canon):
@@ -38,12 +38,15 @@ def test_kinds(lex):
 
 def test_label_weights(lex):
     assert lex.label_weights("name", "fruit") == {"apple": 1.0, "banana": 1.0, "orange": 1.0, "pear": 1.0}
-    assert lex.label_weights("name", "container") == {k: 1.0 for k in ("box", "bowl", "bucket", "cup", "mug", "jar")}
+    container = lex.label_weights("name", "container")
+    assert {k for k, v in container.items() if v == 1.0} == {"box", "bowl", "bucket", "cup", "mug", "jar"}
+    assert lex.label_weights("shape", "round") == {"circular": 1.0, "ellipsoid": 1.0, "cylinder": 1.0}
+    assert lex.label_weights("shape", "rectangular") == {"rectangle": 1.0, "cuboid": 1.0}
     gray = lex.label_weights("color", "grey")
     assert gray["gray"] == 1.0 and 0 < gray["silver"] < 1
     assert lex.label_weights("color", "brown")["orange"] < 1.0
     assert lex.label_weights("name", "block") == {"block": 1.0}
-    assert lex.is_container("box") and not lex.is_container("block")
+    assert lex.is_container("box") and not lex.is_container("block") and not lex.is_container("bottle")
 
 
 def test_every_label_maps_to_itself(lex):
