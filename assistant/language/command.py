@@ -64,7 +64,7 @@ class Command:
             bits.append(f"by={self.criterion}")
         if self.target is not None:
             t = self.target
-            bits.append(f"target={'all:' if t.quantifier else ''}{t.annotation}{'[pl]' if t.plural else ''}")
+            bits.append(f"target={t.annotation}{'[pl]' if t.plural else ''}")   # "all the X" = "the X"
         if self.destination is not None:
             d = self.destination
             where = d.relation + (f":{d.spatial}" if d.spatial else "") + (f":{d.region}" if d.region else "")

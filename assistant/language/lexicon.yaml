@@ -142,7 +142,7 @@ quantifiers:
   both: [both, both of, both of the]
 ground: [ground, floor, table, surface, tabletop, table top, ground plane, bare floor]
 # Relative-clause markers before a relation or attribute: "the cup that is to the right of ...".
-relative: ["{that|which|who} {is|are|sits|sit|stands|stand|lies|lie|rests|rest}", "{that|which|who} {is|are} {sitting|standing|lying|placed|located|positioned|situated|resting|currently}", "{located|placed|sitting|standing|lying|positioned|situated|resting}"]
+relative: ["{that|which|who} {is|are|sits|sit|stands|stand|lies|lie|rests|rest}", "{that|which|who} {is|are} {sitting|standing|lying|placed|located|positioned|situated|resting|currently}", "{located|placed|sitting|standing|lying|positioned|situated|resting}", "{that is|which is|} {made of|made from|built of|made out of}"]
 destination:
   "on": [on top of, "on", onto, upon, atop, on to, over, on the top of]
   in: [in, into, inside, inside of, in to, within]

@@ -118,7 +118,7 @@ class Parser:
         w = [t.text for t in toks]
         verb_hit = match(w, 0, self.verbs)
         if verb_hit is None:
-            np = self.g.full_reference(w, 0, len(w))
+            np = self.g.full_reference(w, 0, len(w)) or self.g.bare_group(w)
             if np is not None:
                 ref = self.g.to_reference(w, np)
                 return Command("answer", "", target=ref, text=text, references=[ref])

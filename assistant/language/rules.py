@@ -221,6 +221,13 @@ class Grammar:
                 return k
         return None
 
+    def bare_group(self, w: list[str]) -> NounPhrase | None:
+        """A lone group phrase as a clarification answer: "on the left" -> leftmost(object)."""
+        group = match(w, 0, self.group_phrases)
+        if group and group[2] == len(w):
+            return NounPhrase(start=0, end=len(w), groups=[group[1]])
+        return None
+
     def to_reference(self, w: list[str], np: NounPhrase) -> Reference:
         """A Reference (annotation + Alg. 3 chain) from a parsed noun phrase."""
         text = " ".join(w[np.start:np.end])

@@ -65,7 +65,7 @@ CASES = [
     ("pick up the container on the right", "pick target=rightmost(container)"),
     # plurals, quantifiers, anaphora
     ("Put the green blocks in the white box.", "put target=green(block)[pl] dest=in(white(box))"),
-    ("pick up all the red blocks", "pick target=all:red(block)[pl]"),
+    ("pick up all the red blocks", "pick target=red(block)[pl]"),
     ("pick it up", "pick target=it"),
     ("pick up that one", "pick target=it"),
     ("put them in the bucket", "put target=them[pl] dest=in(bucket)"),
@@ -126,6 +126,8 @@ def test_frame_fields(p):
     assert (ground.relation, ground.spatial, ground.landmark.annotation) == ("ground", "in_front_of", "blue(block)")
     it = p("put it down to the rightmost green block").target
     assert it.anaphora and it.chain is None and not it.plural
+    assert p("pick up all the red blocks").target.quantifier == "all"
+    assert p("pick up every cube").target.quantifier == "all"
     them = p("put them in the box").target
     assert them.anaphora and them.plural
     task = p("Sort the blocks by shape.")
