@@ -11,7 +11,7 @@
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 
 from assistant.language.chain import ReferenceChain
 
@@ -54,6 +54,10 @@ class Command:
     criterion: str | None = None       # "by shape" -> "shape" (an attribute kind)
     text: str = ""                     # the utterance as given
     references: list[Reference] = field(default_factory=list)   # every reference, target first
+
+    def to_dict(self) -> dict:
+        """Plain data (JSON-ready) of the whole frame, chains included."""
+        return asdict(self)
 
     def summary(self) -> str:
         """A compact canonical form for comparing frames (speech vs typed text, paraphrases)."""

@@ -85,7 +85,10 @@ class Parser:
             cmd = self._utterance(candidate, text)
             if cmd is not None:
                 return cmd
-        toks = tokenize(kept, spacy_model(self.model))
+        kw = kept.split()
+        while len(kw) > 1 and (kw[0] in self.section["affirm"] or kw[0] in self.section["deny"]):
+            kw = kw[1:]                                  # "no, the red one" / "yes, the left one"
+        toks = tokenize(" ".join(kw), spacy_model(self.model))
         if not toks:
             return Command("unknown", "", text=text)
         return self._command(toks, text)
@@ -207,6 +210,9 @@ class Parser:
         np, dest, _ = got
         target = self.g.to_reference(w, np) if np is not None else None
         if kind == "pick" and dest is not None:
+            if dest.relation == "ground" and dest.spatial is None and dest.landmark is not None:
+                raise LanguageError("I can find objects to the left of, right of, in front of or behind "
+                                    "another object, but not next to it: please say which side.")
             kind = "move"
         if verb == "put down" and dest is None:
             dest = Destination("ground")

@@ -105,6 +105,12 @@ CASES = [
     ("the left one", "answer target=leftmost(object)"),
     ("the red one", "answer target=red(object)"),
     ("left", "answer target=leftmost(object)"),
+    ("no, the red one", "answer target=red(object)"),
+    ("on the left", "answer target=leftmost(object)"),
+    ("take the blue cylinder that is made of metal", "pick target=blue(cylinder(metal(object)))"),
+    ("sort the blocks by color into the boxes", "task task=sort by=color target=block[pl] dest=in(box)"),
+    ("stack the red block on the blue block", "task task=stack target=red(block) dest=on(blue(block))"),
+    ("put the cube on the ground on the right", "put target=block dest=ground:rightmost"),
     ("yes", "affirm"),
     ("no", "deny"),
 ]
@@ -160,3 +166,17 @@ def test_parse_reference_and_task_lemma(config):
     assert parse_reference("the red block on the right", config=config).annotation == "rightmost(red(block))"
     assert task_lemma("sorting") == "sort" and task_lemma("putting away") == "put away"
     assert task_lemma("stacks") == "stack"
+
+
+def test_pick_next_to_is_explained(p):
+    with pytest.raises(LanguageError, match="not next to"):
+        p("pick up the blue block next to the cup")
+
+
+def test_module_entry_point(capsys):
+    from assistant.language.__main__ import main
+
+    assert main(["pick up the cup that is to the right of the leftmost block"]) == 0
+    out = capsys.readouterr().out
+    assert "cup(right(leftmost(block)))" in out and "X2: ['cup', 'right'] right(X1)  <- target" in out
+    assert main(["--json", "grab the purplish cube"]) == 2
