@@ -200,8 +200,18 @@ def _fail(src: str, key: str, what: str) -> ConfigError:
     return ConfigError(f"{src}: key '{key}': {what}. Fix the lexicon file.")
 
 
-def parse_lexicon(data: dict, source: str) -> Lexicon:
-    """Validate a lexicon mapping (as read from YAML) and index its phrases."""
+def catalogue_labels() -> dict[str, tuple[str, ...]]:
+    """The catalogue's labels per attribute kind (robot.catalogue is the source of truth)."""
+    from robot import catalogue
+
+    return {"name": tuple(catalogue.NAMES), "color": tuple(catalogue.COLORS),
+            "shape": tuple(catalogue.SHAPES), "material": tuple(catalogue.MATERIALS)}
+
+
+def parse_lexicon(data: dict, source: str, catalogue: dict[str, tuple[str, ...]] | None = None) -> Lexicon:
+    """Validate a lexicon mapping (as read from YAML) and index its phrases.
+
+    ``catalogue``: the labels the YAML's ``labels`` section must list exactly (robot.catalogue)."""
     if not isinstance(data, dict):
         raise _fail(source, "<top>", "expected a mapping")
     _check_strings(data, source, "")
@@ -212,6 +222,10 @@ def parse_lexicon(data: dict, source: str) -> Lexicon:
     if missing:
         raise _fail(source, sorted(missing)[0], "missing section")
     labels = {k: tuple(str(x) for x in data["labels"].get(k, [])) for k in ATTRIBUTE_KINDS}
+    for kind, expected in (catalogue or {}).items():
+        if set(labels[kind]) != set(expected):
+            diff = sorted(set(labels[kind]) ^ set(expected))
+            raise _fail(source, f"labels.{kind}", f"differs from robot.catalogue in {diff}")
     entries: dict[str, dict[str, Entry]] = {k: {} for k in KINDS}
     for kind in ATTRIBUTE_KINDS + ("group",):
         for canon, spec in (data[kind] or {}).items():
@@ -277,7 +291,7 @@ def _load_path(path: str) -> Lexicon:
         raise ConfigError(f"lexicon file {p} not found: set language.lexicon in config.yaml") from err
     except yaml.YAMLError as err:
         raise ConfigError(f"lexicon file {p} is not valid YAML: {err}") from err
-    return parse_lexicon(data, str(p))
+    return parse_lexicon(data, str(p), catalogue_labels())
 
 
 def load_lexicon(config=None) -> Lexicon:

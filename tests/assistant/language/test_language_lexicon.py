@@ -1,8 +1,6 @@
 """Lexicon: synonyms, hypernyms, colour neighbours, vocabulary, validation errors."""
 from __future__ import annotations
 
-import importlib
-
 import pytest
 
 from assistant.language.lexicon import GROUP_ORDER, load_lexicon, parse_lexicon
@@ -76,11 +74,17 @@ def test_validation_names_the_key():
         parse_lexicon({"colour": {}}, "x.yaml")
 
 
-def test_matches_robot_catalogue_when_present(lex):
-    try:
-        catalogue = importlib.import_module("robot.catalogue")
-    except ModuleNotFoundError:
-        pytest.skip("robot.catalogue not written yet")
-    for kind, attr in (("name", "NAMES"), ("color", "COLORS"), ("shape", "SHAPES"), ("material", "MATERIALS")):
-        registry = getattr(catalogue, attr)
-        assert set(registry) == set(lex.labels[kind]), kind
+def test_labels_match_robot_catalogue(lex):
+    from assistant.language.lexicon import catalogue_labels
+
+    for kind, labels in catalogue_labels().items():
+        assert set(lex.labels[kind]) == set(labels), kind
+
+
+def test_catalogue_mismatch_is_reported():
+    import yaml
+
+    data = yaml.safe_load(open(load_lexicon().source, encoding="utf-8"))
+    data["labels"]["color"] = [c for c in data["labels"]["color"] if c != "silver"]
+    with pytest.raises(ConfigError, match="labels.color.*silver"):
+        parse_lexicon(data, "x.yaml", {"color": tuple(data["labels"]["color"]) + ("silver",)})
