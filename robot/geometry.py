@@ -266,8 +266,9 @@ def pear(s: np.ndarray) -> Geometry:
 def banana(s: np.ndarray) -> Geometry:
     """A curved, tapered tube lying on its side: length s[0], bend s[1], thickness s[2]."""
     length, bend, d = s
-    sag = max(bend - d, 0.005)
-    half = length / 2 - d / 2
+    tip = 0.3 * d / 2
+    sag = max(bend - d / 2 - tip, 0.005)
+    half = length / 2 - tip
     rc = (half ** 2 + sag ** 2) / (2 * sag)
     alpha = np.arcsin(min(half / rc, 1.0))
     a = np.linspace(-alpha, alpha, 24)
@@ -275,6 +276,10 @@ def banana(s: np.ndarray) -> Geometry:
     u = np.linspace(0, 1, len(a))
     radii = d / 2 * (0.3 + 0.7 * np.sin(np.pi * u) ** 0.45)
     mesh = M.tube(path, radii, n=12)
+    lo, hi = mesh.vertices.min(axis=0), mesh.vertices.max(axis=0)
+    centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.0])
+    mesh = mesh.transformed(offset=-centre)
+    path = path - centre
     parts = []
     for k in range(4):
         i0, i1 = k * 6, min(k * 6 + 6, 23)
@@ -287,7 +292,7 @@ def banana(s: np.ndarray) -> Geometry:
 
 def bag(s: np.ndarray) -> Geometry:
     body = M.superellipsoid(s[0], s[1], s[2] * 0.9, e=0.35, n=28, pinch_top=0.75)
-    crimp = M.box(s[0] * 0.9, min(0.012, s[1] * 0.3), s[2] * 0.12, center=(0, 0, s[2] * 0.9))
+    crimp = M.box(s[0] * 0.9, min(0.012, s[1] * 0.3), s[2] * 0.12, center=(0, 0, s[2] * 0.94))
     return _hull(M.merge([body, crimp]), 0.6)
 
 

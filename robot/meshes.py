@@ -49,8 +49,13 @@ def smooth_normals(vertices: np.ndarray, indices: np.ndarray) -> np.ndarray:
     n = np.zeros_like(vertices)
     for k in range(3):
         np.add.at(n, indices[:, k], fn)
-    length = np.linalg.norm(n, axis=1, keepdims=True)
-    return n / np.maximum(length, 1e-12)
+    length = np.linalg.norm(n, axis=1)
+    lonely = length < 1e-12            # vertices of collapsed faces only (poles): point away from the centre
+    if lonely.any():
+        n[lonely] = vertices[lonely] - vertices.mean(axis=0)
+        n[lonely & (np.linalg.norm(n, axis=1) < 1e-12)] = (0.0, 0.0, 1.0)
+        length = np.linalg.norm(n, axis=1)
+    return n / length[:, None]
 
 
 def _quad_faces(a, b, c, d) -> list[list[int]]:

@@ -1,0 +1,96 @@
+"""Simulator truth about the scene objects, for dialog-script checks and scoring only.
+
+Perception never reads this: it works from the camera's pixels and depth. The relation helpers
+decide from axis-aligned bounding boxes with small tolerances (a few millimetres of contact
+margin and settling).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as p
+
+from robot.catalogue import NAMES
+
+CONTACT_TOL = 0.012     # m, gap between a bottom and a supporting top still counted as resting on it
+OVERHANG_TOL = 0.01     # m, how far a centre may lie outside the supporter's footprint
+
+
+@dataclass
+class ObjectState:
+    """Where one scene object truly is (world frame, metres) and what it is."""
+
+    id: str
+    name: str
+    color: str
+    shape: str
+    material: str
+    position: np.ndarray        # (3,) centre of the bounding box
+    yaw: float                  # radians about z
+    aabb_min: np.ndarray        # (3,)
+    aabb_max: np.ndarray        # (3,)
+    size: tuple[float, float, float]   # catalogue extents (x, y, z) of the object
+    surface_z: float = 0.0      # height of the scene's support surface (floor or table top)
+    uid: int = -1               # pybullet body
+
+    @property
+    def bottom(self) -> float:
+        return float(self.aabb_min[2])
+
+    @property
+    def top(self) -> float:
+        return float(self.aabb_max[2])
+
+    @property
+    def container(self) -> bool:
+        return NAMES[self.name].container
+
+
+def true_state(world) -> dict[str, ObjectState]:
+    """Every scene object's state, keyed by scene id (needs a world built by build_scene)."""
+    spec = getattr(world, "scene", None)
+    objects = getattr(world, "objects", None) or {}
+    if spec is None:
+        return {}
+    out: dict[str, ObjectState] = {}
+    for o in spec.objects:
+        if o.id not in objects:
+            continue
+        uid = objects[o.id]
+        material, shape, size = o.resolved()
+        lo, hi = (np.array(v, float) for v in p.getAABB(uid, physicsClientId=world.client))
+        _, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
+        yaw = float(p.getEulerFromQuaternion(orn)[2])
+        out[o.id] = ObjectState(o.id, o.name, o.color, shape, material, (lo + hi) / 2, yaw, lo, hi,
+                                size, spec.surface_z, uid)
+    return out
+
+
+def _over(a: ObjectState, b: ObjectState, tol: float = OVERHANG_TOL) -> bool:
+    """a's centre lies over b's footprint."""
+    x, y = a.position[:2]
+    return (b.aabb_min[0] - tol <= x <= b.aabb_max[0] + tol) and (b.aabb_min[1] - tol <= y <= b.aabb_max[1] + tol)
+
+
+def on_top_of(a: ObjectState, b: ObjectState) -> bool:
+    """a rests on b's top (stacked), not inside it."""
+    return a.id != b.id and _over(a, b) and abs(a.bottom - b.top) <= CONTACT_TOL
+
+
+def inside(a: ObjectState, container: ObjectState) -> bool:
+    """a is within an open container: centre over its floor and bottom below its rim."""
+    if a.id == container.id or not container.container:
+        return False
+    return (_over(a, container, tol=0.0) and container.bottom - CONTACT_TOL <= a.bottom
+            and a.bottom < container.top - 0.005)
+
+
+def on_ground(a: ObjectState) -> bool:
+    """a stands on the scene's support surface (the floor, or the table top)."""
+    return abs(a.bottom - a.surface_z) <= CONTACT_TOL
+
+
+def moved(before: ObjectState, after: ObjectState, tol: float = 0.01) -> bool:
+    """The object moved by more than ``tol`` metres (for ``unchanged: true`` checks)."""
+    return float(np.linalg.norm(after.position - before.position)) > tol
