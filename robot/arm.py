@@ -256,18 +256,19 @@ class Arm:
 
     # -- gripper -----------------------------------------------------------------------------
     def _wait_fingers(self, done, what: str) -> None:
-        still = 0
+        """Step until ``done`` or the jaws stop (moved < 0.1 mm in 20 steps), capped."""
         cap = int(math.ceil(2.0 * self.geometry.finger_stroke / self.geometry.finger_speed / self.config.world.time_step))
         cap += self.cfg.settle_steps
+        history: list[np.ndarray] = []
         for _ in range(cap):
             self.world.step()
             st = p.getJointStates(self.uid, self.finger_joints, physicsClientId=self.client)
             if done(st):
                 return
-            still = still + 1 if all(abs(s[1]) < 1e-3 for s in st) else 0
-            if still >= 20:
+            history.append(np.array([s[0] for s in st]))
+            if len(history) > 20 and float(np.max(np.abs(history[-1] - history[-21]))) < 1e-4:
                 return
-        raise SimulationError(f"the gripper did not finish {what} within {cap} steps")
+        raise SimulationError(f"the gripper did not finish {what} within {cap} steps (jaws still moving)")
 
     def open_gripper(self, opening: float | None = None) -> None:
         """Open to ``opening`` metres between the pads (default: fully, 69 mm)."""

@@ -59,7 +59,8 @@ class PickUp(Skill):
         depth = max(0.006, min(depth, own - tip - PAD_CLEARANCE))
         z_grasp = max(top[2] - depth, tip + cfg.arm.floor_clearance + 0.001)
         z_via = max(cfg.skills.transit_height, top[2] + cfg.skills.approach_height, z_grasp + cfg.skills.lift_height)
-        centre = footprint(self.target).centre if len(self.target.points) else top[:2]
+        # perception's top centre is the better estimate: visible side faces bias the footprint toward the camera
+        centre = top[:2] if self.target.top is not None else footprint(self.target).centre
         try:
             self.plan = plan_column(context.arm, centre, z_grasp, z_via, yaw)
         except UnreachableError:
@@ -75,7 +76,10 @@ class PickUp(Skill):
         name = describe(self.target)
         try:
             arm.open_gripper()
-            run_down(arm, plan)
+            try:
+                run_down(arm, plan)
+            except SimulationError:          # a finger landed on the object: back off
+                return self._abort(context, f"I couldn't get my fingers around {name}.", plan)
             report = arm.close_gripper()
             body = report.body
             if body is None:
@@ -99,6 +103,6 @@ class PickUp(Skill):
         arm = context.arm
         arm.open_gripper()
         if plan is not None:
-            run_up(arm, plan)
+            arm.follow([plan.via], "backing off")       # from wherever the descent stopped
         arm.home()
         return SkillResult(Status.GRASP_FAILED, sentence, self.target)

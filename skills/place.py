@@ -31,6 +31,12 @@ REGIONS: dict[str, tuple[float, float]] = {
     "back": (0.0, 0.88), "backmost": (0.0, 0.91), "behind": (0.0, 0.88),
     "center": (0.0, 0.71), "centre": (0.0, 0.71), "middle": (0.0, 0.71)}
 
+REGION_PHRASES = {
+    "left": "on the left", "leftmost": "on the far left", "right": "on the right", "rightmost": "on the far right",
+    "front": "at the front", "foremost": "at the very front", "in_front": "at the front", "in_front_of": "at the front",
+    "back": "at the back", "backmost": "at the very back", "behind": "at the back",
+    "center": "in the middle", "centre": "in the middle", "middle": "in the middle"}
+
 
 @dataclass
 class OnObject:
@@ -84,7 +90,7 @@ def _inside_workspace(xy: np.ndarray) -> bool:
 
 def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -> list[Spot]:
     top = top_point(dest.target)
-    centre = footprint(dest.target).centre if len(dest.target.points) else top[:2]
+    centre = top[:2] if dest.target.top is not None else footprint(dest.target).centre
     return [Spot(np.asarray(centre, float), float(top[2]), f"on {describe(dest.target)}")]
 
 
@@ -126,7 +132,7 @@ def spots_on_ground(dest: OnGround, held_radius: float, context: SkillContext) -
         ys = np.arange(WORKSPACE_Y[0], WORKSPACE_Y[1] + 1e-9, 0.02)
         grid = np.array([(x, y) for x in xs for y in ys])
         grid = grid[np.argsort(np.linalg.norm(grid - anchor, axis=1), kind="stable")]
-        phrase = f"on the {dest.region} of the ground" if dest.region else "on the ground"
+        phrase = REGION_PHRASES.get(dest.region or "", "on the ground")
         candidates = [(g, phrase) for g in grid]
         where = phrase
     spots = []
