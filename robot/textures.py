@@ -20,6 +20,7 @@ from PIL import Image
 from robot.materials import COLORS, MATERIALS
 
 SIZE = 128
+VERSION = 2          # bump when a style changes: cached PNGs are keyed by it
 FLOOR_RGB = np.array([158.0, 153.0, 143.0])   # what glass lets through (the floor of robot/world.py)
 
 
@@ -38,9 +39,10 @@ def _coords(size: int = SIZE) -> tuple[np.ndarray, np.ndarray]:
 
 def _grain(base: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     u, v = _coords()
-    warp = _noise(rng, 4) * 3.0 + _noise(rng, 12) * 0.4
-    rings = 0.5 + 0.5 * np.sin(2 * np.pi * (v * 7.0 + warp))
-    shade = 0.72 + 0.32 * rings ** 3 + 0.06 * _noise(rng, 40)
+    warp = _noise(rng, 3) * 0.9 + _noise(rng, 10) * 0.12
+    rings = 0.5 + 0.5 * np.sin(2 * np.pi * (v * 9.0 + warp))
+    fine = rng.standard_normal(SIZE)[None, :] * 0.03          # fibre lines along the grain
+    shade = 0.74 + 0.3 * rings ** 4 + fine + 0.05 * _noise(rng, 40)
     return base * shade[..., None]
 
 
@@ -134,7 +136,7 @@ def texture_image(material: str, color: str) -> np.ndarray:
 def texture_file(material: str, color: str, cache_dir: Path) -> Path:
     """The cached PNG of a texture (written atomically on first use)."""
     cache_dir.mkdir(parents=True, exist_ok=True)
-    path = cache_dir / f"{material}_{color.replace(' ', '-')}_v1.png"
+    path = cache_dir / f"{material}_{color.replace(' ', '-')}_v{VERSION}.png"
     if not path.exists():
         tmp = path.with_suffix(f".{os.getpid()}.tmp.png")
         Image.fromarray(texture_image(material, color)).save(tmp)
