@@ -132,6 +132,7 @@ class Parser:
             self._check_unknown(toks, text)
             if not any(t.pos in CONTENT_POS for t in toks):
                 return Command("unknown", "", text=text)
+            self._check_unknown(toks, text, any_pos=True)
             raise LanguageError(f"I did not understand '{' '.join(w)}'.")
         verb, kind, n = verb_hit
         hit = match(w, n, _RECIPIENTS)
@@ -167,10 +168,10 @@ class Parser:
                 return crit[1], [k for k in range(len(w)) if not i <= k < end]
         return None, list(range(len(w)))
 
-    def _check_unknown(self, toks: list[Tok], text: str) -> None:
-        """Raise LanguageError naming the first content word the lexicon does not know."""
+    def _check_unknown(self, toks: list[Tok], text: str, any_pos: bool = False) -> None:
+        """Raise LanguageError naming the first content word (any word: ``any_pos``) the lexicon lacks."""
         for t in toks:
-            if t.pos in CONTENT_POS and t.text not in self.vocab and t.lemma not in self.vocab:
+            if (any_pos or t.pos in CONTENT_POS) and t.text not in self.vocab and t.lemma not in self.vocab:
                 raise LanguageError(f"I don't know the word '{t.text}'.", word=t.text)
 
     def _split(self, w: list[str], start: int, prefer_destination: bool):
@@ -206,6 +207,7 @@ class Parser:
                 i = away[0]
                 rest = toks[:i] + toks[i + 1:]
                 return self._task(rest, f"{w[0]} {w[i]}", start, criterion, text)
+            self._check_unknown(toks[start:], text, any_pos=True)
             raise LanguageError(f"I did not understand '{' '.join(w[start:])}' after '{verb}'.")
         np, dest, _ = got
         target = self.g.to_reference(w, np) if np is not None else None
@@ -226,6 +228,7 @@ class Parser:
             task, start = f"{task} {w[start]}", start + 1
         got = self._split(w, start, prefer_destination=False)
         if got is None:
+            self._check_unknown(toks[start:], text, any_pos=True)
             raise LanguageError(f"I did not understand '{' '.join(w[start:])}' after '{task}'.")
         np, dest, _ = got
         target = self.g.to_reference(w, np) if np is not None else None

@@ -198,6 +198,13 @@ class Grammar:
     def _post(self, w: list[str], i: int, np: NounPhrase, predicate: bool) -> int | None:
         if i >= len(w):
             return None
+        if predicate and w[i] in self.determiners:     # "that is the furthest to the right"
+            group = match(w, i + 1, self.group_phrases)
+            if group and not (i + 1 + group[2] < len(w) and w[i + 1 + group[2]] == "of"):
+                np.groups.append(group[1])
+                return i + 1 + group[2]
+        if w[i] == "right" and match(w, i + 1, self.binary) and not match(w, i, self.binary):
+            i += 1                                      # "right behind the cup": an intensifier
         binary = match(w, i, self.binary)
         if binary and np.relation is None:
             landmark = self.reference(w, i + binary[2], len(w))
@@ -282,6 +289,8 @@ class Grammar:
 
     def _relative_place(self, w: list[str], i: int, end: int) -> Destination | None:
         """Ground places: binary phrase + landmark, group phrase (region), near + landmark."""
+        if i < end and w[i] == "right" and match(w[:end], i + 1, self.binary) and not match(w[:end], i, self.binary):
+            i += 1                                      # "right in front of the cup"
         binary = match(w[:end], i, self.binary)
         if binary:
             np = self.full_reference(w, i + binary[2], end)

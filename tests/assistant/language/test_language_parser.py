@@ -45,6 +45,11 @@ CASES = [
     ("pick up the cup which is behind the red block that is to the right of the leftmost bowl",
      "pick target=cup(behind(red(block(right(leftmost(bowl))))))"),
     ("the block which is red", "answer target=red(block)"),
+    ("pick up the block that is the furthest to the right", "pick target=rightmost(block)"),
+    ("pick up the block right behind the cup", "pick target=block(behind(cup))"),
+    ("pick up the block right of the cup", "pick target=block(right(cup))"),
+    ("pick up the leftmost object that is behind the rightmost object",
+     "pick target=leftmost(object(behind(rightmost(object))))"),
     ("the cup that is the leftmost one", "answer target=leftmost(cup)"),
     # attributes, synonyms, nameless heads
     ("pick up the wooden cube", "pick target=wood(block)"),
