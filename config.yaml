@@ -51,7 +51,8 @@ perception:
     delta_width: 0.01
     delta_volume: 0.00002    # m^3
     cone_deg: 45.0           # improved: half-angle of the left/right/front/behind direction cone
-    distance_scale: 0.1      # m, improved: nearer landmarks preferred as exp(-distance / scale)
+    cone_width_deg: 5.0      # improved: softness of the cone edge (sigmoid scale, degrees)
+    distance_scale: 0.15     # m, improved: nearer landmarks preferred as exp(-distance / scale)
     size_ratio: 1.2          # improved: sizes within this ratio are soft ties for superlatives
   attributes:
     regularization_c: 1.0    # inverse L2 strength of the logistic regressions

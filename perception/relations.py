@@ -149,7 +149,7 @@ def improved_binary(m: ObjectMetrics, cfg: RelationsConfig) -> dict[str, np.ndar
     dist = np.hypot(dx, dy)
     near = np.exp(-dist / cfg.distance_scale)
     cone = np.radians(cfg.cone_deg)
-    width = np.radians(7.0)
+    width = np.radians(cfg.cone_width_deg)
     out: dict[str, np.ndarray] = {}
     for name, along, across in (("left", -dx, dy), ("right", dx, dy),
                                 ("in_front_of", -dy, dx), ("behind", dy, dx)):

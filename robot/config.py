@@ -77,7 +77,8 @@ class RelationsConfig:
     delta_width: float = 0.01
     delta_volume: float = 0.00002
     cone_deg: float = 45.0               # improved: half-angle of the direction cone of left/right/front/behind
-    distance_scale: float = 0.1          # improved: m, nearer landmarks preferred as exp(-d / scale)
+    cone_width_deg: float = 5.0          # improved: softness of the cone edge (sigmoid scale)
+    distance_scale: float = 0.15         # improved: m, nearer landmarks preferred as exp(-d / scale)
     size_ratio: float = 1.2              # improved: sizes within this ratio are (soft) ties for superlatives
 
 

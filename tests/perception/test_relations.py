@@ -116,6 +116,6 @@ def test_improved_binary_prefers_cone_and_nearest():
     right = r.binary["right"][:, 0]
     assert right[1] > right[2] > right[3]
     assert right[3] < 0.05                     # 68 degrees off the x axis: not "to the right"
-    assert right[2] / right[1] < 0.3           # the nearer one wins clearly
+    assert right[2] / right[1] < 0.4           # the nearer one wins clearly (below ambiguity_ratio)
     assert r.binary["behind"][3, 0] > 0.1      # but it is behind
     assert r.binary["left"][1, 0] == pytest.approx(0.0, abs=1e-6)
