@@ -27,7 +27,7 @@ NAMELESS = "object"          # annotation word for a nameless head ("the red one
 
 _TOP_KEYS = {"labels", *ATTRIBUTE_KINDS, "group", "binary", "verbs", "task_particles", "nameless",
              "anaphora", "determiners", "quantifiers", "ground", "relative", "destination",
-             "criterion", "fillers", "task_words", "cancel", "affirm", "deny", "teach_end", "query"}
+             "criterion", "fillers", "task_words", "receptacles", "cancel", "affirm", "deny", "teach_end", "query"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 
@@ -112,7 +112,7 @@ class Lexicon:
 
     def is_container(self, name: str | None) -> bool:
         """True when a canonical name is one of the containers ("put it to the box" = into it)."""
-        return name is not None and self.entries["name"]["container"].covers.get(name, 0.0) >= 1.0
+        return name is not None and name in self.lists["receptacles"]
 
     def vocabulary(self) -> set[str]:
         """Every single word the robot knows (for speech grammars and the unknown-word check)."""

@@ -36,7 +36,7 @@ name:
     covers: {apple: 1.0, banana: 1.0, orange: 1.0, pear: 1.0}
   container:
     words: [container, receptacle, vessel]
-    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0, bottle: 0.5}
+    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0, bottle: 1.0}
 
 color:
   red: {words: [red, scarlet, crimson], covers: {red: 1.0, pink: 0.2, orange: 0.2}}
@@ -127,6 +127,9 @@ verbs:
 
 # Task words people are likely to teach (only for the speech grammar: any unknown leading verb is a task).
 task_words: [sort, stack, arrange, organize, organise, tidy up, clean up, put away, group, line up, gather, pile up, clear away]
+
+# Names you can put things into ("put it to the box" = into it; "to the block" = on top of it).
+receptacles: [box, bowl, bucket, cup, mug, jar, container]
 
 # Phrasal task words: verb + particle that is a task, not an action ("put away").
 task_particles: [away, together, aside, out, in order, up]   # "put away"; "up" only after unknown verbs ("tidy up")

@@ -283,7 +283,7 @@ class Grammar:
             ref = self.to_reference(w, np)
             relation = prep[1]
             if relation == "to":
-                relation = "in" if (self.lex.is_container(np.head) or np.head == "container") else "on"
+                relation = "in" if self.lex.is_container(np.head) else "on"
             return Destination(relation, None, ref)
         return None
 

@@ -37,14 +37,14 @@ def test_kinds(lex):
 def test_label_weights(lex):
     assert lex.label_weights("name", "fruit") == {"apple": 1.0, "banana": 1.0, "orange": 1.0, "pear": 1.0}
     container = lex.label_weights("name", "container")
-    assert {k for k, v in container.items() if v == 1.0} == {"box", "bowl", "bucket", "cup", "mug", "jar"}
+    assert set(container) == {"box", "bowl", "bucket", "cup", "mug", "jar", "bottle"}
     assert lex.label_weights("shape", "round") == {"circular": 1.0, "ellipsoid": 1.0, "cylinder": 1.0}
     assert lex.label_weights("shape", "rectangular") == {"rectangle": 1.0, "cuboid": 1.0}
     gray = lex.label_weights("color", "grey")
     assert gray["gray"] == 1.0 and 0 < gray["silver"] < 1
     assert lex.label_weights("color", "brown")["orange"] < 1.0
     assert lex.label_weights("name", "block") == {"block": 1.0}
-    assert lex.is_container("box") and not lex.is_container("block") and not lex.is_container("bottle")
+    assert lex.is_container("box") and not lex.is_container("block") and not lex.is_container("bottle") and lex.is_container("container")
 
 
 def test_every_label_maps_to_itself(lex):
