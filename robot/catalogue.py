@@ -69,13 +69,13 @@ NAMES: dict[str, ObjectType] = {o.name: o for o in [
                "wood", ("wood", "plastic", "foam"), _BLOCK_COLORS),
     ObjectType("bottle", {"cylinder": _s("bottle", (0.05, 0.05, 0.15), (0.04, 0.04, 0.11), (0.062, 0.062, 0.19))},
                "plastic", ("plastic", "glass"), ("transparent", "green", "blue", "white", "light blue")),
-    ObjectType("bowl", {"bowl": _s("bowl", (0.15, 0.15, 0.06), (0.12, 0.12, 0.045), (0.18, 0.18, 0.08))},
+    ObjectType("bowl", {"bowl": _s("bowl", (0.14, 0.14, 0.06), (0.12, 0.12, 0.045), (0.18, 0.18, 0.08))},
                "ceramic", ("ceramic", "plastic", "metal", "wood"), ("white", "blue", "red", "green", "black", "pink"),
                container=True),
-    ObjectType("box", {"cuboid": _s("open_box", (0.16, 0.12, 0.07), (0.12, 0.10, 0.05), (0.22, 0.18, 0.10)),
-                       "rectangle": _s("open_box", (0.18, 0.13, 0.03), (0.12, 0.10, 0.02), (0.22, 0.18, 0.04))},
+    ObjectType("box", {"cuboid": _s("open_box", (0.15, 0.12, 0.07), (0.12, 0.10, 0.05), (0.22, 0.18, 0.10)),
+                       "rectangle": _s("open_box", (0.16, 0.12, 0.03), (0.12, 0.10, 0.02), (0.22, 0.18, 0.04))},
                "paper", ("paper", "wood", "plastic"), ("brown", "white", "red", "blue"), container=True),
-    ObjectType("bucket", {"cylinder": _s("bucket", (0.15, 0.15, 0.12), (0.13, 0.13, 0.09), (0.18, 0.18, 0.15))},
+    ObjectType("bucket", {"cylinder": _s("bucket", (0.14, 0.14, 0.11), (0.12, 0.12, 0.09), (0.18, 0.18, 0.15))},
                "plastic", ("plastic", "metal"), ("blue", "red", "yellow", "green", "gray", "silver", "orange"),
                container=True),
     ObjectType("can", {"cylinder": _s("can", (0.052, 0.052, 0.09), (0.045, 0.045, 0.06), (0.058, 0.058, 0.12))},
@@ -96,6 +96,33 @@ NAMES: dict[str, ObjectType] = {o.name: o for o in [
 
 CONTAINERS = tuple(n for n, o in NAMES.items() if o.container)
 
+# A shape label a name does not list (a scene may say "a cuboid apple") still builds: the
+# generic geometry of that shape, sized from the name's default size.
+GENERIC_GEOMETRY = {"arch": "arch", "bag": "bag", "bowl": "bowl", "circular": "cylinder", "cuboid": "cuboid",
+                    "cylinder": "cylinder", "ellipsoid": "ellipsoid", "rectangle": "cuboid", "triangular": "prism"}
+
+
+def shape_spec(name: str, shape: str) -> ShapeSpec:
+    """The geometry and size range of ``name`` in ``shape`` (generic for an unlisted shape)."""
+    entry = NAMES[name]
+    if shape in entry.shapes:
+        return entry.shapes[shape]
+    base = entry.shapes[entry.default_shape]
+
+    def adapt(size: Size) -> Size:
+        x, y, z = size
+        if shape in ("circular", "rectangle"):
+            z = min(z, 0.3 * max(x, y))
+        if shape in ("circular", "cylinder", "ellipsoid", "bowl"):
+            x = y = max(x, y) if shape != "ellipsoid" else (x + y) / 2
+        return (x, y, z)
+
+    return ShapeSpec(GENERIC_GEOMETRY[shape], adapt(base.default_size), adapt(base.min_size), adapt(base.max_size))
+
+
+def geometry_key(name: str, shape: str) -> str:
+    return shape_spec(name, shape).geometry
+
 
 def _known(kind: str, value: str, registry: dict) -> None:
     if value not in registry:
@@ -112,10 +139,8 @@ def resolve(name: str, color: str, material: str | None = None, shape: str | Non
     _known("material", material, MATERIALS)
     shape = entry.default_shape if shape is None else shape
     _known("shape", shape, SHAPES)
-    if shape not in entry.shapes:
-        raise CatalogueError(f"a {name} cannot have shape '{shape}' (shapes of a {name}: {', '.join(entry.shapes)})")
     if size is None:
-        size = entry.shapes[shape].default_size
+        size = shape_spec(name, shape).default_size
     size = tuple(float(v) for v in size)
     if len(size) != 3 or any(not (0.005 <= v <= 0.5) for v in size):
         raise CatalogueError(f"size {list(size)} must be three extents between 0.005 and 0.5 m")
@@ -123,12 +148,12 @@ def resolve(name: str, color: str, material: str | None = None, shape: str | Non
 
 
 def build_geometry(name: str, shape: str, size: Size) -> Geometry:
-    return GEOMETRIES[NAMES[name].shapes[shape].geometry](np.asarray(size, float))
+    return GEOMETRIES[shape_spec(name, shape).geometry](np.asarray(size, float))
 
 
 def random_size(name: str, shape: str, rng: np.random.Generator) -> Size:
     """A size drawn uniformly from the catalogue range (seeded)."""
-    spec = NAMES[name].shapes[shape]
+    spec = shape_spec(name, shape)
     lo, hi = np.array(spec.min_size), np.array(spec.max_size)
     if spec.geometry in ("cylinder", "can", "jar", "bottle", "bowl", "bucket", "cup", "ring", "ellipsoid", "apple", "pear"):
         d = rng.uniform(lo[0], hi[0])

@@ -17,7 +17,7 @@ import numpy as np
 import pybullet as p
 import yaml
 
-from robot.catalogue import NAMES, build_geometry, resolve, spawn_object
+from robot.catalogue import NAMES, build_geometry, geometry_key, resolve, spawn_object
 from robot.errors import CatalogueError, SceneError, SimulationError
 from robot.textures import load_texture
 
@@ -92,6 +92,17 @@ def _numbers(value: Any, n: int, src: str, oid: str, key: str) -> tuple[float, .
     return tuple(float(v) for v in value)
 
 
+LABEL_ALIASES = {"grey": "gray", "darkgreen": "dark green", "lightblue": "light blue", "clear": "transparent"}
+
+
+def _label(word: str | None) -> str | None:
+    """Canonical spelling of a label: lower case, '_'/'-' as spaces, a few aliases (grey -> gray)."""
+    if word is None:
+        return None
+    w = " ".join(word.strip().lower().replace("_", " ").replace("-", " ").split())
+    return LABEL_ALIASES.get(w, w)
+
+
 def _parse_object(item: Any, index: int, src: str) -> ObjectSpec:
     if not isinstance(item, dict):
         raise _fail(src, f"objects[{index}] must be a mapping with id, name, color and at or on, got {item!r}")
@@ -114,7 +125,7 @@ def _parse_object(item: Any, index: int, src: str) -> ObjectSpec:
     if isinstance(yaw, bool) or not isinstance(yaw, (int, float)) or not math.isfinite(yaw):
         raise _fail(src, f"'yaw_deg' must be a number of degrees, got {yaw!r}", oid)
     spec = ObjectSpec(
-        id=oid, name=item["name"], color=item["color"], material=item.get("material"), shape=item.get("shape"),
+        id=oid, name=_label(item["name"]), color=_label(item["color"]), material=_label(item.get("material")), shape=_label(item.get("shape")),
         size=_numbers(item["size"], 3, src, oid, "size") if item.get("size") is not None else None,
         at=_numbers(item["at"], 2, src, oid, "at") if "at" in item else None,
         on=str(item["on"]) if "on" in item else None, yaw_deg=float(yaw))
@@ -148,26 +159,40 @@ def parse_scene(data: Any, source: str = "<scene>") -> SceneSpec:
     return spec
 
 
-def _footprint(o: ObjectSpec) -> np.ndarray:
-    """(4, 2) corners of an object's footprint rectangle on the surface."""
-    _, _, size = o.resolved()
+ROUND_GEOMETRIES = ("cylinder", "can", "jar", "bottle", "ring", "bowl", "bucket", "cup", "ellipsoid", "apple", "pear")
+
+
+def footprint(o: ObjectSpec) -> np.ndarray:
+    """(K, 2) convex footprint polygon of an object on the surface: an ellipse (16-gon) for
+    round objects, else the rotated rectangle of its x, y extents."""
+    _, shape, size = o.resolved()
     hx, hy = size[0] / 2, size[1] / 2
+    if geometry_key(o.name, shape) in ROUND_GEOMETRIES:
+        a = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+        k = 1.0 / np.cos(np.pi / 16)          # circumscribe, so the polygon contains the ellipse
+        corners = np.column_stack([hx * k * np.cos(a), hy * k * np.sin(a)])
+    else:
+        corners = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
     c, s = math.cos(math.radians(o.yaw_deg)), math.sin(math.radians(o.yaw_deg))
-    corners = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
     return corners @ np.array([[c, s], [-s, c]]) + np.asarray(o.at)
 
 
-def rectangles_overlap(a: np.ndarray, b: np.ndarray, tol: float = 1e-6) -> bool:
-    """Separating-axis test of two convex quadrilaterals (touching does not count)."""
+_footprint = footprint
+
+
+def polygons_overlap(a: np.ndarray, b: np.ndarray, tol: float = 1e-6) -> bool:
+    """Separating-axis test of two convex polygons (touching does not count)."""
     for poly in (a, b):
-        for i in range(4):
-            edge = poly[(i + 1) % 4] - poly[i]
-            axis = np.array([-edge[1], edge[0]])
-            axis /= np.linalg.norm(axis)
-            pa, pb = a @ axis, b @ axis
-            if pa.max() <= pb.min() + tol or pb.max() <= pa.min() + tol:
-                return False
+        edges = np.roll(poly, -1, axis=0) - poly
+        axes = np.column_stack([-edges[:, 1], edges[:, 0]])
+        axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+        pa, pb = a @ axes.T, b @ axes.T
+        if np.any((pa.max(axis=0) <= pb.min(axis=0) + tol) | (pb.max(axis=0) <= pa.min(axis=0) + tol)):
+            return False
     return True
+
+
+rectangles_overlap = polygons_overlap
 
 
 def validate_layout(spec: SceneSpec) -> None:
@@ -201,10 +226,10 @@ def validate_layout(spec: SceneSpec) -> None:
         if not (WORKSPACE_X[0] - 1e-9 <= x <= WORKSPACE_X[1] + 1e-9 and WORKSPACE_Y[0] - 1e-9 <= y <= WORKSPACE_Y[1] + 1e-9):
             raise _fail(src, f"'at: [{x:g}, {y:g}]' is outside the workspace x in [{WORKSPACE_X[0]}, "
                              f"{WORKSPACE_X[1]}], y in [{WORKSPACE_Y[0]}, {WORKSPACE_Y[1]}]", o.id)
-    feet = {o.id: _footprint(o) for o in ground}
+    feet = {o.id: footprint(o) for o in ground}
     for i, a in enumerate(ground):
         for b in ground[i + 1:]:
-            if rectangles_overlap(feet[a.id], feet[b.id]):
+            if polygons_overlap(feet[a.id], feet[b.id]):
                 raise _fail(src, f"'at' footprint overlaps object {b.id}; move one of them apart", a.id)
     placements(spec)          # containers: contents must fit
 

@@ -13,7 +13,7 @@ import numpy as np
 from robot.catalogue import NAMES, random_size
 from robot.errors import SceneError
 from robot.materials import COLORS, MATERIALS, SHAPES
-from robot.scene import WORKSPACE_X, WORKSPACE_Y, ObjectSpec, SceneSpec, _footprint, rectangles_overlap, validate_layout
+from robot.scene import WORKSPACE_X, WORKSPACE_Y, ObjectSpec, SceneSpec, footprint, polygons_overlap, validate_layout
 
 
 def _points_to_edges(points: np.ndarray, poly: np.ndarray) -> float:
@@ -27,8 +27,8 @@ def _points_to_edges(points: np.ndarray, poly: np.ndarray) -> float:
 
 
 def footprint_gap(a: np.ndarray, b: np.ndarray) -> float:
-    """Smallest distance between two convex footprint quadrilaterals (0 if they overlap)."""
-    if rectangles_overlap(a, b):
+    """Smallest distance between two convex footprint polygons (0 if they overlap)."""
+    if polygons_overlap(a, b):
         return 0.0
     return min(_points_to_edges(a, b), _points_to_edges(b, a))
 
@@ -100,7 +100,7 @@ def random_scene(n: int, seed: int, names: Sequence[str] | None = None, colors: 
             for _ in range(max_tries):
                 at = (round(float(rng.uniform(*WORKSPACE_X)), 4), round(float(rng.uniform(*WORKSPACE_Y)), 4))
                 cand = ObjectSpec(o.id, o.name, o.color, o.material, o.shape, o.size, at, None, o.yaw_deg)
-                foot, centre = _footprint(cand), np.array(at)
+                foot, centre = footprint(cand), np.array(at)
                 if _clear(foot, centre, radius, inner, feet, min_gap):
                     placed[i] = cand
                     feet.append((foot, centre, radius, inner))

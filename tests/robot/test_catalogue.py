@@ -130,8 +130,11 @@ def test_resolve_defaults_and_errors():
     assert (material, shape, size) == ("paper", "circular", NAMES["tape"].shapes["circular"].default_size)
     with pytest.raises(CatalogueError, match="unknown color 'purplish'.*known: red"):
         resolve("block", "purplish")
-    with pytest.raises(CatalogueError, match="cannot have shape 'triangular'"):
-        resolve("apple", "red", shape="triangular")
+    _, _, shape, size = resolve("apple", "red", shape="triangular")      # unlisted shape: generic prism
+    assert shape == "triangular" and size == NAMES["apple"].shapes["ellipsoid"].default_size
+    assert build_geometry("apple", "circular", resolve("apple", "red", shape="circular")[3]).visual.extent[2] < 0.03
+    with pytest.raises(CatalogueError, match="unknown shape 'blob'"):
+        resolve("apple", "red", shape="blob")
     with pytest.raises(CatalogueError, match="unknown material 'steel'"):
         resolve("can", "red", material="steel")
     with pytest.raises(CatalogueError, match="size"):

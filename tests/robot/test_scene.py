@@ -73,6 +73,22 @@ def test_table_surface(world):
     assert frame.mask_of("o1").sum() > 100
 
 
+def test_labels_are_normalised_and_unlisted_shapes_still_build(world):
+    spec = parse_scene(_scene(_block("o1", at=(-0.1, 0.7), color="Grey"), _block("o2", at=(0.1, 0.7), color="dark_green"),
+                              {"id": "o3", "name": "apple", "color": "red", "shape": "cuboid", "at": [0.0, 0.85]}))
+    assert [o.color for o in spec.objects] == ["gray", "dark green", "red"]
+    build_scene(world, spec)
+    st = true_state(world)["o3"]
+    assert st.shape == "cuboid" and np.allclose(st.aabb_max - st.aabb_min, st.size, atol=0.006)
+
+
+def test_round_footprints_may_sit_closer_than_their_bounding_squares():
+    cans = [{"id": f"c{i}", "name": "can", "color": "red", "at": [0.038 * i, 0.7 + 0.038 * i]} for i in range(2)]
+    parse_scene(_scene(*cans))                              # diagonal: circles 0.054 apart > 0.052
+    with pytest.raises(SceneError, match="overlaps"):
+        parse_scene(_scene(*[_block(f"b{i}", at=(0.038 * i, 0.7 + 0.038 * i)) for i in range(2)]))
+
+
 def test_rebuilding_replaces_the_previous_scene(world):
     build_scene(world, parse_scene(_scene(_block("o1", at=(0, 0.7)), _block("o2", at=(0.1, 0.7)))))
     before = p.getNumBodies(physicsClientId=world.client)
@@ -90,7 +106,7 @@ def test_rebuilding_replaces_the_previous_scene(world):
     (_scene(_block("o2", on="o9")), r"object o2: 'on: o9' names no object"),
     (_scene(_block("o1", at=(0, 0.7)), _block("o2", at=(0.03, 0.71))), r"object o1: 'at' footprint overlaps object o2"),
     (_scene(_block("o1", at=(0.5, 0.7))), r"object o1: 'at: \[0.5, 0.7\]' is outside the workspace"),
-    (_scene(_block("o1", at=(0, 0.7), shape="bowl")), r"object o1: a block cannot have shape 'bowl'"),
+    (_scene(_block("o1", at=(0, 0.7), shape="roundish")), r"object o1: unknown shape 'roundish'"),
     (_scene(_block("o1", at=(0, 0.7), material="steel")), r"object o1: unknown material 'steel'"),
     (_scene(_block("o1")), r"object o1: give exactly one of 'at"),
     (_scene(_block("o1", at=(0, 0.7), size=[0.05, 0.05])), r"object o1: 'size' must be a list of 3 numbers"),
