@@ -21,6 +21,8 @@ from robot.errors import LanguageError
 _TASK_SLOT = r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
 _NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done"}
 _CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respect to", "per"}
+_NOT_VERB_POS = {"PRON", "DET", "ADP", "SCONJ", "CCONJ", "AUX", "PART", "INTJ", "NUM", "PUNCT", "SYM"}
+_WH_WORDS = {"which", "what", "where", "who", "whom", "whose", "why", "when", "how"}
 _VOCATIVES = {"robot", "hey", "ok", "okay"}
 _RECIPIENTS = {"me", "us", "to me", "to us"}
 _CRITERION_DETS = {"the", "their", "its", "his", "her", "our"}
@@ -151,7 +153,9 @@ class Parser:
         (spaCy tags a lone imperative such as "sort" as ADV, so that counts too.)"""
         first = toks[0]
         known = first.text in self.np_words or first.lemma in self.np_words
-        return not known and (len(toks) > 1 or first.pos in ("VERB", "ADV"))
+        if known or first.pos in _NOT_VERB_POS or first.text in _WH_WORDS:
+            return False
+        return len(toks) > 1 or first.pos in ("VERB", "ADV")
 
     def _criterion(self, w: list[str]) -> tuple[str | None, list[int]]:
         """Find and remove "by colour" / "according to their shape"; returns (kind, kept indices)."""

@@ -116,6 +116,10 @@ CASES = [
     ("sort the blocks by color into the boxes", "task task=sort by=color target=block[pl] dest=in(box)"),
     ("stack the red block on the blue block", "task task=stack target=red(block) dest=on(blue(block))"),
     ("put the cube on the ground on the right", "put target=block dest=ground:rightmost"),
+    ("uh, robot, pick up the block", "pick target=block"),
+    ("sort", "task task=sort"),
+    ("tidy up the blocks", "task task=tidy up target=block[pl]"),
+    ("", "unknown"),
     ("yes", "affirm"),
     ("no", "deny"),
 ]
@@ -162,9 +166,11 @@ def test_unknown_word_named(p, text, word):
     assert err.value.word == word and f"'{word}'" in str(err.value)
 
 
-def test_not_understood_is_a_sentence(p):
+@pytest.mark.parametrize("text", ["pick up the red block and put it on the green block", "which one?",
+                                  "pick up the"])
+def test_not_understood_is_a_sentence(p, text):
     with pytest.raises(LanguageError, match="did not understand"):
-        p("pick up the red block and put it on the green block")
+        p(text)
 
 
 def test_parse_reference_and_task_lemma(config):
