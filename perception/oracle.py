@@ -6,7 +6,7 @@ errors (``robot-assistant ground --perception oracle``, the benchmark's oracle r
 robot's own perception (perception.pipeline) never uses it.
 
 Per object: centroid = centre of its axis-aligned bounding box, height = top above the support
-surface (the lowest object bottom), width = largest horizontal extent, volume = product of its
+surface (the state's ``surface_z``, else the lowest object bottom), width = largest horizontal extent, volume = product of its
 extents; labels are one-hot smoothed, ``p(true) = 0.98`` and the rest shared by the other
 catalogue labels of that kind, so Eq. 3 products never hit exact zeros.
 """
@@ -42,14 +42,14 @@ def oracle_from_states(states: Mapping[str, object], p: float = TRUE_PROBABILITY
     """Percept of true object states (robot.state.ObjectState records), in id order."""
     labels = catalogue_labels()
     items = sorted(states.items())
-    surface = min((float(np.asarray(s.aabb_min)[2]) for _, s in items), default=0.0)
+    lowest = min((float(np.asarray(s.aabb_min)[2]) for _, s in items), default=0.0)
     objects = []
     for segment, (sid, s) in enumerate(items):
         lo, hi = np.asarray(s.aabb_min, float), np.asarray(s.aabb_max, float)
         size = np.asarray(s.size, float)
         centre = (lo + hi) / 2
         objects.append(PerceivedObject(
-            segment=segment, centroid=centre, height=float(hi[2] - surface),
+            segment=segment, centroid=centre, height=float(hi[2] - getattr(s, "surface_z", lowest)),
             width=float(max(size[0], size[1])), volume=float(np.prod(size)),
             points=np.zeros((0, 3)), colors=np.zeros((0, 3), np.uint8),
             top=np.array([centre[0], centre[1], hi[2]]),

@@ -39,14 +39,16 @@ class Parsed:
         return dest.landmark if dest is not None else None
 
 
-def parse_all(instructions: list[str], config: Config) -> list[Parsed]:
+def parse_all(instructions: list[str], lexicon, config: Config) -> list[Parsed]:
     """Parse every instruction first, so an unknown word fails before the scene is built."""
     from assistant.language.parser import parse
+    from assistant.language.tokens import spacy_model
 
+    spacy_model(config.language.spacy_model)      # load once, outside the per-instruction timing
     out = []
     for text in instructions:
         t0 = time.perf_counter()
-        command = parse(text)
+        command = parse(text, lexicon, config)
         out.append(Parsed(text, command, (time.perf_counter() - t0) * 1e3))
     return out
 
@@ -127,7 +129,7 @@ def run(args, config: Config) -> int:
     from assistant.language.lexicon import load_lexicon
 
     lexicon = load_lexicon(config)
-    parsed = parse_all(list(args.instructions), config)
+    parsed = parse_all(list(args.instructions), lexicon, config)
     percept = perceive_scene(args.scene, args.perception, config)
     all_grounded = True
     for item in parsed:

@@ -129,7 +129,7 @@ def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
     cands = [Candidate(objects[i].segment, objects[i].id, float(posterior[i]))
              for i in order if posterior[i] >= CANDIDATE_FLOOR]
     if reason is not None:
-        return _nothing(chain, reason, t0, result.solver, g.posterior, posterior, cands, result.best_belief)
+        return _nothing(chain, reason, t0, result.solver, g.posterior, posterior, [], result.best_belief)
     best = int(order[0])
     ambiguous = len(cands) > 1 and cands[1].probability > g.ambiguity_ratio * cands[0].probability
     refs = [VariableGrounding(node.variable, objects[j].segment, objects[j].id, list(node.labels), node.landmark)
