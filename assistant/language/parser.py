@@ -82,7 +82,10 @@ class Parser:
         while words and words[0] in _VOCATIVES:          # "robot, pick up ..." / "hey robot ..."
             words = words[1:]
         norm = " ".join(words)
-        kept = " ".join(words[i] for i in strip_phrases(words, self.fillers))
+        kept_words = [words[i] for i in strip_phrases(words, self.fillers)]
+        while kept_words and kept_words[0] in _VOCATIVES:
+            kept_words = kept_words[1:]
+        kept = " ".join(kept_words)
         for candidate in dict.fromkeys((norm, kept)):
             cmd = self._utterance(candidate, text)
             if cmd is not None:
