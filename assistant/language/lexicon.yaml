@@ -143,6 +143,9 @@ quantifiers:
   all: [all, all of, all the, every, everything, all of the]
   each: [each, each of, each of the]
   both: [both, both of, both of the]
+  two: [two, the two, two of the]
+  three: [three, the three, three of the]
+  four: [four, the four, four of the]
 ground: [ground, floor, table, surface, tabletop, table top, ground plane, bare floor]
 # Relative-clause markers before a relation or attribute: "the cup that is to the right of ...".
 relative: ["{that|which|who} {is|are|sits|sit|stands|stand|lies|lie|rests|rest}", "{that|which|who} {is|are} {sitting|standing|lying|placed|located|positioned|situated|resting|currently}", "{located|placed|sitting|standing|lying|positioned|situated|resting}", "{that is|which is|} {made of|made from|built of|made out of}"]

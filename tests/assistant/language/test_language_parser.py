@@ -143,6 +143,8 @@ def test_frame_fields(p):
     assert it.anaphora and it.chain is None and not it.plural
     assert p("pick up all the red blocks").target.quantifier == "all"
     assert p("pick up every cube").target.quantifier == "all"
+    two = p("put the two green blocks in the box").target
+    assert (two.quantifier, two.plural, two.annotation) == ("two", True, "green(block)")
     them = p("put them in the box").target
     assert them.anaphora and them.plural
     task = p("Sort the blocks by shape.")
