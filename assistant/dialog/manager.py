@@ -189,7 +189,7 @@ class DialogManager:
         after = self.body.perceive() if self.on_step else None
         if self.on_step and before is not None:
             self.on_step("put", before[0], place, before[1], after)
-        return TurnOutcome(reply=f"I put {name_of(held)} {self._where(place)}.", grounded=None,
+        return TurnOutcome(reply=f"OK, I put {name_of(held)} {self._where(place)}.", grounded=None,
                            moved=[held.id] if held.id else [])
 
     def _pick_and_place(self, targets: list[PerceivedObject], place: Place | None, percept: Percept,
@@ -210,7 +210,7 @@ class DialogManager:
             self.last_place = None
             if place is None:
                 self._pick_before = (obj, current)
-                return TurnOutcome(reply=f"I picked up {name_of(obj)}.", grounded=obj.id)
+                return TurnOutcome(reply=f"OK, I picked up {name_of(obj)}.", grounded=obj.id)
             res = self.body.put(place, current)
             if not res.ok:
                 return TurnOutcome(reply=" ".join(done + [f"I picked up {name_of(obj)}, but {res.sentence[0].lower()}{res.sentence[1:]}"]),
@@ -222,9 +222,9 @@ class DialogManager:
                 self.on_step(cmd.verb or cmd.kind, obj, place, current, self.body.perceive())
             done.append(f"I put {name_of(obj)} {self._where(place)}.")
         if len(done) > 1:
-            reply = f"I put {len(done)} objects {self._where(place)}."
+            reply = f"OK, I put {len(done)} objects {self._where(place)}."
         else:
-            reply = done[0] if done else "Done."
+            reply = f"OK, {done[0][0].lower()}{done[0][1:]}" if done else "Done."
         return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved)
 
     @staticmethod

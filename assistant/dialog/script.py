@@ -5,10 +5,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
-import yaml
+
 
 from assistant.dialog.expect import CheckContext, CheckResult, TurnOutcome, check_expect, validate_expect
 from robot.errors import DialogScriptError
+from robot.scene import yaml_load
+from yaml import YAMLError
 from robot.state import ObjectState
 
 SCRIPT_KEYS = {"name", "scene", "turns"}
@@ -69,8 +71,8 @@ def load_script(path: str | Path) -> DialogScript:
     if not p.exists():
         raise DialogScriptError(f"{p}: no such dialog script")
     try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
+        data = yaml_load(p.read_text())
+    except YAMLError as e:
         raise DialogScriptError(f"{p}: not valid YAML ({e})") from None
     if not isinstance(data, dict):
         raise DialogScriptError(f"{p}: a dialog script is a mapping with name, scene and turns")

@@ -66,7 +66,7 @@ class RobotBody:
         return self.last_percept
 
     def pick(self, obj: PerceivedObject, percept: Percept) -> ActResult:
-        result = PickUp(obj).run(self.context())
+        result = PickUp(obj, others=percept.objects).run(self.context())
         if result.status is Status.SUCCESS:
             self.held = obj
             return ActResult(True, result.sentence)

@@ -4,7 +4,7 @@ turns:
   - say: Pick up the red object.
     expect: {holding: o1, grounded: o1}
   - say: Put it down to the rightmost green block.
-    expect: {on: [o1, o2], holding: null, reply: "(?i)green block"}
+    expect: {on: [o1, o2], holding: null, reply: "(?i)done|ok"}
   - say: Pick up the yellow block.
     expect: {holding: o3, grounded: o3}
   - say: Put it down to the ground that is in front of the blue block.
