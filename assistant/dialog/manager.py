@@ -224,7 +224,7 @@ class DialogManager:
         if len(done) > 1:
             reply = f"OK, I put {len(done)} objects {self._where(place)}."
         else:
-            reply = f"OK, {done[0][0].lower()}{done[0][1:]}" if done else "Done."
+            reply = f"OK, {done[0]}" if done else "Done."
         return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved)
 
     @staticmethod
