@@ -5,6 +5,10 @@ of name, color, shape and material (scikit-learn's lbfgs on the same L2 objectiv
 solves), trained on rendered catalogue objects (perception/training.py). Probabilities are
 floored at ``PROBABILITY_FLOOR`` and renormalised so that Eq. 3's products never hit zero.
 
+``report`` is measured on held-out views (new camera height, unseen instances and (name, colour)
+combinations) by models fitted on the training views only; the deployed models are then refit
+on training + held-out views together.
+
 Models are cached under ``perception.attributes.cache_dir``, keyed by a hash of the config
 sections that shape the data, the catalogue/renderer sources and the perception code, so any
 change retrains; ``load_or_train`` trains on first use when the cache has no matching model.
@@ -93,7 +97,7 @@ class AttributeModels:
                  "camera": dataclasses.asdict(config.camera),
                  "segmentation": dataclasses.asdict(config.perception.segmentation),
                  "attributes": {k: v for k, v in dataclasses.asdict(config.perception.attributes).items()
-                                if k != "cache_dir"}}
+                                if k not in ("cache_dir", "default_models")}}
         h.update(json.dumps(parts, sort_keys=True).encode())
         for rel in CODE_FILES:
             f = REPO_ROOT / rel
@@ -178,7 +182,7 @@ def evaluate(models: AttributeModels, X: np.ndarray, labels: dict[str, np.ndarra
 
 def train(config: Config, quick: bool = False, progress: bool = True, workers: int | None = None) -> AttributeModels:
     """Render, segment and featurise the training and held-out sets, fit and evaluate."""
-    from perception.training import ProgressBar, generate
+    from perception.training import LabelledSet, ProgressBar, generate
 
     cfg = config.perception.attributes
     n_train = cfg.quick_views if quick else cfg.train_views
@@ -192,6 +196,9 @@ def train(config: Config, quick: bool = False, progress: bool = True, workers: i
     models = {kind: fit_kind(tr.X, tr.labels[kind], cfg.regularization_c) for kind in ATTRIBUTE_KINDS}
     am = AttributeModels(models=models, key=AttributeModels.cache_key(config, quick), quick=quick)
     am.report = evaluate(am, te.X, te.labels) if len(te.X) else {}
+    if len(te.X):                  # deploy models refit on every rendered view (report stays held-out)
+        both = LabelledSet.concat([tr, te])
+        am.models = {kind: fit_kind(both.X, both.labels[kind], cfg.regularization_c) for kind in ATTRIBUTE_KINDS}
     am.stats = {"train_objects": float(len(tr.X)), "test_objects": float(len(te.X)),
                 "train_frames": float(n_train), "test_frames": float(n_test),
                 "missed_objects": float(tr.missed + te.missed), "render_s": t_render,

@@ -20,7 +20,7 @@ import numpy as np
 from scipy import ndimage
 
 from perception.cloud import rgb_to_hsv, rgb_to_lab
-from perception.objects import SegmentView, columns, min_area_rectangle
+from perception.objects import SegmentView
 
 HUE_BINS = 12
 CHROMA_EDGES = (8.0, 25.0)
@@ -31,10 +31,11 @@ RADIAL_BINS = 4
 TILT_BINS = 6
 
 
-def _hist(values: np.ndarray, bins: int, lo: float, hi: float, weights=None) -> np.ndarray:
-    h, _ = np.histogram(values, bins=bins, range=(lo, hi), weights=weights)
-    s = h.sum()
-    return h / s if s > 0 else h.astype(float)
+def _hist(values: np.ndarray, bins: int, lo: float, hi: float) -> np.ndarray:
+    """Normalised histogram over [lo, hi) (values outside are clipped into the end bins)."""
+    k = np.clip(((values - lo) * (bins / (hi - lo))).astype(np.int64), 0, bins - 1)
+    h = np.bincount(k, minlength=bins).astype(float)
+    return h / max(h.sum(), 1.0)
 
 
 def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.ndarray:
@@ -49,36 +50,70 @@ def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.n
     hsv = rgb_to_hsv(rgb)
     top = heights >= 0.7 * height
     top_lab = np.median(lab[top], 0) if top.sum() >= 5 else np.median(lab, 0)
+    q = np.percentile(np.column_stack([L, a, b, chroma]), [10, 50, 90], axis=0)
     return np.concatenate([
-        lab.mean(0), lab.std(0), np.percentile(L, [10, 50, 90]), np.median(lab[:, 1:], 0),
-        [chroma.mean(), np.median(chroma), np.percentile(chroma, 90), chroma.std()],
+        lab.mean(0), lab.std(0), q[:, 0], q[1, 1:3], [chroma.mean(), q[1, 3], q[2, 3], chroma.std()],
         joint, _hist(L, L_BINS, 0, 100),
         hsv[:, 1:].mean(0), hsv[:, 1:].std(0), top_lab, [np.hypot(top_lab[1], top_lab[2])],
     ])
 
 
+def _erode(m: np.ndarray) -> np.ndarray:
+    out = m.copy()
+    out[1:] &= m[:-1]
+    out[:-1] &= m[1:]
+    out[:, 1:] &= m[:, :-1]
+    out[:, :-1] &= m[:, 1:]
+    return out
+
+
+def _box3(x: np.ndarray) -> np.ndarray:
+    """3x3 mean with edge replication, by shifted sums (cheap on small crops)."""
+    p = np.pad(x, 1, mode="edge")
+    r = p[:, :-2] + p[:, 1:-1] + p[:, 2:]
+    return (r[:-2] + r[1:-1] + r[2:]) / 9.0
+
+
 def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    L = rgb_to_lab(crop)[..., 0]
-    inner = ndimage.binary_erosion(mask, np.ones((3, 3), bool))
+    """Surface texture and highlights of the object's pixels (inner pixels only, so the
+    silhouette edge is not counted as texture)."""
+    lab = rgb_to_lab(crop)
+    L = lab[..., 0]
+    inner = _erode(mask)
     if inner.sum() < 10:
         inner = mask
     gx = np.zeros_like(L)
     gy = np.zeros_like(L)
     gx[:, 1:-1] = L[:, 2:] - L[:, :-2]
     gy[1:-1] = L[2:] - L[:-2]
-    grad = np.hypot(gx, gy)[inner]
-    blur = ndimage.uniform_filter(L, 3)
+    gxi, gyi = gx[inner], gy[inner]
+    grad = np.hypot(gxi, gyi)
+    sxx, syy, sxy = (gxi * gxi).mean(), (gyi * gyi).mean(), (gxi * gyi).mean()
+    tr = sxx + syy
+    coherence = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2) / tr if tr > 1e-9 else 0.0
+    blur = _box3(L)
     resid = np.abs(L - blur)[inner]
-    var = (ndimage.uniform_filter(L * L, 5) - ndimage.uniform_filter(L, 5) ** 2)[inner]
+    blur2 = _box3(blur)
+    resid2 = np.abs(blur - blur2)[inner]
+    chroma = np.hypot(lab[..., 1], lab[..., 2])
+    cres = np.abs(chroma - _box3(chroma))[inner]
     lin = L[inner]
-    med = np.median(lin)
+    qg = np.percentile(np.column_stack([grad, resid, lin]), [25, 50, 90, 99, 5], axis=0)
+    med = qg[1, 2]
     highlight = lin > med + 20
+    cin = chroma[inner]
+    white_spot = (highlight & (cin < 0.6 * np.median(cin))).mean()    # desaturated specular spots
+    ab = lab[..., 1:][inner]
+    w = cin / max(cin.sum(), 1e-6)
+    mean_dir = np.abs(((ab / np.maximum(cin, 1e-6)[:, None]) * w[:, None]).sum(0))
+    hue_spread = 1.0 - float(np.hypot(*mean_dir))                      # circular spread of hue
     filled = ndimage.binary_fill_holes(mask)
     holes = (filled & ~mask).sum() / max(mask.sum(), 1)
     return np.array([
-        grad.mean(), grad.std(), np.percentile(grad, 90), resid.mean(), np.sqrt(max(var.mean(), 0.0)),
-        highlight.mean(), (lin > 92).mean(), np.percentile(lin, 99) - med, med - np.percentile(lin, 5),
-        holes, np.log1p(mask.sum()),
+        grad.mean(), grad.std(), qg[1, 0], qg[2, 0], resid.mean(), qg[0, 1], qg[1, 1], qg[2, 1],
+        resid2.mean(), cres.mean(), coherence, np.log1p(resid.mean()) - np.log1p(resid2.mean()),
+        highlight.mean(), (lin > 92).mean(), qg[3, 2] - med, med - qg[4, 2], lin.std(),
+        white_spot, hue_spread, cin.std() / max(cin.mean(), 1.0), holes, np.log1p(mask.sum()),
     ])
 
 
@@ -113,36 +148,32 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     return _hist(cz, TILT_BINS, 0, 1.0000001)
 
 
-def shape_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
-    loc = view.local
+def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    """``loc``: a subsample of the view's support-frame points."""
     h = max(view.height, 1e-3)
     long_, short = max(view.footprint[0], 1e-3), max(view.footprint[1], 1e-3)
-    cells, hmax = columns(loc, voxel)
+    cells, hmax = view.cells, view.hmax
     centres = (cells + 0.5) * voxel
     area = len(cells) * voxel ** 2
     ctr = centres.mean(0)
-    ang = min_area_rectangle(centres)[2]
-    ca, sa = np.cos(ang), np.sin(ang)
+    ca, sa = np.cos(view.angle), np.sin(view.angle)
     u = (centres - ctr) @ np.array([ca, sa])
     v = (centres - ctr) @ np.array([-sa, ca])
-    if np.ptp(u) < np.ptp(v):
-        u, v = v, u
     rad = np.hypot(u / max(long_ / 2, 1e-6), v / max(short / 2, 1e-6))
-    kr = np.clip(rad, 0, 0.999) * RADIAL_BINS
-    kr = kr.astype(int)
+    kr = (np.clip(rad, 0, 0.999) * RADIAL_BINS).astype(int)
     rs = np.bincount(kr, weights=hmax, minlength=RADIAL_BINS)
     rc = np.bincount(kr, minlength=RADIAL_BINS)
     radial = np.where(rc > 0, rs / np.maximum(rc, 1), 0.0) / h
     pts = loc - loc.mean(0)
-    ev = np.sort(np.linalg.eigvalsh(np.cov(pts.T) + 1e-12 * np.eye(3)))[::-1]
-    obs_cells = np.unique(np.floor(loc[:, :2] / voxel).astype(np.int64), axis=0)
-    observed_frac = len(obs_cells) / max(len(cells), 1)
+    ev = np.sort(np.linalg.eigvalsh(pts.T @ pts / max(len(pts) - 1, 1) + 1e-12 * np.eye(3)))[::-1]
+    obs = np.floor(view.local[:, :2] / voxel).astype(np.int64)
+    observed_frac = len(np.unique(obs[:, 0] * 100_003 + obs[:, 1])) / max(len(cells), 1)
     hn = hmax / h
+    hq = np.percentile(hn, [10, 50])
     return np.concatenate([
         [h, long_, short, np.cbrt(max(view.volume, 1e-9)), np.log(max(view.volume, 1e-9)),
          h / long_, short / long_, h / short, area / (long_ * short), view.volume / max(area * h, 1e-9),
-         observed_frac, ev[1] / ev[0], ev[2] / ev[0], np.sqrt(ev[0]),
-         np.percentile(hn, 10), np.percentile(hn, 50), hn.std()],
+         observed_frac, ev[1] / ev[0], ev[2] / ev[0], np.sqrt(ev[0]), hq[0], hq[1], hn.std()],
         _hist(loc[:, 2] / h, Z_BINS, 0, 1.05), _hist(hn, Z_BINS, 0, 1.05),
         _folded_profile(u, long_ / 2, hmax, h), _folded_profile(v, short / 2, hmax, h), radial,
         _tilt_histogram(view, image_shape),
@@ -150,9 +181,14 @@ def shape_features(view: SegmentView, image_shape: tuple[int, int], voxel: float
     ])
 
 
+MAX_POINTS = 1500          # colour and height statistics use at most this many points
+
+
 def object_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
     """The full feature vector of one segmented object."""
-    f = np.concatenate([colour_features(view.colors, view.local[:, 2], view.height),
+    step = max(1, len(view.pixels) // MAX_POINTS)
+    loc = view.local[::step]
+    f = np.concatenate([colour_features(view.colors[::step], loc[:, 2], view.height),
                         texture_features(view.rgb_crop, view.mask_crop),
-                        shape_features(view, image_shape, voxel)])
+                        shape_features(view, loc, image_shape, voxel)])
     return np.nan_to_num(f.astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)

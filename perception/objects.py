@@ -19,7 +19,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import ConvexHull, QhullError
 
-from perception.cloud import backproject, gravity_aligned_transform, transform, transform_plane
+from perception.cloud import OrganisedCloud, gravity_aligned_transform, transform, transform_plane
 from perception.records import PerceivedObject
 from perception.segmentation.common import Segment, SegmentationResult
 
@@ -40,15 +40,17 @@ class SegmentView:
     height: float
     width: float
     volume: float
-    footprint: tuple[float, float]           # long and short side of the min-area rectangle
-    cells: int                               # occupied footprint cells
+    footprint: tuple[float, float]           # long and short extents along the footprint axes
+    angle: float                             # direction of the long footprint axis (support frame)
+    cells: np.ndarray = field(repr=False)    # (C, 2) int footprint cells (voxel units)
+    hmax: np.ndarray = field(repr=False)     # (C,) highest surface over each cell
 
 
 @dataclass
 class FrameGeometry:
     """Per-frame context: the organised cloud and the frame transforms."""
 
-    points: np.ndarray                       # (H*W, 3) camera frame
+    points: OrganisedCloud                   # points[flat pixels] -> (K, 3) camera frame
     rgb: np.ndarray                          # (H, W, 3)
     to_plane: np.ndarray                     # 4x4 camera → support frame
     to_world: np.ndarray                     # 4x4 camera → world (or support) frame
@@ -56,7 +58,7 @@ class FrameGeometry:
 
 
 def frame_geometry(frame, result: SegmentationResult) -> FrameGeometry:
-    pts = backproject(frame.depth, frame.intrinsics).reshape(-1, 3)
+    pts = result.cloud if result.cloud is not None else OrganisedCloud(frame.depth, frame.intrinsics)
     to_plane = gravity_aligned_transform(result.plane)
     cam = getattr(frame, "camera_to_base", None)
     to_world = np.asarray(cam, float) if cam is not None else to_plane
@@ -89,8 +91,8 @@ def robust_extents(xy: np.ndarray, angle: float, trim: float = 0.5) -> tuple[flo
     """Long and short extents along ``angle`` and its normal, trimming ``trim`` % per side
     (a few noisy edge points must not widen the object)."""
     c, s = np.cos(angle), np.sin(angle)
-    a = np.ptp(np.percentile(xy @ np.array([c, s]), [trim, 100 - trim]))
-    b = np.ptp(np.percentile(xy @ np.array([-s, c]), [trim, 100 - trim]))
+    q = np.percentile(xy @ np.array([[c, -s], [s, c]]), [trim, 100 - trim], axis=0)
+    a, b = q[1] - q[0]
     return (float(a), float(b)) if a >= b else (float(b), float(a))
 
 
@@ -131,7 +133,8 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
     centres = (cells + 0.5) * voxel
     wts = n_vox / n_vox.sum()
     centroid_local = np.array([*(centres * wts[:, None]).sum(0), float((n_vox * voxel / 2 * wts).sum())])
-    long_, short = robust_extents(local[:, :2], min_area_rectangle(centres)[2], EDGE_TRIM)
+    angle = min_area_rectangle(centres)[2]
+    long_, short = robust_extents(local[:, :2], angle, EDGE_TRIM)
     width = long_
     top_xy = local[top_layer, :2].mean(0)
     back = np.linalg.inv(geo.to_plane)
@@ -151,8 +154,8 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
     x0, y0, x1, y1 = bbox
     view = SegmentView(local=local, colors=colors, pixels=pix, bbox=bbox,
                        rgb_crop=geo.rgb[y0:y1, x0:x1], mask_crop=mask[y0:y1, x0:x1], height=height,
-                       width=float(width), volume=volume, footprint=(long_, short),
-                       cells=len(cells))
+                       width=float(width), volume=volume, footprint=(long_, short), angle=angle,
+                       cells=cells, hmax=hmax)
     return obj, view
 
 

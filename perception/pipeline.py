@@ -24,7 +24,8 @@ from robot.config import Config
 
 class Perceiver:
     """Segments a frame and labels its objects. ``models=None`` loads (or first trains) the
-    cached full attribute models on first use; pass ``AttributeModels`` to share them."""
+    cached attribute models named by ``perception.attributes.default_models`` on first use;
+    pass ``AttributeModels`` to share them."""
 
     def __init__(self, config: Config, models: AttributeModels | None = None, mode: str | None = None) -> None:
         self.config = config
@@ -35,7 +36,8 @@ class Perceiver:
     @property
     def models(self) -> AttributeModels:
         if self._models is None:
-            self._models = AttributeModels.load_or_train(self.config)
+            quick = self.config.perception.attributes.default_models == "quick"
+            self._models = AttributeModels.load_or_train(self.config, quick=quick)
         return self._models
 
     def perceive(self, frame, attributes: bool = True) -> Percept:
@@ -74,7 +76,7 @@ class BenchRow:
 
 
 def benchmark_frames(frames: list, modes=("paper", "fast"), config: Config | None = None,
-                     models: AttributeModels | None = None, repeats: int = 1) -> list[BenchRow]:
+                     models: AttributeModels | None = None, repeats: int = 1, warmup: bool = True) -> list[BenchRow]:
     """Time cloud → objects with attributes for each mode on the same frames (same run)."""
     from robot.config import load_config
 
@@ -83,7 +85,8 @@ def benchmark_frames(frames: list, modes=("paper", "fast"), config: Config | Non
     rows = []
     for mode in modes:
         perceiver = Perceiver(config, models, mode=mode)
-        perceiver.perceive(frames[0])                   # warm-up (imports, caches)
+        if warmup:
+            perceiver.perceive(frames[0])               # warm-up (imports, caches)
         totals, segs, atts, counts, once = [], [], [], [], []
         for frame in frames:
             for _ in range(repeats):

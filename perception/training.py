@@ -30,7 +30,10 @@ from perception.records import ATTRIBUTE_KINDS
 from perception.segmentation import segment
 from robot.config import Config
 
-OBJECTS_PER_FRAME = 6
+OBJECTS_PER_FRAME = 12
+AREA_X = (-0.45, 0.45)         # m, training objects cover the workspace and its surroundings
+AREA_Y = (0.42, 1.00)
+MIN_GAP = 0.07                 # m between footprint circles
 TRAIN_HEIGHTS = ((1.10, 1.22), (1.38, 1.50))
 TEST_HEIGHT = 1.30
 ATYPICAL_COLOR = 0.25          # chance of any catalogue colour instead of the name's typical ones
@@ -72,24 +75,29 @@ class LabelledSet:
 
 
 def held_out_combos() -> set[tuple[str, str]]:
-    """(name, colour) pairs reserved for the test set: a fixed fifth by checksum."""
+    """(name, colour) pairs reserved for the test set: for every name with at least three
+    typical colours, one non-default one (by checksum), so each name and colour stays learnable."""
     from robot.catalogue import NAMES
-    from robot.materials import COLORS
 
-    return {(n, c) for n in NAMES for c in COLORS if zlib.crc32(f"{n}/{c}".encode()) % 5 == 0}
+    held = set()
+    for n, entry in NAMES.items():
+        cols = [c for c in entry.typical_colors[1:] if c != "transparent"]   # keep the default look
+        if len(cols) >= 2:
+            held.add((n, cols[zlib.crc32(n.encode()) % len(cols)]))
+    return held
 
 
 def sample_specs(rng: np.random.Generator, split: str, n: int = OBJECTS_PER_FRAME) -> list[ObjectSpec]:
-    """``n`` random objects laid out on a jittered 3x2 grid over the workspace, never touching."""
+    """Up to ``n`` random objects placed by rejection over the camera's view of the floor,
+    footprints at least ``MIN_GAP`` apart (farther than the cluster tolerance)."""
     from robot.catalogue import NAMES, random_size
     from robot.materials import COLORS, MATERIALS
 
     held = held_out_combos()
     names = list(NAMES)
-    cells = [(cx, cy) for cy in (0.60, 0.82) for cx in (-0.20, 0.0, 0.20)]
-    order = rng.permutation(len(cells))[:n]
+    placed: list[tuple[float, float, float]] = []        # x, y, radius
     specs = []
-    for k in order:
+    for _ in range(n):
         for _ in range(50):
             name = names[int(rng.integers(len(names)))]
             entry = NAMES[name]
@@ -101,11 +109,14 @@ def sample_specs(rng: np.random.Generator, split: str, n: int = OBJECTS_PER_FRAM
         mats = list(MATERIALS) if rng.random() < ATYPICAL_MATERIAL else list(entry.typical_materials)
         material = mats[int(rng.integers(len(mats)))]
         size = random_size(name, shape, rng)
-        slack = np.clip((np.array([0.20, 0.22]) - max(size[:2]) * 1.2 - 0.06) / 2, 0.0, None)
-        cx, cy = cells[k]
-        x, y = cx + rng.uniform(-slack[0], slack[0]), cy + rng.uniform(-slack[1], slack[1])
-        specs.append(ObjectSpec(name, shape, color, material, tuple(size), float(x), float(y),
-                                float(rng.uniform(0, 2 * np.pi))))
+        radius = 0.5 * float(np.hypot(size[0], size[1]))
+        for _ in range(30):
+            x, y = float(rng.uniform(*AREA_X)), float(rng.uniform(*AREA_Y))
+            if all(np.hypot(x - px, y - py) >= radius + pr + MIN_GAP for px, py, pr in placed):
+                placed.append((x, y, radius))
+                specs.append(ObjectSpec(name, shape, color, material, tuple(size), x, y,
+                                        float(rng.uniform(0, 2 * np.pi))))
+                break
     return specs
 
 

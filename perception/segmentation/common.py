@@ -30,11 +30,12 @@ class SegmentationResult:
     segments: list[Segment]
     plane: np.ndarray                       # (4,) a, b, c, d with n.p + d = height above plane
     up: np.ndarray                          # (3,) unit, minus gravity, camera frame
+    cloud: object = field(default=None, repr=False)   # cloud[flat pixels] -> (K, 3) camera points
     timing_ms: dict[str, float] = field(default_factory=dict)
 
 
 def estimate_up(normals: np.ndarray, rng: np.random.Generator, angle_deg: float,
-                candidates: int = 64, sample: int = 4000) -> np.ndarray:
+                candidates: int = 48, sample: int = 2000) -> np.ndarray:
     """The direction most local normals align with (minus gravity), refined by inlier means."""
     if len(normals) < 10:
         raise PerceptionError("too few valid depth pixels to estimate gravity; "
@@ -43,7 +44,7 @@ def estimate_up(normals: np.ndarray, rng: np.random.Generator, angle_deg: float,
     cand = normals[rng.choice(len(normals), min(candidates, len(normals)), replace=False)]
     sub = normals[rng.choice(len(normals), min(sample, len(normals)), replace=False)]
     g = cand[int(np.argmax((sub @ cand.T > cos).sum(0)))]
-    for _ in range(3):
+    for _ in range(2):
         inl = normals[normals @ g > cos]
         g = inl.mean(0)
         g = g / np.linalg.norm(g)
@@ -71,8 +72,9 @@ def fit_support_plane(points: np.ndarray, up: np.ndarray, distance: float,
         if len(inl) < 3:
             break
         c = inl.mean(0)
-        _, _, vt = np.linalg.svd(inl[:: max(1, len(inl) // 20000)] - c, full_matrices=False)
-        n = vt[2] if vt[2] @ up > 0 else -vt[2]
+        d = inl - c
+        _, vecs = np.linalg.eigh(d.T @ d)               # smallest eigenvector = plane normal
+        n = vecs[:, 0] if vecs[:, 0] @ up > 0 else -vecs[:, 0]
         plane = np.array([*n, -float(n @ c)])
     if plane[3] < 0:                                   # camera must be on the up side
         raise PerceptionError("the support plane found lies above the camera; check the depth image")

@@ -14,7 +14,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from perception.cloud import backproject, block_points, open3x3, gravity_aligned_transform, grid_normals, valid_depth
+from perception.cloud import OrganisedCloud, block_points, open3x3, gravity_aligned_transform, grid_normals, valid_depth
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             merge_close, split_by_colour)
 from robot.config import SegmentationConfig
@@ -31,7 +31,7 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
                  rng: np.random.Generator) -> SegmentationResult:
     t0 = time.perf_counter()
     h, w = depth.shape
-    pts = backproject(depth, intr)
+    cloud = OrganisedCloud(depth, intr)
     valid = valid_depth(depth, cfg.max_range)
     grid, gok = block_points(depth, valid, intr, NORMAL_STRIDE)
     offset = max(1, int(round(cfg.normal_radius * intr.fx / max(float(np.median(grid[gok, 2])), 0.3)
@@ -44,20 +44,20 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
     t_plane = _ms(t0)
 
     t1 = time.perf_counter()
-    height = pts @ plane[:3].astype(np.float32) + np.float32(plane[3])
+    height = cloud.heights(plane).reshape(h, w)
     keep = valid & (height > cfg.plane_distance) & (height < cfg.max_object_height)
     keep = open3x3(keep)
     flat_idx = np.flatnonzero(keep)
-    pts_flat = pts.reshape(-1, 3)
     segments: list[Segment] = []
     if len(flat_idx):
         node = np.full(h * w, -1, np.int64)
         node[flat_idx] = np.arange(len(flat_idx))
+        pts_flat = cloud[flat_idx]                       # only the off-plane points, by node
         rows, cols = [], []
         for shift, ok in ((1, keep[:, :-1] & keep[:, 1:]), (w, keep[:-1, :] & keep[1:, :])):
             a = np.flatnonzero(np.pad(ok, ((0, 0), (0, 1))) if shift == 1 else np.pad(ok, ((0, 1), (0, 0))))
             b = a + shift
-            close = np.linalg.norm(pts_flat[a] - pts_flat[b], axis=1) < cfg.edge_jump
+            close = np.linalg.norm(pts_flat[node[a]] - pts_flat[node[b]], axis=1) < cfg.edge_jump
             rows.append(node[a[close]])
             cols.append(node[b[close]])
         r = np.concatenate(rows)
@@ -69,14 +69,14 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
         bounds = np.concatenate([[0], np.cumsum(counts)])
         parts = [flat_idx[order[bounds[k]:bounds[k + 1]]] for k in range(len(counts))
                  if counts[k] >= MIN_PART_PIXELS]
-        groups = merge_close([pts_flat[p[:: max(1, len(p) // 400)]] for p in parts], cfg.cluster_tolerance)
+        groups = merge_close([cloud[p[:: max(1, len(p) // 400)]] for p in parts], cfg.cluster_tolerance)
         to_plane = gravity_aligned_transform(plane)
         rgb_flat = rgb.reshape(-1, 3)
         for g in groups:
             pix = np.sort(np.concatenate([parts[i] for i in g]))
             if len(pix) < cfg.min_cluster_points:
                 continue
-            segments.extend(split_by_colour(Segment(pix), rgb_flat, pts_flat, to_plane, cfg.split_color_delta))
+            segments.extend(split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta))
         segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
-    return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(),
+    return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
                               timing_ms={"plane": t_plane, "clusters": _ms(t1)})
