@@ -215,6 +215,10 @@ class Grammar:
         if group and not (i + group[2] < len(w) and w[i + group[2]] == "of"):
             np.groups.append(group[1])
             return i + group[2]
+        if w[i] in ("on", "in", "at") and not np.anaphora:   # "the block on the table": says nothing
+            ground = self._ground(w, i, len(w))
+            if ground is not None:
+                return ground
         if predicate:                                   # "that is red", "which is the biggest one"
             j = i + 1 if w[i] in self.determiners else i
             sub = NounPhrase(start=j)

@@ -117,6 +117,8 @@ CASES = [
     ("stack the red block on the blue block", "task task=stack target=red(block) dest=on(blue(block))"),
     ("put the cube on the ground on the right", "put target=block dest=ground:rightmost"),
     ("uh, robot, pick up the block", "pick target=block"),
+    ("pick up the red block on the floor on the left", "pick target=leftmost(red(block))"),
+    ("put the cup on the table to the left of the box", "put target=cup dest=ground:left(box)"),
     ("sort", "task task=sort"),
     ("tidy up the blocks", "task task=tidy up target=block[pl]"),
     ("", "unknown"),
