@@ -117,14 +117,15 @@ def depth_buffer_to_metres(buf: np.ndarray, near: float, far: float) -> np.ndarr
 
 def apply_kinect_noise(depth: np.ndarray, cam: CameraConfig, rng: np.random.Generator) -> np.ndarray:
     """Axial Gaussian noise sigma = coeff z^2, then disparity quantised to ``disparity_step`` px."""
-    z = depth.astype(np.float64)
-    valid = z > 0
-    noisy = z + rng.standard_normal(z.shape) * cam.depth_sigma_coeff * z * z
-    fb = cam.fx * cam.baseline
-    disparity = np.where(valid, fb / np.maximum(noisy, 1e-6), 0.0)
-    disparity = np.round(disparity / cam.disparity_step) * cam.disparity_step
-    out = np.where(valid & (disparity > 0), fb / np.maximum(disparity, 1e-9), 0.0)
-    return out.astype(np.float32)
+    out = np.zeros(depth.shape, np.float32)
+    valid = depth > 0
+    z = depth[valid].astype(np.float32)
+    noisy = z + rng.standard_normal(z.shape, dtype=np.float32) * np.float32(cam.depth_sigma_coeff) * z * z
+    fb = np.float32(cam.fx * cam.baseline)
+    step = np.float32(cam.disparity_step)
+    disparity = np.round(fb / np.maximum(noisy, np.float32(1e-3)) / step) * step
+    out[valid] = np.where(disparity > 0, fb / np.maximum(disparity, np.float32(1e-6)), np.float32(0.0))
+    return out
 
 
 class Kinect:
