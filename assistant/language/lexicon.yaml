@@ -20,17 +20,17 @@ name:
   bag: {words: [bag, sack, pouch, bean bag, beanbag, shopping bag, tote bag, tote]}
   banana: {words: [banana]}
   block: {words: [block, cube, brick, building block, toy block]}
-  bottle: {words: [bottle, water bottle, flask]}
-  bowl: {words: [bowl, dish]}
-  box: {words: [box, cardboard box, food box, carton, crate, cereal box]}
-  bucket: {words: [bucket, pail]}
-  can: {words: [can, soda, coke, pepsi, tin, tin can, soda can, coke can, pepsi can, drink can, beer can, tin of soda]}
-  cup: {words: [cup, beaker, tumbler], covers: {cup: 1.0, mug: 0.5}}
-  jar: {words: [jar, pot]}
+  bottle: {words: [bottle, water bottle, flask, soda bottle, thermos]}
+  bowl: {words: [bowl, dish, soup bowl, salad bowl]}
+  box: {words: [box, cardboard box, food box, carton, crate, cereal box, package, packet, parcel, shoebox, shoe box]}
+  bucket: {words: [bucket, pail, basket, bin, tub]}
+  can: {words: [can, soda, coke, pepsi, tin, tin can, soda can, coke can, pepsi can, drink can, beer can, tin of soda, canister, cola, cola can, soft drink]}
+  cup: {words: [cup, beaker, tumbler, teacup, coffee cup, drinking cup], covers: {cup: 1.0, mug: 0.5}}
+  jar: {words: [jar, pot, jam jar, vase]}
   mug: {words: [mug, coffee mug, tea mug], covers: {mug: 1.0, cup: 0.5}}
   orange: {words: [orange]}
   pear: {words: [pear]}
-  tape: {words: [tape, roll of tape, tape roll, duct tape, sticky tape, scotch tape, rolls of tape]}
+  tape: {words: [tape, roll of tape, tape roll, duct tape, sticky tape, scotch tape, rolls of tape, masking tape, adhesive tape, roll]}
   fruit:
     words: [fruit, piece of fruit, pieces of fruit]
     covers: {apple: 1.0, banana: 1.0, orange: 1.0, pear: 1.0}
@@ -39,19 +39,19 @@ name:
     covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0, bottle: 1.0}
 
 color:
-  red: {words: [red, scarlet, crimson], covers: {red: 1.0, pink: 0.2, orange: 0.2}}
+  red: {words: [red, scarlet, crimson, bright red, dark red, maroon, cherry red], covers: {red: 1.0, pink: 0.2, orange: 0.2}}
   orange: {words: [orange], covers: {orange: 1.0, brown: 0.3, red: 0.2, yellow: 0.2}}
-  yellow: {words: [yellow, golden], covers: {yellow: 1.0, orange: 0.2}}
-  green: {words: [green], covers: {green: 1.0, dark green: 0.5}}
+  yellow: {words: [yellow, golden, gold, lemon, bright yellow], covers: {yellow: 1.0, orange: 0.2}}
+  green: {words: [green, light green, lime, lime green, bright green], covers: {green: 1.0, dark green: 0.5}}
   dark green: {words: [dark green, deep green, forest green, olive], covers: {dark green: 1.0, green: 0.4}}
-  blue: {words: [blue], covers: {blue: 1.0, light blue: 0.5}}
-  light blue: {words: [light blue, sky blue, pale blue, cyan, turquoise], covers: {light blue: 1.0, blue: 0.4}}
-  purple: {words: [purple, violet, lilac], covers: {purple: 1.0, pink: 0.3}}
-  pink: {words: [pink, magenta, rose], covers: {pink: 1.0, purple: 0.3, red: 0.2}}
-  brown: {words: [brown, tan, beige], covers: {brown: 1.0, orange: 0.3}}
-  black: {words: [black, dark], covers: {black: 1.0, gray: 0.2}}
-  white: {words: [white], covers: {white: 1.0, gray: 0.2, transparent: 0.2}}
-  gray: {words: [gray, grey], covers: {gray: 1.0, silver: 0.4}}
+  blue: {words: [blue, dark blue, navy, navy blue, royal blue, bright blue], covers: {blue: 1.0, light blue: 0.5}}
+  light blue: {words: [light blue, sky blue, pale blue, cyan, turquoise, teal, baby blue, aqua], covers: {light blue: 1.0, blue: 0.4}}
+  purple: {words: [purple, violet, lilac, lavender, mauve], covers: {purple: 1.0, pink: 0.3}}
+  pink: {words: [pink, magenta, rose, hot pink, fuchsia], covers: {pink: 1.0, purple: 0.3, red: 0.2}}
+  brown: {words: [brown, tan, beige, dark brown, light brown, khaki], covers: {brown: 1.0, orange: 0.3}}
+  black: {words: [black, dark, charcoal], covers: {black: 1.0, gray: 0.2}}
+  white: {words: [white, cream, ivory, off white], covers: {white: 1.0, gray: 0.2, transparent: 0.2}}
+  gray: {words: [gray, grey, dark gray, dark grey, light gray, light grey], covers: {gray: 1.0, silver: 0.4}}
   silver: {words: [silver, silvery, chrome], covers: {silver: 1.0, gray: 0.4}}
   transparent: {words: [transparent, clear, see through, translucent], covers: {transparent: 1.0, white: 0.2}}
 
@@ -99,15 +99,15 @@ group:
     words: [backmost, back most, rearmost, hindmost, back, rear, farthest, furthest, farther, further, far, back row]
     phrases: ["{in|at|on} the {back|rear}", "{farthest|furthest|farther|further} {from you|from me|from us|from the robot|from the camera|away}", "at back"]
   highest:
-    words: [highest, tallest, higher, taller, tall, high]
+    words: [highest, tallest, higher, taller, tall, high, topmost, uppermost]
   lowest:
     words: [lowest, shortest, flattest, lower, shorter, flatter, low, short]
   widest:
-    words: [widest, broadest, thickest, fattest, wider, broader, thicker, fatter, wide, broad, thick, fat]
+    words: [widest, broadest, thickest, fattest, longest, wider, broader, thicker, fatter, longer, wide, broad, thick, fat, long]
   narrowest:
     words: [narrowest, thinnest, slimmest, skinniest, slenderest, narrower, thinner, slimmer, narrow, thin, slim, skinny, slender]
   largest:
-    words: [largest, biggest, greatest, hugest, larger, bigger, large, big, huge, giant]
+    words: [largest, biggest, greatest, hugest, larger, bigger, large, big, huge, giant, enormous, massive]
   smallest:
     words: [smallest, tiniest, littlest, smaller, tinier, small, tiny, little, mini]
 
@@ -115,8 +115,8 @@ group:
 binary:
   left: ["{to|on|at|in} the {left|left side|left hand side} of", "left of", "leftward of", "to the left side of"]
   right: ["{to|on|at|in} the {right|right side|right hand side} of", "right of", "rightward of", "to the right side of"]
-  in_front_of: ["in front of", "{in|at|on|to} the front of", "before", "nearer than", "closer than"]
-  behind: ["behind", "{at|in|on|to} the {back|rear} of", "in back of", "back of", "behind of", "beyond", "farther than", "further than"]
+  in_front_of: ["in front of", "{in|at|on|to} the front of", "before", "{nearer|closer} {than|to you than|to me than|to the robot than}"]
+  behind: ["behind", "{at|in|on|to} the {back|rear} of", "in back of", "back of", "behind of", "beyond", "{farther|further} {than|from you than|from me than|back than|away than}"]
 
 # Action verbs (the paper's PickUp(src), PutDown(dest) and move = both). Anything else in verb
 # position is a task word ("sort", "stack", "put away") the robot may learn.
