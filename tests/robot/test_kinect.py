@@ -120,3 +120,20 @@ def test_frame_records_the_scene_ids(world):
     assert frame.mask_of("o1").sum() > 100
     assert frame.rgb.shape == (480, 640, 3) and frame.rgb.dtype == np.uint8
     assert frame.depth.dtype == np.float32 and frame.segmentation.dtype == np.int32
+
+
+def test_png_writers(tmp_path, world):
+    from PIL import Image
+
+    from robot.images import depth_colormap, save_depth_colormap, save_depth_mm, save_rgb
+
+    _cube(world, (0.0, 0.7, 0.025))
+    frame = Kinect(world).capture()
+    rgb = np.asarray(Image.open(save_rgb(frame, tmp_path / "a" / "rgb.png")))
+    assert np.array_equal(rgb, frame.rgb)
+    col = np.asarray(Image.open(save_depth_colormap(frame, tmp_path / "depth.png")))
+    assert col.shape == (480, 640, 3) and np.all(col[frame.depth == 0] == 0)
+    mm = np.asarray(Image.open(save_depth_mm(frame, tmp_path / "depth_mm.png")))
+    assert np.allclose(mm / 1000.0, frame.depth, atol=0.0006)
+    ramp = depth_colormap(np.array([[0.0, 1.0, 2.0]]), 1.0, 2.0)
+    assert np.all(ramp[0, 0] == 0) and ramp[0, 1, 2] > ramp[0, 1, 0] and ramp[0, 2, 0] > ramp[0, 2, 2]   # near blue, far red

@@ -1,0 +1,38 @@
+"""True-state relation helpers on hand-built states (known answers)."""
+from __future__ import annotations
+
+import numpy as np
+
+from robot.state import ObjectState, inside, moved, on_ground, on_top_of
+
+
+def _obj(oid, name, lo, hi, surface_z=0.0):
+    lo, hi = np.array(lo, float), np.array(hi, float)
+    return ObjectState(oid, name, "red", "cuboid", "wood", (lo + hi) / 2, 0.0, lo, hi,
+                       tuple(hi - lo), surface_z)
+
+
+def test_stacked_block_is_on_top_not_on_ground():
+    base = _obj("a", "block", [0, 0.7, 0], [0.05, 0.75, 0.05])
+    top = _obj("b", "block", [0.005, 0.705, 0.0502], [0.055, 0.755, 0.1002])
+    assert on_top_of(top, base) and not on_top_of(base, top) and not on_top_of(base, base)
+    assert on_ground(base) and not on_ground(top)
+    beside = _obj("c", "block", [0.1, 0.7, 0.05], [0.15, 0.75, 0.1])
+    assert not on_top_of(beside, base)                 # right height, wrong place
+
+
+def test_inside_a_container_but_not_on_its_rim():
+    box = _obj("box", "box", [-0.08, 0.64, 0], [0.08, 0.76, 0.07])
+    block = _obj("b", "block", [-0.025, 0.675, 0.008], [0.025, 0.725, 0.058])
+    assert inside(block, box) and not on_top_of(block, box)
+    over = _obj("o", "block", [-0.025, 0.675, 0.07], [0.025, 0.725, 0.12])
+    assert on_top_of(over, box) and not inside(over, box)
+    not_a_container = _obj("k", "block", [-0.08, 0.64, 0], [0.08, 0.76, 0.07])
+    assert not inside(block, not_a_container)
+
+
+def test_on_ground_uses_the_scene_surface_and_moved_uses_a_tolerance():
+    on_table = _obj("t", "block", [0, 0.7, 0.401], [0.05, 0.75, 0.451], surface_z=0.4)
+    assert on_ground(on_table)
+    shifted = _obj("t", "block", [0.02, 0.7, 0.401], [0.07, 0.75, 0.451], surface_z=0.4)
+    assert moved(on_table, shifted) and not moved(on_table, on_table)
