@@ -263,6 +263,18 @@ def _default_config():
     return load_config()
 
 
+def parse_sequence(text: str, lexicon: Lexicon | None = None, config=None) -> list[Command]:
+    """Several commands in one utterance, split before an action verb after "and" / "then" / ",":
+    "pick up the red block and put it on the green block" -> [pick ..., put ...]."""
+    config = config or _default_config()
+    lexicon = lexicon or load_lexicon(config)
+    parser = _parser(lexicon, config.language.spacy_model)
+    verbs = sorted(parser.verbs, key=len, reverse=True)
+    pattern = r"\s*(?:,\s*)?\b(?:and then|and|then)\b\s*(?=(?:%s)\b)" % "|".join(map(re.escape, verbs))
+    parts = [p for p in re.split(pattern, normalise(text)) if p.strip()]
+    return [parser.parse(p) for p in parts] or [parser.parse(text)]
+
+
 def parse_reference(text: str, lexicon: Lexicon | None = None, config=None) -> Reference:
     """Parse a bare noun phrase ("the cup that is to the right of the leftmost block")."""
     cmd = parse(text, lexicon, config)

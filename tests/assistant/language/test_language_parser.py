@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 
 from assistant.language.command import Command
-from assistant.language.parser import parse, parse_reference, task_lemma
+from assistant.language.parser import parse, parse_reference, parse_sequence, task_lemma
 from robot.errors import LanguageError
 
 
@@ -195,3 +195,11 @@ def test_module_entry_point(capsys):
     out = capsys.readouterr().out
     assert "cup(right(leftmost(block)))" in out and "X2: ['cup', 'right'] right(X1)  <- target" in out
     assert main(["--json", "grab the purplish cube"]) == 2
+
+
+def test_parse_sequence(config):
+    cmds = parse_sequence("Pick up the red block and then put it on the green block, then grab the cup", config=config)
+    assert [c.summary() for c in cmds] == ["pick target=red(block)", "put target=it dest=on(green(block))",
+                                           "pick target=cup"]
+    assert [c.summary() for c in parse_sequence("the red and green block", config=config)] == [
+        "answer target=red(green(block))"]
