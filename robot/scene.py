@@ -19,7 +19,6 @@ import yaml
 
 from robot.catalogue import NAMES, build_geometry, geometry_key, resolve, spawn_object
 from robot.errors import CatalogueError, SceneError, SimulationError
-from robot.textures import load_texture
 
 WORKSPACE_X = (-0.30, 0.30)     # object centres, world frame (m)
 WORKSPACE_Y = (0.50, 0.92)
@@ -353,10 +352,9 @@ def _table(world, height: float) -> int:
     c = world.client
     half = [0.45, 0.36, height / 2]
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
-    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[1, 1, 1, 1], specularColor=[0.05] * 3,
-                              physicsClientId=c)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.74, 0.64, 0.50, 1],
+                              specularColor=[0.05] * 3, physicsClientId=c)   # plain light oak top
     uid = p.createMultiBody(0, col, vis, basePosition=[0, 0.71, height / 2], physicsClientId=c)
-    p.changeVisualShape(uid, -1, textureUniqueId=load_texture(world, "wood", "white"), physicsClientId=c)
     p.changeDynamics(uid, -1, lateralFriction=0.9, physicsClientId=c)
     return uid
 
