@@ -176,9 +176,6 @@ def footprint(o: ObjectSpec) -> np.ndarray:
     return corners @ np.array([[c, s], [-s, c]]) + np.asarray(o.at)
 
 
-_footprint = footprint
-
-
 def polygons_overlap(a: np.ndarray, b: np.ndarray, tol: float = 1e-6) -> bool:
     """Separating-axis test of two convex polygons (touching does not count)."""
     for poly in (a, b):
@@ -189,9 +186,6 @@ def polygons_overlap(a: np.ndarray, b: np.ndarray, tol: float = 1e-6) -> bool:
         if np.any((pa.max(axis=0) <= pb.min(axis=0) + tol) | (pb.max(axis=0) <= pa.min(axis=0) + tol)):
             return False
     return True
-
-
-rectangles_overlap = polygons_overlap
 
 
 def validate_layout(spec: SceneSpec) -> None:

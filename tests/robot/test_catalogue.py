@@ -88,11 +88,6 @@ def test_every_name_and_shape_builds_and_renders(world, batch):
         assert (frame.segmentation == uid).sum() >= 80, key
 
 
-def _top_face_rgb(world, color: str, material: str, x: float) -> np.ndarray:
-    uid = spawn_object(world, "block", color, material, "cuboid", (0.05, 0.05, 0.05), (x, 0.70, 0.0))
-    return uid
-
-
 def test_all_colors_stay_distinguishable_after_shading(world):
     names = list(materials.COLORS)
     uids = {}

@@ -8,7 +8,7 @@ import pytest
 from robot.catalogue import NAMES
 from robot.errors import SceneError
 from robot.kinect import Kinect
-from robot.scene import WORKSPACE_X, WORKSPACE_Y, _footprint, build_scene, scene_to_dict
+from robot.scene import WORKSPACE_X, WORKSPACE_Y, build_scene, footprint, scene_to_dict
 from robot.scene_gen import footprint_gap, random_scene
 
 
@@ -24,7 +24,7 @@ def test_footprints_apart_and_inside_the_workspace(seed):
     for o in spec.objects:
         assert WORKSPACE_X[0] <= o.at[0] <= WORKSPACE_X[1] and WORKSPACE_Y[0] <= o.at[1] <= WORKSPACE_Y[1]
     for a, b in itertools.combinations(spec.objects, 2):
-        assert footprint_gap(_footprint(a), _footprint(b)) >= 0.06 - 1e-9, (a.id, b.id)
+        assert footprint_gap(footprint(a), footprint(b)) >= 0.06 - 1e-9, (a.id, b.id)
 
 
 def test_filters_restrict_the_draws():
