@@ -2,6 +2,7 @@
 
 ``parse(text)`` (parser.py) returns a Command. Kinds:
   pick | put | move        action verbs; target is what to pick/put/move (None: the held object)
+  locate                   "find / select / where is the red cup": ground the target, move nothing
   task                     an unknown leading verb ("sort the blocks by shape"): task word + quantified target
   teach_end | cancel       teaching closers ("now you achieve the sort action", "forget it")
   query_task               "what does sort mean?"
@@ -15,7 +16,7 @@ from dataclasses import asdict, dataclass, field
 
 from assistant.language.chain import ReferenceChain
 
-COMMAND_KINDS = ("pick", "put", "move", "task", "teach_end", "cancel", "query_task", "answer",
+COMMAND_KINDS = ("pick", "put", "move", "locate", "task", "teach_end", "cancel", "query_task", "answer",
                  "affirm", "deny", "unknown")
 DESTINATION_RELATIONS = ("on", "in", "ground")
 

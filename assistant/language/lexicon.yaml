@@ -124,6 +124,8 @@ verbs:
   pick: [pick up, pick, grab, take, lift, get, fetch, grasp, seize, collect, hold, raise, pick out, give, hand]
   put: [put down, put, place, drop, set down, set, lay down, lay, release, leave, deposit, position]
   move: [move, bring, carry, transfer, shift, relocate, transport, slide, push]
+  # locate: find the object only (the ground command, "where is the red cup?"); no motion
+  locate: [find, locate, select, choose, point to, point at, show me, show, identify, detect, look at, look for, search for, indicate, highlight, touch, where is, where are, which is, spot]
 
 # Task words people are likely to teach (only for the speech grammar: any unknown leading verb is a task).
 task_words: [sort, stack, arrange, organize, organise, tidy up, clean up, put away, group, line up, gather, pile up, clear away]

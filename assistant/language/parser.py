@@ -207,6 +207,13 @@ class Parser:
 
     def _action(self, toks: list[Tok], kind: str, verb: str, start: int, criterion, text: str) -> Command:
         w = [t.text for t in toks]
+        if kind == "locate":
+            np = self.g.full_reference(w, start, len(w))
+            if np is None:
+                self._check_unknown(toks[start:], text, any_pos=True)
+                raise LanguageError(f"I did not understand '{' '.join(w[start:])}' after '{verb}'.")
+            ref = self.g.to_reference(w, np)
+            return Command("locate", verb, target=ref, text=text, references=[ref])
         got = self._split(w, start, prefer_destination=kind != "pick")
         if got is None:
             away = [i for i in range(start, len(w)) if w[i] in self.task_particles - {"up"}]

@@ -91,6 +91,9 @@ CASES = [
      "move target=block(left(cup)) dest=ground:right(box)"),
     ("take the block to the box", "move target=block dest=in(box)"),
     ("could you please pick the block up", "pick target=block"),
+    ("find the red cup", "locate target=red(cup)"),
+    ("where is the cup on the left?", "locate target=leftmost(cup)"),
+    ("show me the object behind the box", "locate target=object(behind(box))"),
     # tasks, teaching, dialog forms
     ("sort the blocks", "task task=sort target=block[pl]"),
     ("Sort the blocks by shape.", "task task=sort by=shape target=block[pl]"),
