@@ -186,8 +186,10 @@ def spawn_object(world, name: str, color: str, material: str | None = None, shap
     p.changeVisualShape(body, -1, textureUniqueId=load_texture(world, material, color), physicsClientId=c)
     p.changeDynamics(body, -1, lateralFriction=0.9, spinningFriction=0.002, rollingFriction=0.0005,
                      restitution=0.0, physicsClientId=c)
+    glass = world.__dict__.setdefault("glass_bodies", set())
+    glass.discard(body)                      # pybullet reuses the uids of removed bodies
     if material == "glass" or color == "transparent":
-        world.__dict__.setdefault("glass_bodies", set()).add(body)
+        glass.add(body)
     return body
 
 
