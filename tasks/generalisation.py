@@ -197,6 +197,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m tasks.generalisation", description=__doc__.splitlines()[0])
     ap.add_argument("--level", choices=("plan", "sim", "both"), default="both")
     ap.add_argument("--n", type=int, default=50, help="setups per task type")
+    ap.add_argument("--sim-n", type=int, default=None, help="setups per task type at the sim level (default --n)")
     ap.add_argument("--types", default=",".join(TASK_TYPES))
     ap.add_argument("--perception", choices=("full", "oracle"), default="full", help="sim level only")
     ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"))
@@ -211,7 +212,8 @@ def main(argv: list[str] | None = None) -> int:
 
         factory = sim_world_factory(config, args.perception)
         try:
-            reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", args.n, types,
+            n_sim = args.n if args.sim_n is None else args.sim_n
+            reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", n_sim, types,
                                factory, config.tasks))
         finally:
             factory.close()
