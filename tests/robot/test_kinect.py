@@ -137,3 +137,14 @@ def test_png_writers(tmp_path, world):
     assert np.allclose(mm / 1000.0, frame.depth, atol=0.0006)
     ramp = depth_colormap(np.array([[0.0, 1.0, 2.0]]), 1.0, 2.0)
     assert np.all(ramp[0, 0] == 0) and ramp[0, 1, 2] > ramp[0, 1, 0] and ramp[0, 2, 0] > ramp[0, 2, 2]   # near blue, far red
+
+
+def test_glass_loses_part_of_its_depth_other_materials_do_not(world, config):
+    from robot.catalogue import spawn_object
+
+    jar = spawn_object(world, "jar", "transparent", "glass", position=(-0.1, 0.7, 0.0))
+    cup = spawn_object(world, "cup", "blue", "plastic", position=(0.1, 0.7, 0.0))
+    frame = Kinect(world).capture(rng=np.random.default_rng(0))
+    lost = {u: float((frame.depth[frame.segmentation == u] == 0).mean()) for u in (jar, cup)}
+    assert lost[cup] == 0.0
+    assert abs(lost[jar] - config.camera.glass_dropout) < 0.06
