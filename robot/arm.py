@@ -21,6 +21,7 @@ import numpy as np
 import pybullet as p
 
 from robot import lwa3
+from robot.base import placement as base_placement
 from robot.config import Config
 from robot.errors import ConfigError, SimulationError, UnreachableError
 from robot.ik import IKSolution, JointTarget, KinematicModel, Pose, TopDownIK
@@ -144,29 +145,9 @@ class Arm:
 
     # -- planning (no motion) ----------------------------------------------------------------
     def base_for(self, xyz, z_top: float | None = None) -> np.ndarray:
-        """Base offset putting the shoulder straight behind the target column ``xyz``..``z_top``.
-
-        The horizontal distance is ``reach_radius`` unless the column is far above or below the
-        shoulder; then the distance that keeps the wrist mid-shell at both ends is used. Clipped
-        to the base travel (which keeps the base clear of the workspace).
-        """
-        g = self.geometry
-        lo = float(xyz[2])
-        hi = lo if z_top is None else float(z_top)
-        wrist = g.d_j6_j7 + g.d_j7_flange + g.flange_to_tcp - g.shoulder_height
-        dz = np.array([lo + wrist, hi + wrist])
-        a, b = g.d_j2_j3 + g.d_j3_j4, g.d_j4_j5 + g.d_j5_j6
-        d_min, d_max = math.sqrt(a * a + b * b + 2 * a * b * math.cos(g.pitch_limit)), a + b
-        radii = np.arange(0.20, 0.70, 0.005)
-        d = np.sqrt(radii[:, None] ** 2 + dz[None, :] ** 2)
-        margin = np.minimum(d_max - 0.03 - d.max(axis=1), d.min(axis=1) - d_min - 0.03)
-        ok = margin >= 0
-        if ok[np.argmin(np.abs(radii - self.cfg.reach_radius))]:
-            r = self.cfg.reach_radius
-        else:
-            r = float(radii[np.argmax(margin)])
-        bxy = np.array([xyz[0] - g.mount_xy[0], xyz[1] - r - g.mount_xy[1]])
-        return np.clip(bxy, self.model.base_lower, self.model.base_upper)
+        """Base offset for a top-down visit of the column ``xyz``..``z_top`` (see robot/base.py)."""
+        return base_placement(self.geometry, self.model.base_lower, self.model.base_upper,
+                              self.cfg.reach_radius, xyz, z_top)
 
     def solve_top_down(self, xyz, yaw: float, base=None, seed_q: np.ndarray | None = None) -> IKSolution:
         """A verified configuration with the TCP at ``xyz``, gripper pointing down, closing along ``yaw``."""

@@ -10,7 +10,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from robot.arm import Arm
+from robot.errors import UnreachableError
 from robot.ik import JointTarget
+
+TRANSIT_SAMPLES = 16
+TRANSIT_DIP = 0.03          # m the TCP may sink below the lower end of a transit
 
 
 @dataclass(frozen=True)
@@ -31,6 +35,7 @@ def plan_column(arm: Arm, xy, z_low: float, z_via: float, yaw: float) -> ColumnP
     x, y = float(xy[0]), float(xy[1])
     base = arm.base_for([x, y, z_low], z_top=z_via)
     via = arm.solve_top_down([x, y, z_via], yaw, base=base, seed_q=arm.park_q).target
+    check_transit(arm, arm.current(), via)
     down = arm.plan_linear([x, y, z_via], [x, y, z_low], yaw, base, via.q)
     up = arm.plan_linear([x, y, z_low], [x, y, z_via], yaw, base, down[-1].q)
     return ColumnPlan(np.array([x, y]), yaw, z_low, z_via, via, down, up)
@@ -44,3 +49,19 @@ def run_down(arm: Arm, plan: ColumnPlan) -> None:
 
 def run_up(arm: Arm, plan: ColumnPlan) -> None:
     arm.follow(plan.up, "rising", linear=True)
+
+
+def check_transit(arm: Arm, start: JointTarget, end: JointTarget) -> None:
+    """The joint-space move start -> end keeps the TCP high (no dip below its lower end) and the
+    arm off its own base; checked on the kinematic copy at evenly spaced samples."""
+    m = arm.model
+    m.set(start.base, start.q)
+    z_start = m.tcp_pose().position[2]
+    m.set(end.base, end.q)
+    floor = min(z_start, m.tcp_pose().position[2]) - TRANSIT_DIP
+    for t in np.linspace(0.0, 1.0, TRANSIT_SAMPLES)[1:-1]:
+        m.set(start.base + (end.base - start.base) * t, start.q + (end.q - start.q) * t)
+        pos = m.tcp_pose().position
+        if pos[2] < floor or m.hits_base():
+            why = "near its own base" if pos[2] >= floor else f"low, at z = {pos[2]:.2f} m"
+            raise UnreachableError(f"the move to the spot above the target would pass {why}")

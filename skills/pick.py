@@ -25,10 +25,14 @@ PAD_CLEARANCE = 0.004      # m the finger tips stay above anything below the gra
 class PickUp(Skill):
     """Pick up a perceived object (the top of its stack)."""
 
-    def __init__(self, src: PerceivedObject, others: list[PerceivedObject] | None = None) -> None:
+    def __init__(self, src: PerceivedObject, others: list[PerceivedObject] | None = None,
+                 label: str | None = None) -> None:
+        """``others``: the rest of the percept (finds what is stacked on ``src``); ``label``: how
+        to name the object in replies (e.g. the user's words), default from its labels."""
         self.src = src
         self.others = list(others or [])
         self.target = self._top_of_stack(src)
+        self.label = label if label is not None and self.target is src else None
         self.plan: ColumnPlan | None = None
 
     def _top_of_stack(self, obj: PerceivedObject) -> PerceivedObject:
@@ -43,7 +47,7 @@ class PickUp(Skill):
 
     def check(self, context: SkillContext) -> SkillResult | None:
         arm, cfg = context.arm, context.config
-        name = describe(self.target)
+        name = self.label or describe(self.target)
         if arm.held_body is not None:
             return SkillResult(Status.HAND_FULL, "I'm already holding something.", self.target)
         yaw, width = grasp_axis(self.target)
@@ -73,7 +77,7 @@ class PickUp(Skill):
         arm, world, cfg = context.arm, context.world, context.config
         plan = self.plan
         assert plan is not None, "check() plans before execute()"
-        name = describe(self.target)
+        name = self.label or describe(self.target)
         try:
             arm.open_gripper()
             try:

@@ -43,6 +43,7 @@ class OnObject:
     """Put the held object on top of ``target``."""
 
     target: PerceivedObject
+    label: str | None = None          # how to name the target in the reply (default: its labels)
 
 
 @dataclass
@@ -50,6 +51,7 @@ class InContainer:
     """Put the held object into an open container (box, bowl, bucket)."""
 
     container: PerceivedObject
+    label: str | None = None
 
 
 @dataclass
@@ -61,6 +63,7 @@ class OnGround:
     relation: Relation | None = None
     others: list[PerceivedObject] = field(default_factory=list)
     region: str | None = None
+    label: str | None = None          # how to name the landmark in the reply
 
 
 Destination = Union[OnObject, InContainer, OnGround]
@@ -91,12 +94,12 @@ def _inside_workspace(xy: np.ndarray) -> bool:
 def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -> list[Spot]:
     top = top_point(dest.target)
     centre = top[:2] if dest.target.top is not None else footprint(dest.target).centre
-    return [Spot(np.asarray(centre, float), float(top[2]), f"on {describe(dest.target)}")]
+    return [Spot(np.asarray(centre, float), float(top[2]), f"on {dest.label or describe(dest.target)}")]
 
 
 def spots_in_container(dest: InContainer, held_radius: float, context: SkillContext) -> list[Spot]:
     fp = footprint(dest.container)
-    name = describe(dest.container)
+    name = dest.label or describe(dest.container)
     if 0.5 * min(fp.length, fp.width) - 0.01 < held_radius + 0.01:
         raise NoPlace(f"It doesn't fit in {name}.")
     return [Spot(fp.centre, bottom_z(dest.container) + 0.01, f"in {name}")]
@@ -115,7 +118,7 @@ def spots_on_ground(dest: OnGround, held_radius: float, context: SkillContext) -
     candidates: list[tuple[np.ndarray, str]] = []
     if dest.landmark is not None:
         lc, lr = _circle(dest.landmark)
-        lname = describe(dest.landmark)
+        lname = dest.label or describe(dest.landmark)
         relations = [dest.relation] if dest.relation else ["right", "left", "in_front_of", "behind"]
         for rel in relations:
             u = np.array(DIRECTIONS[rel])

@@ -85,3 +85,19 @@ def test_solutions_are_deterministic(ik, config):
     a = ik.solve([0.05, 0.6, 0.2], 1.0, base_for(ik, (0.05, 0.6), config), seed_q=np.zeros(7))
     b = ik.solve([0.05, 0.6, 0.2], 1.0, base_for(ik, (0.05, 0.6), config), seed_q=np.zeros(7))
     np.testing.assert_array_equal(a.target.q, b.target.q)
+
+
+def test_base_placement_reaches_a_table_height_column(ik, config):
+    """A 0.4 m table: grasp at 0.45 m and approach at 0.65 m from one base placement."""
+    from robot.base import placement, reach_shell
+
+    g = ik.model.geometry
+    assert reach_shell(g) == pytest.approx((0.4077, 0.7245), abs=1e-4)
+    base = placement(g, ik.model.base_lower, ik.model.base_upper, config.arm.reach_radius, (0.1, 0.7, 0.45), 0.65)
+    assert np.all(base >= ik.model.base_lower) and np.all(base <= ik.model.base_upper)
+    for z in (0.45, 0.65):
+        sol = ik.solve([0.1, 0.7, z], 0.3, base)
+        assert sol.position_error < 0.002
+    # the floor column keeps the nominal reach radius straight behind the target
+    floor_base = placement(g, ik.model.base_lower, ik.model.base_upper, config.arm.reach_radius, (0.1, 0.7, 0.02), 0.40)
+    np.testing.assert_allclose(floor_base, [0.1 - g.mount_xy[0], 0.7 - config.arm.reach_radius - g.mount_xy[1]])
