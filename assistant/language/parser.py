@@ -124,6 +124,8 @@ class Parser:
         criterion, keep = self._criterion(w)
         toks = [toks[i] for i in keep]
         w = [t.text for t in toks]
+        if not toks:                                   # "by colour" alone: an answer naming a criterion
+            return Command("answer", "", criterion=criterion, text=text)
         verb_hit = match(w, 0, self.verbs)
         if verb_hit is None:
             np = self.g.full_reference(w, 0, len(w)) or self.g.bare_group(w)

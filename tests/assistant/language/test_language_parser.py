@@ -130,6 +130,7 @@ CASES = [
     ("sort", "task task=sort"),
     ("tidy up the blocks", "task task=tidy up target=block[pl]"),
     ("", "unknown"),
+    ("by colour", "answer by=color"),
     ("yes", "affirm"),
     ("no", "deny"),
 ]
