@@ -168,7 +168,7 @@ def _top_labels(obj: PerceivedObject) -> tuple[dict[str, str], dict[str, float]]
         dist = obj.labels.get(kind) or {}
         if dist:
             label, p = max(dist.items(), key=lambda kv: (kv[1], kv[0]))
-            labels[kind], conf[kind] = label, float(p)
+            labels[kind], conf[kind] = str(label), float(p)     # plain str: numpy labels do not serialise
     return labels, conf
 
 

@@ -72,3 +72,28 @@ def test_unwritable_target_is_a_library_error(tmp_path):
     blocker.write_text("x")
     with pytest.raises(TaskLibraryError):
         TaskLibrary(blocker / "tasks.yaml").save()
+
+
+def test_tasks_learned_from_numpy_labels_serialise(tmp_path):
+    import numpy as np
+
+    from tasks.facts import facts_from_percept
+    from tasks.symbolic import SymbolicWorld
+    from task_helpers import block, box
+
+    w = SymbolicWorld([block("a", "red", -0.2), box("bb", "brown", 0.15)])
+    p = w.percept()
+    for o in p.objects:
+        o.labels = {k: {np.str_(lab): np.float64(v) for lab, v in d.items()} for k, d in o.labels.items()}
+    f = facts_from_percept(p)
+    assert all(type(v) is str for o in f.objects.values() for v in o.labels.values())
+    from tasks.episode import TeachingEpisode
+    from task_helpers import key_of
+    from tasks.planner import Move
+    ep = TeachingEpisode("put away", ObjectFilter("block"))
+    m = Move(key_of(f, "a"), "in", key_of(f, "bb"))
+    w.apply(m, f)
+    ep.record("put", m.obj, "in", m.dest, p, w.percept())
+    lib = TaskLibrary(tmp_path / "t.yaml")
+    lib.add(ep.close().task)
+    assert TaskLibrary.load(lib.save(), builtins={}) == TaskLibrary(tmp_path / "t.yaml", lib.tasks, {})
