@@ -182,19 +182,32 @@ class Arm:
                                     force=self.cfg.finger_force, maxVelocity=self.geometry.finger_speed,
                                     positionGain=0.05, physicsClientId=self.client)
 
-    def follow(self, path: list[JointTarget], what: str = "the arm", linear: bool = False) -> int:
-        """Drive through ``path`` at the speed limits, then wait (capped) until the last point is reached.
-
-        ``linear``: the points are a straight-line TCP segment; also cap the TCP speed.
-        """
+    def _timing(self, path: list[JointTarget], start: JointTarget, linear: bool) -> list[int]:
+        """Steps per waypoint at the joint, base (and, for ``linear``, TCP) speed limits."""
         dt = self.config.world.time_step
-        cur = self.current()
-        steps = 0
         min_dur = self.cfg.cartesian_step / self.cfg.cartesian_speed if linear else dt
+        out, cur = [], start
         for wp in path:
             dur = max(float(np.max(np.abs(wp.q - cur.q))) / self.cfg.joint_speed,
                       float(np.max(np.abs(wp.base - cur.base))) / self.cfg.base_speed, min_dur)
-            n = int(math.ceil(dur / dt))
+            out.append(int(math.ceil(dur / dt)))
+            cur = wp
+        return out
+
+    def follow(self, path: list[JointTarget], what: str = "the arm", linear: bool = False,
+               max_steps: int | None = None) -> int:
+        """Drive through ``path`` at the speed limits, then wait (capped) until the last point is reached.
+
+        ``linear``: the points are a straight-line TCP segment; also cap the TCP speed.
+        ``max_steps``: refuse (before moving) a trajectory longer than this many steps.
+        """
+        cur = self.current()
+        timing = self._timing(path, cur, linear)
+        if max_steps is not None and sum(timing) > max_steps:
+            raise SimulationError(f"{what} would take {sum(timing)} steps, more than the cap of {max_steps} "
+                                  "(skills.max_motion_steps)")
+        steps = 0
+        for wp, n in zip(path, timing):
             for k in range(1, n + 1):
                 a = k / n
                 self._command(JointTarget(cur.base + (wp.base - cur.base) * a, cur.q + (wp.q - cur.q) * a))

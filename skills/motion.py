@@ -43,12 +43,13 @@ def plan_column(arm: Arm, xy, z_low: float, z_via: float, yaw: float) -> ColumnP
 
 def run_down(arm: Arm, plan: ColumnPlan) -> None:
     """Transit (joints and base together) to the via pose, then straight down."""
-    arm.follow([plan.via], "moving over the target")
-    arm.follow(plan.down, "descending", linear=True)
+    cap = arm.config.skills.max_motion_steps
+    arm.follow([plan.via], "moving over the target", max_steps=cap)
+    arm.follow(plan.down, "descending", linear=True, max_steps=cap)
 
 
 def run_up(arm: Arm, plan: ColumnPlan) -> None:
-    arm.follow(plan.up, "rising", linear=True)
+    arm.follow(plan.up, "rising", linear=True, max_steps=arm.config.skills.max_motion_steps)
 
 
 def check_transit(arm: Arm, start: JointTarget, end: JointTarget) -> None:

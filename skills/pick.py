@@ -97,6 +97,9 @@ class PickUp(Skill):
                 arm.release()
                 return self._abort(context, f"{name.capitalize()} slipped out of my gripper.", None)
             arm.home()
+            if body not in arm.grasp_report().both:      # lost on the way to the parking pose
+                arm.open_gripper()
+                return SkillResult(Status.GRASP_FAILED, f"I dropped {name}.", self.target)
         except SimulationError as e:
             return SkillResult(Status.FAILURE, f"Something went wrong while picking up {name}: {e}.", self.target)
         top = top_point(self.target)

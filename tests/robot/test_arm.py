@@ -99,3 +99,13 @@ def test_unreachable_target_moves_nothing(world, arm):
         arm.move_top_down([0.0, 2.0, 0.1], 0.0)
     after = arm.current()
     np.testing.assert_array_equal(before.q, after.q)
+
+
+def test_a_trajectory_over_the_step_cap_is_refused_before_moving(world, arm):
+    from robot.errors import SimulationError
+
+    before = arm.current()
+    far = arm.solve_top_down([0.2, 0.8, 0.2], 0.0).target
+    with pytest.raises(SimulationError, match="cap of 10"):
+        arm.follow([far], "the test move", max_steps=10)
+    np.testing.assert_array_equal(arm.current().q, before.q)
