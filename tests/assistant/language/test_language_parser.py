@@ -212,3 +212,21 @@ def test_parse_sequence(config):
                                            "pick target=cup"]
     assert [c.summary() for c in parse_sequence("the red and green block", config=config)] == [
         "answer target=red(green(block))"]
+
+
+def test_random_word_salad_never_crashes(config):
+    """Any sequence of known and unknown words yields a Command or a LanguageError, nothing else."""
+    import random
+
+    from assistant.language.lexicon import load_lexicon
+
+    vocab = sorted(load_lexicon(config).vocabulary()) + ["xyzzy", "42", "it", "of", "and", "by"]
+    rng = random.Random(7)
+    kinds = set()
+    for _ in range(300):
+        text = " ".join(rng.choice(vocab) for _ in range(rng.randint(1, 9)))
+        try:
+            kinds.add(parse(text, config=config).kind)
+        except LanguageError as err:
+            assert str(err)
+    assert kinds
