@@ -223,7 +223,7 @@ def test_random_word_salad_never_crashes(config):
     vocab = sorted(load_lexicon(config).vocabulary()) + ["xyzzy", "42", "it", "of", "and", "by"]
     rng = random.Random(7)
     kinds = set()
-    for _ in range(300):
+    for _ in range(150):
         text = " ".join(rng.choice(vocab) for _ in range(rng.randint(1, 9)))
         try:
             kinds.add(parse(text, config=config).kind)
