@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import tempfile
+import weakref
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -76,6 +77,7 @@ class Arm:
         self.uid = p.loadURDF(str(self.urdf), useFixedBase=True, flags=p.URDF_USE_INERTIA_FROM_FILE,
                               physicsClientId=self.client)
         self.model = KinematicModel(self.urdf, self.geometry)
+        weakref.finalize(self, self.model.close)      # the private client goes when the Arm does
         self.ik = TopDownIK(self.model, self.cfg, config.seed)
         m = self.model
         self.arm_joints, self.base_joints, self.finger_joints = m.arm, m.base, m.fingers
