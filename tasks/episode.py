@@ -13,7 +13,7 @@ from typing import Literal
 from perception.records import Percept, PerceivedObject
 from robot.config import TasksConfig
 from tasks.definition import ObjectFilter
-from tasks.facts import WorldFacts, as_facts, object_key
+from tasks.facts import ObjectFacts, WorldFacts, as_facts, object_facts, object_key
 from tasks.goals import Evidence, Inference, StepEvidence, infer
 
 EpisodeState = Literal["open", "closed", "cancelled"]
@@ -33,19 +33,27 @@ class TaughtStep:
     destination: str | None
     before: WorldFacts
     after: WorldFacts
+    moved_facts: ObjectFacts | None = None        # the moved object as perceived when grounded
+    destination_facts: ObjectFacts | None = None
 
     def evidence(self) -> StepEvidence:
         """The step for inference; "on" an open container counts as "in" it ("put it on the box")."""
         get = self.before.objects.get
-        dest = get(self.destination) if self.destination else None
+        dest = self.destination_facts or (get(self.destination) if self.destination else None)
+        moved = self.moved_facts or (get(self.moved) if self.moved else None)
         relation = "in" if self.relation == "on" and dest is not None and dest.container else self.relation
-        return StepEvidence(self.verb, relation, get(self.moved) if self.moved else None, dest)
+        return StepEvidence(self.verb, relation, moved, dest)
 
 
 def _key(obj: str | PerceivedObject | None) -> str | None:
     if obj is None or isinstance(obj, str):
         return obj
     return object_key(obj)
+
+
+def _facts_of(obj: str | PerceivedObject | None) -> ObjectFacts | None:
+    """A perceived object's own facts (valid whatever frame ``before`` is); None for a key."""
+    return object_facts(obj) if isinstance(obj, PerceivedObject) else None
 
 
 class TeachingEpisode:
@@ -74,7 +82,8 @@ class TeachingEpisode:
         if relation not in ("in", "on", "ground", None):
             raise ValueError(f"relation must be in, on, ground or None, got {relation!r}")
         step = TaughtStep(verb, _key(moved), relation, _key(destination),
-                          as_facts(before, self.settings), as_facts(after, self.settings))
+                          as_facts(before, self.settings), as_facts(after, self.settings),
+                          _facts_of(moved), _facts_of(destination))
         self.steps.append(step)
         return step
 

@@ -172,7 +172,9 @@ def _top_labels(obj: PerceivedObject) -> tuple[dict[str, str], dict[str, float]]
     return labels, conf
 
 
-def _object_facts(obj: PerceivedObject, containers: frozenset[str]) -> ObjectFacts:
+def object_facts(obj: PerceivedObject, containers: frozenset[str] | None = None) -> ObjectFacts:
+    """Symbols and geometry of one perceived object (no relations: those need the whole frame)."""
+    containers = container_names() if containers is None else containers
     labels, conf = _top_labels(obj)
     c = np.asarray(obj.centroid, dtype=float)
     pts = np.asarray(obj.points, dtype=float).reshape(-1, 3) if obj.points is not None else np.empty((0, 3))
@@ -235,7 +237,7 @@ def facts_from_percept(percept: Percept, settings: TasksConfig | None = None) ->
     """Symbols and relations of every perceived object of one frame."""
     s = settings or TasksConfig()
     names = container_names()
-    objs = {object_key(o): _object_facts(o, names) for o in percept.objects}
+    objs = {object_key(o): object_facts(o, names) for o in percept.objects}
     return WorldFacts(objs, relations(objs, s), percept)
 
 

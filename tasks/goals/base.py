@@ -38,6 +38,42 @@ class Evidence:
     def relations_used(self) -> set[str]:
         return {s.relation for s in self.steps if s.relation is not None}
 
+    def contents(self, settings: TasksConfig) -> dict[str, list[dict[str, str]]]:
+        """Final container key -> labels of the quantified objects it holds.
+
+        Those perceived inside at the end, plus taught placements the final frame does not show
+        (an object hidden in or merged with its container): a step that put something into a
+        container still visible counts unless a perceived object there accounts for it. The
+        teacher's moved objects are trusted to be of the named kind (the grounding said so);
+        attribute constraints of the quantifier still apply.
+        """
+        final = self.final
+        out: dict[str, list[dict[str, str]]] = {}
+        for k in self.quantified():
+            loc = final.location(k)
+            if loc.kind == "in":
+                out.setdefault(loc.target, []).append(final.get(k).labels)
+        placed: dict[str, list[dict[str, str]]] = {}
+        attrs = ObjectFilter(None, self.objects.attributes)
+        for s in self.steps:
+            if s.relation != "in" or s.moved is None or s.destination is None or not attrs.matches(s.moved):
+                continue
+            c = final.nearest(s.destination.position, {"name": s.destination.labels.get("name")}, settings.keep_within)
+            if c is not None and final.get(c).container:
+                placed.setdefault(c, []).append(s.moved.labels)
+        for c, items in placed.items():
+            seen = list(out.get(c, []))
+            unmatched = []
+            for lab in items:
+                twin = next((x for x in seen if all(x.get(k) == lab.get(k) for k in ("color", "shape"))), None)
+                if twin is None:
+                    unmatched.append(lab)
+                else:
+                    seen.remove(twin)
+            hidden = max(0, len(items) - len(out.get(c, [])))
+            out.setdefault(c, []).extend(unmatched[:hidden])
+        return {c: labs for c, labs in out.items() if labs}
+
 
 @dataclass(frozen=True)
 class Inference:

@@ -21,11 +21,11 @@ class CollectGoal(GoalKind):
         if "in" not in evidence.relations_used():
             return None
         final = evidence.final
-        homes = {final.location(k).target for k in evidence.quantified() if final.location(k).kind == "in"}
+        homes = evidence.contents(settings)
         if len(homes) != 1:
             return None
-        (home,) = homes
-        placed = sum(1 for k in evidence.quantified() if final.location(k) == Location("in", home))
+        ((home, placed_labels),) = homes.items()
+        placed = len(placed_labels)
         task = TaskDefinition(word=evidence.word, goal="collect", objects=evidence.objects, relation="in",
                               named_criterion=evidence.criterion, container=ContainerRef.of(final.get(home)),
                               taught_objects=placed)

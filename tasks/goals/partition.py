@@ -69,15 +69,11 @@ class PartitionGoal(GoalKind):
         if "in" not in evidence.relations_used():
             return None
         final = evidence.final
-        by_container: dict[str, list[str]] = defaultdict(list)
-        for key in evidence.quantified():
-            loc = final.location(key)
-            if loc.kind == "in":
-                by_container[loc.target].append(key)
+        by_container = evidence.contents(settings)
         if len(by_container) < 2:
             return None
         containers = sorted(by_container, key=lambda c: final.get(c).position[0])
-        groups = [[final.get(k).labels for k in by_container[c]] for c in containers]
+        groups = [by_container[c] for c in containers]
         kinds = [k for k in GROUPING_KINDS if k not in evidence.objects.constrained()]
         scores = {k: explain(groups, k) for k in kinds}
         best = max(s for s, _ in scores.values())

@@ -111,3 +111,33 @@ def test_on_a_container_counts_as_in_it():
         assert w.apply(m, before).ok
         ep.record("put", m.obj, "on", m.dest, before, facts_from_percept(w.percept()))
     assert ep.close().task.group_by == "color"
+
+
+class _HidingWorld(SymbolicWorld):
+    """Perception that loses objects inside containers (they merge with the container)."""
+
+    def percept(self):
+        p = super().percept()
+        p.objects = [o for o in p.objects if o.id in ("bb", "wb") or self.items[o.id].z0 == 0.0]
+        for i, o in enumerate(p.objects):
+            o.segment = i
+        return p
+
+
+def test_teaching_survives_objects_hidden_in_containers():
+    from task_helpers import block, box
+    from tasks.facts import facts_from_percept
+    from tasks.planner import Move
+
+    w = _HidingWorld(fig12a().items.values(), seed=3)
+    ep = TeachingEpisode("sort", ObjectFilter("block"), "color")
+    for moved, rel, dest in FIG12_STEPS:
+        p = w.percept()
+        before = facts_from_percept(p)
+        obj = next(o for o in p.objects if o.id == moved)
+        box_obj = next(o for o in p.objects if o.id == dest)
+        assert w.apply(Move(f"s{obj.segment}", rel, f"s{box_obj.segment}"), before).ok
+        ep.record("move", obj, rel, box_obj, p, w.percept())
+    result = ep.close()
+    assert result.task is not None, result.sentence
+    assert result.task.group_by == "color" and result.task.taught_objects == 4
