@@ -88,16 +88,16 @@ material:
 group:
   leftmost:
     words: [leftmost, left most, left, farthest left, furthest left, most left, far left, lefthand, left hand]
-    phrases: ["{on|at|to|in} the {left|far left|left side|left hand side|left end|left edge}", "{farthest|furthest} {to the left|left}", "most to the left", "{on|at|in} the {very|extreme} left", "{on|at|in} the {leftmost|left most} {position|place|spot|side|end|}", "{on|at|in} the left {position|place|spot}"]
+    phrases: ["{on|at|to|in} the {left|far left|left side|left hand side|left end|left edge}", "{farthest|furthest} {to the left|left}", "most to the left", "{on|at|in} the {very|extreme} left", "{on|at|in} the {leftmost|left most} {position|place|spot|side|end|}", "{on|at|in} the left {position|place|spot}", "{more|further|farther} {to the left|left}"]
   rightmost:
     words: [rightmost, right most, right, farthest right, furthest right, most right, far right, righthand, right hand]
-    phrases: ["{on|at|to|in} the {right|far right|right side|right hand side|right end|right edge}", "{farthest|furthest} {to the right|right}", "most to the right", "{on|at|in} the {very|extreme} right", "{on|at|in} the {rightmost|right most} {position|place|spot|side|end|}", "{on|at|in} the right {position|place|spot}"]
+    phrases: ["{on|at|to|in} the {right|far right|right side|right hand side|right end|right edge}", "{farthest|furthest} {to the right|right}", "most to the right", "{on|at|in} the {very|extreme} right", "{on|at|in} the {rightmost|right most} {position|place|spot|side|end|}", "{on|at|in} the right {position|place|spot}", "{more|further|farther} {to the right|right}"]
   foremost:
     words: [foremost, frontmost, front most, front, nearest, closest, nearer, closer, near, front row]
-    phrases: ["{in|at|on} the {front|very front|far front|front row|foremost position|frontmost position}", "{nearest|closest|nearer|closer} {to you|to me|to us|to the robot|to the camera|you|me|us|the robot|the camera}", "{in|at} front", "most in front"]
+    phrases: ["{in|at|on} the {front|very front|far front|front row|foremost position|frontmost position}", "{nearest|closest|nearer|closer} {to you|to me|to us|to the robot|to the camera|you|me|us|the robot|the camera}", "{in|at} front", "most in front", "more {in front|to the front|forward}"]
   backmost:
     words: [backmost, back most, rearmost, hindmost, back, rear, farthest, furthest, farther, further, far, back row]
-    phrases: ["{in|at|on} the {back|rear|far back|very back|back row|backmost position}", "{farthest|furthest|farther|further} {from you|from me|from us|from the robot|from the camera|away|back|away from you|away from me|away from the robot}", "at back", "most in the back"]
+    phrases: ["{in|at|on} the {back|rear|far back|very back|back row|backmost position}", "{farthest|furthest|farther|further} {from you|from me|from us|from the robot|from the camera|away|back|away from you|away from me|away from the robot}", "at back", "most in the back", "more {in the back|to the back|at the back|back}"]
   highest:
     words: [highest, tallest, higher, taller, tall, high, topmost, uppermost]
   lowest:
