@@ -118,6 +118,7 @@ tasks:
   size_step: 0.1             # relative size change per level for a stack order rule (largest at the bottom)
   keep_within: 0.08          # m: a container or tower base is re-found in a new frame by position
   max_replans: 3             # failed or unconfirmed moves tolerated during replay
+  member_probability: 0.25   # an object counts as one of "the blocks" if p(block) >= this, or block is its top label
 
 bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
   seed: 2016                 # scenes and instruction writers

@@ -165,6 +165,7 @@ class TasksConfig:
     size_step: float = 0.1               # relative size change per level for a stack order rule
     keep_within: float = 0.08            # m: a container re-found in a new frame by position
     max_replans: int = 3                 # failed or unconfirmed moves tolerated during replay
+    member_probability: float = 0.25     # an object is one of "the blocks" if p(block) >= this (or top label)
 
 
 @dataclass(frozen=True)
