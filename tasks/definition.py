@@ -32,12 +32,17 @@ class ObjectFilter:
     name: str | None = None
     attributes: dict[str, str] = field(default_factory=dict)   # e.g. {"color": "red"}
 
-    def matches(self, obj: ObjectFacts) -> bool:
+    def matches(self, obj: ObjectFacts, min_probability: float | None = None) -> bool:
+        """Each constraint holds by the top label, or (if given) with p(label) >= ``min_probability``."""
         if obj.container and self.name != obj.labels.get("name"):
             return False
-        if self.name is not None and obj.labels.get("name") != self.name:
+
+        def holds(kind: str, value: str) -> bool:
+            return obj.labels.get(kind) == value or (min_probability is not None and obj.p(kind, value) >= min_probability)
+
+        if self.name is not None and not holds("name", self.name):
             return False
-        return all(obj.labels.get(k) == v for k, v in self.attributes.items())
+        return all(holds(k, v) for k, v in self.attributes.items())
 
     def constrained(self) -> set[str]:
         """Attribute kinds this filter fixes (they cannot explain a grouping)."""

@@ -53,9 +53,17 @@ class ObjectFacts:
     footprint: tuple[float, float, float, float]   # x0, y0, x1, y1 of the points (m)
     container: bool = False
     scene_id: str | None = None             # true scene id: scoring and reports only
+    probs: dict[str, dict[str, float]] = field(default_factory=dict)   # kind -> label -> p
 
     def label(self, kind: str) -> str | None:
         return self.labels.get(kind)
+
+    def p(self, kind: str, label: str) -> float:
+        """p(label | object) for one attribute kind (1/0 from the top label if no distribution)."""
+        dist = self.probs.get(kind)
+        if dist:
+            return float(dist.get(label, 0.0))
+        return 1.0 if self.labels.get(kind) == label else 0.0
 
     def describe(self) -> str:
         """'the red block' (colour + name as perceived)."""
@@ -191,7 +199,8 @@ def object_facts(obj: PerceivedObject, containers: frozenset[str] | None = None)
         position=(float(c[0]), float(c[1]), float(c[2])), height=float(obj.height),
         width=float(obj.width), volume=float(obj.volume), bottom=bottom,
         footprint=(float(x0), float(y0), float(x1), float(y1)),
-        container=labels.get("name") in containers, scene_id=obj.id)
+        container=labels.get("name") in containers, scene_id=obj.id,
+        probs={str(k): {str(lab): float(v) for lab, v in d.items()} for k, d in obj.labels.items()})
 
 
 def _inside(a: ObjectFacts, c: ObjectFacts, s: TasksConfig) -> bool:

@@ -29,7 +29,7 @@ def infer(evidence: Evidence, settings: TasksConfig | None = None) -> Inference:
     if not evidence.steps:
         return Inference(None, f"You did not show me how to {evidence.word} {evidence.objects.noun()}; "
                                "I have not learned anything.")
-    if not evidence.quantified() and not any(st.moved is not None for st in evidence.steps):
+    if not evidence.quantified(s.member_probability) and not any(st.moved is not None for st in evidence.steps):
         return Inference(None, f"I see no {evidence.objects.bare()} now, so I cannot tell what "
                                f"{evidence.word} should do with them.")
     for kind in GOAL_KINDS.values():

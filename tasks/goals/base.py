@@ -32,8 +32,8 @@ class Evidence:
     steps: tuple[StepEvidence, ...]
     final: WorldFacts
 
-    def quantified(self) -> list[str]:
-        return [k for k, o in self.final.objects.items() if self.objects.matches(o)]
+    def quantified(self, min_probability: float | None = None) -> list[str]:
+        return [k for k, o in self.final.objects.items() if self.objects.matches(o, min_probability)]
 
     def relations_used(self) -> set[str]:
         return {s.relation for s in self.steps if s.relation is not None}
@@ -49,7 +49,7 @@ class Evidence:
         """
         final = self.final
         out: dict[str, list[dict[str, str]]] = {}
-        for k in self.quantified():
+        for k in self.quantified(settings.member_probability):
             loc = final.location(k)
             if loc.kind == "in":
                 out.setdefault(loc.target, []).append(final.get(k).labels)

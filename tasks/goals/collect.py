@@ -56,7 +56,7 @@ class CollectGoal(GoalKind):
     def targets(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                 keep: tuple[Binding, ...], settings: TasksConfig, container: str | None = None) -> Targets:
         noun = task.objects.noun()
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
         if not objs:
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
         boxes = [c for c in facts.containers() if c not in objs]
@@ -71,7 +71,7 @@ class CollectGoal(GoalKind):
     def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                settings: TasksConfig) -> GoalCheck:
         noun = task.objects.noun()
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
         if not objs:
             return GoalCheck(False, f"I see no {task.objects.bare()}.", ("no quantified objects",))
         problems = [f"{facts.get(k).describe()} at x={facts.get(k).position[0]:.2f} m is not in a container"

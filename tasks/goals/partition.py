@@ -112,7 +112,7 @@ class PartitionGoal(GoalKind):
         if attribute not in GROUPING_KINDS:
             return Targets.refuse(f"I can't {task.word} {noun} by {attribute}: "
                                   f"I can only group by {', '.join(GROUPING_KINDS)}.")
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
         if not objs:
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
         boxes = [c for c in facts.containers() if c not in objs]
@@ -161,7 +161,7 @@ class PartitionGoal(GoalKind):
                settings: TasksConfig) -> GoalCheck:
         attribute = criterion_attribute(task, criterion)
         noun = task.objects.noun()
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
         problems: list[str] = []
         holds: dict[str, set[str]] = defaultdict(set)
         homes: dict[str, set[str]] = defaultdict(set)

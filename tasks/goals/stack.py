@@ -48,11 +48,11 @@ class StackGoal(GoalKind):
 
     def infer(self, evidence: Evidence, settings: TasksConfig) -> Inference | None:
         onto = [s for s in evidence.steps if s.relation == "on" and s.destination is not None
-                and evidence.objects.matches(s.destination)]
+                and evidence.objects.matches(s.destination, settings.member_probability)]
         if not onto:
             return None
         final = evidence.final
-        q = evidence.quantified()
+        q = evidence.quantified(settings.member_probability)
         chains = towers(final, q)
         if not chains or len(chains[0]) < 2:
             return Inference(None, f"I could not see a tower of {evidence.objects.noun()} at the end; "
@@ -93,7 +93,7 @@ class StackGoal(GoalKind):
 
     def targets(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                 keep: tuple[Binding, ...], settings: TasksConfig, container: str | None = None) -> Targets:
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
         if len(objs) < 2:
             return Targets.refuse(f"I can't {task.word} {task.objects.noun()}: I need at least two "
                                   f"and I see {len(objs)}.")
@@ -107,7 +107,7 @@ class StackGoal(GoalKind):
     def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                settings: TasksConfig) -> GoalCheck:
         noun = task.objects.noun()
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o)]
+        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
         chains = towers(facts, objs)
         problems = []
         if len(objs) < 2:
