@@ -29,6 +29,7 @@ from robot.errors import LanguageError
 
 _DEMONSTRATIVES = {"that", "this", "these", "those"}
 _PARTICLES = {"down", "back", "up"}
+_SIDE_GROUP = {"left": "leftmost", "right": "rightmost", "in_front_of": "foremost", "behind": "backmost"}
 
 
 @dataclass
@@ -206,6 +207,12 @@ class Grammar:
         if w[i] == "right" and match(w, i + 1, self.binary) and not match(w, i, self.binary):
             i += 1                                      # "right behind the cup": an intensifier
         binary = match(w, i, self.binary)
+        if binary:                                      # "on the left side of the table": a region
+            j = i + binary[2] + (1 if i + binary[2] < len(w) and w[i + binary[2]] in self.determiners else 0)
+            ground = match(w, j, self.ground)
+            if ground:
+                np.groups.append(_SIDE_GROUP[binary[1]])
+                return j + ground[2]
         if binary and np.relation is None:
             landmark = self.reference(w, i + binary[2], len(w))
             if landmark is not None:
@@ -296,6 +303,8 @@ class Grammar:
         if i < end and w[i] == "right" and match(w[:end], i + 1, self.binary) and not match(w[:end], i, self.binary):
             i += 1                                      # "right in front of the cup"
         binary = match(w[:end], i, self.binary)
+        if binary and self._ground(w, i + binary[2], end) == end:      # "on the left side of the table"
+            return Destination("ground", None, None, region=_SIDE_GROUP[binary[1]])
         if binary:
             np = self.full_reference(w, i + binary[2], end)
             if np is not None:

@@ -84,6 +84,8 @@ CASES = [
     ("put it on the floor in front of the cup", "put target=it dest=ground:in_front_of(cup)"),
     ("put it next to the bowl", "put target=it dest=ground(bowl)"),
     ("put it on the left", "put target=it dest=ground:leftmost"),
+    ("put it on the left side of the table", "put target=it dest=ground:leftmost"),
+    ("pick up the red block on the right side of the table", "pick target=rightmost(red(block))"),
     ("move the red block on the right to the brown box", "move target=rightmost(red(block)) dest=in(brown(box))"),
     ("move the apple onto the box on the left", "move target=apple dest=on(leftmost(box))"),
     ("move the block to the left of the cup", "move target=block dest=ground:left(cup)"),
