@@ -43,3 +43,18 @@ def test_perceived_object_recovered_from_key():
     k = key_of(f, "b")
     assert f.perceived(k).id == "b"
     assert f.nearest((0.1, 0.62)) == k and f.nearest((0.1, 0.9)) is None
+
+
+def test_membership_by_probability_tolerates_misread_names():
+    from tasks.definition import ObjectFilter
+    w = SymbolicWorld([block("a", "green", 0.0), block("cup", "white", 0.15)])
+    p = w.percept()
+    for o in p.objects:
+        o.labels["name"] = {"can": 0.61, "block": 0.37} if o.id == "a" else {"cup": 0.97, "block": 0.01}
+    f = facts_from_percept(p)
+    a, cup = f.get(key_of(f, "a")), f.get(key_of(f, "cup"))
+    blocks = ObjectFilter("block")
+    assert a.labels["name"] == "can" and not blocks.matches(a)
+    assert blocks.matches(a, 0.25) and not blocks.matches(cup, 0.25)
+    assert ObjectFilter("block", {"color": "green"}).matches(a, 0.25)
+    assert not ObjectFilter("block", {"color": "red"}).matches(a, 0.25)
