@@ -2,7 +2,8 @@
 
 ``describe_candidates`` gives each candidate a short phrase that singles it out *among the
 candidates* ("the one on the left", "the one at the back", "the biggest one"), using group
-relations restricted to the candidate set, so the dialog can ask "Which red block: the one on
+relations restricted to the candidate set, then a colour, material or name only it has
+("the blue one"), then "the one in the middle" / "the second one from the left", so the dialog can ask "Which red block: the one on
 the left or the one on the right?". The phrases are ones the parser reads back as group
 relations, so ``resolve_answer`` can ground the reply ("the left one", "the one on the right")
 with the target restricted to the same candidates and its superlatives taken among them.
@@ -26,6 +27,7 @@ PHRASES = {"leftmost": "the one on the left", "rightmost": "the one on the right
            "highest": "the tallest one", "lowest": "the shortest one"}
 CLEAR = 0.8                 # a phrase singles a candidate out when its score is above this ...
 RIVAL = 0.2                 # ... and every other candidate's is below this
+ATTRIBUTE_CONFIDENCE = 0.6  # a perceived top label this sure may name a candidate ("the blue one")
 
 
 def _objects(candidates: Sequence[PerceivedObject | Candidate], percept: Percept) -> list[PerceivedObject]:
@@ -61,6 +63,7 @@ def describe_candidates(candidates: Sequence[PerceivedObject | Candidate], perce
         best = int(np.argmax(s))
         if phrases[best] is None and s[best] >= CLEAR and np.all(np.delete(s, best) < RIVAL):
             phrases[best] = PHRASES[g]
+    _by_attributes(objs, phrases)
     missing = [i for i, p in enumerate(phrases) if p is None]
     if len(missing) == 1 and len(objs) >= 3:
         phrases[missing[0]] = "the one in the middle"
@@ -71,6 +74,23 @@ def describe_candidates(candidates: Sequence[PerceivedObject | Candidate], perce
         for i in missing:
             phrases[i] = f"the {_ordinal(int(rank[i]) + 1)} one {side}"
     return [str(p) for p in phrases]
+
+
+def _by_attributes(objs: list[PerceivedObject], phrases: list[str | None]) -> None:
+    """Fill unnamed candidates with a colour / material / name no other candidate shares.
+
+    Uses the perceived top label when it is confident (p >= ATTRIBUTE_CONFIDENCE), e.g.
+    "the blue one", "the metal one", "the cup".
+    """
+    for kind, form in (("color", "the {} one"), ("material", "the {} one"), ("name", "the {}")):
+        tops = []
+        for o in objs:
+            dist = o.labels.get(kind, {})
+            label, p = max(dist.items(), key=lambda kv: kv[1]) if dist else (None, 0.0)
+            tops.append(label if p >= ATTRIBUTE_CONFIDENCE else None)
+        for i, label in enumerate(tops):
+            if phrases[i] is None and label is not None and tops.count(label) == 1:
+                phrases[i] = form.format(label)
 
 
 def _ordinal(k: int) -> str:

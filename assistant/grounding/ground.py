@@ -120,6 +120,8 @@ def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
         keep = {o.segment for o in candidates}
         mask = np.array([1.0 if o.segment in keep else 0.0 for o in objects])
     tables = chain_tables(chain, objects, relations, lexicon, mask)
+    if mask is not None:            # cues are judged among the candidates only
+        tables.attributes[tables.factors.target] *= mask
     result = solve(tables.factors, solver or g.solver)
     raw = result.marginal if g.posterior == "marginal" else result.max_marginal
     total = float(raw.sum())

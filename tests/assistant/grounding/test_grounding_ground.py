@@ -142,3 +142,19 @@ def test_describe_three_in_a_row_and_depth(config, lexicon):
         "the one on the left", "the one in the middle", "the one on the right"]
     col = Percept(objects=[labelled(0, "near", 0.0, 0.55, "block", "red"), labelled(1, "far", 0.01, 0.85, "block", "red")])
     assert describe_candidates(col.objects, col, config) == ["the one in front", "the one at the back"]
+
+
+def test_describe_by_attribute_and_answer_parsed(config, lexicon):
+    from assistant.grounding.describe import describe_candidates, resolve_answer
+    from assistant.language.parser import parse
+
+    # three blocks in a row: the middle one is told apart by its colour, not "the one in the middle"
+    row = Percept(objects=[labelled(0, "l", -0.2, 0.7, "block", "red"), labelled(1, "m", 0.0, 0.7, "block", "blue"),
+                           labelled(2, "r", 0.2, 0.7, "block", "red"), labelled(3, "x", 0.21, 0.85, "block", "green")])
+    cands = row.objects[:3]
+    assert describe_candidates(cands, row, config) == ["the one on the left", "the blue one", "the one on the right"]
+    for text, want in (("the one on the left", "l"), ("the right one", "r"), ("the blue one", "m")):
+        answer = resolve_answer(parse(text, lexicon, config).target, cands, row, lexicon, config)
+        assert answer.target_id == want, text
+    answer = resolve_answer(parse("the green one", lexicon, config).target, cands, row, lexicon, config)
+    assert answer.target is None and "green" in answer.reason          # the green block was not asked about
