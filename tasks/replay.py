@@ -34,7 +34,7 @@ PerceiveFn = Callable[[], "Percept | WorldFacts"]
 
 @dataclass
 class ReplayResult:
-    """How a replay went: goal reached?, moves made, re-plans, the final check, failures."""
+    """How a replay went: goal reached?, moves made, failed moves (``replans``: each re-planned), the check."""
 
     ok: bool
     sentence: str
@@ -43,20 +43,19 @@ class ReplayResult:
     check: GoalCheck | None = None
     failures: list[str] = field(default_factory=list)
     planned_moves: int = 0          # moves of the first plan (the minimum it found)
+    unconfirmed: int = 0            # moves the step function reported done but the next frame did not show
 
 
 def _confirmed(move: Move, before: WorldFacts, after: WorldFacts, settings: TasksConfig) -> bool:
-    """Does the new frame show the move's effect (moved object's labels at the destination)?"""
+    """Does the new frame show something in / on the move's destination (re-found by position)?"""
     if move.dest_kind == "ground" or move.dest is None:
         return True
     dest = before.get(move.dest)
     new_dest = after.nearest(dest.position, {"name": dest.labels.get("name")}, settings.keep_within)
     if new_dest is None:
         return False
-    moved = before.get(move.obj)
-    kind = move.dest_kind
-    near = after.inside(new_dest) if kind == "in" else after.above(new_dest)
-    return any(after.get(k).labels.get("name") == moved.labels.get("name") for k in near)
+    near = after.inside(new_dest) if move.dest_kind == "in" else after.above(new_dest)
+    return bool(near)
 
 
 def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: PerceiveFn,
@@ -71,7 +70,7 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
     current = first
     done: list[Move] = []
     failures: list[str] = []
-    replans = 0
+    replans = unconfirmed = 0
     cap = 2 * len(first.moves) + s.max_replans + 2
     while current.moves:
         if len(done) >= cap:
@@ -86,12 +85,14 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
             outcome = StepOutcome(outcome)
         done.append(move)
         new_facts = as_facts(perceive_fn(), s)
-        if not outcome.ok or not _confirmed(move, facts, new_facts, s):
+        if not outcome.ok:
             replans += 1
-            failures.append(outcome.sentence or f"could not confirm: {move.describe(facts)}")
+            failures.append(outcome.sentence or f"could not {move.describe(facts)}")
             if replans > s.max_replans:
                 facts = new_facts
                 break
+        elif not _confirmed(move, facts, new_facts, s):
+            unconfirmed += 1         # e.g. an object hidden in its container; the re-plan decides
         facts = new_facts
         current = plan(task, facts, criterion, keep=current.bindings, settings=s)   # roles kept by position
         if current.impossible:
@@ -104,4 +105,4 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
         sentence = f"I could not finish: {failures[-1]}. {check.sentence}"
     else:
         sentence = check.sentence
-    return ReplayResult(check.ok, sentence, done, replans, check, failures, len(first.moves))
+    return ReplayResult(check.ok, sentence, done, replans, check, failures, len(first.moves), unconfirmed)
