@@ -94,6 +94,8 @@ class DialogManager:
             self.pending = None
         if cmd.kind in ("pick", "put", "move"):
             return self._act(cmd, self.body.perceive(), {})
+        if cmd.kind == "locate" and cmd.target is not None:
+            return self._locate(cmd)
         if cmd.kind in ("task", "teach_end", "cancel", "query_task") and self.tasks is not None:
             return self.tasks.handle(cmd, self)
         if cmd.kind == "answer":
@@ -101,6 +103,20 @@ class DialogManager:
         if cmd.kind in ("affirm", "deny"):
             return TurnOutcome(reply="OK.")
         return TurnOutcome(reply=f"Sorry, I don't understand \"{text.strip()}\".")
+
+    def _locate(self, cmd: Command) -> TurnOutcome:
+        """"Where is the red block?": ground it and say which one, moving nothing."""
+        percept = self.body.perceive()
+        r = self.resolver.resolve(cmd.target, percept, self.last_place)
+        if r.question:
+            return TurnOutcome(reply=f"I see more than one. {r.question}")
+        if not r.ok:
+            return TurnOutcome(reply=r.refusal or "I can't find it.")
+        obj = r.objects[0]
+        x, y = (float(v) for v in obj.centroid[:2])
+        side = "left" if x < -0.05 else "right" if x > 0.05 else "middle"
+        return TurnOutcome(reply=f"That is {name_of(obj)} (object {obj.segment + 1}): on the {side}, "
+                                 f"{y:.2f} m in front of me.", grounded=obj.id)
 
     # ------------------------------------------------------------------ clarification
     def _answer(self, cmd: Command) -> TurnOutcome:

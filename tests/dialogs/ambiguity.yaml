@@ -5,7 +5,7 @@ turns:
     expect: {holding: null, unchanged: true, reply: "(?i)which red block.*left.*right"}
   - say: the one on the left
     expect: {holding: r1, grounded: r1}
-  - say: put it down to the right of the green block
+  - say: put it down to the right of the green block in the front
     expect: {on_ground: r1, right_of: [r1, g1], holding: null}
   - say: grab the red block
     expect: {unchanged: true, reply: "(?i)which"}
