@@ -35,6 +35,7 @@ from robot.config import REPO_ROOT, Config
 from robot.errors import ModelError
 
 PROBABILITY_FLOOR = 1e-3
+MAX_ITER = 400                 # lbfgs iterations (converges to tol 1e-4 on standardised features)
 TEST_FRACTION = 0.25           # held-out frames per training frame
 MODEL_VERSION = 1
 CODE_FILES = ("perception/cloud.py", "perception/objects.py", "perception/features.py",
@@ -143,7 +144,7 @@ class AttributeModels:
 
 def fit_kind(X: np.ndarray, y: np.ndarray, c: float) -> Pipeline:
     """Standardise → multinomial L2 logistic regression."""
-    model = make_pipeline(StandardScaler(), LogisticRegression(C=c, max_iter=3000, tol=1e-5))
+    model = make_pipeline(StandardScaler(), LogisticRegression(C=c, max_iter=MAX_ITER, tol=1e-4))
     model.fit(X, y)
     return model
 

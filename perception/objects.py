@@ -87,6 +87,16 @@ def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
     return float(long_), float(short), float(ang[k] if w[k] >= h[k] else ang[k] + np.pi / 2)
 
 
+def _row_extremes(cells: np.ndarray) -> np.ndarray:
+    """The first and last cell of every grid row: same convex hull as all cells, far fewer
+    (and less degenerate) points for qhull."""
+    order = np.lexsort((cells[:, 1], cells[:, 0]))
+    c = cells[order]
+    first = np.r_[True, c[1:, 0] != c[:-1, 0]]
+    last = np.r_[c[1:, 0] != c[:-1, 0], True]
+    return (np.unique(np.vstack([c[first], c[last]]), axis=0) + 0.5).astype(float)
+
+
 def robust_extents(xy: np.ndarray, angle: float, trim: float = 0.5) -> tuple[float, float]:
     """Long and short extents along ``angle`` and its normal, trimming ``trim`` % per side
     (a few noisy edge points must not widen the object)."""
@@ -133,7 +143,7 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
     centres = (cells + 0.5) * voxel
     wts = n_vox / n_vox.sum()
     centroid_local = np.array([*(centres * wts[:, None]).sum(0), float((n_vox * voxel / 2 * wts).sum())])
-    angle = min_area_rectangle(centres)[2]
+    angle = min_area_rectangle(_row_extremes(cells) * voxel)[2]
     long_, short = robust_extents(local[:, :2], angle, EDGE_TRIM)
     width = long_
     top_xy = local[top_layer, :2].mean(0)

@@ -115,16 +115,20 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
 
 def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
     """Deterministic 2-means (farthest-point init): labels and centres."""
-    c0 = x[np.argmax(np.linalg.norm(x - x.mean(0), axis=1))]
-    c1 = x[np.argmax(np.linalg.norm(x - c0, axis=1))]
+    x = np.ascontiguousarray(x, np.float64)
+    c0 = x[np.argmax(((x - x.mean(0)) ** 2).sum(1))]
+    c1 = x[np.argmax(((x - c0) ** 2).sum(1))]
     centres = np.stack([c0, c1])
-    lab = np.zeros(len(x), int)
+    lab = np.zeros(len(x), np.int64)
     for _ in range(iters):
-        d = ((x[:, None, :] - centres[None]) ** 2).sum(-1)
-        lab = np.argmin(d, 1)
-        for k in range(2):
-            if np.any(lab == k):
-                centres[k] = x[lab == k].mean(0)
+        # nearer centre by the sign of the projection on the centre difference
+        d = centres[1] - centres[0]
+        lab = (x @ d > 0.5 * (centres[1] @ centres[1] - centres[0] @ centres[0])).astype(np.int64)
+        n = np.bincount(lab, minlength=2)
+        if n.min() == 0:
+            break
+        sums = np.stack([np.bincount(lab, weights=x[:, k], minlength=2) for k in range(x.shape[1])], 1)
+        centres = sums / n[:, None]
     return lab, centres
 
 
@@ -161,19 +165,20 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     frac = np.bincount(lab, minlength=2) / len(lab)
     if frac.min() < min_fraction:
         return [seg]
-    full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
-    q = transform(points_flat[pix], to_plane)
+    sub = pix[::step]                                  # decide on the sample, assign all if kept
+    q = transform(points_flat[sub], to_plane)
     h = q[:, 2]
-    ha, hb = h[full == 0], h[full == 1]
+    ha, hb = h[lab == 0], h[lab == 1]
     upper, lower = (ha, hb) if np.median(ha) > np.median(hb) else (hb, ha)
     stacked = np.percentile(upper, 10) > np.percentile(lower, 90)
     ij = np.floor(q[:, :2] / 0.01).astype(np.int64)
     key = ij[:, 0] * 100_003 + ij[:, 1]
-    cells = [np.unique(key[full == k]) for k in range(2)]
+    cells = [np.unique(key[lab == k]) for k in range(2)]
     inter = len(np.intersect1d(cells[0], cells[1], assume_unique=True))
     apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
     if not (stacked or apart):
         return [seg]
+    full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
     out = []
     for k in range(2):
         m = full == k
