@@ -26,6 +26,7 @@ from bench.truth import Ref, TrueObject, TruthMargins, margins_from_config, obje
 from bench.words import all_attribute_tokens, all_name_tokens
 from bench.writers import WRITERS, Style, render
 from robot.config import Config, load_config
+from robot.errors import SceneError
 
 SUBSETS = (2, 4, 6, 8, 10)
 SCENES_PER_SUBSET = 20
@@ -129,8 +130,12 @@ def write_for(target: TrueObject, objects: list[TrueObject], scene_id: str, subs
     return out
 
 
-def generate(config: Config) -> tuple[list[tuple[SceneEntry, Any]], list[Instruction]]:
-    """All 100 scenes (entry, SceneSpec) and their 3,600 instructions, deterministically."""
+def generate(config: Config, only: Iterable[str] | None = None) -> tuple[list[tuple[SceneEntry, Any]], list[Instruction]]:
+    """All 100 scenes (entry, SceneSpec) and their 3,600 instructions, deterministically.
+
+    ``only`` restricts the run to some scene ids (each scene depends on its own seeds only).
+    """
+    wanted = set(only) if only is not None else None
     from robot.scene_gen import random_scene
 
     m = margins_from_config(config)
@@ -141,9 +146,15 @@ def generate(config: Config) -> tuple[list[tuple[SceneEntry, Any]], list[Instruc
     for subset in SUBSETS:
         for k in range(1, SCENES_PER_SUBSET + 1):
             scene_id = f"rbt{subset:02d}_{k:02d}"
+            if wanted is not None and scene_id not in wanted:
+                continue
             for bump in range(MAX_SEED_BUMPS):
                 seed = scene_seed(base, subset, k, bump)
-                spec = random_scene(subset, seed)
+                try:
+                    spec = random_scene(subset, seed)
+                except SceneError:
+                    continue                  # no room for that many objects with this seed
+
                 objects = objects_from_spec(spec)
                 order = sorted(objects, key=lambda o: o.id)
                 _rng(seed, "target").shuffle(order)

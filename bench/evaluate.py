@@ -75,16 +75,16 @@ class SceneResult:
 
 
 class SceneEvaluator:
-    """Per-process state: config, lexicon, attribute models (loaded once per worker)."""
+    """Per-process state: config, lexicon, the attribute models (loaded once per worker)."""
 
-    def __init__(self, config: Config, quick_models: bool = False) -> None:
+    def __init__(self, config: Config, models: Any) -> None:
         from assistant.language.lexicon import load_lexicon
         from perception.pipeline import Perceiver
 
         self.config = config
         self.margins = margins_from_config(config)
         self.lexicon = load_lexicon(config)
-        self.perceiver = Perceiver(config, models=_load_models(config, quick_models))
+        self.perceiver = Perceiver(config, models=models)
         self.configs = {mode: _with_relations(config, mode) for mode in RELATION_MODES}
 
     def run(self, entry: SceneEntry, spec: Any, instructions: list[Instruction]) -> SceneResult:
@@ -157,8 +157,3 @@ def _with_relations(config: Config, mode: str) -> Config:
     rel = dataclasses.replace(config.perception.relations, mode=mode)
     return dataclasses.replace(config, perception=dataclasses.replace(config.perception, relations=rel))
 
-
-def _load_models(config: Config, quick: bool):
-    from perception.attributes import AttributeModels
-
-    return AttributeModels.load_or_train(config, quick=quick, progress=False)

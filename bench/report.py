@@ -122,7 +122,8 @@ def write_markdown(results: dict[str, Any], path: Path) -> None:
              f"Python {meta['machine']['python']}",
              f"- {meta['scenes']} scenes, {meta['instructions']} instructions ({len(meta['writers'])} writers x 3 types), "
              f"{s['distinct_texts']} distinct texts; {meta['workers']} worker process(es)",
-             f"- wall time {meta['wall_s']} s (scene evaluation {meta['evaluation_s']} s, extra timing rows "
+             f"- wall time {meta['wall_s']} s (attribute models loaded or trained {meta.get('models_s')} s, "
+             f"scene evaluation {meta['evaluation_s']} s, extra timing rows "
              f"{meta['extra_timing_s']} s); segmentation mode `{meta['segmentation_mode']}`, solver `{meta['solver']}`",
              f"- instructions no longer unique after the scene settled in the simulator: {s['truth_changed']}", "",
              "## Target-detection accuracy (paper §5.3, Fig. 9)", "",

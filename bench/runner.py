@@ -78,11 +78,13 @@ class Progress:
         self.stream.flush()
 
 
-def _init_worker(config: Config, root: str, quick: bool) -> None:
+def _init_worker(config: Config, root: str, models_path: str) -> None:
     global _EVALUATOR, _DATASET
+    from perception.attributes import AttributeModels
+
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     _DATASET = load_dataset(config, Path(root))
-    _EVALUATOR = SceneEvaluator(config, quick_models=quick)
+    _EVALUATOR = SceneEvaluator(config, AttributeModels.load(Path(models_path)))
 
 
 def _run_scene(job: tuple[SceneEntry, list[Instruction]]) -> SceneResult:
@@ -91,21 +93,21 @@ def _run_scene(job: tuple[SceneEntry, list[Instruction]]) -> SceneResult:
     return _EVALUATOR.run(entry, _DATASET.load_spec(entry), instructions)
 
 
-def evaluate_scenes(config: Config, dataset: Dataset, selection: BenchSelection, quick: bool,
+def evaluate_scenes(config: Config, dataset: Dataset, selection: BenchSelection, models_path: Path,
                     workers: int, progress: bool = True) -> list[SceneResult]:
     """Evaluate the selected scenes, in ``workers`` processes (1: in this process)."""
     jobs = [(e, [i for i in dataset.for_scene(e.id) if i.writer in selection.writers]) for e in selection.scenes]
     bar = Progress(len(jobs), "bench scenes") if progress else None
     results: list[SceneResult] = []
     if workers <= 1:
-        _init_worker(config, str(dataset.root), quick)
+        _init_worker(config, str(dataset.root), str(models_path))
         for job in jobs:
             results.append(_run_scene(job))
             if bar:
                 bar.update(note=job[0].id)
     else:
         ctx = mp.get_context("spawn")
-        with ctx.Pool(workers, initializer=_init_worker, initargs=(config, str(dataset.root), quick)) as pool:
+        with ctx.Pool(workers, initializer=_init_worker, initargs=(config, str(dataset.root), str(models_path))) as pool:
             for res in pool.imap_unordered(_run_scene, jobs):
                 results.append(res)
                 if bar:
@@ -116,14 +118,20 @@ def evaluate_scenes(config: Config, dataset: Dataset, selection: BenchSelection,
     return sorted(results, key=lambda r: order[r.id])
 
 
-def ensure_models(config: Config, quick: bool) -> Any:
-    """Train (or load) the attribute models once, before the workers start, so they share the cache."""
+def ensure_models(config: Config, quick: bool) -> tuple[Any, Path]:
+    """Train (or load) the attribute models once, before the workers start; the workers load
+    exactly this file (so code edited during a run cannot make them retrain)."""
     from perception.attributes import AttributeModels
 
-    return AttributeModels.load_or_train(config, quick=quick, progress=True)
+    path = AttributeModels.cache_path(config, quick)
+    models = AttributeModels.load_or_train(config, quick=quick, progress=True)
+    if not path.exists():
+        models.save(path)
+    return models, path
 
 
-def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry], frames_per_mode: int) -> list[dict]:
+def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry], frames_per_mode: int,
+                      models: Any) -> list[dict]:
     """Perception per frame in the paper (Open3D) and fast segmentation modes, same frames."""
     from perception.pipeline import benchmark_frames
     from robot.kinect import Kinect
@@ -136,7 +144,7 @@ def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry]
         with World(config, seed=entry.seed) as world:
             build_scene(world, dataset.load_spec(entry))
             frames.append(Kinect(world, config.camera).capture(np.random.default_rng(entry.seed)))
-    rows = benchmark_frames(frames, modes=("paper", "fast"), config=config)
+    rows = benchmark_frames(frames, modes=("paper", "fast"), config=config, models=models)
     return [_plain(r) for r in rows]
 
 
@@ -198,19 +206,20 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
     selection = select(dataset, config, quick)
     workers = workers if workers is not None else (config.bench.workers or os.cpu_count() or 1)
     workers = max(1, min(workers, len(selection.scenes)))
-    models = ensure_models(config, quick)
-    scenes = evaluate_scenes(config, dataset, selection, quick, workers, progress)
-    eval_s = time.perf_counter() - t0
+    models, models_path = ensure_models(config, quick)
+    models_s = time.perf_counter() - t0
+    scenes = evaluate_scenes(config, dataset, selection, models_path, workers, progress)
+    eval_s = time.perf_counter() - t0 - models_s
     extra_t0 = time.perf_counter()
     perception_rows = _guard(lambda: perception_timing(config, dataset, selection.scenes[-3:] if quick else
                                                        [e for e in selection.scenes if e.subset == 10][:10],
-                                                       2 if quick else 10))
+                                                       2 if quick else 10, models))
     solver_rows = _guard(lambda: solver_timing(config, quick))
     results: dict[str, Any] = {
         "meta": {"date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), "machine": machine(),
                  "quick": quick, "workers": workers, "scenes": len(scenes),
                  "instructions": sum(len(s.instructions) for s in scenes), "writers": selection.writers,
-                 "evaluation_s": round(eval_s, 1), "extra_timing_s": None, "wall_s": None,
+                 "models_s": round(models_s, 1), "evaluation_s": round(eval_s, 1), "extra_timing_s": None, "wall_s": None,
                  "segmentation_mode": config.perception.segmentation.mode, "solver": config.grounding.solver},
         "scenes": [_plain(s) for s in scenes],
         "attributes": _guard(lambda: attribute_accuracy(models)),
