@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from skill_helpers import perceived_box, pose_of, spawn_block, spawn_open_box
+from skill_helpers import camera_pixels, perceived_box, pose_of, spawn_block, spawn_open_box
 from skills import InContainer, OnGround, OnObject, PickUp, PutDown, Status
 
 CUBE = (0.05, 0.05, 0.05)
@@ -26,7 +26,7 @@ def assert_unchanged(world, arm, before, bodies):
     assert world.sim_time == t
 
 
-def test_pick_up_and_put_on_another_block(world, context):
+def test_pick_up_and_put_on_another_block(world, context, config):
     a = spawn_block(world, (-0.12, 0.62), yaw=0.3)
     b = spawn_block(world, (0.15, 0.82), color=(0.1, 0.6, 0.1, 1))
     world.settle([a, b])
@@ -36,6 +36,8 @@ def test_pick_up_and_put_on_another_block(world, context):
     assert res.status is Status.SUCCESS and res.sentence == "I picked up the red block."
     assert res.body == a and context.arm.held_body == a
     assert pose_of(world, a)[0][2] > 0.2                     # carried, parked
+    assert camera_pixels(world, config, a) == 0              # the held block is out of the camera's view
+    assert camera_pixels(world, config, context.arm.uid) == 0
     assert 3.0 < res.sim_seconds < 20.0
     res = PutDown(OnObject(pb)).run(context)
     assert res.status is Status.SUCCESS and res.sentence == "I put the red block on the green block."
