@@ -84,7 +84,7 @@ arm:                         # mobile LWA3 + PG70 (robot/lwa3.py builds the URDF
   base_speed: 0.3            # m/s
   finger_force: 40.0         # N per finger
   cartesian_step: 0.02       # m between IK waypoints of a straight-line segment
-  cartesian_speed: 0.15      # m/s cap on the TCP along straight-line segments
+  cartesian_speed: 0.25      # m/s cap on the TCP along straight-line segments
   motion_tolerance: 0.002    # rad (m for the base) to count a target as reached
   settle_steps: 480          # cap on waiting for a motion or the gripper to finish
   floor_clearance: 0.002     # m, lowest allowed point of any arm or gripper link

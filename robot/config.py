@@ -128,7 +128,7 @@ class ArmConfig:
     base_speed: float = 0.3                  # m/s
     finger_force: float = 40.0               # N per finger
     cartesian_step: float = 0.02             # m between IK waypoints of a straight-line segment
-    cartesian_speed: float = 0.15            # m/s cap on the TCP along straight-line segments
+    cartesian_speed: float = 0.25            # m/s cap on the TCP along straight-line segments
     motion_tolerance: float = 0.002          # rad (and m for the base) to count a target as reached
     settle_steps: int = 480                  # cap on waiting for a motion or the gripper to finish
     floor_clearance: float = 0.002           # m, lowest allowed point of any arm/gripper link
