@@ -5,9 +5,11 @@
 errors (``robot-assistant ground --perception oracle``, the benchmark's oracle rows); the
 robot's own perception (perception.pipeline) never uses it.
 
-Per object: centroid = centre of its axis-aligned bounding box, height = top above the support
-surface (the state's ``surface_z``, else the lowest object bottom), width = largest horizontal extent, volume = product of its
-extents; labels are one-hot smoothed, ``p(true) = 0.98`` and the rest shared by the other
+Per object: centroid = centre of its axis-aligned bounding box in x, y (z: halfway between its
+bottom and its top = bottom + catalogue height, since pybullet's AABB of a mesh body can be
+loose or cover only the base part), height = top above the support surface (the state's
+``surface_z``, else the lowest object bottom), width = largest horizontal extent, volume =
+product of its extents; labels are one-hot smoothed, ``p(true) = 0.98`` and the rest shared by the other
 catalogue labels of that kind, so Eq. 3 products never hit exact zeros.
 """
 from __future__ import annotations
@@ -47,12 +49,13 @@ def oracle_from_states(states: Mapping[str, object], p: float = TRUE_PROBABILITY
     for segment, (sid, s) in enumerate(items):
         lo, hi = np.asarray(s.aabb_min, float), np.asarray(s.aabb_max, float)
         size = np.asarray(s.size, float)
-        centre = (lo + hi) / 2
+        top_z = float(lo[2] + size[2])          # upright objects: bottom + catalogue height
+        centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + top_z) / 2])
         objects.append(PerceivedObject(
-            segment=segment, centroid=centre, height=float(hi[2] - getattr(s, "surface_z", lowest)),
+            segment=segment, centroid=centre, height=float(top_z - getattr(s, "surface_z", lowest)),
             width=float(max(size[0], size[1])), volume=float(np.prod(size)),
             points=np.zeros((0, 3)), colors=np.zeros((0, 3), np.uint8),
-            top=np.array([centre[0], centre[1], hi[2]]),
+            top=np.array([centre[0], centre[1], top_z]),
             labels={k: smoothed(str(getattr(s, k)), labels[k], p) for k in ATTRIBUTE_KINDS},
             id=str(sid)))
     return Percept(objects=objects, timing_ms={"capture": 0.0, "segmentation": 0.0, "attributes": 0.0})
