@@ -56,7 +56,7 @@ perception:
     size_ratio: 1.2          # improved: sizes within this ratio are soft ties for superlatives
   attributes:
     regularization_c: 1.0    # inverse L2 strength of the logistic regressions
-    train_views: 240         # rendered training frames for `robot-assistant train`
+    train_views: 360         # rendered training frames for `robot-assistant train`
     quick_views: 40          # frames for `train --quick` (tests)
     cache_dir: .cache/models
     default_models: full     # models Perceiver(config) loads or trains on first use: full | quick

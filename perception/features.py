@@ -97,6 +97,12 @@ def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
     resid2 = np.abs(blur - blur2)[inner]
     chroma = np.hypot(lab[..., 1], lab[..., 2])
     cres = np.abs(chroma - _box3(chroma))[inner]
+    inten = crop.astype(np.float32).mean(-1) + 8.0                     # multiplicative texture
+    ib = _box3(inten)
+    rel = (np.abs(inten - ib) / ib)[inner]
+    ib_in = ib[inner]
+    rel_q = np.percentile(rel, [50, 90, 99])
+    coarse = float(ib_in.std() / max(ib_in.mean(), 1e-6))
     lin = L[inner]
     qg = np.percentile(np.column_stack([grad, resid, lin]), [25, 50, 90, 99, 5], axis=0)
     med = qg[1, 2]
@@ -113,7 +119,8 @@ def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
         grad.mean(), grad.std(), qg[1, 0], qg[2, 0], resid.mean(), qg[0, 1], qg[1, 1], qg[2, 1],
         resid2.mean(), cres.mean(), coherence, np.log1p(resid.mean()) - np.log1p(resid2.mean()),
         highlight.mean(), (lin > 92).mean(), qg[3, 2] - med, med - qg[4, 2], lin.std(),
-        white_spot, hue_spread, cin.std() / max(cin.mean(), 1.0), holes, np.log1p(mask.sum()),
+        white_spot, hue_spread, cin.std() / max(cin.mean(), 1.0), rel.mean(), *rel_q, coarse,
+        holes, np.log1p(mask.sum()),
     ])
 
 

@@ -85,7 +85,7 @@ class RelationsConfig:
 @dataclass(frozen=True)
 class AttributesConfig:
     regularization_c: float = 1.0
-    train_views: int = 240               # rendered training frames (full train)
+    train_views: int = 360               # rendered training frames (full train)
     quick_views: int = 40                # rendered frames for `train --quick`
     cache_dir: str = ".cache/models"
     default_models: Literal["full", "quick"] = "full"   # what Perceiver(config) loads (tests: quick)
