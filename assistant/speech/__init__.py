@@ -1,0 +1,1 @@
+"""Speech input: recognisers over a grammar generated from the lexicon (pocketsphinx, Vosk)."""

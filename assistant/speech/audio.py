@@ -1,0 +1,167 @@
+"""Audio in: WAV files of any rate/width/channels to 16 kHz mono int16, energy VAD, microphone.
+
+Every recogniser consumes ``np.ndarray`` of int16 samples at 16 kHz mono; this module is the
+one place that converts to that form (scipy ``resample_poly``) and decides what is silence.
+"""
+from __future__ import annotations
+
+import math
+import wave
+from dataclasses import dataclass
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+from scipy.io import wavfile
+from scipy.signal import resample_poly
+
+from robot.errors import SpeechError
+
+SAMPLE_RATE = 16000
+FRAME = 160                      # 10 ms at 16 kHz: the VAD's frame
+
+
+def to_int16_mono(samples: np.ndarray, rate: int, target_rate: int = SAMPLE_RATE) -> np.ndarray:
+    """Any PCM/float array (n,) or (n, channels) at ``rate`` -> int16 mono at ``target_rate``."""
+    x = np.asarray(samples)
+    if x.ndim == 2:
+        x = x.astype(np.float64).mean(axis=1)
+    elif x.ndim != 1:
+        raise SpeechError(f"audio must be 1-D or (samples, channels); got shape {x.shape}")
+    if x.dtype == np.uint8:                       # 8-bit WAV is unsigned
+        x = (x.astype(np.float64) - 128.0) * 256.0
+    elif x.dtype == np.int32:
+        x = x.astype(np.float64) / 65536.0
+    elif np.issubdtype(x.dtype, np.floating):
+        x = x.astype(np.float64) * 32767.0 if np.abs(x).max(initial=0.0) <= 1.0 else x.astype(np.float64)
+    else:
+        x = x.astype(np.float64)
+    if rate != target_rate and x.size:
+        ratio = Fraction(target_rate, rate).limit_denominator(1000)
+        x = resample_poly(x, ratio.numerator, ratio.denominator)
+    return np.clip(np.round(x), -32768, 32767).astype(np.int16)
+
+
+def read_wav(path: str | Path, target_rate: int = SAMPLE_RATE) -> np.ndarray:
+    """Read a WAV file and return int16 mono samples at ``target_rate``; SpeechError if unreadable."""
+    p = Path(path)
+    if not p.is_file():
+        raise SpeechError(f"{p}: no such audio file; give the path of a WAV file")
+    try:
+        rate, data = wavfile.read(str(p))
+    except (ValueError, OSError, wave.Error) as e:
+        raise SpeechError(f"{p}: not a readable WAV file ({e}); convert it, e.g. "
+                          f"`sox {p.name} -r 16000 -c 1 -b 16 out.wav`") from None
+    return to_int16_mono(data, int(rate), target_rate)
+
+
+def write_wav(path: str | Path, audio: np.ndarray, rate: int = SAMPLE_RATE) -> None:
+    """Write int16 mono samples as a WAV file."""
+    wavfile.write(str(path), rate, np.asarray(audio, dtype=np.int16))
+
+
+@dataclass(frozen=True)
+class SpeechSpan:
+    """Where the energy VAD found speech: sample indices [start, end) and the level that decided."""
+
+    start: int
+    end: int
+    threshold_db: float
+
+    @property
+    def empty(self) -> bool:
+        return self.end <= self.start
+
+
+def frame_energy_db(audio: np.ndarray) -> np.ndarray:
+    """RMS level of each 10 ms frame in dB full scale (int16 full scale = 0 dB)."""
+    n = len(audio) // FRAME
+    if n == 0:
+        return np.zeros(0)
+    frames = audio[: n * FRAME].astype(np.float64).reshape(n, FRAME) / 32768.0
+    rms = np.sqrt((frames ** 2).mean(axis=1))
+    return 20.0 * np.log10(np.maximum(rms, 1e-10))
+
+
+def find_speech(audio: np.ndarray, min_level_db: float = -50.0, margin_db: float = 15.0,
+                min_speech_ms: int = 100, pad_ms: int = 200) -> SpeechSpan:
+    """Simple energy VAD: frames louder than max(min_level, noise floor + margin) are speech.
+
+    The noise floor is the 10th percentile frame level; fewer than ``min_speech_ms`` of loud
+    frames is silence. The span is padded so the recogniser sees word onsets and codas.
+    """
+    db = frame_energy_db(np.asarray(audio, dtype=np.int16))
+    if db.size == 0:
+        return SpeechSpan(0, 0, min_level_db)
+    threshold = max(min_level_db, float(np.percentile(db, 10)) + margin_db)
+    loud = np.flatnonzero(db > threshold)
+    if loud.size * 10 < min_speech_ms:
+        return SpeechSpan(0, 0, threshold)
+    pad = pad_ms // 10
+    first = max(0, int(loud[0]) - pad)
+    last = min(db.size, int(loud[-1]) + 1 + pad)
+    return SpeechSpan(first * FRAME, min(len(audio), last * FRAME), threshold)
+
+
+def pad_silence(audio: np.ndarray, ms: int = 300, level: float = 2.0, seed: int = 0) -> np.ndarray:
+    """Surround speech with ``ms`` of faint seeded noise on both sides.
+
+    Decoders need some silence before the first word (synthetic voices start at sample 0) and
+    pure digital zeros upset their energy normalisation, hence the low-level dither.
+    """
+    n = SAMPLE_RATE * ms // 1000
+    rng = np.random.default_rng(seed)
+    pad = lambda: np.round(rng.normal(0.0, level, n)).astype(np.int16)  # noqa: E731
+    return np.concatenate([pad(), np.asarray(audio, dtype=np.int16), pad()])
+
+
+def is_silence(audio: np.ndarray, min_level_db: float = -50.0) -> bool:
+    """True when the VAD finds no speech in ``audio``."""
+    return find_speech(audio, min_level_db=min_level_db).empty
+
+
+def _sounddevice():
+    """Import sounddevice, turning a missing PortAudio into a sentence."""
+    try:
+        import sounddevice  # noqa: PLC0415 (optional at run time: needs the PortAudio library)
+    except OSError as e:
+        raise SpeechError(f"microphone input needs the PortAudio library ({e}); install it "
+                          "(apt-get install libportaudio2) or pass a WAV file: --speech FILE.wav") from None
+    return sounddevice
+
+
+def input_device(sd=None) -> int:
+    """Index of the default input device; SpeechError naming the fix when there is none."""
+    sd = sd or _sounddevice()
+    try:
+        devices = sd.query_devices()
+    except Exception as e:  # PortAudioError has no stable import path
+        raise SpeechError(f"cannot list audio devices ({e}); pass a WAV file: --speech FILE.wav") from None
+    inputs = [i for i, d in enumerate(devices) if d.get("max_input_channels", 0) > 0]
+    if not inputs:
+        raise SpeechError("no microphone: no audio input device found; connect one or pass a "
+                          "WAV file: --speech FILE.wav")
+    default = sd.default.device[0] if sd.default.device is not None else None
+    return int(default) if default is not None and default in inputs else inputs[0]
+
+
+def listen(seconds: float = 5.0, rate: int = SAMPLE_RATE, min_level_db: float = -50.0) -> np.ndarray:
+    """Record up to ``seconds`` from the microphone and return the speech span (int16, 16 kHz).
+
+    Recording is a fixed-length blocking capture (bounded by ``seconds``); the energy VAD then
+    trims it. An all-silent recording returns an empty array, which recognisers treat as silence.
+    """
+    if not (0.0 < seconds <= 60.0):
+        raise SpeechError(f"listen: seconds must be in (0, 60], got {seconds}")
+    sd = _sounddevice()
+    device = input_device(sd)
+    frames = int(math.ceil(seconds * rate))
+    try:
+        rec = sd.rec(frames, samplerate=rate, channels=1, dtype="int16", device=device)
+        sd.wait()
+    except Exception as e:
+        raise SpeechError(f"recording from input device {device} failed ({e}); check the microphone "
+                          "or pass a WAV file: --speech FILE.wav") from None
+    audio = to_int16_mono(rec, rate)
+    span = find_speech(audio, min_level_db=min_level_db)
+    return audio[span.start:span.end]

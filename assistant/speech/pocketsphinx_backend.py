@@ -1,0 +1,103 @@
+"""pocketsphinx 5 back end: decode over the command grammar plus a phone-loop confidence.
+
+Two decoders are created once per recogniser and reused for every utterance: one searching
+the command grammar (``speech.search``: ``lm`` = a trigram of grammar samples, the default;
+``jsgf`` = the JSGF itself, exact but minutes per sentence on the full lexicon), with
+pronunciations added for words cmudict lacks; and one an
+unconstrained phone loop (the wheel's ``en-us-phone.lm.bin``) whose output the confidence
+module compares with the grammar hypothesis.
+"""
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import numpy as np
+
+from assistant.speech.base import Recognizer, Validator
+from assistant.speech.confidence import phone_agreement
+from assistant.speech.grammar import CommandGrammar, command_grammar
+from assistant.speech.lm import cached_lm
+from assistant.speech.pronounce import Pronouncer
+from robot.config import Config
+from robot.errors import SpeechError
+
+SEARCH = "commands"
+
+
+def _model_dir() -> Path:
+    import pocketsphinx  # noqa: PLC0415
+
+    return Path(pocketsphinx.get_model_path()) / "en-us"
+
+
+class PocketsphinxRecognizer(Recognizer):
+    """Grammar-constrained pocketsphinx decoding (the default back end)."""
+
+    name = "pocketsphinx"
+
+    def __init__(self, config: Config, validator: Validator | None = None,
+                 grammar: CommandGrammar | None = None) -> None:
+        super().__init__(config, validator)
+        try:
+            from pocketsphinx import Config as PsConfig, Decoder  # noqa: PLC0415
+        except ImportError as e:
+            raise SpeechError(f"pocketsphinx is not installed ({e}); run `make venv`") from None
+        if config.speech.sample_rate != 16000:
+            raise SpeechError(f"{config.source}: speech.sample_rate is {config.speech.sample_rate}; "
+                              "the pocketsphinx US-English model needs 16000")
+        self.grammar = grammar or command_grammar(config)
+        model = _model_dir()
+        self.pronouncer = Pronouncer()
+        self.decoder = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
+                                        lm=None, samprate=16000, loglevel="FATAL", fsgusefiller=False))
+        for word, prons in self.pronouncer.missing(self.grammar.words).items():
+            for k, phones in enumerate(prons):
+                self.decoder.add_word(word if k == 0 else f"{word}({k + 1})", phones, False)
+        try:
+            if config.speech.search == "jsgf":
+                self.decoder.add_jsgf_string(SEARCH, self.grammar.jsgf)
+            else:
+                lm = cached_lm(self.grammar, config.resolve(config.speech.cache_dir),
+                               config.speech.lm_sentences, config.seed)
+                self.decoder.add_lm_file(SEARCH, str(lm))
+        except (RuntimeError, ValueError) as e:
+            raise SpeechError(f"pocketsphinx refused the generated grammar ({e}); a grammar word may "
+                              "lack a pronunciation: add it to assistant/speech/domain.dict") from None
+        self.decoder.activate_search(SEARCH)
+        self.phones = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
+                                       lm=None, allphone=str(model / "en-us-phone.lm.bin"),
+                                       beam=1e-20, pbeam=1e-20, lw=2.0, samprate=16000,
+                                       loglevel="FATAL"))
+
+    def accepts(self, text: str) -> bool:
+        return self.grammar.accepts(text)
+
+    def _run(self, decoder, audio: np.ndarray):
+        decoder.start_utt()
+        decoder.process_raw(audio.tobytes(), no_search=False, full_utt=True)
+        decoder.end_utt()
+        return decoder.hyp()
+
+    def _decode(self, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
+        hyp = self._run(self.decoder, audio)
+        if hyp is None or not hyp.hypstr.strip():
+            return "", 0.0, {"reason": "no sentence of the grammar fits the audio"}
+        text, rank = hyp.hypstr, 0
+        if self.config.speech.search == "lm" and not self.grammar.accepts(text):
+            # grammar rescoring: the best of the n-best list that is a sentence of the grammar
+            for k, alt in enumerate(itertools.islice(self.decoder.nbest(), self.config.speech.nbest)):
+                words = " ".join(w for w in alt.hypstr.split() if not w.startswith(("<", "[")))
+                if self.grammar.accepts(words):
+                    text, rank = words, k
+                    break
+        expected: list[str] = []
+        for word in text.split():
+            phones = self.decoder.lookup_word(word)
+            expected.extend(phones.split() if phones else [])
+        free = self._run(self.phones, audio)
+        heard = [s.word for s in self.phones.seg()] if free is not None else []
+        confidence = phone_agreement(expected, heard)
+        return text, confidence, {"posterior": float(hyp.prob), "heard_phones": " ".join(heard),
+                                  "expected_phones": " ".join(expected), "nbest_rank": float(rank),
+                                  "first_best": hyp.hypstr}

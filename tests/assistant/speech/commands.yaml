@@ -1,0 +1,143 @@
+# Spoken-command test set: each command is synthesised (espeak-ng / festival), recognised and
+# re-parsed; the action frame must equal the frame of the typed text. Run the whole table with
+# `python -m assistant.speech.evaluate` (writes docs/SPEECH.md); tests/assistant/speech uses it too.
+# Every command must be a sentence of the speech grammar (test_commands_in_grammar).
+commands:
+  # -- pick up: the paper's PickUp(src) with every verb of its class ----------------------------
+  - pick up the red object
+  - pick up the yellow block
+  - pick up the block
+  - pick up the leftmost red block
+  - pick up the blue block
+  - pick up the cup that is to the right of the leftmost block
+  - pick up the green cup
+  - pick up the rightmost green block
+  - pick up the smallest object
+  - pick up the largest box
+  - pick up the white bowl
+  - pick up the foremost and rightmost object
+  - pick up the object behind the foremost object
+  - pick up the backmost object
+  - pick up the silver can
+  - pick up the gray cylinder object
+  - pick up the light blue bowl
+  - pick up the brown cuboid object
+  - pick up the orange
+  - pick up the banana
+  - pick the red block up
+  - grab the leftmost object
+  - grab the apple
+  - grab the purple cup
+  - grab the tallest bottle
+  - grab the pink mug
+  - grab the block on the left
+  - take the black tape
+  - take the red block on the right
+  - take the metal can
+  - take the wooden block
+  - take the glass jar
+  - lift the blue block
+  - lift the dark green block
+  - lift the highest object
+  - lift the narrowest bottle
+  - lift the widest box
+  - pick up the object to the left of the green cup
+  - pick up the block in front of the blue block
+  - pick up the cup behind the red box
+  - pick up the pear that is to the left of the apple
+  - pick up the plastic bottle
+  - pick up the fabric bag
+  - pick up the ceramic mug
+  - pick up the paper box
+  - pick up the transparent cup
+  - pick up the round object
+  - pick up the triangular block
+  - pick up the lowest block
+  - pick up the thing on the right
+  # -- put down: PutDown(dest), on / in / to the ground relative to a landmark -------------------
+  - put it down
+  - put it down to the rightmost green block
+  - put it down to the ground that is in front of the blue block
+  - put it down on the green block
+  - put it down on the red block
+  - put it down in the brown box
+  - put it down in the white box
+  - put it down to the left of the cup
+  - put it down to the right of the yellow block
+  - put it down behind the blue block
+  - put it on the yellow block
+  - put it in the bowl
+  - put it into the bucket
+  - put it down on the ground behind the red box
+  - put it down on the table to the left of the bowl
+  - place it on the leftmost block
+  - place it in the box
+  - place it on top of the green block
+  - drop it in the bucket
+  - set down it on the floor
+  # -- move X to Y and put X in Y: PickUp + PutDown ---------------------------------------------
+  - move the red block on the right to the brown box
+  - move the red block on the left to the brown box
+  - put the green blocks in the white box
+  - move the yellow block to the ground in front of the blue block
+  - move the blue block onto the red block
+  - move the cup into the box
+  - move the apple to the bowl
+  - move the leftmost block to the right of the rightmost block
+  - move the smallest red block on top of the biggest green block
+  - move the can next to the bottle
+  - put the red block on the green block
+  - put the orange in the bowl
+  - put the banana into the white bowl
+  - put the tape in the box
+  - put the blue cup on the table behind the red block
+  - put the jar next to the mug
+  - place the yellow block on the blue block
+  - place the pear in the bucket
+  - bring the cup to the box
+  - carry the bottle to the left of the bowl
+  - transfer the apples into the white bowl
+  - move all the blocks into the box
+  - move the blocks to the white box
+  - put both cups in the box
+  - move it to the box
+  # -- tasks and teaching (paper Fig. 12) -------------------------------------------------------
+  - sort the blocks
+  - sort the blocks by color
+  - sort the blocks by shape
+  - sort the blocks by material
+  - sort the objects by color
+  - sort them by color
+  - stack the red blocks
+  - tidy up the cups
+  - arrange the blocks by shape
+  - now you achieve the sort action
+  - now you achieve the stack action
+  - what does sort mean
+  - what do you mean by sort
+  # -- clarification answers and control words --------------------------------------------------
+  - the one on the left
+  - the one on the right
+  - the left one
+  - the right one
+  - the red one
+  - the one in the front
+  - the leftmost one
+  - the one behind the cup
+  - cancel
+  - never mind
+  - "yes"
+  - "no"
+  - please pick up the red block
+  - kindly put it down on the box
+
+# Utterances outside the command grammar: never executed (needs_confirmation or no text).
+out_of_grammar:
+  - what is the weather like today
+  - please open the window for me
+  - tell me a joke about robots
+  - how old are you
+  - turn on the kitchen lights
+  - I would like a cup of coffee
+  - call my mother on the phone
+  - play some music
