@@ -72,6 +72,7 @@ class SceneResult:
     merged: list[list[str]]
     split: list[str]
     instructions: list[InstructionResult]
+    error: str | None = None            # the scene could not be built or seen (all its instructions fail)
 
 
 class SceneEvaluator:
@@ -88,6 +89,26 @@ class SceneEvaluator:
         self.configs = {mode: _with_relations(config, mode) for mode in RELATION_MODES}
 
     def run(self, entry: SceneEntry, spec: Any, instructions: list[Instruction]) -> SceneResult:
+        """Evaluate the scene; a failure to build or perceive it fails its instructions, not the run."""
+        from robot.errors import ModelError
+
+        try:
+            return self._run(entry, spec, instructions)
+        except ModelError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - reported per scene in the results
+            error = f"{type(exc).__name__}: {exc}"
+            results = []
+            for ins in instructions:
+                res = InstructionResult(ins.id, ins.scene, ins.subset, ins.level, ins.writer, ins.text, ins.target,
+                                        ins.cues(), None, 0.0, None, False)
+                res.outcomes = {c: Outcome(None, False, 0.0, False, 0.0, error, "benchmark: scene error", error)
+                                for c in CONDITIONS}
+                results.append(res)
+            zero = {"capture": 0.0, "segmentation": 0.0, "attributes": 0.0}
+            return SceneResult(entry.id, entry.subset, entry.target, zero, 0, entry.subset, [], [], [], results, error)
+
+    def _run(self, entry: SceneEntry, spec: Any, instructions: list[Instruction]) -> SceneResult:
         from perception.oracle import oracle_percept
         from robot.kinect import Kinect
         from robot.scene import build_scene

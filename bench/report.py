@@ -71,7 +71,7 @@ def summarise(results: dict[str, Any]) -> dict[str, Any]:
         failures[cond] = {"total": len(wrong), "classes": classes.most_common(),
                           "details": {k: v.most_common(5) for k, v in details.items()},
                           "examples": dict(examples)}
-    frames = results["scenes"]
+    frames = [s for s in results["scenes"] if not s.get("error")]
     per_frame, per_frame_capture = [], []
     for s in frames:
         t = s["timing_ms"]
@@ -93,6 +93,7 @@ def summarise(results: dict[str, Any]) -> dict[str, Any]:
            "split": sum(len(s["split"]) for s in frames)}
     return {"accuracy": accuracy, "cues": cues, "failures": failures, "timing": timing, "segmentation": seg,
             "truth_changed": sum(not i["truth_ok"] for i in ins), "subsets": subsets,
+            "scene_errors": [f"{s['id']}: {s['error']}" for s in results["scenes"] if s.get("error")],
             "distinct_texts": len({i["text"] for i in ins})}
 
 
@@ -125,7 +126,9 @@ def write_markdown(results: dict[str, Any], path: Path) -> None:
              f"- wall time {meta['wall_s']} s (attribute models loaded or trained {meta.get('models_s')} s, "
              f"scene evaluation {meta['evaluation_s']} s, extra timing rows "
              f"{meta['extra_timing_s']} s); segmentation mode `{meta['segmentation_mode']}`, solver `{meta['solver']}`",
-             f"- instructions no longer unique after the scene settled in the simulator: {s['truth_changed']}", "",
+             f"- instructions no longer unique after the scene settled in the simulator: {s['truth_changed']}",
+             f"- scenes that could not be built or perceived: {len(s['scene_errors'])}"
+             + "".join(f"\n  - {e}" for e in s["scene_errors"][:5]), "",
              "## Target-detection accuracy (paper §5.3, Fig. 9)", "",
              "| condition | NL-INST-1 | NL-INST-2 | NL-INST-3 | all |", "|---|---|---|---|---|"]
     lines.append(f"| paper (Bao et al. 2016) | {PAPER_ACCURACY[1]:.2f} | {PAPER_ACCURACY[2]:.2f} | "
@@ -224,3 +227,46 @@ def _cell(v: Any) -> str:
     if isinstance(v, dict):
         return ", ".join(f"{k}={_cell(x)}" for k, x in v.items())
     return "–" if v is None else str(v)
+
+
+def write_results_doc(results_json: Path, docs: Path) -> Path:
+    """docs/RESULTS.md from a run's results.json, with the run's plots copied next to it."""
+    import json
+    import shutil
+
+    results = json.loads(Path(results_json).read_text())
+    src = Path(results_json).parent
+    docs.mkdir(parents=True, exist_ok=True)
+    names = {"fig8_cues.png": "bench_fig8_cues.png", "fig9_accuracy.png": "bench_fig9_accuracy.png"}
+    for a, b in names.items():
+        if (src / a).exists():
+            shutil.copyfile(src / a, docs / b)
+    path = docs / "RESULTS.md"
+    write_markdown(results, path)
+    text = path.read_text()
+    for a, b in names.items():
+        text = text.replace(f"({a})", f"({b})")
+    text = text.replace("# Benchmark results", "# Results: RBT-SCENE-sim / NL-INST-sim benchmark", 1)
+    how = ("\nReproduce: `robot-assistant bench --out out/bench` (about the wall time above on this machine), then "
+           "`python -m bench.report out/bench/results.json --docs docs`. Data: `bench/data/` "
+           "(regenerate with `python -m bench.dataset --regenerate`). Every instruction's result is in "
+           "`results.json`.\n")
+    lines = text.split("\n")
+    lines.insert(1, how)
+    path.write_text("\n".join(lines))
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="python -m bench.report", description="write docs/RESULTS.md from a run")
+    ap.add_argument("results", help="results.json of a `robot-assistant bench` run")
+    ap.add_argument("--docs", default="docs")
+    args = ap.parse_args(argv)
+    print(write_results_doc(Path(args.results), Path(args.docs)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
