@@ -207,8 +207,8 @@ def _inside(a: ObjectFacts, c: ObjectFacts, s: TasksConfig) -> bool:
     x0, y0, x1, y1 = c.footprint
     m = s.in_margin
     x, y, _ = a.position
-    return (x0 - m <= x <= x1 + m and y0 - m <= y <= y1 + m
-            and a.bottom < c.height + s.on_tolerance and a.height > c.bottom)
+    return (x0 - m <= x <= x1 + m and y0 - m <= y <= y1 + m   # centre over the footprint
+            and a.bottom < c.height)                          # and its lowest point below the rim
 
 
 def _on(a: ObjectFacts, b: ObjectFacts, s: TasksConfig) -> bool:

@@ -58,3 +58,10 @@ def test_membership_by_probability_tolerates_misread_names():
     assert blocks.matches(a, 0.25) and not blocks.matches(cup, 0.25)
     assert ObjectFilter("block", {"color": "green"}).matches(a, 0.25)
     assert not ObjectFilter("block", {"color": "red"}).matches(a, 0.25)
+
+
+def test_resting_on_the_rim_or_above_a_full_box_is_not_in_it():
+    f = _facts([box("b", "brown", 0.0, 0.7), block("rim", "red", 0.0, 0.7, z0=0.06),
+                block("low", "green", 0.06, 0.7, z0=0.01)])
+    assert f.location(key_of(f, "rim")).kind != "in"
+    assert f.location(key_of(f, "low")) == Location("in", key_of(f, "b"))
