@@ -73,6 +73,7 @@ class BenchRow:
     attributes_ms: float            # median of features + classifiers
     objects: float                  # mean number of objects found
     found_exactly_once: float       # fraction of true objects matched by exactly one segment
+    cpu_ms: float = float("nan")    # median process CPU time per frame (robust to a busy machine)
 
 
 def benchmark_frames(frames: list, modes=("paper", "fast"), config: Config | None = None,
@@ -87,10 +88,12 @@ def benchmark_frames(frames: list, modes=("paper", "fast"), config: Config | Non
         perceiver = Perceiver(config, models, mode=mode)
         if warmup:
             perceiver.perceive(frames[0])               # warm-up (imports, caches)
-        totals, segs, atts, counts, once = [], [], [], [], []
+        totals, segs, atts, counts, once, cpu = [], [], [], [], [], []
         for frame in frames:
             for _ in range(repeats):
+                c0 = time.process_time()
                 pc = perceiver.perceive(frame)
+                cpu.append((time.process_time() - c0) * 1e3)
                 segs.append(pc.timing_ms["segmentation"])
                 atts.append(pc.timing_ms["attributes"])
                 totals.append(segs[-1] + atts[-1])
@@ -101,7 +104,7 @@ def benchmark_frames(frames: list, modes=("paper", "fast"), config: Config | Non
                 once.append(sum(ids.count(t) == 1 for t in truth) / len(truth))
         rows.append(BenchRow(mode, len(frames), float(np.median(totals)), float(np.percentile(totals, 90)),
                              float(np.median(segs)), float(np.median(atts)), float(np.mean(counts)),
-                             float(np.mean(once)) if once else float("nan")))
+                             float(np.mean(once)) if once else float("nan"), float(np.median(cpu))))
     return rows
 
 
@@ -122,11 +125,12 @@ def render_random_frames(config: Config, n_frames: int, n_objects: int = 10, see
 
 
 def format_rows(rows: list[BenchRow]) -> str:
-    head = "| mode | frames | median ms | p90 ms | segmentation ms | attributes ms | objects | found once |"
-    lines = [head, "|" + "---|" * 8]
+    head = ("| mode | frames | median ms | p90 ms | segmentation ms | attributes ms | CPU ms | objects "
+            "| found once |")
+    lines = [head, "|" + "---|" * 9]
     for r in rows:
         lines.append(f"| {r.mode} | {r.frames} | {r.median_ms:.1f} | {r.p90_ms:.1f} | {r.segmentation_ms:.1f} | "
-                     f"{r.attributes_ms:.1f} | {r.objects:.1f} | {r.found_exactly_once:.3f} |")
+                     f"{r.attributes_ms:.1f} | {r.cpu_ms:.1f} | {r.objects:.1f} | {r.found_exactly_once:.3f} |")
     return "\n".join(lines)
 
 
