@@ -99,8 +99,12 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
             failures.append(current.sentence)
             break
     check = verify(task, facts, criterion, s)
+    visible = any(task.objects.matches(o, s.member_probability) for o in facts.objects.values())
     if check.ok:
         sentence = f"Done: {check.sentence[0].lower()}{check.sentence[1:]}"
+    elif done and not visible and replans == 0:
+        sentence = (f"I made {len(done)} move{'s' if len(done) != 1 else ''}, but now I can't see "
+                    f"{task.objects.noun()} any more to check the result (they may be hidden in the containers).")
     elif failures:
         sentence = f"I could not finish: {failures[-1]}. {check.sentence}"
     else:

@@ -211,3 +211,18 @@ def test_quantified_objects_can_be_replaced_at_replay():
 def _replay_objects(task, world, objects):
     p = plan(task, facts_from_percept(world.percept()), objects=objects)
     return p, execute(task, p, world.apply, world.percept)
+
+
+def test_objects_vanishing_into_containers_are_reported_not_claimed():
+    class Hiding(SymbolicWorld):
+        def percept(self):
+            p = super().percept()
+            p.objects = [o for o in p.objects if self.items[o.id].container or self.items[o.id].z0 == 0.0]
+            for i, o in enumerate(p.objects):
+                o.segment = i
+            return p
+
+    w = Hiding([block("r1", "red", -0.2), block("g1", "green", 0.1), box("bb", "brown", -0.15), box("wb", "white", 0.15)])
+    p, r = _replay(_sort_task(), w)
+    assert not r.ok and len(r.moves) == 2 and "can't see the blocks any more" in r.sentence
+    assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1"}, "wb": {"g1"}}
