@@ -58,7 +58,8 @@ class Evidence:
         for s in self.steps:
             if s.relation != "in" or s.moved is None or s.destination is None or not attrs.matches(s.moved):
                 continue
-            c = final.nearest(s.destination.position, {"name": s.destination.labels.get("name")}, settings.keep_within)
+            c = (final.nearest(s.destination.position, {"name": s.destination.labels.get("name")}, settings.keep_within)
+                 or final.nearest(s.destination.position, None, settings.keep_within))   # name misread
             if c is not None and final.get(c).container:
                 placed.setdefault(c, []).append(s.moved.labels)
         for c, items in placed.items():
