@@ -58,9 +58,8 @@ class Evidence:
         for s in self.steps:
             if s.relation != "in" or s.moved is None or s.destination is None or not attrs.matches(s.moved):
                 continue
-            c = (final.nearest(s.destination.position, {"name": s.destination.labels.get("name")}, settings.keep_within)
-                 or final.nearest(s.destination.position, None, settings.keep_within))   # name misread
-            if c is not None and final.get(c).container:
+            c = _container_near(final, s.destination, settings.keep_within)
+            if c is not None:
                 placed.setdefault(c, []).append(s.moved.labels)
         for c, items in placed.items():
             seen = list(out.get(c, []))
@@ -74,6 +73,15 @@ class Evidence:
             hidden = max(0, len(items) - len(out.get(c, [])))
             out.setdefault(c, []).extend(unmatched[:hidden])
         return {c: labs for c, labs in out.items() if labs}
+
+
+def _container_near(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
+    """The container of ``facts`` nearest (xy) to where ``obj`` was, whatever its name reads now."""
+    best = min(facts.containers(), default=None,
+               key=lambda c: float(np.linalg.norm(facts.get(c).xy() - obj.xy())))
+    if best is None or float(np.linalg.norm(facts.get(best).xy() - obj.xy())) > within:
+        return None
+    return best
 
 
 @dataclass(frozen=True)
