@@ -149,6 +149,15 @@ def fit_kind(X: np.ndarray, y: np.ndarray, c: float) -> Pipeline:
     return model
 
 
+def fit_all(data, c: float, workers: int | None = None) -> dict[str, Pipeline]:
+    """One model per kind; the four fits run in parallel processes (same result as serial)."""
+    from joblib import Parallel, delayed
+
+    n = max(1, min(workers or os.cpu_count() or 1, len(ATTRIBUTE_KINDS)))
+    fitted = Parallel(n_jobs=n)(delayed(fit_kind)(data.X, data.labels[k], c) for k in ATTRIBUTE_KINDS)
+    return dict(zip(ATTRIBUTE_KINDS, fitted))
+
+
 def expected_calibration_error(p_max: np.ndarray, correct: np.ndarray, bins: int = 10) -> float:
     edges = np.linspace(0, 1, bins + 1)
     k = np.clip(np.digitize(p_max, edges) - 1, 0, bins - 1)
@@ -194,12 +203,11 @@ def train(config: Config, quick: bool = False, progress: bool = True, workers: i
     t_render = time.perf_counter() - t0
     if len(tr.X) == 0:
         raise ModelError("no training objects were segmented; check the camera and segmentation config")
-    models = {kind: fit_kind(tr.X, tr.labels[kind], cfg.regularization_c) for kind in ATTRIBUTE_KINDS}
+    models = fit_all(tr, cfg.regularization_c, workers)
     am = AttributeModels(models=models, key=AttributeModels.cache_key(config, quick), quick=quick)
     am.report = evaluate(am, te.X, te.labels) if len(te.X) else {}
     if len(te.X):                  # deploy models refit on every rendered view (report stays held-out)
-        both = LabelledSet.concat([tr, te])
-        am.models = {kind: fit_kind(both.X, both.labels[kind], cfg.regularization_c) for kind in ATTRIBUTE_KINDS}
+        am.models = fit_all(LabelledSet.concat([tr, te]), cfg.regularization_c, workers)
     am.stats = {"train_objects": float(len(tr.X)), "test_objects": float(len(te.X)),
                 "train_frames": float(n_train), "test_frames": float(n_test),
                 "missed_objects": float(tr.missed + te.missed), "render_s": t_render,
