@@ -3,7 +3,7 @@ PY      ?= python3.11
 VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
-SYSPKGS := libusb-1.0-0 espeak-ng sox
+SYSPKGS := libusb-1.0-0 espeak-ng sox festival festvox-kallpc16k
 PYTEST_ARGS ?=
 
 .PHONY: demo test venv syspkgs bench clean

@@ -153,9 +153,9 @@ class SpeechConfig:
     vosk_model: str | None = None
     sample_rate: int = 16000
     task_words: list[str] = field(default_factory=lambda: ["sort", "stack", "arrange", "tidy up", "clean up", "organize", "put away"])
-    min_confidence: float = 0.5          # below this a hypothesis is repeated back and confirmed
+    min_confidence: float = 0.2          # below this a hypothesis is repeated back and confirmed
     silence_db: float = -50.0            # dBFS: quieter 10 ms frames never count as speech
-    search: Literal["lm", "jsgf"] = "lm"   # pocketsphinx: the JSGF itself, or a trigram of grammar samples
+    search: Literal["lm", "fsg", "jsgf"] = "lm"   # pocketsphinx: trigram + n-best rescoring | minimal automaton | raw JSGF
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
     lm_sentences: int = 20000            # grammar samples the trigram is counted from
     nbest: int = 50                      # lm search: n-best hypotheses searched for a grammar sentence

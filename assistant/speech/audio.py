@@ -103,18 +103,6 @@ def find_speech(audio: np.ndarray, min_level_db: float = -50.0, margin_db: float
     return SpeechSpan(first * FRAME, min(len(audio), last * FRAME), threshold)
 
 
-def pad_silence(audio: np.ndarray, ms: int = 300, level: float = 2.0, seed: int = 0) -> np.ndarray:
-    """Surround speech with ``ms`` of faint seeded noise on both sides.
-
-    Decoders need some silence before the first word (synthetic voices start at sample 0) and
-    pure digital zeros upset their energy normalisation, hence the low-level dither.
-    """
-    n = SAMPLE_RATE * ms // 1000
-    rng = np.random.default_rng(seed)
-    pad = lambda: np.round(rng.normal(0.0, level, n)).astype(np.int16)  # noqa: E731
-    return np.concatenate([pad(), np.asarray(audio, dtype=np.int16), pad()])
-
-
 def is_silence(audio: np.ndarray, min_level_db: float = -50.0) -> bool:
     """True when the VAD finds no speech in ``audio``."""
     return find_speech(audio, min_level_db=min_level_db).empty

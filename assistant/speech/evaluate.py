@@ -119,7 +119,24 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
         lines.append(f"| {r.voice.name} ({r.voice.engine} {r.voice.voice}, {r.voice.rate} wpm) | {len(r.trials)} | "
                      f"{sum(t.correct for t in r.trials)} | {100 * r.accuracy:.1f} % | {asked} | "
                      f"{r.wrong_executions} | {r.oog_rejected}/{len(r.rejected)} | {r.median_ms:.0f} |")
-    lines += ["", f"Total evaluation time {seconds:.0f} s.", "", "## Failures", ""]
+    lines += ["", f"Total evaluation time {seconds:.0f} s (decode times include the phone-loop confidence pass; "
+              "the machine was shared, so they are noisy).", "",
+              "## How it works", "",
+              "- The grammar (`assistant/speech/grammar.py`) is generated from `assistant/language/lexicon.yaml` "
+              "(verbs, names + plurals, colors, shapes, materials, group words and phrases, binary relations, "
+              "relative clauses two levels deep, destinations, task / teaching / control phrases) and "
+              "`speech.task_words`; `core` keeps the lexicon's usual words, `full` every synonym.",
+              "- `search: lm` (default): a trigram counted from seeded grammar samples "
+              "(pocketsphinx's `ArpaBoLM`), then the first of the n-best hypotheses that is a sentence of "
+              "the grammar. `search: fsg`: the grammar's minimal word automaton. `search: jsgf`: "
+              "pocketsphinx's own JSGF expansion, seconds per command on this grammar.",
+              "- Confidence: a second, unconstrained phone-loop decode compared with the hypothesis' "
+              "phones (weighted edit distance). A hypothesis is executed only if it is in the grammar, "
+              "parses, and its confidence reaches `speech.min_confidence`; otherwise the dialog repeats "
+              "it and asks. Silence (energy VAD) gives no text and no action.",
+              "- Words missing from cmudict get pronunciations from `assistant/speech/domain.dict`, "
+              "plural and compound rules, or a letter-to-sound guess (never for the core vocabulary).",
+              "", "## Failures", ""]
     for r in results:
         bad = [t for t in r.trials if not t.correct]
         lines.append(f"### {r.voice.name}: {len(bad)} of {len(r.trials)}")

@@ -32,8 +32,15 @@ def _alt(phrases: set[str] | list[str] | tuple[str, ...], zipf: bool = False) ->
         raise ValueError("empty alternation")
     if not zipf:
         return " | ".join(sorted(set(clean)))
-    ordered = list(dict.fromkeys(clean))
-    return " | ".join(f"/{1.0 / (i + 1) ** 2:.3g}/ {p}" for i, p in enumerate(ordered))
+    return _weighted([(p, 1.0 / (i + 1) ** 2) for i, p in enumerate(dict.fromkeys(clean))])
+
+
+def _weighted(pairs: list[tuple[str, float]]) -> str:
+    """A JSGF alternation with explicit weights (first occurrence of a phrase wins)."""
+    seen: dict[str, float] = {}
+    for phrase, weight in pairs:
+        seen.setdefault(" ".join(phrase.lower().split()), weight)
+    return " | ".join(f"/{w:.3g}/ {p}" for p, w in seen.items())
 
 
 def _words_ok(phrase: str) -> bool:
@@ -72,7 +79,7 @@ def _task_phrases(lex: Lexicon, section: str) -> list[str]:
 # wording first); "full" keeps every synonym.
 CORE_TAKE = {"verbs": 5, "task": 99, "det": 2, "quant": 1, "color": 1, "shape": 1, "material": 2,
              "group_word": 3, "group_phrase": 1, "name": 1, "nameless": 3, "binary": 2, "relative": 1,
-             "anaphor": 1, "dest_prep": 3, "ground": 3, "criterion": 1, "filler": 2, "cancel": 3,
+             "anaphor": 1, "dest_prep": 3, "ground": 3, "criterion": 1, "filler": 2, "cancel": 6,
              "affirm": 1, "deny": 1, "teach_end": 1, "query": 3}
 
 
@@ -100,6 +107,11 @@ def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full") 
     def per_key(section: str, slot: str) -> list[str]:
         return [p for v in lex.table(section).values() for p in take(slot, v)]
 
+    def per_key_zipf(section: str, slot: str) -> str:
+        """Weighted 1/rank² inside each key of a table section (on: on top of, on, onto; in: ...)."""
+        return _weighted([(p, 1.0 / (i + 1) ** 2) for v in lex.table(section).values()
+                          for i, p in enumerate(take(slot, v))])
+
     names = per_entry("name", "name")
     names += [plural(n) for n in names if " " not in n]
     if vocabulary == "full":
@@ -113,7 +125,7 @@ def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full") 
     r["move_verb"] = _alt(take("verbs", verbs["move"]), zipf=True)
     r["task"] = _alt(task_words)
     r["det"] = _alt(take("det", lex.list("determiners")), zipf=True)
-    r["quant"] = _alt(per_key("quantifiers", "quant"), zipf=True)
+    r["quant"] = per_key_zipf("quantifiers", "quant")
     r["color"] = _alt(per_entry("color", "color"))
     r["shape"] = _alt(per_entry("shape", "shape"))
     r["material"] = _alt(per_entry("material", "material"))
@@ -123,8 +135,8 @@ def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full") 
     r["nameless"] = _alt(nameless + [plural(w) for w in nameless if " " not in w])
     r["binary"] = _alt(per_entry("binary", "binary"))
     r["relative"] = _alt(take("relative", lex.list("relative")), zipf=True)
-    r["anaphor"] = _alt(per_key("anaphora", "anaphor"), zipf=True)
-    r["dest_prep"] = _alt(per_key("destination", "dest_prep"), zipf=True)
+    r["anaphor"] = per_key_zipf("anaphora", "anaphor")
+    r["dest_prep"] = per_key_zipf("destination", "dest_prep")
     r["ground"] = _alt(take("ground", lex.list("ground")), zipf=True)
     r["criterion"] = _alt(per_key("criterion", "criterion"))
     r["cancel"] = _alt(take("cancel", lex.list("cancel")))

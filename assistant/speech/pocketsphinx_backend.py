@@ -1,8 +1,9 @@
 """pocketsphinx 5 back end: decode over the command grammar plus a phone-loop confidence.
 
 Two decoders are created once per recogniser and reused for every utterance: one searching
-the command grammar (``speech.search``: ``lm`` = a trigram of grammar samples, the default;
-``jsgf`` = the JSGF itself, exact but minutes per sentence on the full lexicon), with
+the command grammar (``speech.search``: ``lm`` = a trigram of grammar samples with n-best grammar
+rescoring, the default and the most accurate; ``fsg`` = the grammar's minimal word automaton;
+``jsgf`` = the JSGF itself, which pocketsphinx expands into seconds-per-sentence FSGs here), with
 pronunciations added for words cmudict lacks; and one an
 unconstrained phone loop (the wheel's ``en-us-phone.lm.bin``) whose output the confidence
 module compares with the grammar hypothesis.
@@ -17,6 +18,7 @@ import numpy as np
 from assistant.speech.base import Recognizer, Validator
 from assistant.speech.confidence import phone_agreement
 from assistant.speech.grammar import CommandGrammar, command_grammar
+from assistant.speech.fsg import cached_fsg
 from assistant.speech.lm import cached_lm
 from assistant.speech.pronounce import Pronouncer
 from robot.config import Config
@@ -55,7 +57,10 @@ class PocketsphinxRecognizer(Recognizer):
             for k, phones in enumerate(prons):
                 self.decoder.add_word(word if k == 0 else f"{word}({k + 1})", phones, False)
         try:
-            if config.speech.search == "jsgf":
+            if config.speech.search == "fsg":
+                path = cached_fsg(self.grammar.parsed, self.grammar.jsgf, config.resolve(config.speech.cache_dir))
+                self.decoder.add_fsg(SEARCH, self.decoder.read_fsg(str(path)))
+            elif config.speech.search == "jsgf":
                 self.decoder.add_jsgf_string(SEARCH, self.grammar.jsgf)
             else:
                 lm = cached_lm(self.grammar, config.resolve(config.speech.cache_dir),

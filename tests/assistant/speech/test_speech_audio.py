@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.io import wavfile
 
-from assistant.speech.audio import find_speech, input_device, is_silence, pad_silence, read_wav, to_int16_mono
+from assistant.speech.audio import find_speech, input_device, is_silence, read_wav, to_int16_mono
 from robot.errors import SpeechError
 
 
@@ -49,13 +49,6 @@ def test_vad_finds_the_tone_and_calls_silence_silence():
     assert is_silence(quiet)
     assert is_silence(np.zeros(0, dtype=np.int16))
     assert not is_silence(audio)
-
-
-def test_pad_silence_is_faint_and_seeded():
-    x = _tone(0.1, 16000)
-    a, b = pad_silence(x), pad_silence(x)
-    assert len(a) == len(x) + 2 * 4800 and np.array_equal(a, b)
-    assert np.abs(a[:4800]).max() < 20
 
 
 def test_no_input_device_is_a_sentence():
