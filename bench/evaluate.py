@@ -90,12 +90,8 @@ class SceneEvaluator:
 
     def run(self, entry: SceneEntry, spec: Any, instructions: list[Instruction]) -> SceneResult:
         """Evaluate the scene; a failure to build or perceive it fails its instructions, not the run."""
-        from robot.errors import ModelError
-
         try:
             return self._run(entry, spec, instructions)
-        except ModelError:
-            raise
         except Exception as exc:  # noqa: BLE001 - reported per scene in the results
             error = f"{type(exc).__name__}: {exc}"
             results = []

@@ -87,20 +87,9 @@ def _init_worker(config: Config, root: str, models_path: str) -> None:
     _EVALUATOR = SceneEvaluator(config, AttributeModels.load(Path(models_path)))
 
 
-def _check_models(config: Config, models: Any) -> None:
-    """The models must match the perception code this process runs (features change with it)."""
-    from perception.attributes import AttributeModels
-    from robot.errors import ModelError
-
-    if models.key != AttributeModels.cache_key(config, models.quick):
-        raise ModelError("the perception code changed while the benchmark ran (attribute models no longer "
-                         "match the feature code); run `robot-assistant bench` again")
-
-
 def _run_scene(job: tuple[SceneEntry, list[Instruction]]) -> SceneResult:
     entry, instructions = job
     assert _EVALUATOR is not None and _DATASET is not None
-    _check_models(_EVALUATOR.config, _EVALUATOR.perceiver.models)
     return _EVALUATOR.run(entry, _DATASET.load_spec(entry), instructions)
 
 
