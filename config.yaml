@@ -50,7 +50,7 @@ perception:
     delta_height: 0.01
     delta_width: 0.01
     delta_volume: 0.00002    # m^3
-    cone_deg: 45.0           # improved: half-angle of the left/right/front/behind direction cone
+    cone_deg: 42.0           # improved: half-angle of the left/right/front/behind direction cone
     cone_width_deg: 5.0      # improved: softness of the cone edge (sigmoid scale, degrees)
     distance_scale: 0.15     # m, improved: nearer landmarks preferred as exp(-distance / scale)
     size_ratio: 1.2          # improved: sizes within this ratio are soft ties for superlatives
@@ -69,7 +69,8 @@ grounding:
   solver: factorized         # exhaustive: all M^N assignments (paper); factorized: exact max-product
   ambiguity_ratio: 0.6       # runner-up / best posterior above this: ask which one
   min_probability: 1.0e-06   # best belief below this: nothing fits
-  min_cue_probability: 0.05  # an attribute word no object matches above this: nothing fits
+  min_cue_probability: 0.1   # a name/colour word no object matches above this: nothing fits
+  min_cue_weak: 0.01         # the same for shape/material words (their classifiers are weaker)
   posterior: marginal        # marginal (sum-product) or max_marginal (max-product) over the target
 
 arm:                         # mobile LWA3 + PG70 (robot/lwa3.py builds the URDF)

@@ -76,7 +76,7 @@ class RelationsConfig:
     delta_height: float = 0.01
     delta_width: float = 0.01
     delta_volume: float = 0.00002
-    cone_deg: float = 45.0               # improved: half-angle of the direction cone of left/right/front/behind
+    cone_deg: float = 42.0               # improved: half-angle of the direction cone of left/right/front/behind
     cone_width_deg: float = 5.0          # improved: softness of the cone edge (sigmoid scale)
     distance_scale: float = 0.15         # improved: m, nearer landmarks preferred as exp(-d / scale)
     size_ratio: float = 1.2              # improved: sizes within this ratio are (soft) ties for superlatives
@@ -109,7 +109,8 @@ class GroundingConfig:
     solver: Literal["exhaustive", "factorized"] = "factorized"
     ambiguity_ratio: float = 0.6         # runner-up / best above this: ambiguous
     min_probability: float = 1e-6        # best joint belief below this: nothing fits
-    min_cue_probability: float = 0.05    # an attribute word no object matches above this: nothing fits
+    min_cue_probability: float = 0.1     # a name/colour word no object matches above this: nothing fits
+    min_cue_weak: float = 0.01           # the same for shape/material words (weaker classifiers)
     posterior: Literal["marginal", "max_marginal"] = "marginal"   # target posterior reported
 
 

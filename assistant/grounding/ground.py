@@ -126,7 +126,9 @@ def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
     raw = result.marginal if g.posterior == "marginal" else result.max_marginal
     total = float(raw.sum())
     posterior = raw / total if total > 0 else np.zeros_like(raw)
-    reason = failure_reason(chain, tables, result.best_belief, g.min_probability, g.min_cue_probability)
+    reason = failure_reason(chain, tables, result.best_belief, g.min_probability,
+                            {"name": g.min_cue_probability, "color": g.min_cue_probability,
+                             "shape": g.min_cue_weak, "material": g.min_cue_weak})
     order = np.argsort(-posterior, kind="stable")
     cands = [Candidate(objects[i].segment, objects[i].id, float(posterior[i]))
              for i in order if posterior[i] >= CANDIDATE_FLOOR]
@@ -161,13 +163,17 @@ def describe_node(node, with_group: bool = False) -> str:
 
 
 def failure_reason(chain, tables: ChainTables, best_belief: float, min_probability: float,
-                   min_cue: float) -> str | None:
-    """A sentence naming the cue nothing satisfies, or None when the reference can be grounded."""
+                   min_cue: dict[str, float]) -> str | None:
+    """A sentence naming the cue nothing satisfies, or None when the reference can be grounded.
+
+    ``min_cue[kind]``: an attribute word whose best object is below this matches nothing; a
+    reference whose words together stay below half the smallest of their thresholds neither.
+    """
     nodes = chain.nodes
     for k, node in enumerate(nodes):          # a word no object fits, then a combination none fits
-        cues = [c for c in tables.cues if c.variable == k and c.kind in ("name", "color", "shape", "material")]
-        if any(float(c.values.max(initial=0.0)) < min_cue for c in cues) or \
-                (cues and float(tables.attributes[k].max(initial=0.0)) < min_cue):
+        cues = [c for c in tables.cues if c.variable == k and c.kind in min_cue]
+        if any(float(c.values.max(initial=0.0)) < min_cue[c.kind] for c in cues) or \
+                (cues and float(tables.attributes[k].max(initial=0.0)) < 0.5 * min(min_cue[c.kind] for c in cues)):
             return f"I see no {describe_node(node)}."
     if best_belief >= min_probability:
         return None
