@@ -112,6 +112,7 @@ speech:
   vocabulary: core           # core: the lexicon's first (usual) words per entry; full: every synonym
   lm_sentences: 20000        # grammar samples counted into the trigram
   nbest: 50                  # lm search: n-best hypotheses searched for a sentence of the grammar
+  lm_weight: 6.5             # lm search: language weight (pocketsphinx -lw)
   cache_dir: .cache/speech   # generated language models
 
 tasks:

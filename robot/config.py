@@ -160,6 +160,7 @@ class SpeechConfig:
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
     lm_sentences: int = 20000            # grammar samples the trigram is counted from
     nbest: int = 50                      # lm search: n-best hypotheses searched for a grammar sentence
+    lm_weight: float = 6.5               # lm search: language weight (pocketsphinx -lw; en-us default 6.5)
     cache_dir: str = ".cache/speech"
 
 

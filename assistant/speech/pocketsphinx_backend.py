@@ -52,7 +52,8 @@ class PocketsphinxRecognizer(Recognizer):
         model = _model_dir()
         self.pronouncer = Pronouncer()
         self.decoder = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
-                                        lm=None, samprate=16000, loglevel="FATAL", fsgusefiller=False))
+                                        lm=None, samprate=16000, loglevel="FATAL", fsgusefiller=False,
+                                        lw=config.speech.lm_weight))
         for word, prons in self.pronouncer.missing(self.grammar.words).items():
             for k, phones in enumerate(prons):
                 self.decoder.add_word(word if k == 0 else f"{word}({k + 1})", phones, False)
