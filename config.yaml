@@ -36,8 +36,8 @@ perception:
     voxel_size: 0.003        # m (paper: 3 mm)
     cluster_tolerance: 0.05  # m (paper: 5 cm)
     normal_radius: 0.02
-    plane_distance: 0.008    # m, points within this of the support plane are removed
-    min_cluster_points: 60
+    plane_distance: 0.006    # m, points within this of the support plane are removed
+    min_cluster_points: 30   # pixels; a 4 cm disc 1 cm tall at the far edge keeps ~40
     max_range: 2.5           # m, ignore depth beyond this
     gravity_angle_deg: 15.0  # normals within this of up are support-plane candidates
     max_object_height: 0.6   # m above the plane; taller clusters are not objects of interest

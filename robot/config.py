@@ -59,8 +59,8 @@ class SegmentationConfig:
     voxel_size: float = 0.003
     cluster_tolerance: float = 0.05
     normal_radius: float = 0.02
-    plane_distance: float = 0.008
-    min_cluster_points: int = 60
+    plane_distance: float = 0.006
+    min_cluster_points: int = 30
     max_range: float = 2.5
     gravity_angle_deg: float = 15.0      # normals within this of up count as support candidates
     max_object_height: float = 0.6       # m above the plane; taller clusters are not objects
