@@ -74,11 +74,23 @@ class Evidence:
             out.setdefault(c, []).extend(unmatched[:hidden])
         return {c: labs for c, labs in out.items() if labs}
 
+    def container_views(self, settings: TasksConfig) -> dict[str, ObjectFacts]:
+        """Final container key -> the container as perceived when the teacher named it (its labels
+        are cleaner than the final frame's, where it may be merged with what it holds)."""
+        views: dict[str, ObjectFacts] = {}
+        for s in self.steps:
+            if s.relation == "in" and s.destination is not None:
+                c = _container_near(self.final, s.destination, settings.keep_within)
+                if c is not None:
+                    views[c] = s.destination
+        return views
+
 
 def _container_near(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
-    """The container of ``facts`` nearest (xy) to where ``obj`` was, whatever its name reads now."""
-    best = min(facts.containers(), default=None,
-               key=lambda c: float(np.linalg.norm(facts.get(c).xy() - obj.xy())))
+    """The object of ``facts`` standing where container ``obj`` stood: a container, or anything
+    about as wide (a box merged with its contents may be misread as another kind of object)."""
+    pool = [k for k, o in facts.objects.items() if o.container or o.width >= 0.7 * obj.width]
+    best = min(pool, default=None, key=lambda c: float(np.linalg.norm(facts.get(c).xy() - obj.xy())))
     if best is None or float(np.linalg.norm(facts.get(best).xy() - obj.xy())) > within:
         return None
     return best

@@ -27,7 +27,8 @@ class CollectGoal(GoalKind):
         ((home, placed_labels),) = homes.items()
         placed = len(placed_labels)
         task = TaskDefinition(word=evidence.word, goal="collect", objects=evidence.objects, relation="in",
-                              named_criterion=evidence.criterion, container=ContainerRef.of(final.get(home)),
+                              named_criterion=evidence.criterion,
+                              container=ContainerRef.of(evidence.container_views(settings).get(home, final.get(home))),
                               taught_objects=placed)
         return Inference(task, f"I see. To {evidence.word} {evidence.objects.noun()}: {self.describe(task)}")
 

@@ -91,7 +91,8 @@ class PartitionGoal(GoalKind):
             why = "" if len(tied) == 1 else "by default"
         ties = tuple(k for k in tied if k != attribute)
         values = scores[attribute][1]
-        mapping = tuple(MappingEntry(attribute, v, ContainerRef.of(final.get(c)))
+        views = evidence.container_views(settings)
+        mapping = tuple(MappingEntry(attribute, v, ContainerRef.of(views.get(c, final.get(c))))
                         for c, v in zip(containers, values) if v is not None)
         task = TaskDefinition(word=evidence.word, goal="partition", objects=evidence.objects, relation="in",
                               group_by=attribute, alternatives=ties, named_criterion=named,

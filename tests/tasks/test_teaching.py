@@ -141,3 +141,38 @@ def test_teaching_survives_objects_hidden_in_containers():
     result = ep.close()
     assert result.task is not None, result.sentence
     assert result.task.group_by == "color" and result.task.taught_objects == 4
+
+
+class _MergingWorld(SymbolicWorld):
+    """Perception that merges a box with its contents into one misread segment ("red bag")."""
+
+    def percept(self):
+        p = super().percept()
+        hidden = {o.id for o in p.objects if not self.items[o.id].container and self.items[o.id].z0 > 0}
+        for o in p.objects:
+            if o.id == "bb" and any(self.items[h].xy[0] < 0 for h in hidden):
+                o.labels["name"] = {"bag": 0.6, "box": 0.3}
+                o.labels["color"] = {"red": 0.7, "brown": 0.3}
+        p.objects = [o for o in p.objects if o.id not in hidden]
+        for i, o in enumerate(p.objects):
+            o.segment = i
+        return p
+
+
+def test_teaching_survives_a_container_merged_with_its_contents():
+    from tasks.facts import facts_from_percept
+    from tasks.planner import Move
+
+    w = _MergingWorld(fig12a().items.values(), seed=4)
+    ep = TeachingEpisode("sort", ObjectFilter("block"))
+    for moved, rel, dest in FIG12_STEPS:
+        p = w.percept()
+        obj = next(o for o in p.objects if o.id == moved)
+        target = next(o for o in p.objects if o.id == dest)
+        if moved == "r2":
+            target_clean = target
+        assert w.apply(Move(f"s{obj.segment}", rel, f"s{target.segment}"), facts_from_percept(p)).ok
+        ep.record("move", obj, rel, target_clean if dest == "bb" else target, p, w.percept())
+    result = ep.close()
+    assert result.task is not None and result.task.goal == "partition", result.sentence
+    assert MappingEntry("color", "red", ContainerRef("box", "brown")) in result.task.mapping
