@@ -14,7 +14,7 @@ from typing import Callable, Protocol
 import numpy as np
 
 from assistant.dialog.expect import TurnOutcome
-from assistant.dialog.resolve import Resolved, Resolver, name_of
+from assistant.dialog.resolve import Resolved, Resolver, head_words, name_of
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.parser import parse
 from perception.records import PerceivedObject, Percept
@@ -45,7 +45,7 @@ class Body(Protocol):
     held: PerceivedObject | None
 
     def perceive(self) -> Percept: ...
-    def pick(self, obj: PerceivedObject, percept: Percept) -> ActResult: ...
+    def pick(self, obj: PerceivedObject, percept: Percept, label: str | None = None) -> ActResult: ...
     def put(self, place: Place, percept: Percept) -> ActResult: ...
 
 
@@ -75,6 +75,8 @@ class DialogManager:
         self.pending: Pending | None = None
         self.last_place: np.ndarray | None = None
         self.on_step: StepHook | None = None
+        self.held_label: str | None = None          # the user's words for what we hold
+        self.said: dict[int, str] = {}             # segment -> the user's words, this turn's percept
         self._pick_before: tuple[PerceivedObject, Percept] | None = None
 
     # ------------------------------------------------------------------ entry point
@@ -115,7 +117,7 @@ class DialogManager:
         obj = r.objects[0]
         x, y = (float(v) for v in obj.centroid[:2])
         side = "left" if x < -0.05 else "right" if x > 0.05 else "middle"
-        return TurnOutcome(reply=f"That is {name_of(obj)} (object {obj.segment + 1}): on the {side}, "
+        return TurnOutcome(reply=f"That is {name_of(obj, {obj.segment: r.label} if r.label else None)} (object {obj.segment + 1}): on the {side}, "
                                  f"{y:.2f} m in front of me.", grounded=obj.id)
 
     # ------------------------------------------------------------------ clarification
@@ -128,6 +130,8 @@ class DialogManager:
         if r.refusal:
             return TurnOutcome(reply=r.refusal)
         self.pending = None
+        if p.role == "target" and p.command.target is not None:
+            self.said[r.objects[0].segment] = "the " + head_words(p.command.target)
         chosen = dict(p.chosen)
         chosen[p.role] = r.objects
         return self._act(p.command, p.percept, chosen)
@@ -140,17 +144,19 @@ class DialogManager:
     # ------------------------------------------------------------------ actions
     def _act(self, cmd: Command, percept: Percept, chosen: dict[str, list[PerceivedObject]]) -> TurnOutcome:
         held = self.body.held
+        if not chosen:
+            self.said = {}
         picking = cmd.kind == "pick" or cmd.kind == "move" or (
             cmd.kind == "put" and cmd.target is not None and not cmd.target.anaphora and held is None)
         if cmd.kind == "pick" and held is not None:
-            return TurnOutcome(reply=f"I'm already holding {name_of(held)}; tell me where to put it first.")
+            return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
         if cmd.kind == "put" and not picking and held is None:
             return TurnOutcome(reply="I'm not holding anything; my hand is empty.")
         if picking and held is not None and cmd.kind != "pick":
             if cmd.target is not None and cmd.target.anaphora:
                 picking = False
             else:
-                return TurnOutcome(reply=f"I'm already holding {name_of(held)}; tell me where to put it first.")
+                return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
         targets: list[PerceivedObject] = []
         if picking:
             if "target" in chosen:
@@ -162,6 +168,8 @@ class DialogManager:
                 if not r.ok:
                     return TurnOutcome(reply=r.refusal or "I can't find that.")
                 targets = r.objects
+                if r.label and len(targets) == 1:
+                    self.said[targets[0].segment] = r.label
         place = None
         if cmd.kind in ("put", "move"):
             dest = cmd.destination or Destination(relation="ground")
@@ -191,6 +199,8 @@ class DialogManager:
             if not r.ok:
                 return TurnOutcome(reply=r.refusal or "I can't find where to put it.")
             landmark = r.objects[0]
+            if r.label:
+                self.said[landmark.segment] = r.label
         return Place(dest.relation, landmark=landmark, spatial=dest.spatial)
 
     def _put_held(self, place: Place, percept: Percept) -> TurnOutcome:
@@ -205,7 +215,9 @@ class DialogManager:
         after = self.body.perceive() if self.on_step else None
         if self.on_step and before is not None:
             self.on_step("put", before[0], place, before[1], after)
-        return TurnOutcome(reply=f"OK, I put {name_of(held)} {self._where(place)}.", grounded=None,
+        what = self._held_name()
+        self.held_label = None
+        return TurnOutcome(reply=f"OK, I put {what} {self._where(place)}.", grounded=None,
                            moved=[held.id] if held.id else [])
 
     def _pick_and_place(self, targets: list[PerceivedObject], place: Place | None, percept: Percept,
@@ -220,46 +232,55 @@ class DialogManager:
                 if place is not None and place.landmark is not None:
                     place = Place(place.relation, _nearest(current, place.landmark) or place.landmark,
                                   place.spatial, place.region)
-            res = self.body.pick(obj, current)
+            res = self.body.pick(obj, current, self.said.get(obj.segment))
             if not res.ok:
                 return TurnOutcome(reply=" ".join(done + [res.sentence]), grounded=targets[0].id, moved=moved)
             self.last_place = None
             if place is None:
                 self._pick_before = (obj, current)
-                return TurnOutcome(reply=f"OK, I picked up {name_of(obj)}.", grounded=obj.id)
+                self.held_label = name_of(obj, self.said)
+                return TurnOutcome(reply=f"OK, I picked up {self.held_label}.", grounded=obj.id)
             res = self.body.put(place, current)
             if not res.ok:
-                return TurnOutcome(reply=" ".join(done + [f"I picked up {name_of(obj)}, but {res.sentence[0].lower()}{res.sentence[1:]}"]),
+                return TurnOutcome(reply=" ".join(done + [f"I picked up {name_of(obj, self.said)}, but {res.sentence[0].lower()}{res.sentence[1:]}"]),
                                    grounded=targets[0].id, moved=moved)
             self.last_place = res.place
             if obj.id:
                 moved.append(obj.id)
             if self.on_step:
                 self.on_step(cmd.verb or cmd.kind, obj, place, current, self.body.perceive())
-            done.append(f"I put {name_of(obj)} {self._where(place)}.")
+            done.append(f"I put {name_of(obj, self.said)} {self._where(place)}.")
         if len(done) > 1:
             reply = f"OK, I put {len(done)} objects {self._where(place)}."
         else:
             reply = f"OK, {done[0]}" if done else "Done."
         return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved)
 
-    @staticmethod
-    def _where(place: Place | None) -> str:
+    def _held_name(self) -> str:
+        held = self.body.held
+        return self.held_label or (name_of(held) if held is not None else "it")
+
+    def _where(self, place: Place | None) -> str:
         if place is None:
             return ""
         if place.relation in ("on", "in") and place.landmark is not None:
-            return f"{'on' if place.relation == 'on' else 'in'} {name_of(place.landmark)}"
+            return f"{'on' if place.relation == 'on' else 'in'} {name_of(place.landmark, self.said)}"
         if place.landmark is not None and place.spatial:
             phrase = {"left": "to the left of", "right": "to the right of",
                       "in_front_of": "in front of", "behind": "behind"}[place.spatial]
-            return f"on the ground {phrase} {name_of(place.landmark)}"
+            return f"on the ground {phrase} {name_of(place.landmark, self.said)}"
         return "on the ground"
 
 
 def _nearest(percept: Percept, obj: PerceivedObject, within: float = 0.06) -> PerceivedObject | None:
-    best, dist = None, within
+    """The object in a new percept that is ``obj`` from an earlier one: close, and alike in size
+    (a block just put into a box has the box's position but not its width or height)."""
+    best, cost = None, float("inf")
     for o in percept.objects:
         d = float(np.linalg.norm(o.centroid[:2] - obj.centroid[:2]))
-        if d < dist:
-            best, dist = o, d
+        if d > within:
+            continue
+        c = d + abs(o.width - obj.width) + abs(o.height - obj.height)
+        if c < cost:
+            best, cost = o, c
     return best

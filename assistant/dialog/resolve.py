@@ -24,6 +24,7 @@ class Resolved:
     candidates: list[PerceivedObject] = field(default_factory=list)
     refusal: str | None = None           # nothing fits: say this
     grounding: Grounding | None = None
+    label: str | None = None             # how the user named it ("the rightmost green block")
 
     @property
     def ok(self) -> bool:
@@ -35,6 +36,13 @@ def head_words(ref: Reference) -> str:
     if ref.chain is None:
         return "one"
     return describe_node(ref.chain.target_node)
+
+
+def said_label(ref: Reference) -> str | None:
+    """'the rightmost green block': the user's own words for a singular reference's target."""
+    if ref.chain is None:
+        return None
+    return "the " + describe_node(ref.chain.target_node, with_group=not ref.plural)
 
 
 class Resolver:
@@ -54,7 +62,8 @@ class Resolver:
             except GroundingError as e:
                 return Resolved(refusal=str(e))
             objs = [o for o in objs if o.segment not in exclude]
-            return Resolved(objects=objs) if objs else Resolved(refusal=f"I see no {head_words(ref)}s.")
+            return (Resolved(objects=objs, label=said_label(ref)) if objs
+                    else Resolved(refusal=f"I see no {head_words(ref)}s."))
         candidates = [o for o in percept.objects if o.segment not in exclude] if exclude else None
         g = ground_chain(ref.chain, percept, self.lexicon, self.config, candidates=candidates)
         if g.target is None:
@@ -65,7 +74,7 @@ class Resolver:
             if len(objs) > 1:
                 q = clarification_question(head_words(ref), objs, percept, self.config)
                 return Resolved(question=q, candidates=objs, grounding=g)
-        return Resolved(objects=[g.target], grounding=g)
+        return Resolved(objects=[g.target], grounding=g, label=said_label(ref))
 
     def answer(self, ref: Reference, candidates: list[PerceivedObject], percept: Percept) -> Resolved:
         """A follow-up ("the one on the left") chooses among the candidates asked about."""
@@ -83,20 +92,27 @@ class Resolver:
 
     @staticmethod
     def _anaphora(percept: Percept, last_place: np.ndarray | None) -> Resolved:
+        """'it' = what we put down last: the perceived object standing where we put it, the
+        highest one there (what we put on a stack is its top)."""
         if last_place is None:
             return Resolved(refusal="I don't know what 'it' refers to yet; please name the object.")
-        best, dist = None, ANAPHORA_RADIUS
+        best, cost = None, float("inf")
         for o in percept.objects:
             d = float(np.linalg.norm(o.centroid[:2] - last_place[:2]))
-            if d < dist:
-                best, dist = o, d
+            if d < ANAPHORA_RADIUS:
+                c = d - 10.0 * o.height          # the top of a stack wins over the object below
+                if c < cost:
+                    best, cost = o, c
         if best is None:
             return Resolved(refusal="I can't see the object I moved last any more; please name it.")
         return Resolved(objects=[best])
 
 
-def name_of(obj: PerceivedObject) -> str:
-    """'the red block' from the perceived top labels (what the robot believes it is)."""
+def name_of(obj: PerceivedObject, said: dict[int, str] | None = None) -> str:
+    """How to call an object in a reply: the user's words for it this turn if any, else 'the red
+    block' from the perceived top labels (what the robot believes it is)."""
+    if said and obj.segment in said:
+        return said[obj.segment]
     words = []
     for kind in ("color", "name"):
         probs = obj.labels.get(kind) or {}

@@ -65,8 +65,8 @@ class RobotBody:
         self.last_percept = self.perceiver.perceive(self.last_frame)
         return self.last_percept
 
-    def pick(self, obj: PerceivedObject, percept: Percept) -> ActResult:
-        result = PickUp(obj, others=percept.objects).run(self.context())
+    def pick(self, obj: PerceivedObject, percept: Percept, label: str | None = None) -> ActResult:
+        result = PickUp(obj, others=percept.objects, label=label).run(self.context())
         if result.status is Status.SUCCESS:
             self.held = obj
             return ActResult(True, result.sentence)
