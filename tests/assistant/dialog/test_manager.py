@@ -40,6 +40,8 @@ class RecordingBody:
         self.calls.append(("put", place.relation, place.landmark.id if place.landmark else None, place.spatial))
         self.held.centroid = (place.landmark.centroid if place.landmark is not None else np.array([0.0, 0.55, 0.0])) \
             + np.array([0.0, -0.08 if place.spatial == "in_front_of" else 0.0, 0.05])
+        if place.relation == "on":              # perception reports height above the floor
+            self.held.height = place.landmark.height + 0.05
         placed, self.held = self.held, None
         return ActResult(True, "", placed.centroid.copy())
 
