@@ -85,6 +85,17 @@ class PocketsphinxRecognizer(Recognizer):
         decoder.end_utt()
         return decoder.hyp()
 
+    def _nbest(self, n: int) -> list[str]:
+        """Up to ``n`` n-best word strings (fillers dropped); pocketsphinx's generator can fail
+        part-way on an empty lattice path, which ends the list."""
+        out: list[str] = []
+        try:
+            for alt in itertools.islice(self.decoder.nbest(), n):
+                out.append(" ".join(w for w in alt.hypstr.split() if not w.startswith(("<", "["))))
+        except AttributeError:
+            pass
+        return out
+
     def _decode(self, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
         hyp = self._run(self.decoder, audio)
         if hyp is None or not hyp.hypstr.strip():
@@ -92,8 +103,7 @@ class PocketsphinxRecognizer(Recognizer):
         text, rank = hyp.hypstr, 0
         if self.config.speech.search == "lm" and not self.grammar.accepts(text):
             # grammar rescoring: the best of the n-best list that is a sentence of the grammar
-            for k, alt in enumerate(itertools.islice(self.decoder.nbest(), self.config.speech.nbest)):
-                words = " ".join(w for w in alt.hypstr.split() if not w.startswith(("<", "[")))
+            for k, words in enumerate(self._nbest(self.config.speech.nbest)):
                 if self.grammar.accepts(words):
                     text, rank = words, k
                     break

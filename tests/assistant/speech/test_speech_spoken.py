@@ -1,0 +1,73 @@
+"""End to end: synthesised commands -> pocketsphinx -> parse gives the typed text's action frame.
+
+Synthesis (festival / espeak-ng, then sox) is cached under speech.cache_dir/wav. The full set runs
+with festival's kal voice (espeak-ng en-us if festival is missing); espeak-ng runs a subset. The full per-voice table is docs/SPEECH.md
+(``python -m assistant.speech.evaluate``).
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from assistant.speech.base import make_recognizer
+from assistant.speech.evaluate import load_commands, run_voice
+from assistant.speech.synth import VOICES, available
+
+pytestmark = pytest.mark.slow
+
+# Floors a little under the accuracy measured on this machine (docs/SPEECH.md); the issue's goal
+# is 0.95, which the festival voice nearly reaches and espeak-ng's voices do not.
+FULL_SET_FLOOR = {"kal-170": 0.85, "en-us-170": 0.40}
+SUBSET_FLOOR = 0.50
+
+
+@pytest.fixture(scope="module")
+def recognizer(config):
+    return make_recognizer(config)
+
+
+@pytest.fixture(scope="module")
+def wav_cache(config):
+    # Synthesis is deterministic; the evaluator and later runs reuse the same files.
+    return config.resolve(config.speech.cache_dir) / "wav"
+
+
+def _needs(voice):
+    if not available(voice):
+        pytest.skip(f"{voice.name}: synthesiser not installed")
+
+
+def test_full_command_set_with_one_voice(recognizer, wav_cache):
+    voice = next((VOICES[n] for n in FULL_SET_FLOOR if available(VOICES[n])), None)
+    if voice is None:
+        pytest.skip("neither festival nor espeak-ng is installed")
+    commands = load_commands()
+    assert len(commands.commands) >= 100
+    result = run_voice(recognizer, voice, commands, wav_cache)
+    assert result.accuracy >= FULL_SET_FLOOR[voice.name], [(t.typed, t.heard.text) for t in result.trials if not t.correct]
+    # out-of-grammar speech is never executed as a command
+    assert result.oog_rejected == len(commands.out_of_grammar)
+    # every executed hypothesis was in the grammar and parsed
+    for t in result.trials:
+        if t.heard.text and not t.heard.needs_confirmation:
+            assert t.heard.in_grammar and t.heard.parses
+
+
+def test_an_espeak_voice_on_a_subset(recognizer, wav_cache):
+    voice = VOICES["en-us-170"]
+    _needs(voice)
+    result = run_voice(recognizer, voice, load_commands(), wav_cache, limit=12)
+    assert result.accuracy >= SUBSET_FLOOR, [(t.typed, t.heard.text) for t in result.trials if not t.correct]
+
+
+def test_silence_and_noise_yield_no_action(recognizer):
+    rng = np.random.default_rng(5)
+    for audio in (np.zeros(48000, dtype=np.int16), np.round(rng.normal(0, 30, 48000)).astype(np.int16)):
+        h = recognizer.recognize(audio)
+        assert h.silent and not h.needs_confirmation
+
+
+def test_every_voice_is_registered_with_its_engine():
+    for voice in VOICES.values():
+        assert voice.engine in ("espeak", "festival") and 100 <= voice.rate <= 220
+        assert voice.command("pick up the block", __import__("pathlib").Path("/tmp/x.wav"))[0] in ("espeak-ng", "text2wave")
