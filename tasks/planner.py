@@ -187,6 +187,7 @@ def plan(task: TaskDefinition, facts: WorldFacts, criterion: str | None = None,
 
     if targets.impossible:
         return made([], targets.sentence, True)
+    facts = targets.facts or facts           # e.g. a bound container re-flagged after being misread
     moves = order_moves(facts, targets)
     if moves is None:
         return made([], f"I can't find an order of moves to {task.word} {task.objects.noun()}.", True)

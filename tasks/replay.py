@@ -16,6 +16,7 @@ from robot.errors import RobotAssistantError
 from tasks.definition import TaskDefinition
 from tasks.facts import WorldFacts, as_facts
 from tasks.goals import GoalCheck
+from tasks.goals.base import bound_containers
 from tasks.planner import Move, Plan, plan
 from tasks.verify import verify
 
@@ -98,6 +99,7 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
         if current.impossible:
             failures.append(current.sentence)
             break
+    facts, _ = bound_containers(facts, current.bindings, s)   # containers bound during the replay
     check = verify(task, facts, criterion, s)
     visible = any(task.objects.matches(o, s.member_probability) for o in facts.objects.values())
     if check.ok:

@@ -2,14 +2,14 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
 
 from robot.config import TasksConfig
 from tasks.definition import ObjectFilter, TaskDefinition
-from tasks.facts import Location, ObjectFacts, WorldFacts
+from tasks.facts import Location, ObjectFacts, WorldFacts, relations
 
 
 @dataclass(frozen=True)
@@ -115,9 +115,18 @@ class Binding:
     role: str
     position: tuple[float, float, float]
     labels: dict[str, str] = field(default_factory=dict)
+    width: float = 0.0
 
     def find(self, facts: WorldFacts, within: float) -> str | None:
-        return facts.nearest(self.position, {k: v for k, v in self.labels.items() if k == "name"}, within)
+        """The same object in ``facts``: same name nearby, else (a container merged with its
+        contents and misread) whatever about as wide stands there."""
+        same = facts.nearest(self.position, {k: v for k, v in self.labels.items() if k == "name"}, within)
+        if same is not None or self.width <= 0:
+            return same
+        xy = np.asarray(self.position[:2])
+        pool = [k for k, o in facts.objects.items() if o.width >= 0.7 * self.width
+                and float(np.linalg.norm(o.xy() - xy)) <= within]
+        return min(pool, default=None, key=lambda k: float(np.linalg.norm(facts.get(k).xy() - xy)))
 
 
 @dataclass(frozen=True)
@@ -129,6 +138,7 @@ class Targets:
     bindings: tuple[Binding, ...] = ()
     rank: dict[str, int] = field(default_factory=dict)   # preferred order (lower first)
     impossible: bool = False
+    facts: WorldFacts | None = field(default=None, compare=False)   # the facts as the goal read them
 
     @staticmethod
     def refuse(sentence: str) -> "Targets":
@@ -145,7 +155,28 @@ class GoalCheck:
 
 
 def binding_of(role: str, obj: ObjectFacts) -> Binding:
-    return Binding(role, obj.position, dict(obj.labels))
+    return Binding(role, obj.position, dict(obj.labels), obj.width if obj.container else 0.0)
+
+
+def bound_containers(facts: WorldFacts, keep: tuple[Binding, ...],
+                     settings: TasksConfig) -> tuple[WorldFacts, list[str]]:
+    """Perceived containers plus containers bound earlier in this replay, re-found by position.
+
+    A re-found container that now reads as something else (merged with its contents) is
+    flagged a container again and the relations recomputed, so what it holds counts as in it.
+    """
+    found = list(facts.containers())
+    extra = []
+    for b in keep:
+        if b.width > 0:
+            k = b.find(facts, settings.keep_within)
+            if k is not None and k not in found:
+                found.append(k)
+                extra.append(k)
+    if not extra:
+        return facts, found
+    objs = {k: replace(o, container=True) if k in extra else o for k, o in facts.objects.items()}
+    return WorldFacts(objs, relations(objs, settings), facts.percept), found
 
 
 def xy_distance(a: ObjectFacts, b: ObjectFacts) -> float:

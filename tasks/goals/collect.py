@@ -10,7 +10,7 @@ from robot.config import TasksConfig
 from tasks.definition import ContainerRef, TaskDefinition
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,
-                              xy_distance)
+                              bound_containers, xy_distance)
 from tasks.goals.partition import overfull
 
 
@@ -57,17 +57,18 @@ class CollectGoal(GoalKind):
     def targets(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                 keep: tuple[Binding, ...], settings: TasksConfig, container: str | None = None) -> Targets:
         noun = task.objects.noun()
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
+        facts, boxes = bound_containers(facts, keep, settings)
+        objs = [k for k, o in facts.objects.items()
+                if k not in boxes and task.objects.matches(o, settings.member_probability)]
         if not objs:
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
-        boxes = [c for c in facts.containers() if c not in objs]
         if not boxes:
             return Targets.refuse(f"I can't {task.word} {noun}: I see no container to put them in.")
         home = self.choose(task, facts, objs, boxes, keep, settings, container)
         rank = {k: i for i, k in enumerate(sorted(objs, key=lambda k: xy_distance(facts.get(k), facts.get(home))))}
         return Targets({k: Location("in", home) for k in objs},
                        f"I'll put {noun} in {facts.get(home).describe()}.",
-                       (binding_of("container", facts.get(home)),), rank)
+                       (binding_of("container", facts.get(home)),), rank, facts=facts)
 
     def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                settings: TasksConfig) -> GoalCheck:

@@ -17,7 +17,7 @@ from robot.config import TasksConfig
 from tasks.definition import GROUPING_KINDS, ContainerRef, MappingEntry, TaskDefinition, plural
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,
-                              criterion_attribute, xy_distance)
+                              bound_containers, criterion_attribute, xy_distance)
 
 MOVE_COST = 1.0         # per pick-and-place, in metres of travel: fewer moves first, then less travel
 OVERFULL_COST = 10.0    # per object beyond a container's rough capacity (worse than any move count)
@@ -113,10 +113,11 @@ class PartitionGoal(GoalKind):
         if attribute not in GROUPING_KINDS:
             return Targets.refuse(f"I can't {task.word} {noun} by {attribute}: "
                                   f"I can only group by {', '.join(GROUPING_KINDS)}.")
-        objs = [k for k, o in facts.objects.items() if task.objects.matches(o, settings.member_probability)]
+        facts, boxes = bound_containers(facts, keep, settings)
+        objs = [k for k, o in facts.objects.items()
+                if k not in boxes and task.objects.matches(o, settings.member_probability)]
         if not objs:
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
-        boxes = [c for c in facts.containers() if c not in objs]
         if not boxes:
             return Targets.refuse(f"I can't {task.word} {noun}: I see no containers.")
         groups: dict[str, list[str]] = defaultdict(list)
@@ -156,7 +157,7 @@ class PartitionGoal(GoalKind):
         parts = [f"{group_noun(attribute, v, task.objects.name)} in {facts.get(fixed[v]).describe()}"
                  for v in values]
         sentence = "I'll put " + (", ".join(parts[:-1]) + " and " + parts[-1] if len(parts) > 1 else parts[0]) + "."
-        return Targets(placements, sentence, bindings, rank)
+        return Targets(placements, sentence, bindings, rank, facts=facts)
 
     def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                settings: TasksConfig) -> GoalCheck:

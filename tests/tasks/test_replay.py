@@ -226,3 +226,23 @@ def test_objects_vanishing_into_containers_are_reported_not_claimed():
     p, r = _replay(_sort_task(), w)
     assert not r.ok and len(r.moves) == 2 and "can't see the blocks any more" in r.sentence
     assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1"}, "wb": {"g1"}}
+
+
+def test_replay_keeps_a_bound_container_that_turns_unrecognisable():
+    class Misread(SymbolicWorld):
+        """Once it holds something, the brown box reads as a red bag (merged with its contents)."""
+
+        def percept(self):
+            p = super().percept()
+            full = any(self.items[o.id].z0 > 0 and abs(self.items[o.id].xy[0] + 0.15) < 0.1 for o in p.objects)
+            for o in p.objects:
+                if o.id == "bb" and full:
+                    o.labels["name"] = {"bag": 0.6, "box": 0.3}
+                    o.labels["color"] = {"red": 0.7, "brown": 0.3}
+            return p
+
+    w = Misread([block("r1", "red", -0.2), block("r2", "red", 0.0), block("g1", "green", 0.1),
+                 box("bb", "brown", -0.15), box("wb", "white", 0.15)], seed=15)
+    p, r = _replay(_sort_task(), w)
+    assert r.ok and len(r.moves) == 3 and r.replans == 0, r.sentence
+    assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
