@@ -21,8 +21,9 @@ Two modes, chosen by ``perception.relations.mode`` (both live in ``RELATION_MODE
   * group: a soft rank. ``leftmost[j] = prod_{i != j} (1 - w_i * sigmoid((q_i - q_j) / tau))``
     with q = -x for leftmost etc.: the probability that j beats every competitor. Positions use
     ``tau = delta / 2``; sizes compare log values with ``tau = log(size_ratio) / 2`` (relative,
-    as people judge size). The extreme object clearly wins, near-ties share the belief (so
-    the dialog can ask), and M = 2 gives about (1, 0) instead of a hard count. The competitor
+    as people judge size; "largest"/"smallest" compare the bounding volume, footprint rectangle x
+    height, rather than the solid voxel volume). The extreme object clearly wins, near-ties
+    share the belief (so the dialog can ask), and M = 2 gives about (1, 0) instead of a hard count. The competitor
     weights ``w_i`` (default 1) let grounding ask for "the leftmost *red block*": the leftmost
     among the objects that fit the rest of the description (``Relations.group_among``).
 Objects inside containers or stacked use their centroids as they are.
@@ -61,6 +62,7 @@ class ObjectMetrics:
     height: np.ndarray
     width: np.ndarray
     volume: np.ndarray
+    bulk: np.ndarray | None = None    # bounding volume (footprint rectangle x height); None = volume
 
     @property
     def count(self) -> int:
@@ -72,11 +74,29 @@ class ObjectMetrics:
         return cls(x=c[:, 0].copy(), y=c[:, 1].copy(),
                    height=np.array([o.height for o in objects], float),
                    width=np.array([o.width for o in objects], float),
-                   volume=np.array([o.volume for o in objects], float))
+                   volume=np.array([o.volume for o in objects], float),
+                   bulk=np.array([bounding_volume(o) for o in objects], float))
 
     def take(self, index: np.ndarray) -> "ObjectMetrics":
         """The metrics of a subset of objects (index array), in that order."""
-        return ObjectMetrics(*(getattr(self, k)[index] for k in ("x", "y", "height", "width", "volume")))
+        bulk = None if self.bulk is None else self.bulk[index]
+        return ObjectMetrics(*(getattr(self, k)[index] for k in ("x", "y", "height", "width", "volume")), bulk)
+
+
+def bounding_volume(o: PerceivedObject) -> float:
+    """Footprint rectangle (principal axes of the points' x, y, 2-98 %) x height; else ``volume``.
+
+    People judge "the biggest" by overall size: a bowl or a bottle is big although the solid
+    volume under its visible surface is small. Used by ``improved`` largest/smallest.
+    """
+    pts = np.asarray(o.points, float)
+    if pts.ndim != 2 or len(pts) < 20:
+        return float(o.volume)
+    xy = pts[:, :2] - pts[:, :2].mean(0)
+    _, vecs = np.linalg.eigh(np.cov(xy.T))
+    proj = xy @ vecs
+    lo, hi = np.percentile(proj, [2, 98], axis=0)
+    return float(np.prod(hi - lo) * o.height)
 
 
 @dataclass
@@ -166,6 +186,8 @@ def improved_group(name: str, m: ObjectMetrics, cfg: RelationsConfig,
     """Soft rank: probability that j beats every (weighted) competitor; M = 1 gives 1.0."""
     metric, sign = _GROUP_AXES[name]
     values = getattr(m, metric)
+    if metric == "volume" and m.bulk is not None:
+        values = m.bulk
     if metric in _SIZE_METRICS:
         q = sign * np.log(np.maximum(values, 1e-12))
         tau = 0.5 * np.log(cfg.size_ratio)

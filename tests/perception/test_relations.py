@@ -119,3 +119,19 @@ def test_improved_binary_prefers_cone_and_nearest():
     assert right[2] / right[1] < 0.4           # the nearer one wins clearly (below ambiguity_ratio)
     assert r.binary["behind"][3, 0] > 0.1      # but it is behind
     assert r.binary["left"][1, 0] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_bounding_volume_and_improved_largest_use_it():
+    from perception.relations import bounding_volume
+
+    gx, gy = np.meshgrid(np.linspace(-0.05, 0.05, 41), np.linspace(-0.025, 0.025, 21))
+    pts = np.stack([gx.ravel() + 0.1, gy.ravel() + 0.7, np.full(gx.size, 0.04)], 1)
+    box = obj(0.1, 0.7, height=0.04, volume=1e-5)
+    box.points = pts
+    assert bounding_volume(box) == pytest.approx(0.1 * 0.05 * 0.04, rel=0.05)   # 2-98 % of a dense grid
+    assert bounding_volume(obj(0.0, 0.7, volume=3e-5)) == 3e-5            # no points: the voxel volume
+    solid = obj(-0.1, 0.7, height=0.05, volume=1.25e-4)                     # a solid 5 cm cube, no points
+    improved = compute_relations([box, solid], RelationsConfig(mode="improved"))
+    paper = compute_relations([box, solid], CFG)
+    assert improved.group["largest"][0] > 0.9                              # 192 cm^3 bounding box wins
+    assert paper.group["largest"].tolist() == [0.0, 1.0]                   # the paper compares voxel volume
