@@ -31,6 +31,7 @@ Objects inside containers or stacked use their centroids as they are.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from collections.abc import Mapping
 from typing import Callable, Sequence
 
 import numpy as np
@@ -109,7 +110,7 @@ class Relations:
 
     mode: str
     binary: dict[str, np.ndarray]
-    group: dict[str, np.ndarray]
+    group: Mapping[str, np.ndarray]          # GroupVectors: computed lazily, all ten keys
     metrics: ObjectMetrics
     config: RelationsConfig
 
@@ -216,6 +217,27 @@ def binary_predicate(m: ObjectMetrics, cfg: RelationsConfig) -> dict[str, np.nda
     return out
 
 
+class GroupVectors(Mapping):
+    """The ten group-relation vectors, each computed on first use (grounding needs one or two)."""
+
+    def __init__(self, compute: Callable[[str], np.ndarray]) -> None:
+        self._compute = compute
+        self._cache: dict[str, np.ndarray] = {}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self._cache:
+            if name not in _GROUP_AXES:
+                raise KeyError(name)
+            self._cache[name] = self._compute(name)
+        return self._cache[name]
+
+    def __iter__(self):
+        return iter(GROUP_RELATIONS)
+
+    def __len__(self) -> int:
+        return len(GROUP_RELATIONS)
+
+
 GroupFn = Callable[[str, ObjectMetrics, RelationsConfig, "np.ndarray | None"], np.ndarray]
 BinaryFn = Callable[[ObjectMetrics, RelationsConfig], dict[str, np.ndarray]]
 BINARY_MODES: dict[str, BinaryFn] = {"paper": paper_binary, "improved": improved_binary}
@@ -228,7 +250,7 @@ def relations_from_metrics(metrics: ObjectMetrics, cfg: RelationsConfig, mode: s
     mode = cfg.mode if mode is None else mode
     if mode not in BINARY_MODES:
         raise ValueError(f"unknown relations mode {mode!r}; use one of {', '.join(RELATION_MODES)}")
-    group = {g: GROUP_MODES[mode](g, metrics, cfg, None) for g in GROUP_RELATIONS}
+    group = GroupVectors(lambda g: GROUP_MODES[mode](g, metrics, cfg, None))
     return Relations(mode=mode, binary=BINARY_MODES[mode](metrics, cfg), group=group,
                      metrics=metrics, config=cfg)
 
