@@ -58,3 +58,25 @@ def test_benchmark_rows_per_mode(config, rendered, quick_models):
     rows = benchmark_frames([rendered[0]] * 2, ("fast",), config, quick_models, warmup=False)
     assert [r.mode for r in rows] == ["fast"] and rows[0].frames == 2
     assert rows[0].median_ms > 0 and rows[0].objects == 10 and rows[0].found_exactly_once == 1.0
+
+
+@pytest.mark.slow
+def test_rendered_stack_of_two_colours_comes_apart_and_same_colour_stays_one(config, quick_models):
+    from robot.kinect import Kinect
+    from robot.scene import build_scene, parse_scene
+    from robot.world import World
+
+    spec = parse_scene({"surface": "ground", "objects": [
+        {"id": "a", "name": "block", "color": "blue", "at": [-0.15, 0.70]},
+        {"id": "b", "name": "block", "color": "red", "on": "a"},
+        {"id": "c", "name": "block", "color": "green", "at": [0.15, 0.70]},
+        {"id": "d", "name": "block", "color": "green", "on": "c"}]}, "<test>")
+    with World(config) as world:
+        build_scene(world, spec)
+        frame = Kinect(world, config.camera).capture(np.random.default_rng(2))
+    percept = Perceiver(config, quick_models).perceive(frame, attributes=False)
+    ids = sorted(o.id for o in percept.objects)
+    assert ids[:2] == ["a", "b"] and len(ids) == 3 and ids[2] in ("c", "d")
+    green = next(o for o in percept.objects if o.id in ("c", "d"))
+    assert green.height == pytest.approx(0.10, abs=0.01)          # the stack, graspable at its top
+    assert green.top[2] == pytest.approx(0.10, abs=0.01)
