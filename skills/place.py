@@ -8,6 +8,8 @@ release and open, rise, park, and wait (capped) until the object is at rest.
 """
 from __future__ import annotations
 
+import math
+
 from dataclasses import dataclass, field
 from typing import Callable, Literal, Union
 
@@ -97,12 +99,41 @@ def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -
     return [Spot(np.asarray(centre, float), float(top[2]), f"on {dest.label or describe(dest.target)}")]
 
 
+WALL_MARGIN = 0.012        # m kept between a put-in object and the container's wall
+CONTENT_RISE = 0.015       # m above the inner floor: points higher than this are contents
+
+
 def spots_in_container(dest: InContainer, held_radius: float, context: SkillContext) -> list[Spot]:
+    """Spots on the container's inner floor, freest first.
+
+    Contents are read from the container's own perceived points (an object inside a box is
+    segmented together with it): points inside the walls that rise above the floor are
+    occupied. A grid over the floor is ranked by clearance from them, so a second object goes
+    beside the first instead of onto it.
+    """
     fp = footprint(dest.container)
     name = dest.label or describe(dest.container)
-    if 0.5 * min(fp.length, fp.width) - 0.01 < held_radius + 0.01:
+    half_l = 0.5 * fp.length - WALL_MARGIN - held_radius
+    half_w = 0.5 * fp.width - WALL_MARGIN - held_radius
+    if min(0.5 * fp.length, 0.5 * fp.width) - 0.01 < held_radius + 0.01:
         raise NoPlace(f"It doesn't fit in {name}.")
-    return [Spot(fp.centre, bottom_z(dest.container) + 0.01, f"in {name}")]
+    floor = bottom_z(dest.container) + 0.01
+    u = np.array([math.cos(fp.yaw), math.sin(fp.yaw)])
+    v = np.array([-u[1], u[0]])
+    pts = np.asarray(dest.container.points, float).reshape(-1, 3)
+    rel = pts[:, :2] - fp.centre
+    inner = (np.abs(rel @ u) < 0.5 * fp.length - 0.008) & (np.abs(rel @ v) < 0.5 * fp.width - 0.008)
+    contents = pts[inner & (pts[:, 2] > floor + CONTENT_RISE), :2]
+    steps_l = np.linspace(-max(half_l, 0.0), max(half_l, 0.0), 5)
+    steps_w = np.linspace(-max(half_w, 0.0), max(half_w, 0.0), 5)
+    grid = np.array([fp.centre + a * u + b * v for a in steps_l for b in steps_w])
+    if len(contents):
+        clearance = np.min(np.linalg.norm(grid[:, None, :] - contents[None, ::7, :], axis=2), axis=1)
+    else:
+        clearance = np.full(len(grid), np.inf)
+    centrality = np.linalg.norm(grid - fp.centre, axis=1)
+    order = np.lexsort((centrality, -np.minimum(clearance, held_radius + 0.02)))
+    return [Spot(grid[i], floor, f"in {name}") for i in order]
 
 
 def spots_on_ground(dest: OnGround, held_radius: float, context: SkillContext) -> list[Spot]:
