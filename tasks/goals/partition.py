@@ -9,6 +9,7 @@ mapping where the same value and container reappear, the rest by minimal travel
 from __future__ import annotations
 
 from collections import defaultdict
+from itertools import combinations
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -60,6 +61,31 @@ def explain(groups: list[list[dict[str, str]]], attribute: str) -> tuple[float, 
             chosen[r] = values[c]
             explained += int(counts[r, c])
     return explained / total, chosen
+
+
+def group_values(facts: WorldFacts, keys: list[str], attribute: str, most: int,
+                 min_p: float) -> dict[str, str] | None:
+    """Each object's ``attribute`` value using at most ``most`` distinct values, or None.
+
+    The top labels when they use few enough values; otherwise the set of ``most`` values that
+    best explains the objects' label distributions (each object takes its likeliest value in
+    the set), provided every object gives its value at least ``min_p``. So one misread shape
+    does not make a sort impossible, while three clearly different colours for two boxes do.
+    """
+    top = {k: facts.get(k).labels.get(attribute) or "unknown" for k in keys}
+    if len(set(top.values())) <= most:
+        return top
+    dists = {k: facts.get(k).probs.get(attribute) or {top[k]: 1.0} for k in keys}
+    candidates = sorted({lab for d in dists.values() for lab, _ in sorted(d.items(), key=lambda kv: -kv[1])[:3]})
+    best, best_score = None, -1.0
+    for chosen in combinations(candidates, min(most, len(candidates))):
+        pick = {k: max(chosen, key=lambda v: (dists[k].get(v, 0.0), v)) for k in keys}
+        if any(dists[k].get(pick[k], 0.0) < min_p for k in keys):
+            continue
+        score = sum(dists[k].get(pick[k], 0.0) for k in keys)
+        if score > best_score:
+            best, best_score = pick, score
+    return best
 
 
 class PartitionGoal(GoalKind):
@@ -120,15 +146,17 @@ class PartitionGoal(GoalKind):
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
         if not boxes:
             return Targets.refuse(f"I can't {task.word} {noun}: I see no containers.")
-        groups: dict[str, list[str]] = defaultdict(list)
-        for k in objs:
-            groups[facts.get(k).labels.get(attribute) or "unknown"].append(k)
-        values = sorted(groups)
-        if len(values) > len(boxes):
-            n, m = len(values), len(boxes)
+        labels = group_values(facts, objs, attribute, len(boxes), settings.member_probability)
+        if labels is None:
+            n = len({facts.get(k).labels.get(attribute) for k in objs})
+            m = len(boxes)
             return Targets.refuse(f"I can't {task.word} {noun} by {attribute}: there are {n} "
                                   f"{_ATTRIBUTE_PLURALS[attribute]} but only {m} "
                                   f"container{'s' if m != 1 else ''}.")
+        groups: dict[str, list[str]] = defaultdict(list)
+        for k in objs:
+            groups[labels[k]].append(k)
+        values = sorted(groups)
         fixed: dict[str, str] = {}
         for b in keep:
             kind, _, value = b.role.partition("=")
@@ -151,8 +179,8 @@ class PartitionGoal(GoalKind):
             rows, cols = linear_sum_assignment(cost)
             fixed.update({free_values[r]: free_boxes[c] for r, c in zip(rows, cols)})
         placements = {k: Location("in", fixed[v]) for v in values for k in groups[v]}
-        rank = {k: i for i, k in enumerate(sorted(objs, key=lambda k: (values.index(
-            facts.get(k).labels.get(attribute) or "unknown"), facts.get(k).position[0])))}
+        rank = {k: i for i, k in enumerate(sorted(objs, key=lambda k: (values.index(labels[k]),
+                                                                        facts.get(k).position[0])))}
         bindings = tuple(binding_of(f"{attribute}={v}", facts.get(fixed[v])) for v in values)
         parts = [f"{group_noun(attribute, v, task.objects.name)} in {facts.get(fixed[v]).describe()}"
                  for v in values]
@@ -167,10 +195,13 @@ class PartitionGoal(GoalKind):
         problems: list[str] = []
         holds: dict[str, set[str]] = defaultdict(set)
         homes: dict[str, set[str]] = defaultdict(set)
+        used = {facts.location(k).target for k in objs if facts.location(k).kind == "in"}
+        labels = group_values(facts, objs, attribute, max(1, len(used)), settings.member_probability) or {
+            k: facts.get(k).labels.get(attribute) or "unknown" for k in objs}
         for k in objs:
             o = facts.get(k)
             loc = facts.location(k)
-            value = o.labels.get(attribute) or "unknown"
+            value = labels[k]
             if loc.kind != "in":
                 problems.append(f"{o.describe()} at x={o.position[0]:.2f} m is not in a container")
                 continue

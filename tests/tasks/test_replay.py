@@ -246,3 +246,18 @@ def test_replay_keeps_a_bound_container_that_turns_unrecognisable():
     p, r = _replay(_sort_task(), w)
     assert r.ok and len(r.moves) == 3 and r.replans == 0, r.sentence
     assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
+
+
+def test_a_misread_shape_does_not_make_sorting_by_shape_impossible():
+    w = SymbolicWorld([block("a", "red", -0.2, shape="cuboid"), block("b", "green", 0.0, shape="triangular"),
+                       block("c", "blue", 0.2, shape="cuboid"), box("bb", "brown", -0.15), box("wb", "white", 0.15)])
+    p0 = w.percept()
+    for o in p0.objects:
+        if o.id == "c":
+            o.labels["shape"] = {"arch": 0.5, "cuboid": 0.4, "triangular": 0.1}
+    task = _sort_task()
+    p = plan(task, facts_from_percept(p0), "shape")
+    assert not p.impossible, p.sentence
+    facts = facts_from_percept(p0)
+    dest = {facts.get(m.obj).scene_id: m.dest for m in p.moves}
+    assert dest["a"] == dest["c"] != dest["b"]
