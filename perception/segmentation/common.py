@@ -145,13 +145,32 @@ def colour_code(rgb: np.ndarray, chroma_cap: float = 30.0, l_weight: float = 0.3
     return lab
 
 
+INSIDE_MIN_FRACTION = 0.03   # an object in a box may show few pixels beside the box's walls and floor
+INSIDE_DELTA_FACTOR = 0.5    # ... and a colour close to the box's (a red block in a brown box)
+
+
+def _inside_container(part: np.ndarray, rest: np.ndarray) -> bool:
+    """``part`` (support-frame points) stands inside ``rest`` as in an open container: rest has
+    a floor and walls (a height spread of > 3 cm), part's footprint lies within rest's, and part
+    rises clearly above rest's floor."""
+    if len(part) < 10 or len(rest) < 30:
+        return False
+    floor, rim = np.percentile(rest[:, 2], 15), np.percentile(rest[:, 2], 95)
+    if rim - floor < 0.03 or np.median(part[:, 2]) < floor + 0.02:
+        return False
+    lo, hi = np.percentile(rest[:, :2], 2, axis=0), np.percentile(rest[:, :2], 98, axis=0)
+    within = np.all((part[:, :2] >= lo) & (part[:, :2] <= hi), axis=1)
+    return float(within.mean()) > 0.8
+
+
 def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarray,
                     delta: float, min_fraction: float = 0.12, depth: int = 2) -> list[Segment]:
     """Split a cluster into differently coloured objects that are stacked or side by side.
 
     2-means in shading-tolerant colour space; the split is kept only when the two colours
     differ by more than ``delta`` AND the groups are separable in space: one lies above the
-    other (stack) or their footprints barely overlap. Recurses ``depth`` times.
+    other (stack), their footprints barely overlap, or one stands inside the other as in an open
+    container (then it may be a small part of the cluster). Recurses ``depth`` times.
     ``to_plane`` (4x4) maps camera points to the support frame (z = height above the plane).
     """
     pix = seg.pixels
@@ -160,10 +179,11 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     step = max(1, len(pix) // 600)
     code = colour_code(rgb_flat[pix[::step]])
     lab, centres = _kmeans2(code)
-    if np.linalg.norm(centres[0] - centres[1]) < delta:
+    separation = float(np.linalg.norm(centres[0] - centres[1]))
+    if separation < INSIDE_DELTA_FACTOR * delta:
         return [seg]
     frac = np.bincount(lab, minlength=2) / len(lab)
-    if frac.min() < min_fraction:
+    if frac.min() < INSIDE_MIN_FRACTION:
         return [seg]
     sub = pix[::step]                                  # decide on the sample, assign all if kept
     q = transform(points_flat[sub], to_plane)
@@ -176,7 +196,11 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     cells = [np.unique(key[lab == k]) for k in range(2)]
     inter = len(np.intersect1d(cells[0], cells[1], assume_unique=True))
     apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
-    if not (stacked or apart):
+    small = int(np.argmin(frac))
+    inside = _inside_container(q[lab == small], q[lab != small])
+    if (frac.min() < min_fraction or separation < delta) and not inside:
+        return [seg]
+    if not (stacked or apart or inside):
         return [seg]
     full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
     out = []
