@@ -50,10 +50,12 @@ class OnObject:
 
 @dataclass
 class InContainer:
-    """Put the held object into an open container (box, bowl, bucket)."""
+    """Put the held object into an open container (box, bowl, bucket); ``others`` are the
+    rest of the percept (objects already inside it are kept clear of)."""
 
     container: PerceivedObject
     label: str | None = None
+    others: list[PerceivedObject] = field(default_factory=list)
 
 
 @dataclass
@@ -106,9 +108,9 @@ CONTENT_RISE = 0.015       # m above the inner floor: points higher than this ar
 def spots_in_container(dest: InContainer, held_radius: float, context: SkillContext) -> list[Spot]:
     """Spots on the container's inner floor, freest first.
 
-    Contents are read from the container's own perceived points (an object inside a box is
-    segmented together with it): points inside the walls that rise above the floor are
-    occupied. A grid over the floor is ranked by clearance from them, so a second object goes
+    Contents are the perceived objects standing inside its footprint, plus any of the
+    container's own points inside the walls that rise above its floor (an object segmented
+    together with the box). A grid over the floor is ranked by clearance from them, so a second object goes
     beside the first instead of onto it.
     """
     fp = footprint(dest.container)
@@ -124,6 +126,11 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
     rel = pts[:, :2] - fp.centre
     inner = (np.abs(rel @ u) < 0.5 * fp.length - 0.008) & (np.abs(rel @ v) < 0.5 * fp.width - 0.008)
     contents = pts[inner & (pts[:, 2] > floor + CONTENT_RISE), :2]
+    for o in dest.others:                          # objects perceived apart from the container
+        if o.segment != dest.container.segment:
+            rel_o = np.asarray(o.centroid, float)[:2] - fp.centre
+            if abs(rel_o @ u) < 0.5 * fp.length and abs(rel_o @ v) < 0.5 * fp.width:
+                contents = np.vstack([contents, np.asarray(o.points, float).reshape(-1, 3)[:, :2]])
     steps_l = np.linspace(-max(half_l, 0.0), max(half_l, 0.0), 5)
     steps_w = np.linspace(-max(half_w, 0.0), max(half_w, 0.0), 5)
     grid = np.array([fp.centre + a * u + b * v for a in steps_l for b in steps_w])

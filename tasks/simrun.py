@@ -52,7 +52,7 @@ class SimTaskWorld:
             return StepOutcome(False, picked.sentence)
         others = [o for o in facts.percept.objects if o.segment != obj.segment] if facts.percept else []
         if move.dest_kind == "in":
-            dest = InContainer(facts.perceived(move.dest))
+            dest = InContainer(facts.perceived(move.dest), others=others)
         elif move.dest_kind == "on":
             dest = OnObject(facts.perceived(move.dest))
         else:

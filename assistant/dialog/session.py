@@ -77,7 +77,7 @@ class RobotBody:
         if place.relation == "on":
             dest = OnObject(place.landmark)
         elif place.relation == "in":
-            dest = InContainer(place.landmark)
+            dest = InContainer(place.landmark, others=others)
         else:
             dest = OnGround(landmark=place.landmark, relation=place.spatial, others=others, region=place.region)
         result = PutDown(dest).run(self.context())
