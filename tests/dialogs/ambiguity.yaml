@@ -2,7 +2,7 @@ name: ambiguity asks which, then acts on the answer
 scene: scenes/two_red.yaml
 turns:
   - say: pick up the red block
-    expect: {holding: null, unchanged: true, reply: "(?i)which red block.*left.*right"}
+    expect: {holding: null, unchanged: true, reply: "(?i)which red block.*(left.*right|right.*left)"}
   - say: the one on the left
     expect: {holding: r1, grounded: r1}
   - say: put it down to the right of the green block in the front
