@@ -300,7 +300,7 @@ def load_scene(path: str | Path) -> SceneSpec:
     """Read and validate a scene file."""
     pth = Path(path)
     if not pth.is_file():
-        raise SceneError(f"{path}: no such scene file")
+        raise SceneError(f"{path}: no such scene file; give the path of a scene YAML file")
     try:
         data = yaml_load(pth.read_text())
     except yaml.YAMLError as e:

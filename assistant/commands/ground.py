@@ -11,12 +11,11 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass
-from pathlib import Path
 
 from assistant.grounding.ground import Grounding, ground_chain, ground_plural
 from perception.records import Percept
 from robot.config import Config
-from robot.errors import GroundingError, SceneError
+from robot.errors import GroundingError
 
 PERCEPTION_STAGES = ("capture", "segmentation", "attributes")
 
@@ -58,10 +57,7 @@ def perceive_scene(scene: str, mode: str, config: Config) -> Percept:
     from robot.scene import build_scene, load_scene
     from robot.world import World
 
-    path = Path(scene)
-    if not path.exists():
-        raise SceneError(f"scene file {scene} not found; give the path of a scene YAML file")
-    spec = load_scene(path)
+    spec = load_scene(scene)                      # names the file if it is missing or bad
     with World(config, gui=False) as world:
         build_scene(world, spec)
         if mode == "oracle":

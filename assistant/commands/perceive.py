@@ -18,7 +18,7 @@ import numpy as np
 
 from perception.records import Percept
 from robot.config import Config
-from robot.errors import PerceptionError, SceneError
+from robot.errors import PerceptionError
 
 
 def read_rgbd(color: str, depth: str, depth_scale: float, fx: float, fy: float, cx: float, cy: float):
@@ -58,10 +58,7 @@ def scene_frame(scene: str, config: Config):
     from robot.scene import build_scene, load_scene
     from robot.world import World
 
-    path = Path(scene)
-    if not path.exists():
-        raise SceneError(f"scene file {scene} not found; give the path of a scene YAML file")
-    spec = load_scene(path)
+    spec = load_scene(scene)                      # names the file if it is missing or bad
     with World(config, gui=False) as world:
         build_scene(world, spec)
         return Kinect(world, config.camera).capture(world.rng)
