@@ -62,6 +62,24 @@ def _quad_faces(a, b, c, d) -> list[list[int]]:
     return [[a, b, c], [a, c, d]]
 
 
+def _grid_faces(rows: int, n: int) -> np.ndarray:
+    """Triangles of a (rows x n+1) vertex grid wrapped around (revolved or swept surfaces)."""
+    idx: list[list[int]] = []
+    for i in range(rows - 1):
+        for j in range(n):
+            a, b = i * (n + 1) + j, i * (n + 1) + j + 1
+            c, d = (i + 1) * (n + 1) + j + 1, (i + 1) * (n + 1) + j
+            idx += _quad_faces(a, b, c, d)
+    return np.array(idx)
+
+
+def _drop_degenerate(verts: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """Triangles of non-zero area only (poles and axes collapse grid cells)."""
+    tri = verts[idx]
+    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    return idx[area > 1e-14]
+
+
 def box(sx: float, sy: float, sz: float, center=(0.0, 0.0, None)) -> Mesh:
     """Closed cuboid with extents (sx, sy, sz); bottom at z=0 unless a centre z is given."""
     cz = sz / 2 if center[2] is None else center[2]
@@ -140,17 +158,7 @@ def revolve(segments: list[np.ndarray], n: int = 32, u_scale: float = 1.0) -> Me
                           np.repeat(z[:, None], n + 1, axis=1)], axis=-1).reshape(-1, 3)
         vv = (acc + arc) / max(total, 1e-9)
         uvs = np.stack(np.meshgrid(ang / (2 * np.pi) * u_scale % 1.0001, vv), axis=-1).reshape(-1, 2)
-        idx = []
-        for i in range(m - 1):
-            for j in range(n):
-                a, b = i * (n + 1) + j, i * (n + 1) + j + 1
-                c, d = (i + 1) * (n + 1) + j + 1, (i + 1) * (n + 1) + j
-                idx += _quad_faces(a, b, c, d)
-        idx = np.array(idx)
-        # drop triangles collapsed at the axis
-        tri = verts[idx]
-        area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-        idx = idx[area > 1e-14]
+        idx = _drop_degenerate(verts, _grid_faces(m, n))   # triangles collapsed at the axis
         mesh = Mesh(verts, idx, uvs, np.zeros_like(verts))
         mesh.normals = _revolve_normals(seg, ang)
         meshes.append(mesh)
@@ -188,15 +196,10 @@ def tube(path: np.ndarray, radii: np.ndarray, n: int = 16, cap: bool = True) -> 
             d = np.cos(a) * normal + np.sin(a) * binormal
             verts.append(path[k] + radii[k] * d)
             nrm.append(d)
-    idx = []
-    for i in range(len(path) - 1):
-        for j in range(n):
-            a, b = i * (n + 1) + j, i * (n + 1) + j + 1
-            c, d = (i + 1) * (n + 1) + j + 1, (i + 1) * (n + 1) + j
-            idx += _quad_faces(a, b, c, d)
+    idx = _grid_faces(len(path), n)
     v = np.linspace(0, 1, len(path))
     uvs = np.stack(np.meshgrid(ang / (2 * np.pi), v), axis=-1).reshape(-1, 2)
-    body = Mesh(np.array(verts), np.array(idx), uvs, np.array(nrm))
+    body = Mesh(np.array(verts), idx, uvs, np.array(nrm))
     if not cap:
         return body
     caps = []
@@ -232,16 +235,7 @@ def superellipsoid(sx: float, sy: float, sz: float, e: float = 1.0, n: int = 24,
         z = np.maximum(z, zc) - zc
         z *= sz / (sz - zc)
     verts = np.stack([x, y, z], axis=-1).reshape(-1, 3)
-    idx = []
-    for i in range(len(th) - 1):
-        for j in range(n):
-            a, b = i * (n + 1) + j, i * (n + 1) + j + 1
-            c, d = (i + 1) * (n + 1) + j + 1, (i + 1) * (n + 1) + j
-            idx += _quad_faces(a, b, c, d)
-    idx = np.array(idx)
-    tri = verts[idx]
-    area = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-    idx = idx[area > 1e-14]
+    idx = _drop_degenerate(verts, _grid_faces(len(th), n))
     uvs = np.stack(np.meshgrid((ph + np.pi) / (2 * np.pi), (th + np.pi / 2) / np.pi), axis=-1).reshape(-1, 2)
     mesh = Mesh(verts, idx, uvs, np.zeros_like(verts))
     mesh.normals = smooth_normals(verts, idx)
