@@ -126,6 +126,7 @@ tasks:
   keep_within: 0.08          # m: a container or tower base is re-found in a new frame by position
   max_replans: 3             # failed or unconfirmed moves tolerated during replay
   member_probability: 0.25   # an object counts as one of "the blocks" if p(block) >= this, or block is its top label
+  group_probability: 0.02    # sorting with more values than containers: an object may take any value it gives >= this
 
 bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
   seed: 2016                 # scenes and instruction writers

@@ -176,6 +176,7 @@ class TasksConfig:
     keep_within: float = 0.08            # m: a container re-found in a new frame by position
     max_replans: int = 3                 # failed or unconfirmed moves tolerated during replay
     member_probability: float = 0.25     # an object is one of "the blocks" if p(block) >= this (or top label)
+    group_probability: float = 0.02      # a sort may read an object's value as any label it gives >= this
 
 
 @dataclass(frozen=True)

@@ -146,7 +146,7 @@ class PartitionGoal(GoalKind):
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
         if not boxes:
             return Targets.refuse(f"I can't {task.word} {noun}: I see no containers.")
-        labels = group_values(facts, objs, attribute, len(boxes), settings.member_probability)
+        labels = group_values(facts, objs, attribute, len(boxes), settings.group_probability)
         if labels is None:
             n = len({facts.get(k).labels.get(attribute) for k in objs})
             m = len(boxes)
@@ -196,7 +196,7 @@ class PartitionGoal(GoalKind):
         holds: dict[str, set[str]] = defaultdict(set)
         homes: dict[str, set[str]] = defaultdict(set)
         used = {facts.location(k).target for k in objs if facts.location(k).kind == "in"}
-        labels = group_values(facts, objs, attribute, max(1, len(used)), settings.member_probability) or {
+        labels = group_values(facts, objs, attribute, max(1, len(used)), settings.group_probability) or {
             k: facts.get(k).labels.get(attribute) or "unknown" for k in objs}
         for k in objs:
             o = facts.get(k)
