@@ -18,7 +18,7 @@ import pybullet as p
 import yaml
 
 from robot.catalogue import NAMES, build_geometry, geometry_key, resolve, spawn_object
-from robot.errors import CatalogueError, SceneError, SimulationError
+from robot.errors import CatalogueError, RobotAssistantError, SceneError, SimulationError
 
 WORKSPACE_X = (-0.30, 0.30)     # object centres, world frame (m)
 WORKSPACE_Y = (0.50, 0.92)
@@ -296,16 +296,21 @@ def _slot(src: str, box: ObjectSpec, shape: str, size, items: list[ObjectSpec], 
                      f"{', '.join(i.id for i in items if i is not item)}; use a bigger {box.name} or fewer objects")
 
 
-def load_scene(path: str | Path) -> SceneSpec:
-    """Read and validate a scene file."""
+def read_contract_file(path: str | Path, error: type[RobotAssistantError], what: str) -> Any:
+    """Parse a contract YAML file (scene, dialog script); a missing file or bad syntax raises
+    ``error`` naming the file."""
     pth = Path(path)
     if not pth.is_file():
-        raise SceneError(f"{path}: no such scene file; give the path of a scene YAML file")
+        raise error(f"{path}: no such {what}; give the path of a {what} (YAML)")
     try:
-        data = yaml_load(pth.read_text())
+        return yaml_load(pth.read_text())
     except yaml.YAMLError as e:
-        raise SceneError(f"{path}: not valid YAML ({str(e).splitlines()[0]}); fix the syntax") from None
-    return parse_scene(data, str(path))
+        raise error(f"{path}: not valid YAML ({str(e).splitlines()[0]}); fix the syntax") from None
+
+
+def load_scene(path: str | Path) -> SceneSpec:
+    """Read and validate a scene file."""
+    return parse_scene(read_contract_file(path, SceneError, "scene file"), str(path))
 
 
 def scene_to_dict(spec: SceneSpec) -> dict:

@@ -5,12 +5,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
-
-
 from assistant.dialog.expect import CheckContext, CheckResult, TurnOutcome, check_expect, validate_expect
 from robot.errors import DialogScriptError
-from robot.scene import yaml_load
-from yaml import YAMLError
+from robot.scene import read_contract_file
 from robot.state import ObjectState
 
 SCRIPT_KEYS = {"name", "scene", "turns"}
@@ -68,12 +65,7 @@ class ScriptReport:
 def load_script(path: str | Path) -> DialogScript:
     """Parse and validate a script file; every error names the file and the turn."""
     p = Path(path)
-    if not p.exists():
-        raise DialogScriptError(f"{p}: no such dialog script")
-    try:
-        data = yaml_load(p.read_text())
-    except YAMLError as e:
-        raise DialogScriptError(f"{p}: not valid YAML ({e})") from None
+    data = read_contract_file(p, DialogScriptError, "dialog script")
     if not isinstance(data, dict):
         raise DialogScriptError(f"{p}: a dialog script is a mapping with name, scene and turns")
     unknown = set(data) - SCRIPT_KEYS
