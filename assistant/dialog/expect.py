@@ -147,13 +147,17 @@ class PairCondition(Condition):
         return CheckResult(not failing, self.key, value, found)
 
 
+def _container_of(s: ObjectState, ctx: CheckContext) -> str | None:
+    return next((o.id for o in ctx.after.values() if o.id != s.id and inside(s, o)), None)
+
+
 def _where(s: ObjectState, ctx: CheckContext) -> str:
-    support = next((o for o in ctx.after.values() if o.id != s.id and on_top_of(s, o)), None)
-    holder = next((o for o in ctx.after.values() if o.id != s.id and inside(s, o)), None)
+    holder = _container_of(s, ctx)
     if holder is not None:
-        return f"in {holder.id}"
+        return f"in {holder}"
+    support = next((o.id for o in ctx.after.values() if o.id != s.id and on_top_of(s, o)), None)
     if support is not None:
-        return f"on {support.id}"
+        return f"on {support}"
     x, y, z = (round(float(v), 3) for v in s.position)
     return f"at ({x}, {y}, {z})"
 
@@ -212,10 +216,6 @@ class TaskKnown(Condition):
 
     def check(self, value: Any, ctx: CheckContext) -> CheckResult:
         return CheckResult(str(value) in ctx.known_tasks, self.key, value, sorted(ctx.known_tasks))
-
-
-def _container_of(s: ObjectState, ctx: CheckContext) -> str | None:
-    return next((o.id for o in ctx.after.values() if o.id != s.id and inside(s, o)), None)
 
 
 @register

@@ -212,12 +212,11 @@ class DialogManager:
         self.last_place = res.place
         before = self._pick_before
         self._pick_before = None
-        after = self.body.perceive() if self.on_step else None
-        if self.on_step and before is not None:
-            self.on_step("put", before[0], place, before[1], after)
+        if self.on_step and before is not None:     # teaching: record with a fresh look
+            self.on_step("put", before[0], place, before[1], self.body.perceive())
         what = self._held_name()
         self.held_label = None
-        return TurnOutcome(reply=f"OK, I put {what} {self._where(place)}.", grounded=None,
+        return TurnOutcome(reply=f"OK, I put {what} {self._where(place)}.",
                            moved=[held.id] if held.id else [])
 
     def _pick_and_place(self, targets: list[PerceivedObject], place: Place | None, percept: Percept,
