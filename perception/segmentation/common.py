@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 from perception.cloud import rgb_to_lab, transform
@@ -163,14 +165,33 @@ def _inside_container(part: np.ndarray, rest: np.ndarray) -> bool:
     return float(within.mean()) > 0.8
 
 
+def split_apart(pix: np.ndarray, points_flat: np.ndarray, tolerance: float, sample: int = 500) -> list[np.ndarray]:
+    """Pixels of one colour group split into pieces farther than ``tolerance`` apart (Euclidean
+    clustering on a sample, every pixel joining its nearest sample's piece): after a colour
+    split, a block inside a box and a same-coloured block outside it are two objects."""
+    step = max(1, len(pix) // sample)
+    pts = np.asarray(points_flat[pix[::step]], np.float64)
+    if len(pts) < 2:
+        return [pix]
+    pairs = cKDTree(pts).query_pairs(tolerance, output_type="ndarray")
+    graph = coo_matrix((np.ones(len(pairs), np.int8), (pairs[:, 0], pairs[:, 1])), shape=(len(pts),) * 2)
+    n, lab = connected_components(graph, directed=False)
+    if n == 1:
+        return [pix]
+    _, nearest = cKDTree(pts).query(np.asarray(points_flat[pix], np.float64), k=1)
+    full = lab[nearest]
+    return [pix[full == k] for k in range(n) if np.any(full == k)]
+
+
 def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarray,
-                    delta: float, min_fraction: float = 0.12, depth: int = 2) -> list[Segment]:
+                    delta: float, tolerance: float, min_fraction: float = 0.12, depth: int = 2) -> list[Segment]:
     """Split a cluster into differently coloured objects that are stacked or side by side.
 
     2-means in shading-tolerant colour space; the split is kept only when the two colours
     differ by more than ``delta`` AND the groups are separable in space: one lies above the
     other (stack), their footprints barely overlap, or one stands inside the other as in an open
-    container (then it may be a small part of the cluster). Recurses ``depth`` times.
+    container (then it may be a small part of the cluster). Each colour group is then split into
+    pieces farther than ``tolerance`` apart (see ``split_apart``). Recurses ``depth`` times.
     ``to_plane`` (4x4) maps camera points to the support frame (z = height above the plane).
     """
     pix = seg.pixels
@@ -205,6 +226,7 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
     out = []
     for k in range(2):
-        m = full == k
-        out.extend(split_by_colour(Segment(pix[m]), rgb_flat, points_flat, to_plane, delta, min_fraction, depth - 1))
+        for piece in split_apart(pix[full == k], points_flat, tolerance):
+            out.extend(split_by_colour(Segment(piece), rgb_flat, points_flat, to_plane, delta, tolerance,
+                                       min_fraction, depth - 1))
     return out

@@ -76,7 +76,8 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
             pix = np.sort(np.concatenate([parts[i] for i in g]))
             if len(pix) < cfg.min_cluster_points:
                 continue
-            segments.extend(split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta))
+            segments.extend(split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta,
+                                            cfg.cluster_tolerance))
         segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
                               timing_ms={"plane": t_plane, "clusters": _ms(t1)})

@@ -77,7 +77,7 @@ def segment_paper(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
             if counts[k] < cfg.min_cluster_points:
                 continue
             seg = Segment(np.sort(pix_sorted[bounds[k]:bounds[k + 1]]))
-            segments.extend(split_by_colour(seg, rgb_flat, pts, to_plane, cfg.split_color_delta))
+            segments.extend(split_by_colour(seg, rgb_flat, pts, to_plane, cfg.split_color_delta, cfg.cluster_tolerance))
         segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=pts,
                               timing_ms={"plane": t_plane, "clusters": _ms(t1)})

@@ -108,3 +108,17 @@ def test_side_by_side_same_colour_touching_stay_one_but_shading_never_splits(con
     frame = render_boxes(config, boxes)
     res = segment(frame, config.perception.segmentation, np.random.default_rng(0), mode="fast")
     assert sorted(scored(frame, res)) == [0, 1]
+
+
+def test_split_apart_separates_far_pieces_and_keeps_near_ones_whole():
+    from perception.segmentation.common import split_apart
+    rng = np.random.default_rng(0)
+    a = rng.uniform(0.0, 0.05, (300, 3))
+    b = rng.uniform(0.0, 0.05, (200, 3)) + [0.12, 0.0, 0.0]      # 7 cm gap: two objects
+    pts = np.vstack([a, b])
+    pix = np.arange(len(pts))
+    pieces = sorted(split_apart(pix, pts, 0.05), key=len)
+    assert [len(p) for p in pieces] == [200, 300]
+    assert set(pieces[0]) == set(range(300, 500))
+    near = np.vstack([a, a[:50] + [0.07, 0.0, 0.0]])             # 2 cm gap: one object
+    assert len(split_apart(np.arange(len(near)), near, 0.05)) == 1
