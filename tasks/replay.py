@@ -3,7 +3,8 @@
 Object keys are only valid in the frame they come from, so after each move the scene is
 perceived again and the task re-planned, keeping the roles already bound (containers, tower
 base) by position. A failed or unconfirmed move counts against ``tasks.max_replans``; the
-total number of moves is capped too. The goal is verified on the last perception.
+total number of moves is capped too. The goal is verified on the last perception, plus the
+objects this replay put into containers that the frame no longer tells apart (``tasks.memory``).
 """
 from __future__ import annotations
 
@@ -14,9 +15,10 @@ from perception.records import Percept
 from robot.config import TasksConfig
 from robot.errors import RobotAssistantError
 from tasks.definition import TaskDefinition
-from tasks.facts import WorldFacts, as_facts
+from tasks.facts import ObjectFacts, WorldFacts, as_facts
 from tasks.goals import GoalCheck
 from tasks.goals.base import bound_containers
+from tasks.memory import Placement, is_remembered, remember
 from tasks.planner import Move, Plan, plan
 from tasks.verify import verify
 
@@ -72,6 +74,7 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
     done: list[Move] = []
     failures: list[str] = []
     replans = unconfirmed = 0
+    placed: list[Placement] = []            # what went into containers, for the final check
     cap = 2 * len(first.moves) + s.max_replans + 2
     while current.moves:
         if len(done) >= cap:
@@ -92,18 +95,30 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
             if replans > s.max_replans:
                 facts = new_facts
                 break
-        elif not _confirmed(move, facts, new_facts, s):
-            unconfirmed += 1         # e.g. an object hidden in its container; the re-plan decides
+        else:
+            if move.dest_kind == "in" and move.dest is not None:
+                placed.append(Placement(facts.get(move.obj), facts.get(move.dest)))
+            if not _confirmed(move, facts, new_facts, s):
+                unconfirmed += 1     # e.g. an object hidden in its container; the re-plan decides
         facts = new_facts
         current = plan(task, facts, criterion, keep=current.bindings, settings=s)   # roles kept by position
         if current.impossible:
             failures.append(current.sentence)
             break
     facts, _ = bound_containers(facts, current.bindings, s)   # containers bound during the replay
+
+    def member(o: ObjectFacts) -> bool:
+        return task.objects.matches(o, s.member_probability)
+
+    facts = remember(facts, placed, s, member, task.objects.name)   # contents the camera can't tell apart
     check = verify(task, facts, criterion, s)
-    visible = any(task.objects.matches(o, s.member_probability) for o in facts.objects.values())
+    visible = any(member(o) for o in facts.objects.values())
+    recalled = sum(1 for k in facts.objects if is_remembered(k))
     if check.ok:
         sentence = f"Done: {check.sentence[0].lower()}{check.sentence[1:]}"
+        if recalled:
+            sentence += (f" ({recalled} of them I can't make out inside the containers any more;"
+                         f" I go by where I put {'it' if recalled == 1 else 'them'}.)")
     elif done and not visible and replans == 0:
         sentence = (f"I made {len(done)} move{'s' if len(done) != 1 else ''}, but now I can't see "
                     f"{task.objects.noun()} any more to check the result (they may be hidden in the containers).")

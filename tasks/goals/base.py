@@ -10,6 +10,7 @@ import numpy as np
 from robot.config import TasksConfig
 from tasks.definition import ObjectFilter, TaskDefinition
 from tasks.facts import Location, ObjectFacts, WorldFacts, relations
+from tasks.memory import Placement, container_near, is_remembered, remember
 
 
 @dataclass(frozen=True)
@@ -38,41 +39,29 @@ class Evidence:
     def relations_used(self) -> set[str]:
         return {s.relation for s in self.steps if s.relation is not None}
 
-    def contents(self, settings: TasksConfig) -> dict[str, list[dict[str, str]]]:
-        """Final container key -> labels of the quantified objects it holds.
-
-        Those perceived inside at the end, plus taught placements the final frame does not show
-        (an object hidden in or merged with its container): a step that put something into a
-        container still visible counts unless a perceived object there accounts for it. The
-        teacher's moved objects are trusted to be of the named kind (the grounding said so);
-        attribute constraints of the quantifier still apply.
-        """
-        final = self.final
-        out: dict[str, list[dict[str, str]]] = {}
-        for k in self.quantified(settings.member_probability):
-            loc = final.location(k)
-            if loc.kind == "in":
-                out.setdefault(loc.target, []).append(final.get(k).labels)
-        placed: dict[str, list[dict[str, str]]] = {}
+    def placements(self) -> list[Placement]:
+        """The taught puts into containers of objects meeting the quantifier's attribute
+        constraints (the teacher's moved objects are trusted to be of the named kind: the
+        grounding said so)."""
         attrs = ObjectFilter(None, self.objects.attributes)
-        for s in self.steps:
-            if s.relation != "in" or s.moved is None or s.destination is None or not attrs.matches(s.moved):
-                continue
-            c = _container_near(final, s.destination, settings.keep_within)
-            if c is not None:
-                placed.setdefault(c, []).append(s.moved.labels)
-        for c, items in placed.items():
-            seen = list(out.get(c, []))
-            unmatched = []
-            for lab in items:
-                twin = next((x for x in seen if all(x.get(k) == lab.get(k) for k in ("color", "shape"))), None)
-                if twin is None:
-                    unmatched.append(lab)
-                else:
-                    seen.remove(twin)
-            hidden = max(0, len(items) - len(out.get(c, [])))
-            out.setdefault(c, []).extend(unmatched[:hidden])
-        return {c: labs for c, labs in out.items() if labs}
+        return [Placement(s.moved, s.destination) for s in self.steps
+                if s.relation == "in" and s.moved is not None and s.destination is not None
+                and attrs.matches(s.moved)]
+
+    def contents(self, settings: TasksConfig) -> dict[str, list[dict[str, str]]]:
+        """Final container key -> labels of the quantified objects it holds: those perceived
+        inside at the end, plus taught placements the final frame does not show (an object
+        hidden in or merged with its container; see ``tasks.memory``)."""
+        def member(o: ObjectFacts) -> bool:
+            return self.objects.matches(o, settings.member_probability)
+
+        final = remember(self.final, self.placements(), settings, member, self.objects.name)
+        out: dict[str, list[dict[str, str]]] = {}
+        for k, o in final.objects.items():
+            loc = final.location(k)
+            if loc.kind == "in" and (is_remembered(k) or member(o)):
+                out.setdefault(loc.target, []).append(o.labels)
+        return out
 
     def container_views(self, settings: TasksConfig) -> dict[str, ObjectFacts]:
         """Final container key -> the container as perceived when the teacher named it (its labels
@@ -80,20 +69,10 @@ class Evidence:
         views: dict[str, ObjectFacts] = {}
         for s in self.steps:
             if s.relation == "in" and s.destination is not None:
-                c = _container_near(self.final, s.destination, settings.keep_within)
+                c = container_near(self.final, s.destination, settings.keep_within)
                 if c is not None:
                     views[c] = s.destination
         return views
-
-
-def _container_near(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
-    """The object of ``facts`` standing where container ``obj`` stood: a container, or anything
-    about as wide (a box merged with its contents may be misread as another kind of object)."""
-    pool = [k for k, o in facts.objects.items() if o.container or o.width >= 0.7 * obj.width]
-    best = min(pool, default=None, key=lambda c: float(np.linalg.norm(facts.get(c).xy() - obj.xy())))
-    if best is None or float(np.linalg.norm(facts.get(best).xy() - obj.xy())) > within:
-        return None
-    return best
 
 
 @dataclass(frozen=True)

@@ -213,7 +213,7 @@ def _replay_objects(task, world, objects):
     return p, execute(task, p, world.apply, world.percept)
 
 
-def test_objects_vanishing_into_containers_are_reported_not_claimed():
+def test_objects_vanishing_into_containers_are_remembered_and_said_so():
     class Hiding(SymbolicWorld):
         def percept(self):
             p = super().percept()
@@ -224,7 +224,7 @@ def test_objects_vanishing_into_containers_are_reported_not_claimed():
 
     w = Hiding([block("r1", "red", -0.2), block("g1", "green", 0.1), box("bb", "brown", -0.15), box("wb", "white", 0.15)])
     p, r = _replay(_sort_task(), w)
-    assert not r.ok and len(r.moves) == 2 and "can't see the blocks any more" in r.sentence
+    assert r.ok and len(r.moves) == 2 and "2 of them I can't make out" in r.sentence, r.sentence
     assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1"}, "wb": {"g1"}}
 
 

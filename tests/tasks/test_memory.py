@@ -1,0 +1,54 @@
+"""Remembered placements fill in container contents the frame cannot tell apart."""
+from __future__ import annotations
+
+from task_helpers import block, box, key_of
+
+from robot.config import TasksConfig
+from tasks.definition import ObjectFilter
+from tasks.facts import Location, facts_from_percept
+from tasks.memory import Placement, is_remembered, remember
+from tasks.symbolic import SymbolicWorld
+
+S = TasksConfig()
+BLOCKS = ObjectFilter("block")
+
+
+def _facts(items):
+    return facts_from_percept(SymbolicWorld(items).percept())
+
+
+def _member(o):
+    return BLOCKS.matches(o, S.member_probability)
+
+
+def test_a_placement_the_frame_does_not_show_is_added_inside_its_container():
+    before = _facts([block("r", "red", -0.2), box("bb", "brown", 0.15)])
+    after = _facts([box("bb", "brown", 0.15)])                       # the block vanished into the box
+    placed = [Placement(before.get(key_of(before, "r")), before.get(key_of(before, "bb")))]
+    f = remember(after, placed, S, _member, "block")
+    extra = [k for k in f.objects if is_remembered(k)]
+    assert len(extra) == 1 and f.location(extra[0]) == Location("in", key_of(after, "bb"))
+    assert f.get(extra[0]).labels["color"] == "red" and _member(f.get(extra[0]))
+
+
+def test_a_perceived_twin_inside_accounts_for_the_placement():
+    before = _facts([block("r", "red", -0.2), box("bb", "brown", 0.15)])
+    after = _facts([box("bb", "brown", 0.15), block("r", "red", 0.15, 0.80, z0=0.01)])
+    placed = [Placement(before.get(key_of(before, "r")), before.get(key_of(before, "bb")))]
+    assert remember(after, placed, S, _member, "block") is after
+
+
+def test_two_placements_seen_as_one_merged_object_add_only_the_missing_one():
+    before = _facts([block("a", "blue", -0.2), block("b", "blue", -0.1), box("bb", "brown", 0.15)])
+    after = _facts([box("bb", "brown", 0.15), block("ab", "blue", 0.15, 0.80, z0=0.01)])
+    placed = [Placement(before.get(key_of(before, i)), before.get(key_of(before, "bb"))) for i in "ab"]
+    f = remember(after, placed, S, _member, "block")
+    assert sum(is_remembered(k) for k in f.objects) == 1
+    assert len(f.inside(key_of(after, "bb"))) == 2
+
+
+def test_a_container_no_longer_seen_remembers_nothing():
+    before = _facts([block("r", "red", -0.2), box("bb", "brown", 0.15)])
+    after = _facts([block("x", "green", -0.2)])
+    placed = [Placement(before.get(key_of(before, "r")), before.get(key_of(before, "bb")))]
+    assert remember(after, placed, S, _member, "block") is after
