@@ -79,11 +79,33 @@ def on_top_of(a: ObjectState, b: ObjectState) -> bool:
 
 
 def inside(a: ObjectState, container: ObjectState) -> bool:
-    """a is within an open container: centre over its floor and bottom below its rim."""
-    if a.id == container.id or not container.container:
+    """a is within an open container: centre over its floor, and its bottom below the rim or,
+    for a tilted object (whose axis-aligned box reaches below the floor), its centre below it."""
+    if a.id == container.id or not container.container or not _over(a, container, tol=0.0):
         return False
-    return (_over(a, container, tol=0.0) and container.bottom - CONTACT_TOL <= a.bottom
-            and a.bottom < container.top - 0.005)
+    upright = container.bottom - CONTACT_TOL <= a.bottom < container.top - 0.005
+    tilted = container.bottom <= a.position[2] < container.top - 0.005
+    return upright or tilted
+
+
+def container_of(a: ObjectState, state: dict[str, ObjectState]) -> str | None:
+    """The container ``a`` is in: directly, or resting on a pile that stands in it (a block on a
+    block in a bowl is in the bowl) with its centre over the container."""
+    cur, seen = a, {a.id}
+    for _ in range(len(state)):
+        home = next((c.id for c in state.values() if inside(cur, c)), None)
+        if home is not None:
+            return home if _over(a, state[home], tol=0.0) else None
+        support = next((o for o in state.values() if o.id not in seen and on_top_of(cur, o)), None)
+        if support is None:
+            return None
+        seen.add(support.id)
+        cur = support
+    return None
+
+
+def in_container(a: ObjectState, container: ObjectState, state: dict[str, ObjectState]) -> bool:
+    return container_of(a, state) == container.id
 
 
 def on_ground(a: ObjectState) -> bool:

@@ -14,7 +14,7 @@ from robot.arm import Arm
 from robot.config import Config
 from robot.kinect import Kinect
 from robot.scene import build_scene, parse_scene
-from robot.state import inside, on_ground, on_top_of, true_state
+from robot.state import container_of, on_ground, on_top_of, true_state
 from robot.world import World
 from skills import InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext
 from tasks.facts import WorldFacts
@@ -67,8 +67,7 @@ class SimTaskWorld:
         """The goal on the simulator's truth (DESIGN.md ``sorted_by`` / ``all_in`` semantics, towers)."""
         state = true_state(self.world)
         blocks = [s for s in state.values() if s.name == "block"]
-        boxes = [s for s in state.values() if s.container]
-        home = {b.id: next((c.id for c in boxes if inside(b, c)), None) for b in blocks}
+        home = {b.id: container_of(b, state) for b in blocks}
         loose = [b.id for b in blocks if home[b.id] is None]
         if task_type in ("sort_color", "sort_shape"):
             attr = "color" if task_type == "sort_color" else "shape"

@@ -12,7 +12,7 @@ import re
 from typing import Any, ClassVar
 
 from robot.errors import DialogScriptError
-from robot.state import ObjectState, inside, moved, on_ground, on_top_of
+from robot.state import ObjectState, container_of, in_container, moved, on_ground, on_top_of
 
 
 @dataclass
@@ -148,7 +148,7 @@ class PairCondition(Condition):
 
 
 def _container_of(s: ObjectState, ctx: CheckContext) -> str | None:
-    return next((o.id for o in ctx.after.values() if o.id != s.id and inside(s, o)), None)
+    return container_of(s, ctx.after)
 
 
 def _where(s: ObjectState, ctx: CheckContext) -> str:
@@ -175,7 +175,7 @@ class In(PairCondition):
     key = "in"
 
     def holds(self, a: ObjectState, b: ObjectState, ctx: CheckContext) -> bool:
-        return inside(a, b)
+        return in_container(a, b, ctx.after)
 
 
 @register
@@ -259,7 +259,7 @@ class AllIn(Condition):
     def check(self, value: Any, ctx: CheckContext) -> CheckResult:
         box = self._obj(ctx, value["container"])
         objs = [s for s in ctx.after.values() if s.name == value["name"] and s.id != box.id]
-        outside = sorted(s.id for s in objs if not inside(s, box))
+        outside = sorted(s.id for s in objs if not in_container(s, box, ctx.after))
         return CheckResult(bool(objs) and not outside, self.key, value, {"outside": outside})
 
 

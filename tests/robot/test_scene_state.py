@@ -29,6 +29,10 @@ def test_inside_a_container_but_not_on_its_rim():
     assert on_top_of(over, box) and not inside(over, box)
     not_a_container = _obj("k", "block", [-0.08, 0.64, 0], [0.08, 0.76, 0.07])
     assert not inside(block, not_a_container)
+    tilted = _obj("t", "block", [-0.03, 0.67, -0.016], [0.03, 0.73, 0.056])   # its loose box reaches below
+    assert inside(tilted, box)
+    beside = _obj("s", "block", [0.09, 0.675, -0.016], [0.14, 0.725, 0.056])
+    assert not inside(beside, box)
 
 
 def test_on_ground_uses_the_scene_surface_and_moved_uses_a_tolerance():
@@ -36,3 +40,16 @@ def test_on_ground_uses_the_scene_surface_and_moved_uses_a_tolerance():
     assert on_ground(on_table)
     shifted = _obj("t", "block", [0.02, 0.7, 0.401], [0.07, 0.75, 0.451], surface_z=0.4)
     assert moved(on_table, shifted) and not moved(on_table, on_table)
+
+
+def test_a_block_on_a_block_in_a_bowl_is_in_the_bowl_but_not_one_beside_it():
+    from robot.state import container_of, in_container
+
+    bowl = _obj("bowl", "bowl", [-0.06, 0.64, 0], [0.06, 0.76, 0.037])
+    low = _obj("l", "block", [-0.025, 0.675, 0.007], [0.025, 0.725, 0.057])
+    high = _obj("h", "block", [-0.02, 0.68, 0.057], [0.03, 0.73, 0.107])
+    out = _obj("o", "block", [0.2, 0.675, 0.0], [0.25, 0.725, 0.05])
+    on_out = _obj("p", "block", [0.2, 0.675, 0.05], [0.25, 0.725, 0.10])
+    state = {s.id: s for s in (bowl, low, high, out, on_out)}
+    assert container_of(low, state) == "bowl" and in_container(high, bowl, state)
+    assert container_of(out, state) is None and container_of(on_out, state) is None
