@@ -1,8 +1,7 @@
 """`robot-assistant demo`: the paper's scenarios end to end, headless, with a transcript and pictures.
 
-Plays the Fig. 11 block sequence (the main scenario: the exit status is its result) and the
-Fig. 12 sort teaching/replay (reported PASS/FAIL in the transcript) as dialog scripts,
-checking every expectation, and writes to ``--out``: transcript.md, one Kinect image per turn,
+Plays the Fig. 11 block sequence and the Fig. 12 sort teaching / replay / sort-by-shape as
+dialog scripts, checking every expectation (the exit status is 0 only if all pass), and writes to ``--out``: transcript.md, one Kinect image per turn,
 before/after images per scenario and an animated GIF.
 """
 from __future__ import annotations
@@ -18,7 +17,6 @@ from robot.config import Config
 
 DEMOS = Path(__file__).resolve().parent.parent / "dialog" / "demos"
 SCENARIOS = ["figure11.yaml", "figure12_sort.yaml"]
-MAIN = "figure11.yaml"          # the exit status follows the main scenario; the others are reported
 
 
 def run(args, config: Config) -> int:
@@ -60,8 +58,7 @@ def run(args, config: Config) -> int:
                 frames[0].save(out / f"{stem}.gif", save_all=True, append_images=frames[1:], duration=900, loop=0)
             lines += ["", f"Result: {'PASS' if report.ok else 'FAIL'}", ""]
             print(format_report(report))
-            if name == MAIN:
-                ok = ok and report.ok
+            ok = ok and report.ok
     (out / "transcript.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out}/transcript.md, per-turn images and GIFs")
     return 0 if ok else 1

@@ -10,12 +10,7 @@ from assistant.dialog.session import Session
 
 HERE = Path(__file__).parent
 DEMOS = HERE.parent.parent / "assistant" / "dialog" / "demos"
-# Known to fail (issue 6 open): replaying sort in new setups through full perception, where
-# blocks are misread (a third shape, p(block) too low) or lost against the container they are in.
-KNOWN_FAILING = {"figure12_sort": "sort replay in new setups fails on perception misreadings (issue 6)"}
-SCRIPTS = [pytest.param(p, marks=pytest.mark.xfail(reason=KNOWN_FAILING[p.stem], strict=False))
-           if p.stem in KNOWN_FAILING else p
-           for p in sorted(HERE.glob("*.yaml")) + sorted(DEMOS.glob("figure*.yaml"))]
+SCRIPTS = sorted(HERE.glob("*.yaml")) + sorted(DEMOS.glob("figure*.yaml"))
 
 
 @pytest.fixture(scope="module")
