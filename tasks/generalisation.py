@@ -15,7 +15,7 @@ import argparse
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Protocol
+from typing import Callable, Iterable, Iterator, Protocol
 
 from perception.records import Percept
 from robot.config import REPO_ROOT, TasksConfig, load_config
@@ -135,8 +135,32 @@ def symbolic_world(scene: dict, seed: int) -> SymbolicTaskWorld:
     return SymbolicTaskWorld(to_items(scene), seed=seed)
 
 
+def _replay_jobs(jobs: list[tuple[str, int]], tasks: dict[str, TaskDefinition],
+                 make_world: Callable[[dict, int], TaskWorld], settings: TasksConfig) -> Iterator[Outcome]:
+    for task_type, seed in jobs:
+        setup = random_setup(task_type, seed)
+        yield run_setup(make_world(setup.scene(), seed), tasks[REPLAY[task_type][0]], task_type, setup, settings)
+
+
+_WORKER: dict[str, object] = {}     # per worker process: its world factory and the learned tasks
+
+
+def _init_worker(perception: str, tasks: dict[str, TaskDefinition]) -> None:
+    from tasks.simrun import sim_world_factory
+
+    config = load_config()
+    _WORKER.update(factory=sim_world_factory(config, perception), tasks=tasks, settings=config.tasks)
+
+
+def _worker_job(job: tuple[str, int]) -> Outcome:
+    return next(_replay_jobs([job], _WORKER["tasks"], _WORKER["factory"], _WORKER["settings"]))
+
+
 def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld],
-        settings: TasksConfig, log: Callable[[str], None] = print) -> Report:
+        settings: TasksConfig, log: Callable[[str], None] = print, workers: int = 1,
+        perception: str = "oracle") -> Report:
+    """Teach each task needed by ``types`` in ``make_world``, then replay it on seeds 0..n-1 per
+    type; ``workers`` > 1 replays sim setups in that many processes (each its own pybullet)."""
     report = Report(level)
     tasks: dict[str, TaskDefinition] = {}
     for word, (scene, _, steps, criterion) in TEACHING.items():
@@ -149,13 +173,26 @@ def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, 
         report.learned[word] = describe(result.task)
         report.teach_notes[word] = result.sentence
         log(f"learned {word}: {report.learned[word]}")
-    for task_type in types:
-        for seed in range(n):
-            setup = random_setup(task_type, seed)
-            out = run_setup(make_world(setup.scene(), seed), tasks[REPLAY[task_type][0]], task_type, setup, settings)
+    jobs = [(t, seed) for seed in range(n) for t in types]     # interleaved: early results cover every type
+    t0 = time.perf_counter()
+    if workers > 1:
+        import multiprocessing as mp
+
+        pool = mp.get_context("spawn").Pool(workers, _init_worker, (perception, tasks))
+        outcomes: Iterable[Outcome] = pool.imap_unordered(_worker_job, jobs)
+    else:
+        pool, outcomes = None, _replay_jobs(jobs, tasks, make_world, settings)
+    try:
+        for i, out in enumerate(outcomes, 1):
             report.outcomes.append(out)
-            if not out.ok:
-                log(f"  FAIL {task_type} seed {seed}: {out.cause}")
+            mark = "ok" if out.ok else f"FAIL: {out.cause}"
+            log(f"  [{i}/{len(jobs)} {time.perf_counter() - t0:.0f} s] {out.task_type} seed {out.seed}: {mark}")
+    finally:
+        if pool is not None:
+            pool.close()
+            pool.join()
+    report.outcomes.sort(key=lambda o: (types.index(o.task_type), o.seed))
+    for task_type in types:
         done = [o for o in report.outcomes if o.task_type == task_type]
         log(f"{task_type}: {sum(o.ok for o in done)}/{len(done)} reached the goal")
     return report
@@ -200,6 +237,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sim-n", type=int, default=None, help="setups per task type at the sim level (default --n)")
     ap.add_argument("--types", default=",".join(TASK_TYPES))
     ap.add_argument("--perception", choices=("full", "oracle"), default="full", help="sim level only")
+    ap.add_argument("--workers", type=int, default=1, help="sim level: replay setups in this many processes")
     ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"))
     args = ap.parse_args(argv)
     config = load_config()
@@ -214,7 +252,7 @@ def main(argv: list[str] | None = None) -> int:
         try:
             n_sim = args.n if args.sim_n is None else args.sim_n
             reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", n_sim, types,
-                               factory, config.tasks))
+                               factory, config.tasks, workers=args.workers, perception=args.perception))
         finally:
             factory.close()
     out = Path(args.out)
