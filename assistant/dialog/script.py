@@ -1,11 +1,14 @@
 """Dialog scripts (DESIGN.md contract): load, validate, run against a Session, report."""
 from __future__ import annotations
 
+import dataclasses
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
 from assistant.dialog.expect import CheckContext, CheckResult, TurnOutcome, check_expect, validate_expect
+from assistant.dialog.usage import Usage
 from robot.errors import DialogScriptError
 from robot.scene import read_contract_file
 from robot.state import ObjectState
@@ -38,6 +41,7 @@ class ScriptSession(Protocol):
     def true_state(self) -> dict[str, ObjectState]: ...
     def holding(self) -> str | None: ...
     def known_tasks(self) -> set[str]: ...
+    def usage(self) -> Usage: ...
 
 
 @dataclass
@@ -45,6 +49,7 @@ class TurnReport:
     turn: Turn
     reply: str | None
     results: list[CheckResult]
+    usage: Usage = field(default_factory=Usage)     # what answering the turn cost
 
     @property
     def ok(self) -> bool:
@@ -112,12 +117,15 @@ def run_script(script: DialogScript, session: ScriptSession, echo=None) -> Scrip
             session.load_scene(turn.scene)
             before = session.true_state()
         reply = None
+        used = Usage()
         if turn.say is not None:
+            start, t0 = session.usage(), time.perf_counter()
             outcome = session.handle(turn.say)
+            used = session.usage().since(start, time.perf_counter() - t0)
             reply = outcome.reply
         ctx = CheckContext(outcome=outcome, before=before, after=session.true_state(),
                            holding=session.holding(), known_tasks=session.known_tasks())
-        report = TurnReport(turn=turn, reply=reply, results=check_expect(turn.expect, ctx))
+        report = TurnReport(turn=turn, reply=reply, results=check_expect(turn.expect, ctx), usage=used)
         reports.append(report)
         if echo is not None:
             echo(report)
@@ -135,6 +143,9 @@ def format_report(report: ScriptReport) -> str:
         what = f"say {t.turn.say!r}" if t.turn.say is not None else f"scene {t.turn.scene}"
         lines.append(f"  turn {t.turn.index} ({what}) -> reply {t.reply!r}")
         lines.extend(f"    {r.describe()}" for r in t.results if not r.ok)
+    said = [t.usage for t in report.turns if t.turn.say is not None]
+    if said:
+        lines.append("  " + Usage.summary(said))
     return "\n".join(lines)
 
 
@@ -142,6 +153,7 @@ def report_json(report: ScriptReport) -> dict:
     return {"script": str(report.script.path), "name": report.script.name, "ok": report.ok,
             "error": report.error,
             "turns": [{"turn": t.turn.index, "say": t.turn.say, "reply": t.reply, "ok": t.ok,
+                       "usage": dataclasses.asdict(t.usage),
                        "failures": [{"key": r.key, "expected": r.expected, "found": r.found}
                                     for r in t.results if not r.ok]} for t in report.turns]}
 

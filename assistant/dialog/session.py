@@ -13,6 +13,7 @@ import numpy as np
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.manager import ActResult, DialogManager, Place
 from assistant.dialog.teaching import TaskDesk
+from assistant.dialog.usage import Usage
 from assistant.language.lexicon import load_lexicon
 from perception.pipeline import Perceiver
 from perception.records import PerceivedObject, Percept
@@ -40,6 +41,7 @@ class RobotBody:
         self.held: PerceivedObject | None = None
         self.last_frame = None
         self.last_percept: Percept | None = None
+        self.used = Usage()                  # running totals, see assistant.dialog.usage
 
     def load_scene(self, path: str | Path) -> None:
         spec = load_scene(path)                  # validate before tearing anything down
@@ -63,10 +65,13 @@ class RobotBody:
         world = self._require()
         self.last_frame = self.kinect.capture(world.rng)
         self.last_percept = self.perceiver.perceive(self.last_frame)
+        t = self.last_percept.timing_ms
+        self.used = self.used.add(perception_ms=t.get("segmentation", 0.0) + t.get("attributes", 0.0), frames=1)
         return self.last_percept
 
     def pick(self, obj: PerceivedObject, percept: Percept, label: str | None = None) -> ActResult:
         result = PickUp(obj, others=percept.objects, label=label).run(self.context())
+        self.used = self.used.add(picks=1, picks_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
             self.held = obj
             return ActResult(True, result.sentence)
@@ -81,6 +86,7 @@ class RobotBody:
         else:
             dest = OnGround(landmark=place.landmark, relation=place.spatial, others=others, region=place.region)
         result = PutDown(dest).run(self.context())
+        self.used = self.used.add(puts=1, puts_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
             self.held = None
             spot = getattr(result, "position", None)
@@ -134,6 +140,9 @@ class Session:
 
     def known_tasks(self) -> set[str]:
         return self.desk.known()
+
+    def usage(self) -> Usage:
+        return self.body.used
 
     def close(self) -> None:
         self.body.close()
