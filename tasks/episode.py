@@ -15,6 +15,8 @@ from robot.config import TasksConfig
 from tasks.definition import ObjectFilter
 from tasks.facts import ObjectFacts, WorldFacts, as_facts, object_facts, object_key
 from tasks.goals import Evidence, Inference, StepEvidence, infer
+from tasks.goals.base import placements_of
+from tasks.memory import relabel
 
 EpisodeState = Literal["open", "closed", "cancelled"]
 
@@ -90,8 +92,14 @@ class TeachingEpisode:
     def evidence(self, final: Percept | WorldFacts | None = None) -> Evidence:
         last = as_facts(final, self.settings) if final is not None else (
             self.steps[-1].after if self.steps else WorldFacts({}))
-        return Evidence(self.task, self.objects, self.criterion,
-                        tuple(s.evidence() for s in self.steps), last)
+        steps = tuple(s.evidence() for s in self.steps)
+        s = self.settings
+
+        def member(o: ObjectFacts) -> bool:
+            return self.objects.matches(o, s.member_probability)
+
+        last = relabel(last, placements_of(steps, self.objects), s, member, self.objects.name)   # tasks.memory
+        return Evidence(self.task, self.objects, self.criterion, steps, last)
 
     def close(self, final: Percept | WorldFacts | None = None) -> Inference:
         """Infer the goal definition from the steps and the final state (default: after the last step)."""

@@ -1,31 +1,95 @@
-"""What the robot remembers putting into containers, for checks the camera cannot make alone.
+"""What the robot remembers putting where, for judgements the camera cannot make alone.
 
-Objects inside a box are partly hidden by its walls, and two same-coloured blocks side by side
-in it are one segment to the camera (the 5 cm clustering tolerance is wider than the room a box
-leaves between them), so the final frame of a teaching episode or a replay under-reports what a
-container holds. ``remember`` adds back each placement the frame does not account for: a put
-into a container that is still seen, unless an object perceived inside it already matches the
-placed one by colour and shape. Objects perceived outside any container are never overridden.
+A block seen from the side in a tower, or partly hidden by a box's walls, is read less well than
+one standing free (the classifiers learn from free-standing views), and two same-coloured blocks
+side by side in a box are one segment to the camera (the 5 cm clustering tolerance is wider than
+the room a box leaves between them). So after the robot (or the teacher through it) put objects
+somewhere, the frame under-reports them. Two remedies, both only where perception itself does
+not already see a member of the task:
+
+- ``relabel``: an object perceived where something was put (resting on the object it was put
+  on, or inside the container it was put in, same colour) keeps the labels the placed object
+  had when it was picked.
+- ``remember``: besides, each put into a container the frame does not account for adds a
+  remembered object there (key ``m0``, ``m1`` ...; for checks only, never for skills).
+
+Objects perceived elsewhere are never overridden.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Literal
 
 import numpy as np
 
 from robot.config import TasksConfig
-from tasks.facts import ObjectFacts, Relation, WorldFacts
+from tasks.facts import ObjectFacts, Relation, WorldFacts, relations
 
 TWIN_KINDS = ("color", "shape")     # a perceived content "is" a placed object when these agree
 
 
 @dataclass(frozen=True)
 class Placement:
-    """One put-into-container move: the object and the container as perceived before it."""
+    """One put: the object and where it went (a container, or the object it was stacked on), as
+    perceived before the move."""
 
     moved: ObjectFacts
-    container: ObjectFacts
+    dest: ObjectFacts
+    relation: Literal["in", "on"] = "in"
+
+
+Member = Callable[[ObjectFacts], bool]
+
+
+def _named(src: ObjectFacts, name: str | None) -> tuple[dict[str, str], dict[str, dict[str, float]]]:
+    """``src``'s labels and distributions, with the task's noun as its name if given."""
+    if name is None:
+        return dict(src.labels), dict(src.probs)
+    return {**src.labels, "name": name}, {**src.probs, "name": {name: 1.0}}
+
+
+def _take_labels(target: ObjectFacts, src: ObjectFacts, name: str | None) -> ObjectFacts:
+    labels, probs = _named(src, name)
+    return replace(target, labels=labels, probs=probs, confidence=dict(src.confidence), container=False)
+
+
+def _stand_in(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
+    """The non-container object of ``facts`` standing where ``obj`` stood: within ``within`` (xy),
+    the one whose top is nearest ``obj``'s (in a tower all levels share one xy)."""
+    pool = [k for k, o in facts.objects.items() if not o.container
+            and float(np.linalg.norm(o.xy() - obj.xy())) <= within]
+    return min(pool, default=None, key=lambda k: abs(facts.get(k).height - obj.height))
+
+
+def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksConfig,
+            member: Member, name: str | None = None) -> WorldFacts:
+    """Objects perceived where the robot put something, but not read as members, take the
+    placed object's labels (and a stacked-on object its own, from when it was the destination)."""
+    objects = dict(facts.objects)
+    changed = False
+
+    def claim(key: str | None, src: ObjectFacts) -> None:
+        nonlocal changed
+        if key is not None and not member(objects[key]):
+            objects[key] = _take_labels(objects[key], src, name)
+            changed = True
+
+    for p in placements:
+        if p.relation == "on":
+            base = _stand_in(facts, p.dest, settings.keep_within)
+            if base is None:
+                continue
+            claim(base, p.dest)
+            tops = facts.above(base)
+            claim(tops[0] if tops else None, p.moved)
+        else:
+            c = container_near(facts, p.dest, settings.keep_within)
+            same = [k for k in (facts.inside(c) if c else []) if not member(objects[k])
+                    and objects[k].labels.get("color") == p.moved.labels.get("color")]
+            claim(same[0] if same else None, p.moved)
+    if not changed:
+        return facts
+    return WorldFacts(objects, relations(objects, settings), facts.percept)
 
 
 def container_near(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
@@ -52,14 +116,16 @@ def _unaccounted(placed: list[ObjectFacts], seen: list[ObjectFacts]) -> list[Obj
 
 
 def remember(facts: WorldFacts, placements: Iterable[Placement], settings: TasksConfig,
-             member: Callable[[ObjectFacts], bool], name: str | None = None) -> WorldFacts:
-    """``facts`` plus a remembered object (key ``m0``, ``m1`` ...) in its container for every
-    placement the frame does not show. ``member`` tells which perceived objects inside count as
-    placed ones; ``name`` (the task's noun) is given to the remembered objects, which were
-    chosen as members when they were moved."""
+             member: Member, name: str | None = None) -> WorldFacts:
+    """``relabel``, then a remembered object (key ``m0``, ``m1`` ...) in its container for every
+    put into a container the frame does not show. ``member`` tells which perceived objects count
+    as placed ones; ``name`` (the task's noun) is given to relabelled and remembered objects,
+    which were members when they were moved."""
+    placements = list(placements)
+    facts = relabel(facts, placements, settings, member, name)
     by_container: dict[str, list[ObjectFacts]] = {}
     for p in placements:
-        c = container_near(facts, p.container, settings.keep_within)
+        c = container_near(facts, p.dest, settings.keep_within) if p.relation == "in" else None
         if c is not None:
             by_container.setdefault(c, []).append(p.moved)
     objects = dict(facts.objects)
@@ -68,8 +134,7 @@ def remember(facts: WorldFacts, placements: Iterable[Placement], settings: Tasks
         seen = [facts.get(k) for k in facts.inside(c) if member(facts.get(k))]
         for obj in _unaccounted(placed, seen):
             key = f"m{len(extra)}"
-            labels = dict(obj.labels) if name is None else {**obj.labels, "name": name}
-            probs = dict(obj.probs) if name is None else {**obj.probs, "name": {name: 1.0}}
+            labels, probs = _named(obj, name)
             home = facts.get(c)
             objects[key] = replace(obj, key=key, labels=labels, probs=probs, position=home.position,
                                    footprint=home.footprint, container=False)

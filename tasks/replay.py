@@ -18,7 +18,7 @@ from tasks.definition import TaskDefinition
 from tasks.facts import ObjectFacts, WorldFacts, as_facts
 from tasks.goals import GoalCheck
 from tasks.goals.base import bound_containers
-from tasks.memory import Placement, is_remembered, remember
+from tasks.memory import Placement, is_remembered, relabel, remember
 from tasks.planner import Move, Plan, plan
 from tasks.verify import verify
 
@@ -74,7 +74,11 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
     done: list[Move] = []
     failures: list[str] = []
     replans = unconfirmed = 0
-    placed: list[Placement] = []            # what went into containers, for the final check
+    placed: list[Placement] = []            # what went in / on what (tasks.memory)
+
+    def member(o: ObjectFacts) -> bool:
+        return task.objects.matches(o, s.member_probability)
+
     cap = 2 * len(first.moves) + s.max_replans + 2
     while current.moves:
         if len(done) >= cap:
@@ -96,20 +100,16 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
                 facts = new_facts
                 break
         else:
-            if move.dest_kind == "in" and move.dest is not None:
-                placed.append(Placement(facts.get(move.obj), facts.get(move.dest)))
+            if move.dest_kind in ("in", "on") and move.dest is not None:
+                placed.append(Placement(facts.get(move.obj), facts.get(move.dest), move.dest_kind))
             if not _confirmed(move, facts, new_facts, s):
                 unconfirmed += 1     # e.g. an object hidden in its container; the re-plan decides
-        facts = new_facts
+        facts = relabel(new_facts, placed, s, member, task.objects.name)   # what it put stays what it was
         current = plan(task, facts, criterion, keep=current.bindings, settings=s)   # roles kept by position
         if current.impossible:
             failures.append(current.sentence)
             break
     facts, _ = bound_containers(facts, current.bindings, s)   # containers bound during the replay
-
-    def member(o: ObjectFacts) -> bool:
-        return task.objects.matches(o, s.member_probability)
-
     facts = remember(facts, placed, s, member, task.objects.name)   # contents the camera can't tell apart
     check = verify(task, facts, criterion, s)
     visible = any(member(o) for o in facts.objects.values())

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass, field, replace
-from typing import Literal
+from typing import Iterable, Literal
 
 import numpy as np
 
@@ -40,13 +40,9 @@ class Evidence:
         return {s.relation for s in self.steps if s.relation is not None}
 
     def placements(self) -> list[Placement]:
-        """The taught puts into containers of objects meeting the quantifier's attribute
-        constraints (the teacher's moved objects are trusted to be of the named kind: the
-        grounding said so)."""
-        attrs = ObjectFilter(None, self.objects.attributes)
-        return [Placement(s.moved, s.destination) for s in self.steps
-                if s.relation == "in" and s.moved is not None and s.destination is not None
-                and attrs.matches(s.moved)]
+        """The taught puts in / on of objects meeting the quantifier's attribute constraints (the
+        teacher's moved objects are trusted to be of the named kind: the grounding said so)."""
+        return placements_of(self.steps, self.objects)
 
     def contents(self, settings: TasksConfig) -> dict[str, list[dict[str, str]]]:
         """Final container key -> labels of the quantified objects it holds: those perceived
@@ -73,6 +69,13 @@ class Evidence:
                 if c is not None:
                     views[c] = s.destination
         return views
+
+
+def placements_of(steps: Iterable[StepEvidence], objects: ObjectFilter) -> list[Placement]:
+    attrs = ObjectFilter(None, objects.attributes)
+    return [Placement(s.moved, s.destination, s.relation) for s in steps
+            if s.relation in ("in", "on") and s.moved is not None and s.destination is not None
+            and attrs.matches(s.moved)]
 
 
 @dataclass(frozen=True)

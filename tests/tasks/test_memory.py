@@ -6,7 +6,7 @@ from task_helpers import block, box, key_of
 from robot.config import TasksConfig
 from tasks.definition import ObjectFilter
 from tasks.facts import Location, facts_from_percept
-from tasks.memory import Placement, is_remembered, remember
+from tasks.memory import Placement, is_remembered, relabel, remember
 from tasks.symbolic import SymbolicWorld
 
 S = TasksConfig()
@@ -52,3 +52,25 @@ def test_a_container_no_longer_seen_remembers_nothing():
     after = _facts([block("x", "green", -0.2)])
     placed = [Placement(before.get(key_of(before, "r")), before.get(key_of(before, "bb")))]
     assert remember(after, placed, S, _member, "block") is after
+
+
+def test_a_tower_misread_after_stacking_keeps_the_labels_of_what_was_put():
+    before = _facts([block("a", "red", -0.1), block("b", "green", 0.1)])
+    after_world = SymbolicWorld([block("a", "red", -0.1), block("b", "green", -0.1, z0=0.05)])
+    p = after_world.percept()
+    for o in p.objects:                                   # both levels misread, as seen from the side
+        o.labels["name"] = {"cup": 0.8, "block": 0.1, "can": 0.1}
+    after = facts_from_percept(p)
+    assert not any(_member(o) for o in after.objects.values())
+    placed = [Placement(before.get(key_of(before, "b")), before.get(key_of(before, "a")), "on")]
+    f = relabel(after, placed, S, _member, "block")
+    low, high = key_of(f, "a"), key_of(f, "b")
+    assert _member(f.get(low)) and _member(f.get(high)) and f.get(high).labels["color"] == "green"
+    assert f.location(high) == Location("on", low)
+
+
+def test_relabel_leaves_objects_perception_reads_as_members():
+    before = _facts([block("a", "red", -0.1), block("b", "green", 0.1)])
+    after = _facts([block("a", "red", -0.1), block("b", "blue", -0.1, z0=0.05)])
+    placed = [Placement(before.get(key_of(before, "b")), before.get(key_of(before, "a")), "on")]
+    assert relabel(after, placed, S, _member, "block") is after
