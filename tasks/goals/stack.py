@@ -58,7 +58,11 @@ class StackGoal(GoalKind):
             return Inference(None, f"I could not see a tower of {evidence.objects.noun()} at the end; "
                                    "please teach me again.")
         tower = chains[0]
-        order = size_order([final.get(k).volume for k in tower], settings.size_step)
+        if len(onto) == len(tower) - 1:      # sizes as seen free-standing, before each was stacked
+            sizes = [onto[0].destination.volume] + [st.moved.volume for st in onto if st.moved is not None]
+        else:
+            sizes = [final.get(k).volume for k in tower]
+        order = size_order(sizes, settings.size_step)
         task = TaskDefinition(word=evidence.word, goal="stack", objects=evidence.objects, relation="on",
                               named_criterion=evidence.criterion, order=order, taught_objects=len(tower))
         sentence = f"I see. To {evidence.word} {evidence.objects.noun()}: {self.describe(task)}"
