@@ -23,8 +23,9 @@ ROUND_SIZE = {"bowl": (0.17, 0.17, 0.06), "bucket": (0.17, 0.17, 0.11)}
 BLOCK_SIZES = {"cuboid": (0.05, 0.05, 0.05), "triangular": (0.05, 0.05, 0.045), "cylinder": (0.05, 0.05, 0.05)}
 DISTRACTORS = (("cup", "white", "cylinder", (0.058, 0.058, 0.08)), ("apple", "red", "ellipsoid", (0.06, 0.06, 0.056)),
                ("can", "silver", "cylinder", (0.052, 0.052, 0.09)))
-ROW_Y = (0.54, 0.66)            # blocks in front, containers behind
-SPACING = 0.095                 # m between block centres: room for the fingers
+ROW_Y = (0.51, 0.67)            # blocks in front, containers behind
+SPACING = 0.11                  # m between centres: room for the fingers, and a 6 cm gap between 5 cm
+                                # blocks (the paper's 5 cm clustering joins closer same-coloured objects)
 
 
 @dataclass(frozen=True)
