@@ -75,11 +75,25 @@ Destination = Union[OnObject, InContainer, OnGround]
 
 @dataclass(frozen=True)
 class Spot:
-    """Where the held object's bottom centre goes, and how to say it."""
+    """Where the held object's bottom centre goes, and how to say it; ``keep_clear``: 2-D points
+    (a container's walls and contents) the open fingers must not touch there."""
 
     xy: np.ndarray
     bottom: float
     phrase: str
+    keep_clear: np.ndarray | None = None
+
+
+def finger_clearance(spot: Spot, yaw: float, opening: float) -> float:
+    """Distance from the two finger centres, jaws ``opening`` apart along ``yaw``, to the nearest
+    point the spot must keep clear of (inf if none). Fingers pressed against a wall and a
+    neighbour when they open would lift the container by friction."""
+    if spot.keep_clear is None or not len(spot.keep_clear):
+        return float("inf")
+    u = np.array([math.cos(yaw), math.sin(yaw)])
+    reach = 0.5 * opening + 0.5 * FINGER_THICKNESS
+    tips = np.stack([spot.xy + reach * u, spot.xy - reach * u])
+    return float(np.min(np.linalg.norm(spot.keep_clear[None, :, :] - tips[:, None, :], axis=2)))
 
 
 class NoPlace(Exception):
@@ -102,6 +116,9 @@ def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -
 
 
 WALL_MARGIN = 0.012        # m kept between a put-in object and the container's wall
+RELEASE_OPENING = 0.01     # m the jaws open beyond the held object to let go of it
+FINGER_THICKNESS = 0.012   # m, PG70 finger along its closing direction (robot.lwa3 finger_size)
+FINGER_CLEAR = 0.016       # m from a finger centre to a wall or content: half its 22 mm width + margin
 CONTENT_RISE = 0.015       # m above the inner floor: points higher than this are contents
 
 
@@ -140,7 +157,11 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
         clearance = np.full(len(grid), np.inf)
     centrality = np.linalg.norm(grid - fp.centre, axis=1)
     order = np.lexsort((centrality, -np.minimum(clearance, held_radius + 0.02)))
-    return [Spot(grid[i], floor, f"in {name}") for i in order]
+    il, iw = 0.5 * fp.length - 0.008, 0.5 * fp.width - 0.008            # inner wall faces
+    ring = [fp.centre + a * u + b * v for a in np.arange(-il, il + 1e-9, 0.01) for b in (-iw, iw)]
+    ring += [fp.centre + a * u + b * v for b in np.arange(-iw, iw + 1e-9, 0.01) for a in (-il, il)]
+    keep = np.vstack([np.array(ring), contents[::3]]) if len(contents) else np.array(ring)
+    return [Spot(grid[i], floor, f"in {name}", keep) for i in order]
 
 
 def spots_on_ground(dest: OnGround, held_radius: float, context: SkillContext) -> list[Spot]:
@@ -215,8 +236,12 @@ class PutDown(Skill):
             spots = DESTINATIONS[type(self.dest)](self.dest, radius, context)
         except NoPlace as e:
             return SkillResult(Status.NO_PLACE, str(e))
-        yaw = info.yaw if info is not None else 0.0     # keep the heading it was picked up with
-        for spot in spots[: self.max_spot_trials]:
+        yaw0 = info.yaw if info is not None else 0.0    # keep the heading it was picked up with,
+        opening = arm.opening() + RELEASE_OPENING       # or turn it a quarter if the fingers fit better
+        pairs = [(sp, yaw0 + turn) for sp in spots for turn in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
+        fits = [pr for pr in pairs if finger_clearance(pr[0], pr[1], opening) >= FINGER_CLEAR]
+        pairs = fits or sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], opening))
+        for spot, yaw in pairs[: self.max_spot_trials]:
             z_tcp = spot.bottom + below + cfg.skills.place_drop
             z_via = max(cfg.skills.transit_height, z_tcp + cfg.skills.approach_height)
             try:
@@ -235,9 +260,10 @@ class PutDown(Skill):
         name = arm.held_info.label if arm.held_info is not None else "it"
         try:
             run_down(arm, plan)
-            arm.open_gripper()                      # releases the holding constraint first
-            run_up(arm, plan)
+            arm.open_gripper(arm.opening() + RELEASE_OPENING)   # releases the constraint first; a
+            run_up(arm, plan)                                   # narrow opening keeps off the walls
             arm.home()
+            arm.open_gripper()
             world.settle([body], what=f"{name} after putting it down")
         except SimulationError as e:
             return SkillResult(Status.FAILURE, f"Something went wrong while putting {name} down: {e}.", body=body)
