@@ -128,6 +128,7 @@ class Session:
         self.body.load_scene(path)
         self.manager.pending = None
         self.manager.last_place = None
+        self.desk.abandon(self.manager)
 
     def handle(self, text: str) -> TurnOutcome:
         return self.manager.handle(text)

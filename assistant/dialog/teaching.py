@@ -90,6 +90,12 @@ class TaskDesk:
             return TurnOutcome(reply=f"{inference.sentence} (but I could not save it: {e})")
         return TurnOutcome(reply=inference.sentence)
 
+    def abandon(self, dm: "DialogManager") -> None:
+        """A new world was loaded: an open teaching is dropped (its steps were in the old one)."""
+        if self.episode is not None:
+            self.episode.cancel()
+            self._stop(dm)
+
     def _stop(self, dm: "DialogManager") -> None:
         self.episode = None
         dm.on_step = None
@@ -128,6 +134,8 @@ class TaskDesk:
             return StepOutcome(False, res.sentence)
         res = dm.body.put(place, percept)
         dm.last_place = res.place if res.ok else None
+        if not res.ok and dm.body.held is not None:
+            dm.body.put(Place("ground"), percept)        # never go on holding it
         return StepOutcome(res.ok, res.sentence)
 
 
