@@ -13,9 +13,10 @@ DEMOS = HERE.parent.parent / "assistant" / "dialog" / "demos"
 SCRIPTS = sorted(HERE.glob("*.yaml")) + sorted(DEMOS.glob("figure*.yaml"))
 
 
-@pytest.fixture(scope="module")
-def session(config, tmp_path_factory):
-    with Session(config, tasks_path=tmp_path_factory.mktemp("tasks") / "tasks.yaml") as s:
+@pytest.fixture
+def session(config, tmp_path):
+    """A fresh session and empty task library per script (a script may teach what another expects to teach)."""
+    with Session(config, tasks_path=tmp_path / "tasks.yaml") as s:
         yield s
 
 
