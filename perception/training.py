@@ -39,6 +39,9 @@ TEST_HEIGHT = 1.30
 ATYPICAL_COLOR = 0.25          # chance of any catalogue colour instead of the name's typical ones
 ATYPICAL_MATERIAL = 0.15
 MIN_PURITY = 0.7               # segment pixels that must belong to its object to be labelled
+STACK_CHANCE = 0.3             # a placed block gets another block on top (seen from the side below)
+FILL_CHANCE = 0.4              # an open container gets a block inside (partly hidden by its walls)
+CONTAINER_FLOOR = 0.01         # m, height a block inside a container stands at
 
 
 @dataclass(frozen=True)
@@ -53,6 +56,7 @@ class ObjectSpec:
     x: float
     y: float
     yaw: float
+    z: float = 0.0                 # bottom height: 0 on the floor, > 0 stacked or inside a container
 
     def label(self, kind: str) -> str:
         return getattr(self, kind)
@@ -116,8 +120,35 @@ def sample_specs(rng: np.random.Generator, split: str, n: int = OBJECTS_PER_FRAM
                 placed.append((x, y, radius))
                 specs.append(ObjectSpec(name, shape, color, material, tuple(size), x, y,
                                         float(rng.uniform(0, 2 * np.pi))))
+                specs.extend(_resting_on(specs[-1], rng, held if split != "test" else set()))
                 break
     return specs
+
+
+def _resting_on(base: ObjectSpec, rng: np.random.Generator, held: set[tuple[str, str]]) -> list[ObjectSpec]:
+    """Sometimes a block on top of a block, or inside an open container: the views the robot
+    sees after stacking or putting away, which free-standing objects never show. ``held``:
+    (name, colour) combinations training must not render."""
+    from robot.catalogue import NAMES, random_size
+    from robot.materials import COLORS
+
+    container = NAMES[base.name].container
+    if base.name == "block" and rng.random() < STACK_CHANCE:
+        z = base.size[2]
+    elif container and min(base.size[:2]) >= 0.11 and rng.random() < FILL_CHANCE:
+        z = CONTAINER_FLOOR
+    else:
+        return []
+    entry = NAMES["block"]
+    shape = list(entry.shapes)[int(rng.integers(len(entry.shapes)))]
+    colors = [c for c in COLORS if c != base.color and ("block", c) not in held]   # same colour: one segment
+    color = colors[int(rng.integers(len(colors)))]
+    material = list(entry.typical_materials)[int(rng.integers(len(entry.typical_materials)))]
+    size = random_size("block", shape, rng)
+    if container:
+        size = tuple(min(v, 0.45 * min(base.size[:2])) if i < 2 else v for i, v in enumerate(size))
+    return [ObjectSpec("block", shape, color, material, tuple(size), base.x, base.y,
+                       float(rng.uniform(0, 2 * np.pi)), z)]
 
 
 def sample_camera(config: Config, rng: np.random.Generator, split: str):
@@ -151,7 +182,7 @@ class FrameRenderer:
 
         uids = {}
         for s in specs:
-            uid = spawn_object(self.world, s.name, s.color, s.material, s.shape, s.size, (s.x, s.y, 0.0), s.yaw)
+            uid = spawn_object(self.world, s.name, s.color, s.material, s.shape, s.size, (s.x, s.y, s.z), s.yaw)
             uids[uid] = s
         frame = Kinect(self.world, cam).capture(rng)
         for uid in uids:

@@ -9,6 +9,7 @@ import pytest
 from perception.attributes import PROBABILITY_FLOOR, AttributeModels, evaluate, fit_kind
 from perception.records import ATTRIBUTE_KINDS
 from perception.training import held_out_combos, sample_camera, sample_specs
+from robot.catalogue import NAMES
 from robot.errors import ModelError
 
 
@@ -73,3 +74,18 @@ def test_quick_models_beat_chance_clearly_on_held_out_rendered_views(config):
         chance = 1.0 / len(models.classes(kind))
         assert r.n_test >= 30
         assert r.accuracy >= max(3 * chance, 0.4), (kind, r.accuracy)
+
+
+def test_some_training_blocks_rest_on_blocks_or_inside_containers():
+    rng = np.random.default_rng(4)
+    specs = [s for _ in range(60) for s in sample_specs(rng, "train")]
+    raised = [s for s in specs if s.z > 0]
+    assert raised and all(s.name == "block" for s in raised)
+    bases = {(round(s.x, 6), round(s.y, 6)): s for s in specs if s.z == 0}
+    for s in raised:
+        base = bases[(round(s.x, 6), round(s.y, 6))]
+        assert s.color != base.color
+        if base.name == "block":
+            assert s.z == base.size[2]
+        else:
+            assert NAMES[base.name].container and max(s.size[:2]) <= 0.45 * min(base.size[:2]) + 1e-9
