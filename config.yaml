@@ -112,7 +112,9 @@ speech:
   vocabulary: core           # core: the lexicon's first (usual) words per entry; full: every synonym
   lm_sentences: 20000        # grammar samples counted into the trigram
   nbest: 50                  # lm search: n-best hypotheses searched for a sentence of the grammar
-  lm_weight: 6.5             # lm search: language weight (pocketsphinx -lw)
+  lm_weight: 10.0            # lm search: language weight (pocketsphinx -lw)
+  pad_ms: 300                # ms of silence padded at both ends of the speech before decoding
+  noise_db: -60.0            # dBFS noise floor (seeded) added before decoding: digital silence confuses the acoustic model
   cache_dir: .cache/speech   # generated language models
 
 tasks:

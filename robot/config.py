@@ -160,8 +160,16 @@ class SpeechConfig:
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
     lm_sentences: int = 20000            # grammar samples the trigram is counted from
     nbest: int = 50                      # lm search: n-best hypotheses searched for a grammar sentence
-    lm_weight: float = 6.5               # lm search: language weight (pocketsphinx -lw; en-us default 6.5)
+    lm_weight: float = 10.0              # lm search: language weight (pocketsphinx -lw; en-us default 6.5)
+    pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding
+    noise_db: float = -60.0              # dBFS of the seeded noise floor added before decoding
     cache_dir: str = ".cache/speech"
+
+    def __post_init__(self) -> None:
+        if not 0 <= self.pad_ms <= 2000:
+            raise ConfigError(f"speech.pad_ms is {self.pad_ms}; use 0..2000 ms")
+        if not -120.0 <= self.noise_db <= -20.0:
+            raise ConfigError(f"speech.noise_db is {self.noise_db}; use -120..-20 dBFS (-60 is a quiet room)")
 
 
 @dataclass(frozen=True)

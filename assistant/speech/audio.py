@@ -103,6 +103,25 @@ def find_speech(audio: np.ndarray, min_level_db: float = -50.0, margin_db: float
     return SpeechSpan(first * FRAME, min(len(audio), last * FRAME), threshold)
 
 
+def condition(audio: np.ndarray, pad_ms: int = 300, noise_db: float = -60.0, seed: int = 0) -> np.ndarray:
+    """Pad ``pad_ms`` of silence at both ends and add a seeded Gaussian noise floor at ``noise_db`` dBFS.
+
+    Why: synthetic voices (espeak-ng) start speaking at sample 0 and put digital zeros between
+    and after words. Exactly-zero frames have no counterpart in the acoustic model's training
+    audio (a microphone always has a noise floor); their log energies are extreme and pull the
+    utterance's cepstral mean and noise estimate off, so pocketsphinx drops the first word and
+    invents a last one (docs/SPEECH.md). A -60 dBFS floor is below any real microphone's, so
+    recorded speech is unchanged in practice. The same input always gives the same output.
+    """
+    x = np.asarray(audio, dtype=np.int16).astype(np.float64)
+    pad = np.zeros(max(0, int(pad_ms)) * SAMPLE_RATE // 1000)
+    x = np.concatenate([pad, x, pad])
+    if x.size:
+        sigma = 32768.0 * 10.0 ** (noise_db / 20.0)
+        x = x + np.random.default_rng(seed).normal(0.0, sigma, x.size)
+    return np.clip(np.round(x), -32768, 32767).astype(np.int16)
+
+
 def is_silence(audio: np.ndarray, min_level_db: float = -50.0) -> bool:
     """True when the VAD finds no speech in ``audio``."""
     return find_speech(audio, min_level_db=min_level_db).empty

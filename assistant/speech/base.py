@@ -14,7 +14,7 @@ from typing import Callable
 
 import numpy as np
 
-from assistant.speech.audio import SAMPLE_RATE, find_speech, read_wav
+from assistant.speech.audio import SAMPLE_RATE, condition, find_speech, read_wav
 from robot.config import Config
 from robot.errors import SpeechError
 
@@ -81,7 +81,9 @@ class Recognizer(abc.ABC):
         if span.empty:
             return Hypothesis("", 0.0, False, self.name, self.min_confidence, None, False,
                               1000.0 * (time.perf_counter() - t0), {"reason": "silence"})
-        text, confidence, details = self._decode(audio[span.start:span.end])
+        s = self.config.speech
+        speech = condition(audio[span.start:span.end], s.pad_ms, s.noise_db, self.config.seed)
+        text, confidence, details = self._decode(speech)
         text = " ".join(text.lower().split())
         in_grammar = bool(text) and self.accepts(text)
         parses = self.validator(text) if (self.validator is not None and text) else None

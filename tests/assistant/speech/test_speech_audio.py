@@ -69,3 +69,16 @@ def test_listen_without_portaudio_or_device_says_so():
 
     with pytest.raises(SpeechError, match="PortAudio|no microphone|input device"):
         listen(0.1)
+
+
+def test_condition_pads_and_adds_a_seeded_noise_floor():
+    from assistant.speech.audio import condition, frame_energy_db
+
+    speech = _tone(0.5, 16000)
+    out = condition(speech, pad_ms=300, noise_db=-60.0, seed=3)
+    assert out.dtype == np.int16 and len(out) == len(speech) + 2 * 4800
+    assert np.array_equal(out, condition(speech, pad_ms=300, noise_db=-60.0, seed=3))   # deterministic
+    pad = frame_energy_db(out[:4800])
+    assert np.all(np.abs(pad - (-60.0)) < 3.0)              # no digital-zero frames left
+    assert np.abs(out[4800:-4800].astype(float) - speech).max() < 200     # speech itself unchanged
+    assert not is_silence(out) and is_silence(condition(np.zeros(8000, np.int16)))   # noise alone is silence
