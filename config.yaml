@@ -106,13 +106,14 @@ speech:
   vosk_model: null           # path to an unpacked Vosk model directory
   sample_rate: 16000
   task_words: [sort, stack, arrange, tidy up, clean up, organize, put away]   # task verbs the grammar knows
-  min_confidence: 0.2        # phone agreement below this: the robot repeats what it heard and asks
+  min_confidence: 0.7        # n-best posterior share of the heard action frame below this: the robot repeats what it heard and asks
   silence_db: -50.0          # dBFS floor of the energy VAD (quieter audio is silence: no action)
   search: lm                 # lm: trigram of grammar samples + n-best grammar rescoring (best, docs/SPEECH.md); fsg: minimal word automaton; jsgf: pocketsphinx's JSGF expansion (seconds per command)
   vocabulary: core           # core: the lexicon's first (usual) words per entry; full: every synonym
   lm_sentences: 20000        # grammar samples counted into the trigram
   nbest: 50                  # lm search: n-best hypotheses searched for a sentence of the grammar
   lm_weight: 10.0            # lm search: language weight (pocketsphinx -lw)
+  posterior_scale: 100.0     # the confidence weights n-best hypotheses by score ** posterior_scale
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding
   noise_db: -60.0            # dBFS noise floor (seeded) added before decoding: digital silence confuses the acoustic model
   cache_dir: .cache/speech   # generated language models

@@ -154,18 +154,23 @@ class SpeechConfig:
     vosk_model: str | None = None
     sample_rate: int = 16000
     task_words: list[str] = field(default_factory=lambda: ["sort", "stack", "arrange", "tidy up", "clean up", "organize", "put away"])
-    min_confidence: float = 0.2          # below this a hypothesis is repeated back and confirmed
+    min_confidence: float = 0.7          # n-best frame posterior below this: repeated back and confirmed
     silence_db: float = -50.0            # dBFS: quieter 10 ms frames never count as speech
     search: Literal["lm", "fsg", "jsgf"] = "lm"   # pocketsphinx: trigram + n-best rescoring | minimal automaton | raw JSGF
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
     lm_sentences: int = 20000            # grammar samples the trigram is counted from
     nbest: int = 50                      # lm search: n-best hypotheses searched for a grammar sentence
     lm_weight: float = 10.0              # lm search: language weight (pocketsphinx -lw; en-us default 6.5)
+    posterior_scale: float = 100.0       # n-best scores are raised to this power for the frame posterior
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding
     noise_db: float = -60.0              # dBFS of the seeded noise floor added before decoding
     cache_dir: str = ".cache/speech"
 
     def __post_init__(self) -> None:
+        if not 0.0 <= self.min_confidence <= 1.0:
+            raise ConfigError(f"speech.min_confidence is {self.min_confidence}; use a share in [0, 1]")
+        if self.posterior_scale <= 0.0:
+            raise ConfigError(f"speech.posterior_scale is {self.posterior_scale}; use a positive number")
         if not 0 <= self.pad_ms <= 2000:
             raise ConfigError(f"speech.pad_ms is {self.pad_ms}; use 0..2000 ms")
         if not -120.0 <= self.noise_db <= -20.0:
@@ -273,7 +278,10 @@ def _build(cls: type, data: dict, prefix: str, src: str) -> Any:
         if key not in names:
             raise ConfigError(f"{src}: unknown key '{dotted}'; known keys here: {', '.join(sorted(names))}")
         kwargs[key] = _check(value, hints[key], dotted, src)
-    return cls(**kwargs)
+    try:
+        return cls(**kwargs)
+    except ConfigError as e:            # a section's own range check: name the file too
+        raise ConfigError(f"{src}: {e}") from None
 
 
 def load_config(path: str | Path | None = None, overrides: dict | None = None) -> Config:

@@ -19,6 +19,7 @@ from robot.config import Config
 from robot.errors import SpeechError
 
 Validator = Callable[[str], bool]
+Framer = Callable[[str], str | None]     # text -> action-frame summary, None if it does not parse
 
 
 @dataclass(frozen=True)
@@ -63,9 +64,11 @@ class Recognizer(abc.ABC):
 
     name: str = "abstract"
 
-    def __init__(self, config: Config, validator: Validator | None = None) -> None:
+    def __init__(self, config: Config, validator: Validator | None = None,
+                 framer: Framer | None = None) -> None:
         self.config = config
         self.validator = validator
+        self.framer = framer
         self.min_confidence = config.speech.min_confidence
         self.silence_db = config.speech.silence_db
 
@@ -119,24 +122,33 @@ def backend_class(name: str) -> type[Recognizer]:
     return getattr(importlib.import_module(module), cls)
 
 
-def parse_validator(config: Config) -> Validator | None:
-    """``text -> bool``: does the language parser accept the text? None if no parser is installed."""
+def parse_framer(config: Config) -> Framer | None:
+    """``text -> action-frame summary`` (None when the text does not parse); None if no parser is installed."""
     try:
         from assistant.language.parser import parse  # noqa: PLC0415 (written by the language layer)
     except ImportError:
         return None
     from robot.errors import LanguageError  # noqa: PLC0415
 
-    def validate(text: str) -> bool:
+    def frame(text: str) -> str | None:
         try:
-            return parse(text, config=config).kind != "unknown"
+            command = parse(text, config=config)
         except LanguageError:
-            return False
+            return None
+        return None if command.kind == "unknown" else command.summary()
 
-    return validate
+    return frame
+
+
+def parse_validator(config: Config) -> Validator | None:
+    """``text -> bool``: does the language parser accept the text? None if no parser is installed."""
+    framer = parse_framer(config)
+    return None if framer is None else (lambda text: framer(text) is not None)
 
 
 def make_recognizer(config: Config, backend: str | None = None, validate: bool = True) -> Recognizer:
     """Build the configured back end (``speech.backend``), re-parsing hypotheses when ``validate``."""
     cls = backend_class(backend or config.speech.backend)
-    return cls(config, parse_validator(config) if validate else None)
+    framer = parse_framer(config) if validate else None
+    validator = None if framer is None else (lambda text: framer(text) is not None)
+    return cls(config, validator, framer=framer)

@@ -1,12 +1,11 @@
-"""pocketsphinx 5 back end: decode over the command grammar plus a phone-loop confidence.
+"""pocketsphinx 5 back end: decode over the command grammar, confidence from the n-best list.
 
-Two decoders are created once per recogniser and reused for every utterance: one searching
-the command grammar (``speech.search``: ``lm`` = a trigram of grammar samples with n-best grammar
-rescoring, the default and the most accurate; ``fsg`` = the grammar's minimal word automaton;
-``jsgf`` = the JSGF itself, which pocketsphinx expands into seconds-per-sentence FSGs here), with
-pronunciations added for words cmudict lacks; and one an
-unconstrained phone loop (the wheel's ``en-us-phone.lm.bin``) whose output the confidence
-module compares with the grammar hypothesis.
+One decoder is created per recogniser and reused for every utterance. It searches the command
+grammar (``speech.search``: ``lm`` = a trigram of grammar samples with n-best grammar rescoring,
+the default and the most accurate; ``fsg`` = the grammar's minimal word automaton; ``jsgf`` = the
+JSGF itself, which pocketsphinx expands into seconds-per-sentence FSGs here), with pronunciations
+added for words cmudict lacks. The confidence is the n-best posterior share of the chosen
+hypothesis' action frame (assistant/speech/confidence.py).
 """
 from __future__ import annotations
 
@@ -15,8 +14,8 @@ from pathlib import Path
 
 import numpy as np
 
-from assistant.speech.base import Recognizer, Validator
-from assistant.speech.confidence import phone_agreement
+from assistant.speech.base import Framer, Recognizer, Validator
+from assistant.speech.confidence import frame_posterior
 from assistant.speech.grammar import CommandGrammar, command_grammar
 from assistant.speech.fsg import cached_fsg
 from assistant.speech.lm import cached_lm
@@ -39,8 +38,8 @@ class PocketsphinxRecognizer(Recognizer):
     name = "pocketsphinx"
 
     def __init__(self, config: Config, validator: Validator | None = None,
-                 grammar: CommandGrammar | None = None) -> None:
-        super().__init__(config, validator)
+                 grammar: CommandGrammar | None = None, framer: Framer | None = None) -> None:
+        super().__init__(config, validator, framer)
         try:
             from pocketsphinx import Config as PsConfig, Decoder  # noqa: PLC0415
         except ImportError as e:
@@ -71,10 +70,6 @@ class PocketsphinxRecognizer(Recognizer):
             raise SpeechError(f"pocketsphinx refused the generated grammar ({e}); a grammar word may "
                               "lack a pronunciation: add it to assistant/speech/domain.dict") from None
         self.decoder.activate_search(SEARCH)
-        self.phones = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
-                                       lm=None, allphone=str(model / "en-us-phone.lm.bin"),
-                                       beam=1e-20, pbeam=1e-20, lw=2.0, samprate=16000,
-                                       loglevel="FATAL"))
 
     def accepts(self, text: str) -> bool:
         return self.grammar.accepts(text)
@@ -85,13 +80,14 @@ class PocketsphinxRecognizer(Recognizer):
         decoder.end_utt()
         return decoder.hyp()
 
-    def _nbest(self, n: int) -> list[str]:
-        """Up to ``n`` n-best word strings (fillers dropped); pocketsphinx's generator can fail
-        part-way on an empty lattice path, which ends the list."""
-        out: list[str] = []
+    def _nbest(self, n: int) -> list[tuple[str, float]]:
+        """Up to ``n`` n-best (words, score) pairs (fillers dropped); pocketsphinx's generator can
+        fail part-way on an empty lattice path, which ends the list."""
+        out: list[tuple[str, float]] = []
         try:
             for alt in itertools.islice(self.decoder.nbest(), n):
-                out.append(" ".join(w for w in alt.hypstr.split() if not w.startswith(("<", "["))))
+                words = " ".join(w for w in alt.hypstr.split() if not w.startswith(("<", "[")))
+                out.append((words, float(alt.score)))
         except AttributeError:
             pass
         return out
@@ -101,19 +97,15 @@ class PocketsphinxRecognizer(Recognizer):
         if hyp is None or not hyp.hypstr.strip():
             return "", 0.0, {"reason": "no sentence of the grammar fits the audio"}
         text, rank = hyp.hypstr, 0
-        if self.config.speech.search == "lm" and not self.grammar.accepts(text):
+        alts = self._nbest(self.config.speech.nbest) if self.config.speech.search == "lm" else []
+        if alts and not self.grammar.accepts(text):
             # grammar rescoring: the best of the n-best list that is a sentence of the grammar
-            for k, words in enumerate(self._nbest(self.config.speech.nbest)):
-                if self.grammar.accepts(words):
-                    text, rank = words, k
-                    break
-        expected: list[str] = []
-        for word in text.split():
-            phones = self.decoder.lookup_word(word)
-            expected.extend(phones.split() if phones else [])
-        free = self._run(self.phones, audio)
-        heard = [s.word for s in self.phones.seg()] if free is not None else []
-        confidence = phone_agreement(expected, heard)
-        return text, confidence, {"posterior": float(hyp.prob), "heard_phones": " ".join(heard),
-                                  "expected_phones": " ".join(expected), "nbest_rank": float(rank),
+            rank = next((k for k, (words, _) in enumerate(alts) if self.grammar.accepts(words)), -1)
+            text = alts[rank][0] if rank >= 0 else text
+        # the n-best scores share one scale; the first-best only stands in when the list is empty
+        alts = alts or [(hyp.hypstr, 1.0)]
+        key = self.framer or (lambda words: words)
+        confidence = frame_posterior(alts, text, key, self.grammar.accepts,
+                                     self.config.speech.posterior_scale)
+        return text, confidence, {"posterior": float(hyp.prob), "nbest_rank": float(rank),
                                   "first_best": hyp.hypstr}

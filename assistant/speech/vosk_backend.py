@@ -10,7 +10,7 @@ import json
 
 import numpy as np
 
-from assistant.speech.base import Recognizer, Validator
+from assistant.speech.base import Framer, Recognizer, Validator
 from assistant.speech.grammar import CommandGrammar, command_grammar
 from robot.config import Config
 from robot.errors import SpeechError
@@ -30,8 +30,8 @@ class VoskRecognizer(Recognizer):
     name = "vosk"
 
     def __init__(self, config: Config, validator: Validator | None = None,
-                 grammar: CommandGrammar | None = None) -> None:
-        super().__init__(config, validator)
+                 grammar: CommandGrammar | None = None, framer: Framer | None = None) -> None:
+        super().__init__(config, validator, framer)
         if not config.speech.vosk_model:
             raise SpeechError(NO_MODEL)
         path = config.resolve(config.speech.vosk_model)

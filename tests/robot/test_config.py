@@ -31,3 +31,11 @@ def test_wrong_type(tmp_path):
     f.write_text("world:\n  settle_max_steps: many\n")
     with pytest.raises(ConfigError, match="world.settle_max_steps.*integer"):
         load_config(f)
+
+
+def test_speech_ranges_name_file_and_key(tmp_path):
+    f = tmp_path / "c.yaml"
+    for bad in ("noise_db: 5.0", "pad_ms: -1", "min_confidence: 1.5", "posterior_scale: 0"):
+        f.write_text(f"speech:\n  {bad}\n")
+        with pytest.raises(ConfigError, match=rf"c\.yaml: speech\.{bad.split(':')[0]}"):
+            load_config(f)
