@@ -111,7 +111,7 @@ speech:
   search: lm                 # lm: trigram of grammar samples + n-best grammar rescoring (best, docs/SPEECH.md); fsg: minimal word automaton; jsgf: pocketsphinx's JSGF expansion (seconds per command)
   vocabulary: core           # core: the lexicon's first (usual) words per entry; full: every synonym
   lm_sentences: 20000        # grammar samples counted into the trigram
-  nbest: 50                  # lm search: n-best hypotheses searched for a sentence of the grammar
+  nbest: 50                  # n-best hypotheses: searched for a grammar sentence (lm) and weighed for the confidence
   lm_weight: 10.0            # lm search: language weight (pocketsphinx -lw)
   posterior_scale: 100.0     # the confidence weights n-best hypotheses by score ** posterior_scale
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding

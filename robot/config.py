@@ -159,7 +159,7 @@ class SpeechConfig:
     search: Literal["lm", "fsg", "jsgf"] = "lm"   # pocketsphinx: trigram + n-best rescoring | minimal automaton | raw JSGF
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
     lm_sentences: int = 20000            # grammar samples the trigram is counted from
-    nbest: int = 50                      # lm search: n-best hypotheses searched for a grammar sentence
+    nbest: int = 50                      # n-best hypotheses: grammar rescoring (lm) and the confidence
     lm_weight: float = 10.0              # lm search: language weight (pocketsphinx -lw; en-us default 6.5)
     posterior_scale: float = 100.0       # n-best scores are raised to this power for the frame posterior
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding

@@ -27,8 +27,9 @@ class Hypothesis:
     """What a recogniser heard.
 
     ``text`` is lower-case words ("" for silence: no action). ``confidence`` in [0, 1] is the
-    back end's normalised acoustic agreement; ``in_grammar`` says the words are a sentence of
-    the command grammar; ``parses`` is the re-parse check (None when no parser was given).
+    back end's confidence (pocketsphinx: the n-best posterior share of the heard action frame;
+    vosk: its mean word confidence); ``in_grammar`` says the words are a sentence of the command
+    grammar; ``parses`` is the re-parse check (None when no parser was given).
     """
 
     text: str

@@ -1,9 +1,9 @@
 """Confidence from the n-best list: the posterior share of the chosen action frame.
 
 A grammar-rescored decoder always returns some sentence, and neither pocketsphinx's own
-utterance probability nor a phone-loop comparison separates right from wrong hypotheses
-(docs/SPEECH.md: the phone loop let through 61 wrong commands where this lets through 36, at
-a similar number of right ones, and it cost a second decode). Here the n-best hypotheses that
+utterance probability nor a phone-loop comparison separates right from wrong hypotheses well
+(on half of the command set, 6 voices, at a similar number of right commands the phone loop
+executed 61 wrong ones and this measure 36, without a second decode). Here the n-best hypotheses that
 are sentences of the grammar are weighted by their score raised to ``scale`` (a sharpened
 softmax over the log scores) and the confidence is the weight share of those whose parse has
 the chosen hypothesis' action frame: near 1 when every competing reading means the same

@@ -97,8 +97,8 @@ class PocketsphinxRecognizer(Recognizer):
         if hyp is None or not hyp.hypstr.strip():
             return "", 0.0, {"reason": "no sentence of the grammar fits the audio"}
         text, rank = hyp.hypstr, 0
-        alts = self._nbest(self.config.speech.nbest) if self.config.speech.search == "lm" else []
-        if alts and not self.grammar.accepts(text):
+        alts = self._nbest(self.config.speech.nbest)      # every search: the confidence needs it
+        if self.config.speech.search == "lm" and alts and not self.grammar.accepts(text):
             # grammar rescoring: the best of the n-best list that is a sentence of the grammar
             rank = next((k for k, (words, _) in enumerate(alts) if self.grammar.accepts(words)), -1)
             text = alts[rank][0] if rank >= 0 else text
