@@ -6,6 +6,8 @@ with festival's kal voice (espeak-ng en-us if festival is missing); espeak-ng ru
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -15,10 +17,14 @@ from assistant.speech.synth import VOICES, available
 
 pytestmark = pytest.mark.slow
 
-# Floors a little under the accuracy measured on this machine (docs/SPEECH.md); the issue's goal
-# is 0.95, which the festival voice nearly reaches and espeak-ng's voices do not.
-FULL_SET_FLOOR = {"kal-170": 0.85, "en-us-170": 0.40}
-SUBSET_FLOOR = 0.50
+# Floors a little under the accuracy measured on this machine (docs/SPEECH.md: kal-170 89 %,
+# en-us-170 77 %, right and executed); the issue's goal is 0.95, which no voice reaches yet.
+FULL_SET_FLOOR = {"kal-170": 0.85, "en-us-170": 0.72}
+# At most this share of the full set may be executed as a different action (measured: 3 and 6 of 122).
+WRONG_EXECUTION_CEILING = 0.06
+# espeak-ng en-us on every 4th command (31): the padding + noise floor fix lifted the right action
+# frames from 11 to 27; 21 of them (0.68) are also confident enough to be executed.
+SUBSET_FLOOR = 0.65
 
 
 @pytest.fixture(scope="module")
@@ -45,6 +51,8 @@ def test_full_command_set_with_one_voice(recognizer, wav_cache):
     assert len(commands.commands) >= 100
     result = run_voice(recognizer, voice, commands, wav_cache)
     assert result.accuracy >= FULL_SET_FLOOR[voice.name], [(t.typed, t.heard.text) for t in result.trials if not t.correct]
+    assert result.wrong_executions <= WRONG_EXECUTION_CEILING * len(result.trials), \
+        [(t.typed, t.heard.text) for t in result.trials if t.executed_wrongly]
     # out-of-grammar speech is never executed as a command
     assert result.oog_rejected == len(commands.out_of_grammar)
     # every executed hypothesis was in the grammar and parsed
@@ -56,7 +64,10 @@ def test_full_command_set_with_one_voice(recognizer, wav_cache):
 def test_an_espeak_voice_on_a_subset(recognizer, wav_cache):
     voice = VOICES["en-us-170"]
     _needs(voice)
-    result = run_voice(recognizer, voice, load_commands(), wav_cache, limit=12)
+    commands = load_commands()
+    every_fourth = dataclasses.replace(commands, commands=commands.commands[::4], out_of_grammar=())
+    result = run_voice(recognizer, voice, every_fourth, wav_cache)
+    assert len(result.trials) >= 30
     assert result.accuracy >= SUBSET_FLOOR, [(t.typed, t.heard.text) for t in result.trials if not t.correct]
 
 
@@ -65,6 +76,16 @@ def test_silence_and_noise_yield_no_action(recognizer):
     for audio in (np.zeros(48000, dtype=np.int16), np.round(rng.normal(0, 30, 48000)).astype(np.int16)):
         h = recognizer.recognize(audio)
         assert h.silent and not h.needs_confirmation
+
+
+def test_a_word_onset_at_sample_zero_is_kept(recognizer, wav_cache):
+    # espeak-ng starts speaking at sample 0; without the padding and noise floor the first word was lost.
+    voice = VOICES["en-us-170"]
+    _needs(voice)
+    from assistant.speech.synth import cached_wav  # noqa: PLC0415
+
+    h = recognizer.recognize_file(cached_wav("grab the apple", voice, wav_cache))
+    assert h.text.split()[0] == "grab", h.text
 
 
 def test_every_voice_is_registered_with_its_engine():
