@@ -14,11 +14,12 @@ from typing import Callable
 
 import numpy as np
 
-from assistant.speech.audio import SAMPLE_RATE, find_speech, read_wav
+from assistant.speech.audio import SAMPLE_RATE, condition, find_speech, read_wav
 from robot.config import Config
 from robot.errors import SpeechError
 
 Validator = Callable[[str], bool]
+Framer = Callable[[str], str | None]     # text -> action-frame summary, None if it does not parse
 
 
 @dataclass(frozen=True)
@@ -26,8 +27,9 @@ class Hypothesis:
     """What a recogniser heard.
 
     ``text`` is lower-case words ("" for silence: no action). ``confidence`` in [0, 1] is the
-    back end's normalised acoustic agreement; ``in_grammar`` says the words are a sentence of
-    the command grammar; ``parses`` is the re-parse check (None when no parser was given).
+    back end's confidence (pocketsphinx: the n-best posterior share of the heard action frame;
+    vosk: its mean word confidence); ``in_grammar`` says the words are a sentence of the command
+    grammar; ``parses`` is the re-parse check (None when no parser was given).
     """
 
     text: str
@@ -63,9 +65,11 @@ class Recognizer(abc.ABC):
 
     name: str = "abstract"
 
-    def __init__(self, config: Config, validator: Validator | None = None) -> None:
+    def __init__(self, config: Config, validator: Validator | None = None,
+                 framer: Framer | None = None) -> None:
         self.config = config
         self.validator = validator
+        self.framer = framer
         self.min_confidence = config.speech.min_confidence
         self.silence_db = config.speech.silence_db
 
@@ -81,7 +85,9 @@ class Recognizer(abc.ABC):
         if span.empty:
             return Hypothesis("", 0.0, False, self.name, self.min_confidence, None, False,
                               1000.0 * (time.perf_counter() - t0), {"reason": "silence"})
-        text, confidence, details = self._decode(audio[span.start:span.end])
+        s = self.config.speech
+        speech = condition(audio[span.start:span.end], s.pad_ms, s.noise_db, self.config.seed)
+        text, confidence, details = self._decode(speech)
         text = " ".join(text.lower().split())
         in_grammar = bool(text) and self.accepts(text)
         parses = self.validator(text) if (self.validator is not None and text) else None
@@ -117,24 +123,33 @@ def backend_class(name: str) -> type[Recognizer]:
     return getattr(importlib.import_module(module), cls)
 
 
-def parse_validator(config: Config) -> Validator | None:
-    """``text -> bool``: does the language parser accept the text? None if no parser is installed."""
+def parse_framer(config: Config) -> Framer | None:
+    """``text -> action-frame summary`` (None when the text does not parse); None if no parser is installed."""
     try:
         from assistant.language.parser import parse  # noqa: PLC0415 (written by the language layer)
     except ImportError:
         return None
     from robot.errors import LanguageError  # noqa: PLC0415
 
-    def validate(text: str) -> bool:
+    def frame(text: str) -> str | None:
         try:
-            return parse(text, config=config).kind != "unknown"
+            command = parse(text, config=config)
         except LanguageError:
-            return False
+            return None
+        return None if command.kind == "unknown" else command.summary()
 
-    return validate
+    return frame
+
+
+def parse_validator(config: Config) -> Validator | None:
+    """``text -> bool``: does the language parser accept the text? None if no parser is installed."""
+    framer = parse_framer(config)
+    return None if framer is None else (lambda text: framer(text) is not None)
 
 
 def make_recognizer(config: Config, backend: str | None = None, validate: bool = True) -> Recognizer:
     """Build the configured back end (``speech.backend``), re-parsing hypotheses when ``validate``."""
     cls = backend_class(backend or config.speech.backend)
-    return cls(config, parse_validator(config) if validate else None)
+    framer = parse_framer(config) if validate else None
+    validator = None if framer is None else (lambda text: framer(text) is not None)
+    return cls(config, validator, framer=framer)
