@@ -38,7 +38,7 @@ PROBABILITY_FLOOR = 1e-3
 MAX_ITER = 400                 # lbfgs iterations (converges to tol 1e-4 on standardised features)
 TEST_FRACTION = 0.25           # held-out frames per training frame
 MODEL_VERSION = 1
-CODE_FILES = ("perception/cloud.py", "perception/objects.py", "perception/features.py",
+CODE_FILES = ("perception/cloud.py", "perception/fastnp.py", "perception/objects.py", "perception/features.py",
               "perception/training.py", "perception/attributes.py", "perception/segmentation/common.py",
               "perception/segmentation/fast.py", "robot/catalogue.py", "robot/materials.py",
               "robot/textures.py", "robot/geometry.py", "robot/meshes.py", "robot/kinect.py", "robot/world.py")
@@ -70,22 +70,23 @@ class AttributeModels:
 
     def predict_proba(self, X: np.ndarray) -> dict[str, np.ndarray]:
         """kind -> (N, labels) floored, renormalised probabilities."""
-        X = np.atleast_2d(X)
+        X = np.atleast_2d(np.asarray(X, np.float64))
         out = {}
         for kind, m in self.models.items():
-            p = np.maximum(m.predict_proba(X), PROBABILITY_FLOOR)
+            p = np.maximum(softmax_proba(m, X), PROBABILITY_FLOOR)
             out[kind] = p / p.sum(1, keepdims=True)
         return out
 
     def label_dicts(self, X: np.ndarray) -> list[dict[str, dict[str, float]]]:
         """Per row: {kind: {label: p}} with every label of the kind (sorted by p)."""
         probs = self.predict_proba(X)
+        classes = {kind: self.classes(kind) for kind in ATTRIBUTE_KINDS}
         rows = []
         for i in range(len(X)):
             row = {}
             for kind in ATTRIBUTE_KINDS:
-                pairs = sorted(zip(self.classes(kind), probs[kind][i]), key=lambda t: -t[1])
-                row[kind] = {lab: float(p) for lab, p in pairs}
+                pairs = sorted(zip(classes[kind], probs[kind][i].tolist()), key=lambda t: -t[1])
+                row[kind] = dict(pairs)
             rows.append(row)
         return rows
 
@@ -140,6 +141,27 @@ class AttributeModels:
         models = train(config, quick=quick, progress=progress)
         models.save(path)
         return models
+
+
+def softmax_proba(model: Pipeline, X: np.ndarray) -> np.ndarray:
+    """``model.predict_proba(X)`` for a standardise → multinomial logistic regression pipeline,
+    by the same arithmetic without scikit-learn's per-call validation (about 2 ms a call);
+    any other model goes through scikit-learn."""
+    steps = [s for _, s in model.steps] if isinstance(model, Pipeline) else []
+    if (len(steps) != 2 or type(steps[0]) is not StandardScaler or type(steps[1]) is not LogisticRegression
+            or len(steps[1].classes_) <= 2 or X.shape[1] != steps[1].coef_.shape[1]):
+        return model.predict_proba(X)
+    scaler, lr = steps
+    z = X.copy()
+    if scaler.with_mean:
+        z -= scaler.mean_
+    if scaler.with_std:
+        z /= scaler.scale_
+    scores = z @ lr.coef_.T + lr.intercept_          # decision_function
+    scores -= scores.max(axis=1).reshape(-1, 1)      # sklearn.utils.extmath.softmax
+    np.exp(scores, out=scores)
+    scores /= scores.sum(axis=1).reshape(-1, 1)
+    return scores
 
 
 def fit_kind(X: np.ndarray, y: np.ndarray, c: float) -> Pipeline:

@@ -17,8 +17,7 @@ Every value is finite; the classifiers standardise them.
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
-
+from perception import fastnp
 from perception.cloud import rgb_to_hsv, rgb_to_lab
 from perception.objects import SegmentView
 
@@ -49,8 +48,8 @@ def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.n
     joint /= max(joint.sum(), 1.0)
     hsv = rgb_to_hsv(rgb)
     top = heights >= 0.7 * height
-    top_lab = np.median(lab[top], 0) if top.sum() >= 5 else np.median(lab, 0)
-    q = np.percentile(np.column_stack([L, a, b, chroma]), [10, 50, 90], axis=0)
+    top_lab = fastnp.median(lab[top]) if top.sum() >= 5 else fastnp.median(lab)
+    q = fastnp.percentile(np.column_stack([L, a, b, chroma]), [10, 50, 90])
     return np.concatenate([
         lab.mean(0), lab.std(0), q[:, 0], q[1, 1:3], [chroma.mean(), q[1, 3], q[2, 3], chroma.std()],
         joint, _hist(L, L_BINS, 0, 100),
@@ -67,11 +66,7 @@ def _erode(m: np.ndarray) -> np.ndarray:
     return out
 
 
-def _box3(x: np.ndarray) -> np.ndarray:
-    """3x3 mean with edge replication, by shifted sums (cheap on small crops)."""
-    p = np.pad(x, 1, mode="edge")
-    r = p[:, :-2] + p[:, 1:-1] + p[:, 2:]
-    return (r[:-2] + r[1:-1] + r[2:]) / 9.0
+_box3 = fastnp.box3
 
 
 def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -101,19 +96,19 @@ def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
     ib = _box3(inten)
     rel = (np.abs(inten - ib) / ib)[inner]
     ib_in = ib[inner]
-    rel_q = np.percentile(rel, [50, 90, 99])
+    rel_q = fastnp.percentile(rel, [50, 90, 99])
     coarse = float(ib_in.std() / max(ib_in.mean(), 1e-6))
     lin = L[inner]
-    qg = np.percentile(np.column_stack([grad, resid, lin]), [25, 50, 90, 99, 5], axis=0)
+    qg = fastnp.percentile(np.column_stack([grad, resid, lin]), [25, 50, 90, 99, 5])
     med = qg[1, 2]
     highlight = lin > med + 20
     cin = chroma[inner]
-    white_spot = (highlight & (cin < 0.6 * np.median(cin))).mean()    # desaturated specular spots
+    white_spot = (highlight & (cin < 0.6 * fastnp.median(cin))).mean()    # desaturated specular spots
     ab = lab[..., 1:][inner]
     w = cin / max(cin.sum(), 1e-6)
     mean_dir = np.abs(((ab / np.maximum(cin, 1e-6)[:, None]) * w[:, None]).sum(0))
     hue_spread = 1.0 - float(np.hypot(*mean_dir))                      # circular spread of hue
-    filled = ndimage.binary_fill_holes(mask)
+    filled = fastnp.fill_holes(mask)
     holes = (filled & ~mask).sum() / max(mask.sum(), 1)
     return np.array([
         grad.mean(), grad.std(), qg[1, 0], qg[2, 0], resid.mean(), qg[0, 1], qg[1, 1], qg[2, 1],
@@ -146,7 +141,11 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
         return np.zeros(TILT_BINS)
     dx = grid[o:-o, 2 * o:] - grid[o:-o, :-2 * o]
     dy = grid[2 * o:, o:-o] - grid[:-2 * o, o:-o]
-    n = np.cross(dx, dy).reshape(-1, 3)
+    n = np.empty(dx.shape[:2] + (3,))                 # cross(dx, dy), as np.cross computes it
+    n[..., 0] = dx[..., 1] * dy[..., 2] - dx[..., 2] * dy[..., 1]
+    n[..., 1] = dx[..., 2] * dy[..., 0] - dx[..., 0] * dy[..., 2]
+    n[..., 2] = dx[..., 0] * dy[..., 1] - dx[..., 1] * dy[..., 0]
+    n = n.reshape(-1, 3)
     norm = np.linalg.norm(n, axis=1)
     ok = np.isfinite(norm) & (norm > 1e-12)
     if ok.sum() < 5:
@@ -176,7 +175,7 @@ def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, i
     obs = np.floor(view.local[:, :2] / voxel).astype(np.int64)
     observed_frac = len(np.unique(obs[:, 0] * 100_003 + obs[:, 1])) / max(len(cells), 1)
     hn = hmax / h
-    hq = np.percentile(hn, [10, 50])
+    hq = fastnp.percentile(hn, [10, 50])
     return np.concatenate([
         [h, long_, short, np.cbrt(max(view.volume, 1e-9)), np.log(max(view.volume, 1e-9)),
          h / long_, short / long_, h / short, area / (long_ * short), view.volume / max(area * h, 1e-9),

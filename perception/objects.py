@@ -19,6 +19,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import ConvexHull, QhullError
 
+from perception import fastnp
 from perception.cloud import OrganisedCloud, gravity_aligned_transform, transform, transform_plane
 from perception.records import PerceivedObject
 from perception.segmentation.common import Segment, SegmentationResult
@@ -90,18 +91,19 @@ def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
 def _row_extremes(cells: np.ndarray) -> np.ndarray:
     """The first and last cell of every grid row: same convex hull as all cells, far fewer
     (and less degenerate) points for qhull."""
-    order = np.lexsort((cells[:, 1], cells[:, 0]))
-    c = cells[order]
-    first = np.r_[True, c[1:, 0] != c[:-1, 0]]
-    last = np.r_[c[1:, 0] != c[:-1, 0], True]
-    return (np.unique(np.vstack([c[first], c[last]]), axis=0) + 0.5).astype(float)
+    if len(cells) > 1 and not np.all((cells[1:, 0] > cells[:-1, 0]) |
+                                     ((cells[1:, 0] == cells[:-1, 0]) & (cells[1:, 1] > cells[:-1, 1]))):
+        cells = cells[np.lexsort((cells[:, 1], cells[:, 0]))]          # row-major, as np.nonzero gives
+    new_row = cells[1:, 0] != cells[:-1, 0]
+    keep = np.r_[True, new_row] | np.r_[new_row, True]                 # first or last of its row
+    return (cells[keep] + 0.5).astype(float)
 
 
 def robust_extents(xy: np.ndarray, angle: float, trim: float = 0.5) -> tuple[float, float]:
     """Long and short extents along ``angle`` and its normal, trimming ``trim`` % per side
     (a few noisy edge points must not widen the object)."""
     c, s = np.cos(angle), np.sin(angle)
-    q = np.percentile(xy @ np.array([[c, -s], [s, c]]), [trim, 100 - trim], axis=0)
+    q = fastnp.percentile(xy @ np.array([[c, -s], [s, c]]), [trim, 100 - trim])
     a, b = q[1] - q[0]
     return (float(a), float(b)) if a >= b else (float(b), float(a))
 
@@ -119,7 +121,7 @@ def columns(local: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
     grid = np.full(shape, -np.inf)
     np.maximum.at(grid, (ij[:, 0], ij[:, 1]), local[:, 2])
     occ = np.isfinite(grid)
-    filled = ndimage.binary_fill_holes(ndimage.binary_closing(occ, np.ones((3, 3), bool)))
+    filled = fastnp.fill_holes(fastnp.close3x3(occ))
     near_max = ndimage.maximum_filter(np.where(occ, grid, -np.inf), size=3)
     near_max = np.where(np.isfinite(near_max), near_max, 0.0)
     hmax = np.where(occ, grid, near_max)
@@ -134,9 +136,10 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
     cam_pts = geo.points[pix]
     local = transform(cam_pts, geo.to_plane)
     z = local[:, 2]
-    zmax = float(np.percentile(z, 99))
+    zs = np.sort(z)
+    zmax = float(fastnp.percentile_sorted(zs, 99))
     top_layer = z >= zmax - TOP_LAYER
-    height = float(np.median(z[top_layer]))
+    height = float(fastnp.median(z[top_layer]))
     cells, hmax = columns(local, voxel)
     n_vox = np.maximum(np.ceil(hmax / voxel - 0.5), 1)          # voxels per column, rounded
     volume = float(n_vox.sum() * voxel ** 3)

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial import cKDTree
 
+from perception import fastnp
 from perception.cloud import rgb_to_lab, transform
 from robot.errors import PerceptionError
 
@@ -127,7 +128,9 @@ def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
         n = np.bincount(lab, minlength=2)
         if n.min() == 0:
             break
-        sums = np.stack([np.bincount(lab, weights=x[:, k], minlength=2) for k in range(x.shape[1])], 1)
+        dims = x.shape[1]                           # one bincount for both centres and all dims
+        sums = np.bincount((lab[:, None] * dims + np.arange(dims)).ravel(), weights=x.ravel(),
+                           minlength=2 * dims).reshape(2, dims)
         centres = sums / n[:, None]
     return lab, centres
 
@@ -155,10 +158,12 @@ def _inside_container(part: np.ndarray, rest: np.ndarray) -> bool:
     rises clearly above rest's floor."""
     if len(part) < 10 or len(rest) < 30:
         return False
-    floor, rim = np.percentile(rest[:, 2], 15), np.percentile(rest[:, 2], 95)
-    if rim - floor < 0.03 or np.median(part[:, 2]) < floor + 0.02:
+    rz = np.sort(rest[:, 2])
+    floor, rim = fastnp.percentile_sorted(rz, 15), fastnp.percentile_sorted(rz, 95)
+    if rim - floor < 0.03 or fastnp.median(part[:, 2]) < floor + 0.02:
         return False
-    lo, hi = np.percentile(rest[:, :2], 2, axis=0), np.percentile(rest[:, :2], 98, axis=0)
+    rxy = fastnp.sort0(rest[:, :2])
+    lo, hi = fastnp.percentile_sorted(rxy, 2), fastnp.percentile_sorted(rxy, 98)
     within = np.all((part[:, :2] >= lo) & (part[:, :2] <= hi), axis=1)
     return float(within.mean()) > 0.8
 
@@ -189,8 +194,8 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     q = transform(points_flat[sub], to_plane)
     h = q[:, 2]
     ha, hb = h[lab == 0], h[lab == 1]
-    upper, lower = (ha, hb) if np.median(ha) > np.median(hb) else (hb, ha)
-    stacked = np.percentile(upper, 10) > np.percentile(lower, 90)
+    upper, lower = (ha, hb) if fastnp.median(ha) > fastnp.median(hb) else (hb, ha)
+    stacked = fastnp.percentile(upper, 10) > fastnp.percentile(lower, 90)
     ij = np.floor(q[:, :2] / 0.01).astype(np.int64)
     key = ij[:, 0] * 100_003 + ij[:, 1]
     cells = [np.unique(key[lab == k]) for k in range(2)]

@@ -1,0 +1,109 @@
+"""Small-array helpers for the per-object hot paths of perception.
+
+A frame has about ten objects of a few hundred pixels each, so NumPy's and SciPy's per-call
+overhead, not the arithmetic, dominates there. These give the same numbers as the calls they
+replace (``np.percentile``'s linear method and ``np.median`` along axis 0, scipy's 3x3 binary
+closing and hole filling, a 3x3 box mean) at a fraction of the overhead.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import ndimage
+
+
+def sort0(x: np.ndarray) -> np.ndarray:
+    """``np.sort(x, axis=0)``, sorting each column contiguously (much faster for (N, k))."""
+    if x.ndim == 1:
+        return np.sort(x)
+    return np.sort(np.ascontiguousarray(x.T), axis=1).T
+
+
+def _index(n: int, q: float) -> tuple[int, int, float]:
+    """Neighbouring sorted positions and weight of the ``q``-th percentile (numpy's rule)."""
+    v = (n - 1) * (q / 100)
+    lo = math.floor(v)
+    if v >= n - 1:
+        return n - 1, n - 1, v - (-1)
+    return lo, lo + 1, v - lo
+
+
+def percentile_sorted(s: np.ndarray, q) -> np.ndarray:
+    """``np.percentile(x, q, axis=0)`` from ``s = np.sort(x, axis=0)`` (linear method, same
+    values and dtype rules: a scalar ``q`` keeps the input dtype, a list gives float64)."""
+    n = s.shape[0]
+    if isinstance(q, (int, float)):
+        lo, hi, t = _index(n, float(q))
+        a, b = s[lo], s[hi]
+        diff = b - a
+        return b - diff * (1 - t) if t >= 0.5 else a + diff * t
+    lo, hi, t = zip(*(_index(n, float(x)) for x in q))
+    a, b = s[list(lo)], s[list(hi)]
+    tt = np.array(t).reshape((-1,) + (1,) * (s.ndim - 1))
+    diff = b - a
+    return np.where(tt >= 0.5, b - diff * (1 - tt), a + diff * tt)
+
+
+def percentile(x: np.ndarray, q) -> np.ndarray:
+    """``np.percentile(x, q, axis=0)`` for small arrays (one sort, no dispatch layers)."""
+    return percentile_sorted(sort0(x), q)
+
+
+def median_sorted(s: np.ndarray) -> np.ndarray:
+    """``np.median(x, axis=0)`` from ``s = np.sort(x, axis=0)`` (same dtype and rounding)."""
+    n = s.shape[0]
+    m = n // 2
+    if n % 2:
+        return s[m]
+    return np.mean(s[m - 1:m + 1], axis=0)
+
+
+def median(x: np.ndarray) -> np.ndarray:
+    """``np.median(x, axis=0)`` for small arrays."""
+    return median_sorted(sort0(x))
+
+
+def close3x3(mask: np.ndarray) -> np.ndarray:
+    """``ndimage.binary_closing(mask, np.ones((3, 3)))``: dilation then erosion by shifted
+    ORs/ANDs, with the image outside the array counting as background for both."""
+    d = mask.copy()
+    d[:, 1:] |= mask[:, :-1]
+    d[:, :-1] |= mask[:, 1:]
+    r = d.copy()
+    r[1:] |= d[:-1]
+    r[:-1] |= d[1:]
+    e = r.copy()
+    e[:, 1:] &= r[:, :-1]
+    e[:, :-1] &= r[:, 1:]
+    e[:, 0] = False
+    e[:, -1] = False
+    out = e.copy()
+    out[1:] &= e[:-1]
+    out[:-1] &= e[1:]
+    out[0] = False
+    out[-1] = False
+    return out
+
+
+def fill_holes(mask: np.ndarray) -> np.ndarray:
+    """``ndimage.binary_fill_holes(mask)``: background pixels not 4-connected to the border."""
+    lab, n = ndimage.label(~mask)
+    if n == 0:
+        return mask.copy()
+    border = np.zeros(n + 1, bool)
+    for edge in (lab[0], lab[-1], lab[:, 0], lab[:, -1]):
+        border[edge] = True
+    border[0] = True                                   # label 0 is the mask itself
+    return mask | ~border[lab]
+
+
+def box3(x: np.ndarray) -> np.ndarray:
+    """3x3 mean with edge replication (same values as shifted sums over an edge-padded copy)."""
+    h, w = x.shape
+    p = np.empty((h + 2, w + 2), x.dtype)
+    p[1:-1, 1:-1] = x
+    p[0, 1:-1], p[-1, 1:-1] = x[0], x[-1]
+    p[:, 0], p[:, -1] = p[:, 1], p[:, -2]
+    r = p[:, :-2] + p[:, 1:-1] + p[:, 2:]
+    return (r[:-2] + r[1:-1] + r[2:]) / 9.0
