@@ -227,3 +227,12 @@ def rgb_to_hsv(rgb: np.ndarray) -> np.ndarray:
     h = np.where(mx == r, (g - b) / dd % 6.0, np.where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0))
     h = np.where(d > 0, h / 6.0, 0.0)
     return np.stack([h, s, mx], -1).astype(np.float32)
+
+
+def rgb_to_sv(rgb: np.ndarray) -> np.ndarray:
+    """The saturation and value channels of ``rgb_to_hsv`` (..., 2), without the hue."""
+    c = rgb.astype(np.float32) / 255.0
+    mx = c.max(-1)
+    d = mx - c.min(-1)
+    s = np.where(mx > 0, d / np.maximum(mx, 1e-6), 0.0)
+    return np.stack([s, mx], -1).astype(np.float32)

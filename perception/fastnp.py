@@ -107,3 +107,61 @@ def box3(x: np.ndarray) -> np.ndarray:
     p[:, 0], p[:, -1] = p[:, 1], p[:, -2]
     r = p[:, :-2] + p[:, 1:-1] + p[:, 2:]
     return (r[:-2] + r[1:-1] + r[2:]) / 9.0
+
+
+class Groups:
+    """Row groups for per-object statistics over concatenated rows: ``ids`` (sorted, every
+    group non-empty). Sums are accumulated in float64; ``percentiles`` and ``median`` follow
+    np.percentile's linear rule and np.median per group exactly."""
+
+    def __init__(self, ids: np.ndarray, n: int) -> None:
+        self.ids = np.asarray(ids, np.intp)
+        self.count = np.bincount(self.ids, minlength=n)
+        if (self.count == 0).any():
+            raise ValueError("every group needs at least one row")
+        self.start = np.concatenate([[0], np.cumsum(self.count)[:-1]])
+
+    def _per_row(self, x: np.ndarray) -> np.ndarray:
+        return self.count.reshape((-1,) + (1,) * (x.ndim - 1))
+
+    def sum(self, x: np.ndarray) -> np.ndarray:
+        return np.add.reduceat(np.asarray(x, np.float64), self.start, axis=0)
+
+    def mean(self, x: np.ndarray) -> np.ndarray:
+        return self.sum(x) / self._per_row(x)
+
+    def std(self, x: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, np.float64)
+        d = x - self.mean(x)[self.ids]
+        return np.sqrt(self.sum(d * d) / self._per_row(x))
+
+    def _sorted(self, x: np.ndarray) -> np.ndarray:
+        """``x`` (rows, ...) sorted along rows within each group (a few small sorts beat one
+        two-key lexsort)."""
+        ends = self.start + self.count
+        return np.concatenate([sort0(x[a:b]) for a, b in zip(self.start.tolist(), ends.tolist())])
+
+    def percentiles(self, x: np.ndarray, q: list[float]) -> np.ndarray:
+        """Percentiles per group: (groups, len(q)) for a 1-D ``x``, (groups, k, len(q)) for
+        (rows, k)."""
+        s = self._sorted(x)
+        n = self.count[:, None]
+        v = (n - 1) * (np.asarray(q, np.float64)[None, :] / 100)
+        lo = np.floor(v)
+        top = v >= n - 1
+        t = v - np.where(top, -1, lo)
+        lo_i = np.where(top, n - 1, lo).astype(np.intp) + self.start[:, None]
+        hi_i = np.where(top, n - 1, lo + 1).astype(np.intp) + self.start[:, None]
+        a, b = s[lo_i], s[hi_i]                        # (groups, q[, k])
+        if s.ndim == 2:
+            a, b, t = a.transpose(0, 2, 1), b.transpose(0, 2, 1), t[:, None, :]
+        diff = b - a
+        return np.where(t >= 0.5, b - diff * (1 - t), a + diff * t)
+
+    def median(self, x: np.ndarray) -> np.ndarray:
+        """np.median of a 1-D ``x`` per group (same dtype)."""
+        s = self._sorted(x)
+        m = self.count // 2
+        mid = s[self.start + m]
+        lower = s[self.start + np.maximum(m - 1, 0)]
+        return np.where(self.count % 2 == 1, mid, (lower + mid) / 2)

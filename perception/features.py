@@ -18,8 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 from perception import fastnp
-from perception.cloud import rgb_to_hsv, rgb_to_lab
+from perception.cloud import rgb_to_lab, rgb_to_sv
 from perception.objects import SegmentView
+from perception.texture import texture_batch
 
 HUE_BINS = 12
 CHROMA_EDGES = (8.0, 25.0)
@@ -46,77 +47,20 @@ def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.n
     cbin = np.searchsorted(CHROMA_EDGES, chroma)
     joint = np.bincount(hbin * 3 + cbin, minlength=HUE_BINS * 3).astype(float)
     joint /= max(joint.sum(), 1.0)
-    hsv = rgb_to_hsv(rgb)
+    sv = rgb_to_sv(rgb)                                # HSV saturation and value
     top = heights >= 0.7 * height
     top_lab = fastnp.median(lab[top]) if top.sum() >= 5 else fastnp.median(lab)
     q = fastnp.percentile(np.column_stack([L, a, b, chroma]), [10, 50, 90])
     return np.concatenate([
         lab.mean(0), lab.std(0), q[:, 0], q[1, 1:3], [chroma.mean(), q[1, 3], q[2, 3], chroma.std()],
         joint, _hist(L, L_BINS, 0, 100),
-        hsv[:, 1:].mean(0), hsv[:, 1:].std(0), top_lab, [np.hypot(top_lab[1], top_lab[2])],
+        sv.mean(0), sv.std(0), top_lab, [np.hypot(top_lab[1], top_lab[2])],
     ])
-
-
-def _erode(m: np.ndarray) -> np.ndarray:
-    out = m.copy()
-    out[1:] &= m[:-1]
-    out[:-1] &= m[1:]
-    out[:, 1:] &= m[:, :-1]
-    out[:, :-1] &= m[:, 1:]
-    return out
-
-
-_box3 = fastnp.box3
 
 
 def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """Surface texture and highlights of the object's pixels (inner pixels only, so the
-    silhouette edge is not counted as texture)."""
-    lab = rgb_to_lab(crop)
-    L = lab[..., 0]
-    inner = _erode(mask)
-    if inner.sum() < 10:
-        inner = mask
-    gx = np.zeros_like(L)
-    gy = np.zeros_like(L)
-    gx[:, 1:-1] = L[:, 2:] - L[:, :-2]
-    gy[1:-1] = L[2:] - L[:-2]
-    gxi, gyi = gx[inner], gy[inner]
-    grad = np.hypot(gxi, gyi)
-    sxx, syy, sxy = (gxi * gxi).mean(), (gyi * gyi).mean(), (gxi * gyi).mean()
-    tr = sxx + syy
-    coherence = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2) / tr if tr > 1e-9 else 0.0
-    blur = _box3(L)
-    resid = np.abs(L - blur)[inner]
-    blur2 = _box3(blur)
-    resid2 = np.abs(blur - blur2)[inner]
-    chroma = np.hypot(lab[..., 1], lab[..., 2])
-    cres = np.abs(chroma - _box3(chroma))[inner]
-    inten = crop.astype(np.float32).mean(-1) + 8.0                     # multiplicative texture
-    ib = _box3(inten)
-    rel = (np.abs(inten - ib) / ib)[inner]
-    ib_in = ib[inner]
-    rel_q = fastnp.percentile(rel, [50, 90, 99])
-    coarse = float(ib_in.std() / max(ib_in.mean(), 1e-6))
-    lin = L[inner]
-    qg = fastnp.percentile(np.column_stack([grad, resid, lin]), [25, 50, 90, 99, 5])
-    med = qg[1, 2]
-    highlight = lin > med + 20
-    cin = chroma[inner]
-    white_spot = (highlight & (cin < 0.6 * fastnp.median(cin))).mean()    # desaturated specular spots
-    ab = lab[..., 1:][inner]
-    w = cin / max(cin.sum(), 1e-6)
-    mean_dir = np.abs(((ab / np.maximum(cin, 1e-6)[:, None]) * w[:, None]).sum(0))
-    hue_spread = 1.0 - float(np.hypot(*mean_dir))                      # circular spread of hue
-    filled = fastnp.fill_holes(mask)
-    holes = (filled & ~mask).sum() / max(mask.sum(), 1)
-    return np.array([
-        grad.mean(), grad.std(), qg[1, 0], qg[2, 0], resid.mean(), qg[0, 1], qg[1, 1], qg[2, 1],
-        resid2.mean(), cres.mean(), coherence, np.log1p(resid.mean()) - np.log1p(resid2.mean()),
-        highlight.mean(), (lin > 92).mean(), qg[3, 2] - med, med - qg[4, 2], lin.std(),
-        white_spot, hue_spread, cin.std() / max(cin.mean(), 1.0), rel.mean(), *rel_q, coarse,
-        holes, np.log1p(mask.sum()),
-    ])
+    """Surface texture and highlights of one object's pixels (perception.texture, batched)."""
+    return texture_batch([crop], [mask])[0]
 
 
 def _folded_profile(coord: np.ndarray, half: float, hmax: np.ndarray, height: float) -> np.ndarray:
@@ -190,11 +134,21 @@ def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, i
 MAX_POINTS = 1500          # colour and height statistics use at most this many points
 
 
+def frame_features(views: list[SegmentView], image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    """(N, F) feature vectors of a frame's segmented objects (texture batched over the frame;
+    each row is the same as that object's ``object_features``)."""
+    if not views:
+        return np.zeros((0, 0))
+    tex = texture_batch([v.rgb_crop for v in views], [v.mask_crop for v in views])
+    rows = []
+    for view, t in zip(views, tex):
+        step = max(1, len(view.pixels) // MAX_POINTS)
+        loc = view.local[::step]
+        rows.append(np.concatenate([colour_features(view.colors[::step], loc[:, 2], view.height), t,
+                                    shape_features(view, loc, image_shape, voxel)]))
+    return np.nan_to_num(np.array(rows, np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+
+
 def object_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
     """The full feature vector of one segmented object."""
-    step = max(1, len(view.pixels) // MAX_POINTS)
-    loc = view.local[::step]
-    f = np.concatenate([colour_features(view.colors[::step], loc[:, 2], view.height),
-                        texture_features(view.rgb_crop, view.mask_crop),
-                        shape_features(view, loc, image_shape, voxel)])
-    return np.nan_to_num(f.astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    return frame_features([view], image_shape, voxel)[0]

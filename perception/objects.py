@@ -17,7 +17,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy import ndimage
-from scipy.spatial import ConvexHull, QhullError
 
 from perception import fastnp
 from perception.cloud import OrganisedCloud, gravity_aligned_transform, transform, transform_plane
@@ -66,16 +65,40 @@ def frame_geometry(frame, result: SegmentationResult) -> FrameGeometry:
     return FrameGeometry(pts, frame.rgb, to_plane, to_world, transform_plane(result.plane, to_world))
 
 
+def hull_2d(xy: np.ndarray) -> np.ndarray:
+    """Indices of the convex hull's vertices, counter-clockwise (Andrew's monotone chain;
+    collinear points are dropped). Exact for integer coordinates; cheaper than qhull for the
+    few dozen points of a footprint's row extremes."""
+    order = np.lexsort((xy[:, 1], xy[:, 0])).tolist()
+    pts = xy.tolist()
+
+    def chain(idx: list[int]) -> list[int]:
+        out: list[int] = []
+        for i in idx:
+            px, py = pts[i]
+            while len(out) >= 2:
+                ax, ay = pts[out[-2]]
+                bx, by = pts[out[-1]]
+                if (bx - ax) * (py - ay) - (by - ay) * (px - ax) > 0:
+                    break
+                out.pop()
+            out.append(i)
+        return out
+
+    lower, upper = chain(order), chain(order[::-1])
+    return np.array(lower[:-1] + upper[:-1], np.intp)
+
+
 def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
     """Sides (long, short) and angle of the minimum-area rectangle around 2-D points."""
     if len(xy) < 3:
         ext = np.ptp(xy, 0) if len(xy) else np.zeros(2)
         return float(ext.max()), float(ext.min()), 0.0
-    try:
-        hull = xy[ConvexHull(xy).vertices]
-    except QhullError:
+    vert = hull_2d(xy)
+    if len(vert) < 3:                                  # all points on one line
         ext = np.ptp(xy, 0)
         return float(ext.max()), float(ext.min()), 0.0
+    hull = xy[vert]
     edges = np.diff(np.vstack([hull, hull[:1]]), axis=0)
     ang = np.arctan2(edges[:, 1], edges[:, 0])
     c, s = np.cos(ang), np.sin(ang)
@@ -85,7 +108,8 @@ def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
     h = np.ptp(ry, 0)
     k = int(np.argmin(w * h))
     long_, short = (w[k], h[k]) if w[k] >= h[k] else (h[k], w[k])
-    return float(long_), float(short), float(ang[k] if w[k] >= h[k] else ang[k] + np.pi / 2)
+    a = float(ang[k] if w[k] >= h[k] else ang[k] + np.pi / 2)
+    return float(long_), float(short), (a + np.pi / 2) % np.pi - np.pi / 2     # axis: [-pi/2, pi/2)
 
 
 def _row_extremes(cells: np.ndarray) -> np.ndarray:
@@ -146,7 +170,7 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
     centres = (cells + 0.5) * voxel
     wts = n_vox / n_vox.sum()
     centroid_local = np.array([*(centres * wts[:, None]).sum(0), float((n_vox * voxel / 2 * wts).sum())])
-    angle = min_area_rectangle(_row_extremes(cells) * voxel)[2]
+    angle = min_area_rectangle(_row_extremes(cells))[2]      # in cell units: exact hull, same angle
     long_, short = robust_extents(local[:, :2], angle, EDGE_TRIM)
     width = long_
     top_xy = local[top_layer, :2].mean(0)

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from perception.attributes import AttributeModels
-from perception.features import object_features
+from perception.features import frame_features
 from perception.objects import build_objects
 from perception.records import Percept
 from perception.segmentation import SEGMENTERS, segment
@@ -49,7 +49,7 @@ class Perceiver:
         t1 = time.perf_counter()
         if attributes and objects:
             models = self.models
-            X = np.array([object_features(v, frame.depth.shape, seg_cfg.voxel_size) for v in views])
+            X = frame_features(views, frame.depth.shape, seg_cfg.voxel_size)
             for obj, labels in zip(objects, models.label_dicts(X)):
                 obj.labels = labels
         t2 = time.perf_counter()

@@ -24,7 +24,7 @@ from typing import Callable, Iterable
 
 import numpy as np
 
-from perception.features import object_features
+from perception.features import frame_features
 from perception.objects import build_objects
 from perception.records import ATTRIBUTE_KINDS
 from perception.segmentation import segment
@@ -168,16 +168,16 @@ def label_frame(frame, uids: dict, config: Config, rng: np.random.Generator) -> 
     res = segment(frame, seg_cfg, rng, mode="fast")
     _, views, _ = build_objects(without_truth(frame), res, seg_cfg.voxel_size)
     mask = frame.segmentation.reshape(-1)
-    rows, specs, seen = [], [], {}
+    seen: dict[int, list] = {}
     for v in views:
         u, c = np.unique(mask[v.pixels], return_counts=True)
         k = int(np.argmax(c))
         if int(u[k]) in uids and c[k] >= MIN_PURITY * len(v.pixels):
             seen.setdefault(int(u[k]), []).append(v)
-    for uid, vs in seen.items():
-        if len(vs) == 1:                           # an object split in two is not a clean sample
-            rows.append(object_features(vs[0], frame.depth.shape, seg_cfg.voxel_size))
-            specs.append(uids[uid])
+    clean = [(uid, vs[0]) for uid, vs in seen.items() if len(vs) == 1]   # split in two: not clean
+    X = frame_features([v for _, v in clean], frame.depth.shape, seg_cfg.voxel_size)
+    rows = list(X)
+    specs = [uids[uid] for uid, _ in clean]
     return rows, specs, len(uids) - len(specs)
 
 

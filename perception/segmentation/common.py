@@ -121,10 +121,14 @@ def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
     c1 = x[np.argmax(((x - c0) ** 2).sum(1))]
     centres = np.stack([c0, c1])
     lab = np.zeros(len(x), np.int64)
+    prev = None
     for _ in range(iters):
         # nearer centre by the sign of the projection on the centre difference
         d = centres[1] - centres[0]
         lab = (x @ d > 0.5 * (centres[1] @ centres[1] - centres[0] @ centres[0])).astype(np.int64)
+        if prev is not None and np.array_equal(lab, prev):
+            break                                   # converged: the centres would not move
+        prev = lab
         n = np.bincount(lab, minlength=2)
         if n.min() == 0:
             break
