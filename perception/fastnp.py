@@ -159,9 +159,10 @@ class Groups:
         return np.where(t >= 0.5, b - diff * (1 - t), a + diff * t)
 
     def median(self, x: np.ndarray) -> np.ndarray:
-        """np.median of a 1-D ``x`` per group (same dtype)."""
+        """np.median(x, axis=0) per group (same dtype and values)."""
         s = self._sorted(x)
         m = self.count // 2
         mid = s[self.start + m]
         lower = s[self.start + np.maximum(m - 1, 0)]
-        return np.where(self.count % 2 == 1, mid, (lower + mid) / 2)
+        odd = self._per_row(x) % 2 == 1
+        return np.where(odd, mid, (lower + mid) / 2)

@@ -38,24 +38,37 @@ def _hist(values: np.ndarray, bins: int, lo: float, hi: float) -> np.ndarray:
     return h / max(h.sum(), 1.0)
 
 
-def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.ndarray:
+def colour_batch(rgbs: list[np.ndarray], heights: list[np.ndarray], height: np.ndarray) -> np.ndarray:
+    """(N, 67) colour features of N objects: their (sampled) pixel colours, those pixels'
+    heights above the plane and the objects' heights; all objects in one pass."""
+    n = len(rgbs)
+    g = fastnp.Groups(np.repeat(np.arange(n), [len(c) for c in rgbs]), n)
+    rgb = np.concatenate(rgbs)
     lab = rgb_to_lab(rgb)
     L, a, b = lab[:, 0], lab[:, 1], lab[:, 2]
     chroma = np.hypot(a, b)
     hue = np.arctan2(b, a)
     hbin = np.floor((hue + np.pi) / (2 * np.pi) * HUE_BINS).astype(int) % HUE_BINS
     cbin = np.searchsorted(CHROMA_EDGES, chroma)
-    joint = np.bincount(hbin * 3 + cbin, minlength=HUE_BINS * 3).astype(float)
-    joint /= max(joint.sum(), 1.0)
+    bins = HUE_BINS * 3
+    joint = np.bincount(g.ids * bins + hbin * 3 + cbin, minlength=n * bins).reshape(n, bins) / g.count[:, None]
+    kl = np.clip((L * (L_BINS / 100)).astype(np.int64), 0, L_BINS - 1)
+    lhist = np.bincount(g.ids * L_BINS + kl, minlength=n * L_BINS).reshape(n, L_BINS) / g.count[:, None]
     sv = rgb_to_sv(rgb)                                # HSV saturation and value
-    top = heights >= 0.7 * height
-    top_lab = fastnp.median(lab[top]) if top.sum() >= 5 else fastnp.median(lab)
-    q = fastnp.percentile(np.column_stack([L, a, b, chroma]), [10, 50, 90])
-    return np.concatenate([
-        lab.mean(0), lab.std(0), q[:, 0], q[1, 1:3], [chroma.mean(), q[1, 3], q[2, 3], chroma.std()],
-        joint, _hist(L, L_BINS, 0, 100),
-        sv.mean(0), sv.std(0), top_lab, [np.hypot(top_lab[1], top_lab[2])],
+    top = np.concatenate(heights) >= (0.7 * np.asarray(height, float))[g.ids]
+    few = np.bincount(g.ids[top], minlength=n) < 5     # too few top pixels: the whole object
+    sel = top | few[g.ids]
+    top_lab = fastnp.Groups(g.ids[sel], n).median(lab[sel])
+    q = g.percentiles(np.column_stack([L, a, b, chroma]), [10, 50, 90])      # (n, 4 columns, 3)
+    return np.column_stack([
+        g.mean(lab), g.std(lab), q[:, 0, :], q[:, 1:3, 1], g.mean(chroma), q[:, 3, 1], q[:, 3, 2], g.std(chroma),
+        joint, lhist, g.mean(sv), g.std(sv), top_lab, np.hypot(top_lab[:, 1], top_lab[:, 2]),
     ])
+
+
+def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.ndarray:
+    """Colour features of one object (``colour_batch`` of one)."""
+    return colour_batch([rgb], [heights], np.array([height]))[0]
 
 
 def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -140,13 +153,12 @@ def frame_features(views: list[SegmentView], image_shape: tuple[int, int], voxel
     if not views:
         return np.zeros((0, 0))
     tex = texture_batch([v.rgb_crop for v in views], [v.mask_crop for v in views])
-    rows = []
-    for view, t in zip(views, tex):
-        step = max(1, len(view.pixels) // MAX_POINTS)
-        loc = view.local[::step]
-        rows.append(np.concatenate([colour_features(view.colors[::step], loc[:, 2], view.height), t,
-                                    shape_features(view, loc, image_shape, voxel)]))
-    return np.nan_to_num(np.array(rows, np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    steps = [max(1, len(v.pixels) // MAX_POINTS) for v in views]
+    locs = [v.local[::k] for v, k in zip(views, steps)]
+    col = colour_batch([v.colors[::k] for v, k in zip(views, steps)], [p[:, 2] for p in locs],
+                       np.array([v.height for v in views]))
+    shape = np.array([shape_features(v, p, image_shape, voxel) for v, p in zip(views, locs)])
+    return np.nan_to_num(np.hstack([col, tex, shape]).astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
 
 
 def object_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
