@@ -80,9 +80,9 @@ def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tup
     that were fully valid."""
     h, w = depth.shape
     hh, ww = h // stride, w // stride
-    d = np.where(valid, depth, 0).astype(np.float32)[: hh * stride, : ww * stride]
-    v = valid[: hh * stride, : ww * stride]
-    count = v.reshape(hh, stride, ww, stride).sum(axis=(1, 3))
+    d = np.where(valid, depth.astype(np.float32, copy=False), np.float32(0))[: hh * stride, : ww * stride]
+    v = valid[: hh * stride, : ww * stride].view(np.uint8).reshape(hh, stride, ww, stride)
+    count = v.sum(axis=1, dtype=np.int64).sum(axis=-1)        # integer counts: any order is exact
     mean = d.reshape(hh, stride, ww, stride).sum(axis=(1, 3)) / np.maximum(count, 1)
     off = (stride - 1) / 2.0
     us = (np.arange(ww, dtype=np.float32) * stride + off - np.float32(intr.cx)) / np.float32(intr.fx)

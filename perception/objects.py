@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import ndimage
 
 from perception import fastnp
 from perception.cloud import OrganisedCloud, gravity_aligned_transform, transform, transform_plane
@@ -70,7 +69,7 @@ def hull_2d(xy: np.ndarray) -> np.ndarray:
     collinear points are dropped). Exact for integer coordinates; cheaper than qhull for the
     few dozen points of a footprint's row extremes."""
     order = np.lexsort((xy[:, 1], xy[:, 0])).tolist()
-    pts = xy.tolist()
+    pts = [tuple(p) for p in xy.tolist()]
 
     def chain(idx: list[int]) -> list[int]:
         out: list[int] = []
@@ -113,14 +112,23 @@ def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
 
 
 def _row_extremes(cells: np.ndarray) -> np.ndarray:
-    """The first and last cell of every grid row: same convex hull as all cells, far fewer
-    (and less degenerate) points for qhull."""
-    if len(cells) > 1 and not np.all((cells[1:, 0] > cells[:-1, 0]) |
-                                     ((cells[1:, 0] == cells[:-1, 0]) & (cells[1:, 1] > cells[:-1, 1]))):
-        cells = cells[np.lexsort((cells[:, 1], cells[:, 0]))]          # row-major, as np.nonzero gives
+    """Cell centres that can be convex-hull vertices of row-major ``cells`` (as ``columns``
+    gives them): the first and last cell of every row, less those with a row above and a row
+    below reaching at least as far out on the same side (they lie inside the hull or on it).
+    Row-major order is kept, which is the order the hull scan wants."""
     new_row = cells[1:, 0] != cells[:-1, 0]
-    keep = np.r_[True, new_row] | np.r_[new_row, True]                 # first or last of its row
-    return (cells[keep] + 0.5).astype(float)
+    first, last = cells[np.r_[True, new_row]], cells[np.r_[new_row, True]]
+    lo, hi = first[:, 1].astype(float), last[:, 1].astype(float)
+    inf = np.array([np.inf])
+    out_lo = (lo < np.r_[inf, np.minimum.accumulate(lo)[:-1]]) | \
+        (lo < np.r_[np.minimum.accumulate(lo[::-1])[:-1][::-1], inf])
+    out_hi = (hi > np.r_[-inf, np.maximum.accumulate(hi)[:-1]]) | \
+        (hi > np.r_[np.maximum.accumulate(hi[::-1])[:-1][::-1], -inf])
+    both = np.empty((2 * len(first), 2), cells.dtype)
+    both[0::2], both[1::2] = first, last
+    keep = np.empty(2 * len(first), bool)
+    keep[0::2], keep[1::2] = out_lo, out_hi & (last[:, 1] != first[:, 1])
+    return (both[keep] + 0.5).astype(float)
 
 
 def robust_extents(xy: np.ndarray, angle: float, trim: float = 0.5) -> tuple[float, float]:
@@ -146,11 +154,14 @@ def columns(local: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
     np.maximum.at(grid, (ij[:, 0], ij[:, 1]), local[:, 2])
     occ = np.isfinite(grid)
     filled = fastnp.fill_holes(fastnp.close3x3(occ))
-    near_max = ndimage.maximum_filter(np.where(occ, grid, -np.inf), size=3)
-    near_max = np.where(np.isfinite(near_max), near_max, 0.0)
-    hmax = np.where(occ, grid, near_max)
     i, j = np.nonzero(filled)
-    return np.stack([i, j], 1) + lo, np.maximum(hmax[i, j], 0.0)
+    hmax = grid[i, j]
+    miss = ~occ[i, j]
+    if miss.any():                     # filled-in cells: the 3x3 neighbours' maximum (0 if none)
+        mi, mj = i[miss], j[miss]
+        near = np.max([grid[mi + di, mj + dj] for di in (-1, 0, 1) for dj in (-1, 0, 1)], axis=0)
+        hmax[miss] = np.where(np.isfinite(near), near, 0.0)
+    return np.stack([i, j], 1) + lo, np.maximum(hmax, 0.0)
 
 
 def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
