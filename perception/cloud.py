@@ -133,7 +133,7 @@ def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,
     up, down = grid[: -2 * o, o:-o], grid[2 * o:, o:-o]
     dx = right - left
     dy = down - up
-    cr = np.cross(dx, dy)
+    cr = cross3(dx, dy)
     norm = np.linalg.norm(cr, axis=-1)
     good = (ok[o:-o, o:-o] & ok[o:-o, : -2 * o] & ok[o:-o, 2 * o:] & ok[: -2 * o, o:-o] & ok[2 * o:, o:-o]
             & (np.abs(dx[..., 2]) < max_jump) & (np.abs(dy[..., 2]) < max_jump) & (norm > 1e-12))
@@ -143,6 +143,15 @@ def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,
     n[o:-o, o:-o] = cr
     nok[o:-o, o:-o] = good
     return n, nok
+
+
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` of (..., 3) arrays, component by component (same values, less overhead)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape), np.result_type(a, b))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def plane_heights(points: np.ndarray, plane: np.ndarray) -> np.ndarray:

@@ -86,9 +86,12 @@ def close3x3(mask: np.ndarray) -> np.ndarray:
     return out
 
 
+CROSS = ndimage.generate_binary_structure(2, 1)     # 4-connectivity
+
+
 def fill_holes(mask: np.ndarray) -> np.ndarray:
     """``ndimage.binary_fill_holes(mask)``: background pixels not 4-connected to the border."""
-    lab, n = ndimage.label(~mask)
+    lab, n = ndimage.label(~mask, structure=CROSS)
     if n == 0:
         return mask.copy()
     border = np.zeros(n + 1, bool)

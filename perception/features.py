@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 from perception import fastnp
-from perception.cloud import rgb_to_lab, rgb_to_sv
+from perception.cloud import cross3, rgb_to_lab, rgb_to_sv
 from perception.objects import SegmentView
 from perception.texture import texture_batch
 
@@ -91,18 +91,19 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     img_w = shape[1]
     r = view.pixels // img_w - y0
     c = view.pixels % img_w - x0
-    grid = np.full((y1 - y0, w, 3), np.nan)
-    grid[r, c] = view.local
+    h = y1 - y0
     o = 2
-    if grid.shape[0] <= 2 * o or grid.shape[1] <= 2 * o:
+    if h <= 2 * o or w <= 2 * o:
         return np.zeros(TILT_BINS)
-    dx = grid[o:-o, 2 * o:] - grid[o:-o, :-2 * o]
-    dy = grid[2 * o:, o:-o] - grid[:-2 * o, o:-o]
-    n = np.empty(dx.shape[:2] + (3,))                 # cross(dx, dy), as np.cross computes it
-    n[..., 0] = dx[..., 1] * dy[..., 2] - dx[..., 2] * dy[..., 1]
-    n[..., 1] = dx[..., 2] * dy[..., 0] - dx[..., 0] * dy[..., 2]
-    n[..., 2] = dx[..., 0] * dy[..., 1] - dx[..., 1] * dy[..., 0]
-    n = n.reshape(-1, 3)
+    pos = np.full((h, w), -1, np.intp)                 # crop pixel -> row of view.local
+    pos[r, c] = np.arange(len(r))
+    m = pos >= 0
+    ok = m[o:-o, 2 * o:] & m[o:-o, :-2 * o] & m[2 * o:, o:-o] & m[:-2 * o, o:-o]   # all 4 neighbours
+    i, j = np.nonzero(ok)
+    loc = view.local
+    dx = loc[pos[i + o, j + 2 * o]] - loc[pos[i + o, j]]
+    dy = loc[pos[i + 2 * o, j + o]] - loc[pos[i, j + o]]
+    n = cross3(dx, dy)
     norm = np.linalg.norm(n, axis=1)
     ok = np.isfinite(norm) & (norm > 1e-12)
     if ok.sum() < 5:

@@ -213,12 +213,12 @@ def true_id(frame, pix: np.ndarray) -> str | None:
     ids = getattr(frame, "body_ids", None) or {}
     if seg is None or not ids:
         return None
-    uids = seg.reshape(-1)[pix]
-    known = np.isin(uids, list(ids))
-    if not known.any():
-        return None
-    vals, counts = np.unique(uids[known], return_counts=True)
-    return ids[int(vals[np.argmax(counts)])]
+    vals, counts = np.unique(seg.reshape(-1)[pix], return_counts=True)
+    best, best_n = None, 0
+    for v, n in zip(vals.tolist(), counts.tolist()):       # the most frequent known body
+        if v in ids and n > best_n:
+            best, best_n = v, n
+    return None if best is None else ids[best]
 
 
 def build_objects(frame, result: SegmentationResult, voxel: float) -> tuple[list[PerceivedObject], list[SegmentView], FrameGeometry]:

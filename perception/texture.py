@@ -13,7 +13,7 @@ import numpy as np
 from scipy import ndimage
 
 from perception.cloud import rgb_to_lab
-from perception.fastnp import Groups
+from perception.fastnp import CROSS, Groups
 
 TEXTURE_FEATURES = 28
 
@@ -130,7 +130,7 @@ def texture_batch(crops: list[np.ndarray], masks: list[np.ndarray]) -> np.ndarra
     w = cin / np.maximum(g.sum(cin), 1e-6)[g.ids]
     mean_dir = np.abs(g.sum((ab / np.maximum(cin, 1e-6)[:, None]) * w[:, None]))
     hue_spread = 1.0 - np.hypot(mean_dir[:, 0], mean_dir[:, 1])       # circular spread of hue
-    lab_bg, _ = ndimage.label(~at.mask)
+    lab_bg, _ = ndimage.label(~at.mask, structure=CROSS)
     outside = np.zeros(lab_bg.max() + 1, bool)
     outside[lab_bg[at.obj < 0]] = True
     holes = ~at.mask & ~outside[lab_bg] & (at.obj >= 0)

@@ -99,15 +99,24 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
     near = np.all((lo[:, None, :] - tolerance <= hi[None, :, :]) & (lo[None, :, :] - tolerance <= hi[:, None, :]), -1)
     trees: dict[int, cKDTree] = {}
     for i, j in zip(*np.nonzero(np.triu(near, 1))):
-        if True:
-            if find(i) == find(j):
-                continue
-            a, b = (i, j) if len(parts[i]) >= len(parts[j]) else (j, i)
+        if find(i) == find(j):
+            continue
+        a, b = (i, j) if len(parts[i]) >= len(parts[j]) else (j, i)
+        # only points inside the other part's box grown by the tolerance can be that close
+        pa = parts[a][np.all((parts[a] > lo[b] - tolerance) & (parts[a] < hi[b] + tolerance), 1)]
+        pb = parts[b][np.all((parts[b] > lo[a] - tolerance) & (parts[b] < hi[a] + tolerance), 1)]
+        if len(pa) == 0 or len(pb) == 0:
+            continue
+        if len(pa) * len(pb) <= 20_000:
+            d2 = ((pb[:, None, :] - pa[None, :, :]) ** 2).sum(-1)
+            close = bool((d2 < tolerance ** 2).any())
+        else:
             if a not in trees:
                 trees[a] = cKDTree(parts[a])
-            d, _ = trees[a].query(parts[b], k=1, distance_upper_bound=tolerance)
-            if np.isfinite(d).any():
-                parent[find(i)] = find(j)
+            d, _ = trees[a].query(pb, k=1, distance_upper_bound=tolerance)
+            close = bool(np.isfinite(d).any())
+        if close:
+            parent[find(i)] = find(j)
     groups: dict[int, list[int]] = {}
     for i in range(n):
         groups.setdefault(find(i), []).append(i)
