@@ -20,6 +20,17 @@ def sort0(x: np.ndarray) -> np.ndarray:
     return np.sort(np.ascontiguousarray(x.T), axis=1).T
 
 
+def min0(x: np.ndarray) -> np.ndarray:
+    """``x.min(0)`` of an (N, k) array by reducing contiguous columns (NumPy's axis-0
+    reduction over a few columns is an order of magnitude slower)."""
+    return np.ascontiguousarray(x.T).min(1)
+
+
+def max0(x: np.ndarray) -> np.ndarray:
+    """``x.max(0)`` of an (N, k) array (see ``min0``)."""
+    return np.ascontiguousarray(x.T).max(1)
+
+
 def _index(n: int, q: float) -> tuple[int, int, float]:
     """Neighbouring sorted positions and weight of the ``q``-th percentile (numpy's rule)."""
     v = (n - 1) * (q / 100)

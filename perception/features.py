@@ -76,14 +76,6 @@ def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
     return texture_batch([crop], [mask])[0]
 
 
-def _folded_profile(coord: np.ndarray, half: float, hmax: np.ndarray, height: float) -> np.ndarray:
-    r = np.clip(np.abs(coord) / max(half, 1e-6), 0, 0.999)
-    k = (r * PROFILE_BINS).astype(int)
-    s = np.bincount(k, weights=hmax, minlength=PROFILE_BINS)
-    c = np.bincount(k, minlength=PROFILE_BINS)
-    return np.where(c > 0, s / np.maximum(c, 1), 0.0) / max(height, 1e-6)
-
-
 def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     """Histogram of |normal . up| from the organised crop of support-frame points."""
     x0, y0, x1, y1 = view.bbox
@@ -112,37 +104,74 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     return _hist(cz, TILT_BINS, 0, 1.0000001)
 
 
-def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
-    """``loc``: a subsample of the view's support-frame points."""
-    h = max(view.height, 1e-3)
-    long_, short = max(view.footprint[0], 1e-3), max(view.footprint[1], 1e-3)
-    cells, hmax = view.cells, view.hmax
-    centres = (cells + 0.5) * voxel
-    area = len(cells) * voxel ** 2
-    ctr = centres.mean(0)
-    ca, sa = np.cos(view.angle), np.sin(view.angle)
-    u = (centres - ctr) @ np.array([ca, sa])
-    v = (centres - ctr) @ np.array([-sa, ca])
-    rad = np.hypot(u / max(long_ / 2, 1e-6), v / max(short / 2, 1e-6))
-    kr = (np.clip(rad, 0, 0.999) * RADIAL_BINS).astype(int)
-    rs = np.bincount(kr, weights=hmax, minlength=RADIAL_BINS)
-    rc = np.bincount(kr, minlength=RADIAL_BINS)
-    radial = np.where(rc > 0, rs / np.maximum(rc, 1), 0.0) / h
-    pts = loc - loc.mean(0)
-    ev = np.sort(np.linalg.eigvalsh(pts.T @ pts / max(len(pts) - 1, 1) + 1e-12 * np.eye(3)))[::-1]
-    obs = np.floor(view.local[:, :2] / voxel).astype(np.int64)
-    observed_frac = len(np.unique(obs[:, 0] * 100_003 + obs[:, 1])) / max(len(cells), 1)
-    hn = hmax / h
-    hq = fastnp.percentile(hn, [10, 50])
-    return np.concatenate([
-        [h, long_, short, np.cbrt(max(view.volume, 1e-9)), np.log(max(view.volume, 1e-9)),
-         h / long_, short / long_, h / short, area / (long_ * short), view.volume / max(area * h, 1e-9),
-         observed_frac, ev[1] / ev[0], ev[2] / ev[0], np.sqrt(ev[0]), hq[0], hq[1], hn.std()],
-        _hist(loc[:, 2] / h, Z_BINS, 0, 1.05), _hist(hn, Z_BINS, 0, 1.05),
-        _folded_profile(u, long_ / 2, hmax, h), _folded_profile(v, short / 2, hmax, h), radial,
-        _tilt_histogram(view, image_shape),
-        [len(view.pixels) / max(area * 1e4, 1e-6)],
+def _group_hist(values: np.ndarray, g: fastnp.Groups, bins: int, lo: float, hi: float) -> np.ndarray:
+    """``_hist`` per group: (groups, bins)."""
+    k = np.clip(((values - lo) * (bins / (hi - lo))).astype(np.int64), 0, bins - 1)
+    h = np.bincount(g.ids * bins + k, minlength=len(g.count) * bins).reshape(-1, bins).astype(float)
+    return h / np.maximum(h.sum(1, keepdims=True), 1.0)
+
+
+def _group_profile(k: np.ndarray, g: fastnp.Groups, weights: np.ndarray, bins: int) -> np.ndarray:
+    """Mean of ``weights`` per (group, bin ``k``), 0 for empty bins: (groups, bins)."""
+    idx = g.ids * bins + k
+    n = len(g.count) * bins
+    s = np.bincount(idx, weights=weights, minlength=n).reshape(-1, bins)
+    c = np.bincount(idx, minlength=n).reshape(-1, bins)
+    return np.where(c > 0, s / np.maximum(c, 1), 0.0)
+
+
+def shape_batch(views: list[SegmentView], locs: list[np.ndarray], image_shape: tuple[int, int],
+                voxel: float) -> np.ndarray:
+    """(N, 56) 3-D shape features of N objects; ``locs``: subsamples of the views'
+    support-frame points. All objects in one pass except the tilt histograms."""
+    n = len(views)
+    h = np.maximum([v.height for v in views], 1e-3)
+    long_ = np.maximum([v.footprint[0] for v in views], 1e-3)
+    short = np.maximum([v.footprint[1] for v in views], 1e-3)
+    vol = np.array([v.volume for v in views])
+    gc = fastnp.Groups(np.repeat(np.arange(n), [len(v.cells) for v in views]), n)
+    centres = (np.concatenate([v.cells for v in views]) + 0.5) * voxel
+    hmax = np.concatenate([v.hmax for v in views])
+    area = gc.count * voxel ** 2
+    ang = np.array([v.angle for v in views])
+    ca, sa = np.cos(ang)[gc.ids], np.sin(ang)[gc.ids]
+    d = centres - gc.mean(centres)[gc.ids]
+    u = d[:, 0] * ca + d[:, 1] * sa
+    w = d[:, 1] * ca - d[:, 0] * sa
+    rad = np.hypot(u / np.maximum(long_ / 2, 1e-6)[gc.ids], w / np.maximum(short / 2, 1e-6)[gc.ids])
+    radial = _group_profile((np.clip(rad, 0, 0.999) * RADIAL_BINS).astype(int), gc, hmax, RADIAL_BINS) / h[:, None]
+
+    def folded(coord: np.ndarray, half: np.ndarray) -> np.ndarray:
+        r = np.clip(np.abs(coord) / np.maximum(half, 1e-6)[gc.ids], 0, 0.999)
+        return _group_profile((r * PROFILE_BINS).astype(int), gc, hmax, PROFILE_BINS) / np.maximum(h, 1e-6)[:, None]
+
+    gl = fastnp.Groups(np.repeat(np.arange(n), [len(p) for p in locs]), n)
+    loc = np.concatenate(locs)
+    pts = loc - gl.mean(loc)[gl.ids]
+    cov = gl.sum(pts[:, :, None] * pts[:, None, :]) / np.maximum(gl.count - 1, 1)[:, None, None] + 1e-12 * np.eye(3)
+    ev = np.sort(np.linalg.eigvalsh(cov), axis=1)[:, ::-1]
+    obs = np.floor(np.concatenate([v.local[:, :2] for v in views]) / voxel).astype(np.int64)
+    key = obs[:, 0] * 100_003 + obs[:, 1]
+    key = key - key.min()
+    obj = np.repeat(np.arange(n), [len(v.local) for v in views])
+    seen = np.unique(obj * (int(key.max()) + 1) + key) // (int(key.max()) + 1)
+    observed_frac = np.bincount(seen, minlength=n) / np.maximum(gc.count, 1)
+    hn = hmax / h[gc.ids]
+    hq = gc.percentiles(hn, [10, 50])
+    tilt = np.array([_tilt_histogram(v, image_shape) for v in views])
+    return np.column_stack([
+        h, long_, short, np.cbrt(np.maximum(vol, 1e-9)), np.log(np.maximum(vol, 1e-9)),
+        h / long_, short / long_, h / short, area / (long_ * short), vol / np.maximum(area * h, 1e-9),
+        observed_frac, ev[:, 1] / ev[:, 0], ev[:, 2] / ev[:, 0], np.sqrt(ev[:, 0]), hq[:, 0], hq[:, 1], gc.std(hn),
+        _group_hist(loc[:, 2] / h[gl.ids], gl, Z_BINS, 0, 1.05), _group_hist(hn, gc, Z_BINS, 0, 1.05),
+        folded(u, long_ / 2), folded(w, short / 2), radial, tilt,
+        np.array([len(v.pixels) for v in views]) / np.maximum(area * 1e4, 1e-6),
     ])
+
+
+def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    """3-D shape features of one object (``shape_batch`` of one)."""
+    return shape_batch([view], [loc], image_shape, voxel)[0]
 
 
 MAX_POINTS = 1500          # colour and height statistics use at most this many points
@@ -158,7 +187,7 @@ def frame_features(views: list[SegmentView], image_shape: tuple[int, int], voxel
     locs = [v.local[::k] for v, k in zip(views, steps)]
     col = colour_batch([v.colors[::k] for v, k in zip(views, steps)], [p[:, 2] for p in locs],
                        np.array([v.height for v in views]))
-    shape = np.array([shape_features(v, p, image_shape, voxel) for v, p in zip(views, locs)])
+    shape = shape_batch(views, locs, image_shape, voxel)
     return np.nan_to_num(np.hstack([col, tex, shape]).astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
 
 

@@ -147,9 +147,9 @@ def columns(local: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
     filled by closing the footprint and taking the neighbours' maximum height.
     """
     cell = np.floor(local[:, :2] / voxel).astype(np.int64)
-    lo = cell.min(0) - 2
+    lo = fastnp.min0(cell) - 2
     ij = cell - lo
-    shape = tuple(ij.max(0) + 3)
+    shape = tuple(fastnp.max0(ij) + 3)
     grid = np.full(shape, -np.inf)
     np.maximum.at(grid, (ij[:, 0], ij[:, 1]), local[:, 2])
     occ = np.isfinite(grid)

@@ -94,10 +94,9 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
             i = parent[i]
         return i
 
-    lo = np.array([p.min(0) for p in parts]) if n else np.zeros((0, 3))
-    hi = np.array([p.max(0) for p in parts]) if n else np.zeros((0, 3))
+    lo = np.array([fastnp.min0(p) for p in parts]) if n else np.zeros((0, 3))
+    hi = np.array([fastnp.max0(p) for p in parts]) if n else np.zeros((0, 3))
     near = np.all((lo[:, None, :] - tolerance <= hi[None, :, :]) & (lo[None, :, :] - tolerance <= hi[:, None, :]), -1)
-    trees: dict[int, cKDTree] = {}
     for i, j in zip(*np.nonzero(np.triu(near, 1))):
         if find(i) == find(j):
             continue
@@ -107,13 +106,11 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
         pb = parts[b][np.all((parts[b] > lo[a] - tolerance) & (parts[b] < hi[a] + tolerance), 1)]
         if len(pa) == 0 or len(pb) == 0:
             continue
-        if len(pa) * len(pb) <= 20_000:
+        if len(pa) * len(pb) <= 2_000:
             d2 = ((pb[:, None, :] - pa[None, :, :]) ** 2).sum(-1)
             close = bool((d2 < tolerance ** 2).any())
         else:
-            if a not in trees:
-                trees[a] = cKDTree(parts[a])
-            d, _ = trees[a].query(pb, k=1, distance_upper_bound=tolerance)
+            d, _ = cKDTree(pa).query(pb, k=1, distance_upper_bound=tolerance)
             close = bool(np.isfinite(d).any())
         if close:
             parent[find(i)] = find(j)
