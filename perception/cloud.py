@@ -83,7 +83,7 @@ def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tup
     d = np.where(valid, depth.astype(np.float32, copy=False), np.float32(0))[: hh * stride, : ww * stride]
     v = valid[: hh * stride, : ww * stride].view(np.uint8).reshape(hh, stride, ww, stride)
     count = v.sum(axis=1, dtype=np.int64).sum(axis=-1)        # integer counts: any order is exact
-    mean = d.reshape(hh, stride, ww, stride).sum(axis=(1, 3)) / np.maximum(count, 1)
+    mean = _block_sum(d.reshape(hh, stride, ww, stride)) / np.maximum(count, 1)
     off = (stride - 1) / 2.0
     us = (np.arange(ww, dtype=np.float32) * stride + off - np.float32(intr.cx)) / np.float32(intr.fx)
     vs = (np.arange(hh, dtype=np.float32) * stride + off - np.float32(intr.cy)) / np.float32(intr.fy)
@@ -92,6 +92,21 @@ def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tup
     pts[..., 1] = mean * vs[:, None]
     pts[..., 2] = mean
     return pts, count == stride * stride
+
+
+def _block_sum(r: np.ndarray) -> np.ndarray:
+    """``r.sum(axis=(1, 3))`` of an (h, s, w, s) array, adding in the order NumPy does for
+    s < 8 (last axis, then axis 1, each left to right), so the same float32 values, ~10x faster."""
+    s = r.shape[1]
+    if s >= 8 or r.shape[3] != s:
+        return r.sum(axis=(1, 3))
+    rows = r[..., 0].copy()
+    for k in range(1, s):
+        rows += r[..., k]
+    out = rows[:, 0].copy()
+    for k in range(1, s):
+        out += rows[:, k]
+    return out
 
 
 def open3x3(mask: np.ndarray) -> np.ndarray:
@@ -134,15 +149,26 @@ def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,
     dx = right - left
     dy = down - up
     cr = cross3(dx, dy)
-    norm = np.linalg.norm(cr, axis=-1)
+    norm = norm3(cr)
     good = (ok[o:-o, o:-o] & ok[o:-o, : -2 * o] & ok[o:-o, 2 * o:] & ok[: -2 * o, o:-o] & ok[2 * o:, o:-o]
             & (np.abs(dx[..., 2]) < max_jump) & (np.abs(dy[..., 2]) < max_jump) & (norm > 1e-12))
     cr = cr / np.maximum(norm, 1e-12)[..., None]
-    flip = (cr * c).sum(-1) > 0                       # orient towards the camera (origin)
+    flip = dot3(cr, c) > 0                            # orient towards the camera (origin)
     cr[flip] *= -1
     n[o:-o, o:-o] = cr
     nok[o:-o, o:-o] = good
     return n, nok
+
+
+def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(a * b).sum(-1)`` of (..., 3) arrays in NumPy's order for three terms (same values;
+    NumPy's reductions over a last axis of length 3 are slow)."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
+def norm3(a: np.ndarray) -> np.ndarray:
+    """``np.linalg.norm(a, axis=-1)`` of (..., 3) arrays (same values, see ``dot3``)."""
+    return np.sqrt(dot3(a, a))
 
 
 def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 from perception import fastnp
-from perception.cloud import cross3, rgb_to_lab, rgb_to_sv
+from perception.cloud import cross3, norm3, rgb_to_lab, rgb_to_sv
 from perception.objects import SegmentView
 from perception.texture import texture_batch
 
@@ -96,7 +96,7 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     dx = loc[pos[i + o, j + 2 * o]] - loc[pos[i + o, j]]
     dy = loc[pos[i + 2 * o, j + o]] - loc[pos[i, j + o]]
     n = cross3(dx, dy)
-    norm = np.linalg.norm(n, axis=1)
+    norm = norm3(n)
     ok = np.isfinite(norm) & (norm > 1e-12)
     if ok.sum() < 5:
         return np.zeros(TILT_BINS)

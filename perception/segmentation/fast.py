@@ -14,7 +14,8 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from perception.cloud import OrganisedCloud, block_points, open3x3, gravity_aligned_transform, grid_normals, valid_depth
+from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_transform, grid_normals, norm3, open3x3,
+                              valid_depth)
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             merge_close, split_by_colour)
 from robot.config import SegmentationConfig
@@ -57,7 +58,7 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
         for shift, ok in ((1, keep[:, :-1] & keep[:, 1:]), (w, keep[:-1, :] & keep[1:, :])):
             a = np.flatnonzero(np.pad(ok, ((0, 0), (0, 1))) if shift == 1 else np.pad(ok, ((0, 1), (0, 0))))
             b = a + shift
-            close = np.linalg.norm(pts_flat[node[a]] - pts_flat[node[b]], axis=1) < cfg.edge_jump
+            close = norm3(pts_flat[node[a]] - pts_flat[node[b]]) < cfg.edge_jump
             rows.append(node[a[close]])
             cols.append(node[b[close]])
         r = np.concatenate(rows)
