@@ -54,10 +54,12 @@ class OrganisedCloud:
     def __getitem__(self, pix: np.ndarray) -> np.ndarray:
         pix = np.asarray(pix)
         z = self.depth[pix]
-        u = (pix % self.width).astype(np.float32)
-        v = (pix // self.width).astype(np.float32)
-        return np.stack([z * (u - np.float32(self.intr.cx)) / np.float32(self.intr.fx),
-                         z * (v - np.float32(self.intr.cy)) / np.float32(self.intr.fy), z], -1)
+        v, u = np.divmod(pix, self.width)
+        out = np.empty(pix.shape + (3,), np.float32)
+        out[..., 0] = z * (u.astype(np.float32) - np.float32(self.intr.cx)) / np.float32(self.intr.fx)
+        out[..., 1] = z * (v.astype(np.float32) - np.float32(self.intr.cy)) / np.float32(self.intr.fy)
+        out[..., 2] = z
+        return out
 
     def heights(self, plane: np.ndarray) -> np.ndarray:
         """(H*W,) signed height of every pixel's point above the plane (0-depth pixels: d)."""
