@@ -154,7 +154,8 @@ def write_markdown(results: dict[str, Any], path: Path) -> None:
     lines += ["", "Paper, NL-INST-1 over all scenes: group 1.44, binary 0.14 per instruction.", "",
               "![cues](fig8_cues.png)", ""]
     lines += _attribute_lines(results.get("attributes"))
-    lines += _timing_lines(s["timing"], results.get("perception_modes"), results.get("solvers"))
+    lines += _timing_lines(s["timing"], results.get("perception_modes"), results.get("solvers"),
+                           results.get("timing_sequential"), meta.get("workers"))
     lines += ["## Failure analysis", ""]
     for cond in (HEADLINE, "full/paper", "oracle/improved"):
         f = s["failures"][cond]
@@ -190,8 +191,13 @@ def _attribute_lines(att: Any) -> list[str]:
     return lines
 
 
-def _timing_lines(t: dict[str, Any], modes: Any, solvers: Any) -> list[str]:
-    lines = ["## Running time (Table 5)", "", "| stage | median ms | p90 ms | n |", "|---|---|---|---|"]
+def _timing_lines(t: dict[str, Any], modes: Any, solvers: Any, sequential: Any = None,
+                  workers: Any = None) -> list[str]:
+    seq = sequential.get("stages", {}) if isinstance(sequential, dict) else {}
+    n_seq = sequential.get("frames", 0) if isinstance(sequential, dict) else 0
+    lines = ["## Running time (Table 5)", "",
+             f"| stage | in run: median ms ({workers} workers) | in run: p90 ms | n | sequential: median ms "
+             "| sequential: p90 ms | sequential: CPU median ms | n |", "|---|---|---|---|---|---|---|---|"]
     names = {"capture": "capture (simulated Kinect render)", "segmentation": "segmentation",
              "attributes": "attributes", "perception": "perception (segmentation + attributes)",
              "parse": "parse (per instruction)", "grounding": "grounding (per instruction)",
@@ -199,8 +205,18 @@ def _timing_lines(t: dict[str, Any], modes: Any, solvers: Any) -> list[str]:
              "per_frame_with_capture": "per frame incl. capture"}
     for key, label in names.items():
         row = t[key]
-        lines.append(f"| {label} | {_fmt(row['median'])} | {_fmt(row['p90'])} | {row['n']} |")
-    lines += ["", f"Paper (C++, 2.4 GHz dual core): {PAPER_FRAME_S} s per 640x480 frame. Budget here: perception "
+        sr = seq.get(key)
+        tail = (f"{_fmt(sr['median'])} | {_fmt(sr['p90'])} | {_fmt(sr['cpu_median'])} | {sr['n']}" if sr
+                else "– | – | – | –")
+        lines.append(f"| {label} | {_fmt(row['median'])} | {_fmt(row['p90'])} | {row['n']} | {tail} |")
+    if isinstance(sequential, dict) and "error" in sequential:
+        lines += ["", f"Sequential pass not available: {sequential['error']}"]
+    lines += ["", f"In run: timed inside the {workers} worker processes while they perceive concurrently (on a "
+              "2-core machine each waits for a core). Sequential: the same per-frame work re-timed one frame at a "
+              f"time in the runner's process after the workers finished ({n_seq} frames, the first scenes of "
+              "every subset), wall-clock and process-CPU time; parse and grounding are means per instruction of "
+              "the frame. Per frame excludes the capture (render).", "",
+              f"Paper (C++, 2.4 GHz dual core): {PAPER_FRAME_S} s per 640x480 frame. Budget here: per frame "
               "<= 100 ms median.", ""]
     lines += ["### Perception per frame: paper (Open3D) vs fast segmentation", ""]
     if isinstance(modes, list) and modes:

@@ -148,6 +148,17 @@ def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry]
     return [_plain(r) for r in rows]
 
 
+def sequential_pass(config: Config, dataset: Dataset, selection: BenchSelection, models: Any,
+                    quick: bool) -> dict:
+    """Per-frame timing re-measured one frame at a time in this process (no worker running):
+    the first scenes of every subset (all of them for --quick), their selected instructions."""
+    from bench.timing import sequential_timing, timing_scenes
+
+    scenes = timing_scenes(selection.scenes, 2 if quick else 4)
+    return sequential_timing(config, dataset, scenes, models,
+                             lambda e: [i for i in dataset.for_scene(e.id) if i.writer in selection.writers])
+
+
 def solver_timing(config: Config, quick: bool) -> list[dict]:
     """Grounding time vs M objects and N references, exhaustive (paper) vs factorized."""
     from assistant.grounding.timing import benchmark_solvers
@@ -211,6 +222,7 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
     scenes = evaluate_scenes(config, dataset, selection, models_path, workers, progress)
     eval_s = time.perf_counter() - t0 - models_s
     extra_t0 = time.perf_counter()
+    sequential = _guard(lambda: sequential_pass(config, dataset, selection, models, quick))
     perception_rows = _guard(lambda: perception_timing(config, dataset, selection.scenes[-3:] if quick else
                                                        [e for e in selection.scenes if e.subset == 10][:10],
                                                        2 if quick else 10, models))
@@ -224,6 +236,7 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
         "scenes": [_plain(s) for s in scenes],
         "attributes": _guard(lambda: attribute_accuracy(models)),
         "perception_modes": perception_rows,
+        "timing_sequential": sequential,
         "solvers": solver_rows,
     }
     results["meta"]["extra_timing_s"] = round(time.perf_counter() - extra_t0, 1)

@@ -214,14 +214,14 @@ def evaluate(models: AttributeModels, X: np.ndarray, labels: dict[str, np.ndarra
 
 def train(config: Config, quick: bool = False, progress: bool = True, workers: int | None = None) -> AttributeModels:
     """Render, segment and featurise the training and held-out sets, fit and evaluate."""
-    from perception.training import LabelledSet, ProgressBar, generate
+    from perception.training import LabelledSet, ProgressBar, generate_splits
 
     cfg = config.perception.attributes
     n_train = cfg.quick_views if quick else cfg.train_views
     n_test = max(4, int(round(n_train * TEST_FRACTION)))
     t0 = time.perf_counter()
-    tr = generate(config, n_train, "train", workers=workers, progress=ProgressBar("train views", progress))
-    te = generate(config, n_test, "test", workers=workers, progress=ProgressBar("held-out views", progress))
+    tr, te = generate_splits(config, [(n_train, "train"), (n_test, "test")], workers=workers,
+                             progress=ProgressBar("train + held-out views", progress))
     t_render = time.perf_counter() - t0
     if len(tr.X) == 0:
         raise ModelError("no training objects were segmented; check the camera and segmentation config")

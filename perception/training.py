@@ -205,9 +205,18 @@ def generate(config: Config, frames: int, split: str, seed: int | None = None, w
              progress: Callable[[int, int], None] | None = None) -> LabelledSet:
     """Render and label ``frames`` frames of ``split`` ("train" or "test"); deterministic per seed
     whatever the number of worker processes."""
+    return generate_splits(config, [(frames, split)], seed, workers, progress)[0]
+
+
+def generate_splits(config: Config, requests: list[tuple[int, str]], seed: int | None = None,
+                    workers: int | None = None, progress: Callable[[int, int], None] | None = None
+                    ) -> list[LabelledSet]:
+    """``generate`` for several (frames, split) requests through one pool of workers (one
+    renderer each, no idle core between the splits); one LabelledSet per request."""
     seed = config.seed if seed is None else seed
-    jobs = [(config, split, seed, i) for i in range(frames)]
-    workers = max(1, min(workers or os.cpu_count() or 1, frames))
+    jobs = [(config, split, seed, i) for frames, split in requests for i in range(frames)]
+    frames = len(jobs)
+    workers = max(1, min(workers or os.cpu_count() or 1, max(frames, 1)))
     results = []
     if workers == 1:
         it: Iterable = map(_work, jobs)
@@ -227,11 +236,16 @@ def generate(config: Config, frames: int, split: str, seed: int | None = None, w
         if workers == 1 and "renderer" in _WORKER:
             _WORKER["renderer"].world.close()
             _WORKER.clear()
-    rows = [x for r in results for x in r[0]]
-    specs = [s for r in results for s in r[1]]
-    X = np.array(rows) if rows else np.zeros((0, 0))
-    labels = {k: np.array([s.label(k) for s in specs]) for k in ATTRIBUTE_KINDS}
-    return LabelledSet(X, labels, frames, sum(r[2] for r in results))
+    out, start = [], 0
+    for n, _ in requests:
+        part = results[start:start + n]
+        start += n
+        rows = [x for r in part for x in r[0]]
+        specs = [s for r in part for s in r[1]]
+        X = np.array(rows) if rows else np.zeros((0, 0))
+        labels = {k: np.array([s.label(k) for s in specs]) for k in ATTRIBUTE_KINDS}
+        out.append(LabelledSet(X, labels, n, sum(r[2] for r in part)))
+    return out
 
 
 class ProgressBar:

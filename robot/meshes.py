@@ -64,13 +64,14 @@ def _quad_faces(a, b, c, d) -> list[list[int]]:
 
 def _grid_faces(rows: int, n: int) -> np.ndarray:
     """Triangles of a (rows x n+1) vertex grid wrapped around (revolved or swept surfaces)."""
-    idx: list[list[int]] = []
-    for i in range(rows - 1):
-        for j in range(n):
-            a, b = i * (n + 1) + j, i * (n + 1) + j + 1
-            c, d = (i + 1) * (n + 1) + j + 1, (i + 1) * (n + 1) + j
-            idx += _quad_faces(a, b, c, d)
-    return np.array(idx)
+    if rows < 2 or n < 1:
+        return np.array([])
+    i = np.arange(rows - 1)[:, None]
+    j = np.arange(n)[None, :]
+    a, b = i * (n + 1) + j, i * (n + 1) + j + 1
+    c, d = (i + 1) * (n + 1) + j + 1, (i + 1) * (n + 1) + j
+    tri = np.stack([np.stack([a, b, c], -1), np.stack([a, c, d], -1)], 2)   # quads (a b c) (a c d)
+    return tri.reshape(-1, 3).astype(np.int64)
 
 
 def _drop_degenerate(verts: np.ndarray, idx: np.ndarray) -> np.ndarray:

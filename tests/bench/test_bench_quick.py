@@ -32,8 +32,12 @@ def test_bench_quick_writes_json_markdown_and_png(tmp_path, capsys):
     t = summary["timing"]
     assert t["per_frame"]["median"] > 0 and t["segmentation"]["n"] == 10
     assert isinstance(results["solvers"], list) and results["solvers"]
+    seq = results["timing_sequential"]                  # the one-process timing pass beside the in-run one
+    assert seq["frames"] == 10 and seq["stages"]["per_frame"]["n"] == 10
+    assert seq["stages"]["per_frame"]["median"] > 0 and seq["stages"]["per_frame"]["cpu_median"] > 0
     md = (out / "results.md").read_text()
-    for needle in ("92.17", "89.42", "87.33", "Table 4", "Table 5", "Failure analysis", "fig9_accuracy.png"):
+    for needle in ("92.17", "89.42", "87.33", "Table 4", "Table 5", "Failure analysis", "fig9_accuracy.png",
+                   "sequential: median ms", "in run: median ms"):
         assert needle in md
     for png in ("fig8_cues.png", "fig9_accuracy.png"):
         data = (out / png).read_bytes()

@@ -73,3 +73,25 @@ def test_quick_models_beat_chance_clearly_on_held_out_rendered_views(config):
         chance = 1.0 / len(models.classes(kind))
         assert r.n_test >= 30
         assert r.accuracy >= max(3 * chance, 0.4), (kind, r.accuracy)
+
+
+def test_softmax_probabilities_equal_scikit_learn():
+    from perception.attributes import softmax_proba
+
+    X, y = _blobs(k=5)
+    model = fit_kind(X, y, 1.0)
+    Xt, _ = _blobs(seed=2, k=5)
+    assert np.array_equal(softmax_proba(model, Xt), model.predict_proba(Xt))
+    two = fit_kind(X[y < "c2"], y[y < "c2"], 1.0)            # binary: scikit-learn's own path
+    assert np.array_equal(softmax_proba(two, Xt), two.predict_proba(Xt))
+
+
+@pytest.mark.slow
+def test_one_pool_for_both_splits_gives_the_same_views_as_separate_runs(config):
+    from perception.training import generate, generate_splits
+
+    tr, te = generate_splits(config, [(2, "train"), (1, "test")], workers=2)
+    tr1, te1 = generate(config, 2, "train", workers=1), generate(config, 1, "test", workers=1)
+    assert np.array_equal(tr.X, tr1.X) and np.array_equal(te.X, te1.X) and len(tr.X) > 0
+    assert all(np.array_equal(tr.labels[k], tr1.labels[k]) for k in ATTRIBUTE_KINDS)
+    assert (tr.frames, te.frames) == (2, 1)

@@ -47,3 +47,35 @@ def test_stack_top_is_upper_block_and_ids_map_through_the_mask(config):
     assert objs[0].height == pytest.approx(0.10, abs=0.005)
     assert objs[0].top == pytest.approx([0.05, 0.70, 0.10], abs=0.008)
     assert objs[0].id in ("o1", "o2")
+
+
+def test_hull_of_a_square_with_collinear_and_inner_points():
+    from perception.objects import hull_2d
+
+    xy = np.array([[0, 0], [1, 0], [2, 0], [2, 1], [2, 2], [1, 2], [0, 2], [0, 1], [1, 1]], float)
+    vert = hull_2d(xy)
+    assert sorted(map(tuple, xy[vert])) == [(0, 0), (0, 2), (2, 0), (2, 2)]
+    ring = xy[vert]
+    area2 = np.sum(ring[:, 0] * np.roll(ring[:, 1], -1) - np.roll(ring[:, 0], -1) * ring[:, 1])
+    assert area2 > 0                                        # counter-clockwise
+
+
+def test_row_extremes_keep_every_hull_vertex_of_the_cells():
+    from perception.objects import _row_extremes, hull_2d
+
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        grid = rng.random((rng.integers(2, 25), rng.integers(2, 25))) < 0.6
+        if not grid.any():
+            continue
+        cells = np.stack(np.nonzero(grid), 1)                  # row-major, as columns() gives them
+        full = cells + 0.5
+        want = {tuple(p) for p in full[hull_2d(full)]}
+        ext = _row_extremes(cells)
+        assert {tuple(p) for p in ext[hull_2d(ext)]} == want
+
+
+def test_min_area_rectangle_angle_is_an_axis_direction():
+    sq = np.array([[0, 0], [3, 0], [3, 1], [0, 1]], float)
+    long_, short, ang = min_area_rectangle(sq)
+    assert (long_, short) == pytest.approx((3, 1)) and -np.pi / 2 <= ang < np.pi / 2 and abs(np.sin(ang)) < 1e-12

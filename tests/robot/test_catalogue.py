@@ -144,3 +144,11 @@ def test_random_size_within_range_and_round_objects_stay_round():
         assert all(lo - 1e-4 <= v <= hi + 1e-4 for lo, v, hi in zip(spec.min_size, s, spec.max_size)), (name, s)
     s = random_size("can", "cylinder", rng)
     assert s[0] == s[1]
+
+
+def test_grid_faces_split_each_quad_into_two_triangles():
+    from robot.meshes import _grid_faces
+
+    faces = _grid_faces(2, 2)                      # a 2 x 3 vertex grid: two quads
+    assert faces.tolist() == [[0, 1, 4], [0, 4, 3], [1, 2, 5], [1, 5, 4]]
+    assert faces.dtype == np.int64 and _grid_faces(1, 5).shape == (0,)
