@@ -1,7 +1,8 @@
 """Attribute features of one segmented object, from its RGB-D crop and support-frame points.
 
 Our replacement of the paper's 28,000-D hierarchical-matching-pursuit codes (§4.3): a compact
-hand-designed vector (~150 values, ~1 ms per object) in four groups:
+hand-designed vector (146 values; all objects of a frame are featurised together, ~1.5 ms per
+object) in four groups:
 
 * colour: CIELAB statistics, a hue x chroma histogram, a lightness histogram, HSV moments and
   the colour of the well-lit top (perceptual spaces, so shading moves L* more than hue);
@@ -17,6 +18,7 @@ Every value is finite; the classifiers standardise them.
 from __future__ import annotations
 
 import numpy as np
+
 from perception import fastnp
 from perception.cloud import cross3, norm3, rgb_to_lab, rgb_to_sv
 from perception.objects import SegmentView
@@ -122,7 +124,7 @@ def _group_profile(k: np.ndarray, g: fastnp.Groups, weights: np.ndarray, bins: i
 
 def shape_batch(views: list[SegmentView], locs: list[np.ndarray], image_shape: tuple[int, int],
                 voxel: float) -> np.ndarray:
-    """(N, 56) 3-D shape features of N objects; ``locs``: subsamples of the views'
+    """(N, 52) 3-D shape features of N objects; ``locs``: subsamples of the views'
     support-frame points. All objects in one pass except the tilt histograms."""
     n = len(views)
     h = np.maximum([v.height for v in views], 1e-3)
@@ -178,8 +180,8 @@ MAX_POINTS = 1500          # colour and height statistics use at most this many 
 
 
 def frame_features(views: list[SegmentView], image_shape: tuple[int, int], voxel: float) -> np.ndarray:
-    """(N, F) feature vectors of a frame's segmented objects (texture batched over the frame;
-    each row is the same as that object's ``object_features``)."""
+    """(N, F) feature vectors of a frame's segmented objects, computed together (each row is
+    the same as that object's ``object_features``)."""
     if not views:
         return np.zeros((0, 0))
     tex = texture_batch([v.rgb_crop for v in views], [v.mask_crop for v in views])
