@@ -2,9 +2,10 @@
 
 ``run_bench(config, out, quick, workers)`` evaluates every stored instruction (bench.dataset)
 in the four conditions (bench.evaluate), one process per worker with its own World and models,
-shows a progress bar on stderr, adds the perception-mode timing (paper vs fast), the solver
-scaling rows and the attribute models' held-out accuracy, and writes ``results.json``,
-``results.md`` and the PNG plots to ``out``.
+shows a progress bar on stderr, re-times the per-frame work one frame at a time in this process
+once the workers are done (bench.timing, reported beside the in-run times), adds the
+perception-mode timing (paper vs fast), the solver scaling rows and the attribute models'
+held-out accuracy, and writes ``results.json``, ``results.md`` and the PNG plots to ``out``.
 """
 from __future__ import annotations
 
