@@ -12,7 +12,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from perception import fastnp
-from perception.cloud import rgb_to_lab, transform
+from perception.cloud import dot3, rgb_to_lab, transform
 from robot.errors import PerceptionError
 
 
@@ -123,8 +123,11 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
 def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
     """Deterministic 2-means (farthest-point init): labels and centres."""
     x = np.ascontiguousarray(x, np.float64)
-    c0 = x[np.argmax(((x - x.mean(0)) ** 2).sum(1))]
-    c1 = x[np.argmax(((x - c0) ** 2).sum(1))]
+    sq = dot3 if x.shape[1] == 3 else (lambda a, b: (a * b).sum(1))   # dot3: same sums, faster
+    d0 = x - x.mean(0)
+    c0 = x[np.argmax(sq(d0, d0))]
+    d1 = x - c0
+    c1 = x[np.argmax(sq(d1, d1))]
     centres = np.stack([c0, c1])
     lab = np.zeros(len(x), np.int64)
     prev = None
