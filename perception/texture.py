@@ -15,7 +15,7 @@ from scipy import ndimage
 from perception.cloud import rgb_to_lab
 from perception.fastnp import CROSS, Groups
 
-TEXTURE_FEATURES = 28
+TEXTURE_FEATURES = 27
 
 
 class Atlas:
@@ -80,7 +80,7 @@ def _erode_inside(mask: np.ndarray, outside: np.ndarray) -> np.ndarray:
 
 
 def texture_batch(crops: list[np.ndarray], masks: list[np.ndarray]) -> np.ndarray:
-    """(N, 28) texture features of N objects' RGB crops and masks (inner pixels only, so the
+    """(N, 27) texture features of N objects' RGB crops and masks (inner pixels only, so the
     silhouette edge is not counted as texture)."""
     n = len(masks)
     if n == 0:
