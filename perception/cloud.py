@@ -54,10 +54,12 @@ class OrganisedCloud:
     def __getitem__(self, pix: np.ndarray) -> np.ndarray:
         pix = np.asarray(pix)
         z = self.depth[pix]
-        u = (pix % self.width).astype(np.float32)
-        v = (pix // self.width).astype(np.float32)
-        return np.stack([z * (u - np.float32(self.intr.cx)) / np.float32(self.intr.fx),
-                         z * (v - np.float32(self.intr.cy)) / np.float32(self.intr.fy), z], -1)
+        v, u = np.divmod(pix, self.width)
+        out = np.empty(pix.shape + (3,), np.float32)
+        out[..., 0] = z * (u.astype(np.float32) - np.float32(self.intr.cx)) / np.float32(self.intr.fx)
+        out[..., 1] = z * (v.astype(np.float32) - np.float32(self.intr.cy)) / np.float32(self.intr.fy)
+        out[..., 2] = z
+        return out
 
     def heights(self, plane: np.ndarray) -> np.ndarray:
         """(H*W,) signed height of every pixel's point above the plane (0-depth pixels: d)."""
@@ -80,10 +82,10 @@ def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tup
     that were fully valid."""
     h, w = depth.shape
     hh, ww = h // stride, w // stride
-    d = np.where(valid, depth, 0).astype(np.float32)[: hh * stride, : ww * stride]
-    v = valid[: hh * stride, : ww * stride]
-    count = v.reshape(hh, stride, ww, stride).sum(axis=(1, 3))
-    mean = d.reshape(hh, stride, ww, stride).sum(axis=(1, 3)) / np.maximum(count, 1)
+    d = np.where(valid, depth.astype(np.float32, copy=False), np.float32(0))[: hh * stride, : ww * stride]
+    v = valid[: hh * stride, : ww * stride].view(np.uint8).reshape(hh, stride, ww, stride)
+    count = v.sum(axis=1, dtype=np.int64).sum(axis=-1)        # integer counts: any order is exact
+    mean = _block_sum(d.reshape(hh, stride, ww, stride)) / np.maximum(count, 1)
     off = (stride - 1) / 2.0
     us = (np.arange(ww, dtype=np.float32) * stride + off - np.float32(intr.cx)) / np.float32(intr.fx)
     vs = (np.arange(hh, dtype=np.float32) * stride + off - np.float32(intr.cy)) / np.float32(intr.fy)
@@ -92,6 +94,21 @@ def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tup
     pts[..., 1] = mean * vs[:, None]
     pts[..., 2] = mean
     return pts, count == stride * stride
+
+
+def _block_sum(r: np.ndarray) -> np.ndarray:
+    """``r.sum(axis=(1, 3))`` of an (h, s, w, s) array, adding in the order NumPy does for
+    s < 8 (last axis, then axis 1, each left to right), so the same float32 values, ~10x faster."""
+    s = r.shape[1]
+    if s >= 8 or r.shape[3] != s:
+        return r.sum(axis=(1, 3))
+    rows = r[..., 0].copy()
+    for k in range(1, s):
+        rows += r[..., k]
+    out = rows[:, 0].copy()
+    for k in range(1, s):
+        out += rows[:, k]
+    return out
 
 
 def open3x3(mask: np.ndarray) -> np.ndarray:
@@ -133,16 +150,36 @@ def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,
     up, down = grid[: -2 * o, o:-o], grid[2 * o:, o:-o]
     dx = right - left
     dy = down - up
-    cr = np.cross(dx, dy)
-    norm = np.linalg.norm(cr, axis=-1)
+    cr = cross3(dx, dy)
+    norm = norm3(cr)
     good = (ok[o:-o, o:-o] & ok[o:-o, : -2 * o] & ok[o:-o, 2 * o:] & ok[: -2 * o, o:-o] & ok[2 * o:, o:-o]
             & (np.abs(dx[..., 2]) < max_jump) & (np.abs(dy[..., 2]) < max_jump) & (norm > 1e-12))
     cr = cr / np.maximum(norm, 1e-12)[..., None]
-    flip = (cr * c).sum(-1) > 0                       # orient towards the camera (origin)
+    flip = dot3(cr, c) > 0                            # orient towards the camera (origin)
     cr[flip] *= -1
     n[o:-o, o:-o] = cr
     nok[o:-o, o:-o] = good
     return n, nok
+
+
+def dot3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(a * b).sum(-1)`` of (..., 3) arrays in NumPy's order for three terms (same values;
+    NumPy's reductions over a last axis of length 3 are slow)."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
+def norm3(a: np.ndarray) -> np.ndarray:
+    """``np.linalg.norm(a, axis=-1)`` of (..., 3) arrays (same values, see ``dot3``)."""
+    return np.sqrt(dot3(a, a))
+
+
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` of (..., 3) arrays, component by component (same values, less overhead)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape), np.result_type(a, b))
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+    return out
 
 
 def plane_heights(points: np.ndarray, plane: np.ndarray) -> np.ndarray:
@@ -227,3 +264,12 @@ def rgb_to_hsv(rgb: np.ndarray) -> np.ndarray:
     h = np.where(mx == r, (g - b) / dd % 6.0, np.where(mx == g, (b - r) / dd + 2.0, (r - g) / dd + 4.0))
     h = np.where(d > 0, h / 6.0, 0.0)
     return np.stack([h, s, mx], -1).astype(np.float32)
+
+
+def rgb_to_sv(rgb: np.ndarray) -> np.ndarray:
+    """The saturation and value channels of ``rgb_to_hsv`` (..., 2), without the hue."""
+    c = rgb.astype(np.float32) / 255.0
+    mx = c.max(-1)
+    d = mx - c.min(-1)
+    s = np.where(mx > 0, d / np.maximum(mx, 1e-6), 0.0)
+    return np.stack([s, mx], -1).astype(np.float32)

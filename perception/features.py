@@ -1,7 +1,8 @@
 """Attribute features of one segmented object, from its RGB-D crop and support-frame points.
 
 Our replacement of the paper's 28,000-D hierarchical-matching-pursuit codes (§4.3): a compact
-hand-designed vector (~150 values, ~1 ms per object) in four groups:
+hand-designed vector (146 values; all objects of a frame are featurised together, ~1.5 ms per
+object) in four groups:
 
 * colour: CIELAB statistics, a hue x chroma histogram, a lightness histogram, HSV moments and
   the colour of the well-lit top (perceptual spaces, so shading moves L* more than hue);
@@ -17,10 +18,11 @@ Every value is finite; the classifiers standardise them.
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
-from perception.cloud import rgb_to_hsv, rgb_to_lab
+from perception import fastnp
+from perception.cloud import cross3, norm3, rgb_to_lab, rgb_to_sv
 from perception.objects import SegmentView
+from perception.texture import texture_batch
 
 HUE_BINS = 12
 CHROMA_EDGES = (8.0, 25.0)
@@ -38,98 +40,42 @@ def _hist(values: np.ndarray, bins: int, lo: float, hi: float) -> np.ndarray:
     return h / max(h.sum(), 1.0)
 
 
-def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.ndarray:
+def colour_batch(rgbs: list[np.ndarray], heights: list[np.ndarray], height: np.ndarray) -> np.ndarray:
+    """(N, 67) colour features of N objects: their (sampled) pixel colours, those pixels'
+    heights above the plane and the objects' heights; all objects in one pass."""
+    n = len(rgbs)
+    g = fastnp.Groups(np.repeat(np.arange(n), [len(c) for c in rgbs]), n)
+    rgb = np.concatenate(rgbs)
     lab = rgb_to_lab(rgb)
     L, a, b = lab[:, 0], lab[:, 1], lab[:, 2]
     chroma = np.hypot(a, b)
     hue = np.arctan2(b, a)
     hbin = np.floor((hue + np.pi) / (2 * np.pi) * HUE_BINS).astype(int) % HUE_BINS
     cbin = np.searchsorted(CHROMA_EDGES, chroma)
-    joint = np.bincount(hbin * 3 + cbin, minlength=HUE_BINS * 3).astype(float)
-    joint /= max(joint.sum(), 1.0)
-    hsv = rgb_to_hsv(rgb)
-    top = heights >= 0.7 * height
-    top_lab = np.median(lab[top], 0) if top.sum() >= 5 else np.median(lab, 0)
-    q = np.percentile(np.column_stack([L, a, b, chroma]), [10, 50, 90], axis=0)
-    return np.concatenate([
-        lab.mean(0), lab.std(0), q[:, 0], q[1, 1:3], [chroma.mean(), q[1, 3], q[2, 3], chroma.std()],
-        joint, _hist(L, L_BINS, 0, 100),
-        hsv[:, 1:].mean(0), hsv[:, 1:].std(0), top_lab, [np.hypot(top_lab[1], top_lab[2])],
+    bins = HUE_BINS * 3
+    joint = np.bincount(g.ids * bins + hbin * 3 + cbin, minlength=n * bins).reshape(n, bins) / g.count[:, None]
+    kl = np.clip((L * (L_BINS / 100)).astype(np.int64), 0, L_BINS - 1)
+    lhist = np.bincount(g.ids * L_BINS + kl, minlength=n * L_BINS).reshape(n, L_BINS) / g.count[:, None]
+    sv = rgb_to_sv(rgb)                                # HSV saturation and value
+    top = np.concatenate(heights) >= (0.7 * np.asarray(height, float))[g.ids]
+    few = np.bincount(g.ids[top], minlength=n) < 5     # too few top pixels: the whole object
+    sel = top | few[g.ids]
+    top_lab = fastnp.Groups(g.ids[sel], n).median(lab[sel])
+    q = g.percentiles(np.column_stack([L, a, b, chroma]), [10, 50, 90])      # (n, 4 columns, 3)
+    return np.column_stack([
+        g.mean(lab), g.std(lab), q[:, 0, :], q[:, 1:3, 1], g.mean(chroma), q[:, 3, 1], q[:, 3, 2], g.std(chroma),
+        joint, lhist, g.mean(sv), g.std(sv), top_lab, np.hypot(top_lab[:, 1], top_lab[:, 2]),
     ])
 
 
-def _erode(m: np.ndarray) -> np.ndarray:
-    out = m.copy()
-    out[1:] &= m[:-1]
-    out[:-1] &= m[1:]
-    out[:, 1:] &= m[:, :-1]
-    out[:, :-1] &= m[:, 1:]
-    return out
-
-
-def _box3(x: np.ndarray) -> np.ndarray:
-    """3x3 mean with edge replication, by shifted sums (cheap on small crops)."""
-    p = np.pad(x, 1, mode="edge")
-    r = p[:, :-2] + p[:, 1:-1] + p[:, 2:]
-    return (r[:-2] + r[1:-1] + r[2:]) / 9.0
+def colour_features(rgb: np.ndarray, heights: np.ndarray, height: float) -> np.ndarray:
+    """Colour features of one object (``colour_batch`` of one)."""
+    return colour_batch([rgb], [heights], np.array([height]))[0]
 
 
 def texture_features(crop: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """Surface texture and highlights of the object's pixels (inner pixels only, so the
-    silhouette edge is not counted as texture)."""
-    lab = rgb_to_lab(crop)
-    L = lab[..., 0]
-    inner = _erode(mask)
-    if inner.sum() < 10:
-        inner = mask
-    gx = np.zeros_like(L)
-    gy = np.zeros_like(L)
-    gx[:, 1:-1] = L[:, 2:] - L[:, :-2]
-    gy[1:-1] = L[2:] - L[:-2]
-    gxi, gyi = gx[inner], gy[inner]
-    grad = np.hypot(gxi, gyi)
-    sxx, syy, sxy = (gxi * gxi).mean(), (gyi * gyi).mean(), (gxi * gyi).mean()
-    tr = sxx + syy
-    coherence = np.sqrt((sxx - syy) ** 2 + 4 * sxy ** 2) / tr if tr > 1e-9 else 0.0
-    blur = _box3(L)
-    resid = np.abs(L - blur)[inner]
-    blur2 = _box3(blur)
-    resid2 = np.abs(blur - blur2)[inner]
-    chroma = np.hypot(lab[..., 1], lab[..., 2])
-    cres = np.abs(chroma - _box3(chroma))[inner]
-    inten = crop.astype(np.float32).mean(-1) + 8.0                     # multiplicative texture
-    ib = _box3(inten)
-    rel = (np.abs(inten - ib) / ib)[inner]
-    ib_in = ib[inner]
-    rel_q = np.percentile(rel, [50, 90, 99])
-    coarse = float(ib_in.std() / max(ib_in.mean(), 1e-6))
-    lin = L[inner]
-    qg = np.percentile(np.column_stack([grad, resid, lin]), [25, 50, 90, 99, 5], axis=0)
-    med = qg[1, 2]
-    highlight = lin > med + 20
-    cin = chroma[inner]
-    white_spot = (highlight & (cin < 0.6 * np.median(cin))).mean()    # desaturated specular spots
-    ab = lab[..., 1:][inner]
-    w = cin / max(cin.sum(), 1e-6)
-    mean_dir = np.abs(((ab / np.maximum(cin, 1e-6)[:, None]) * w[:, None]).sum(0))
-    hue_spread = 1.0 - float(np.hypot(*mean_dir))                      # circular spread of hue
-    filled = ndimage.binary_fill_holes(mask)
-    holes = (filled & ~mask).sum() / max(mask.sum(), 1)
-    return np.array([
-        grad.mean(), grad.std(), qg[1, 0], qg[2, 0], resid.mean(), qg[0, 1], qg[1, 1], qg[2, 1],
-        resid2.mean(), cres.mean(), coherence, np.log1p(resid.mean()) - np.log1p(resid2.mean()),
-        highlight.mean(), (lin > 92).mean(), qg[3, 2] - med, med - qg[4, 2], lin.std(),
-        white_spot, hue_spread, cin.std() / max(cin.mean(), 1.0), rel.mean(), *rel_q, coarse,
-        holes, np.log1p(mask.sum()),
-    ])
-
-
-def _folded_profile(coord: np.ndarray, half: float, hmax: np.ndarray, height: float) -> np.ndarray:
-    r = np.clip(np.abs(coord) / max(half, 1e-6), 0, 0.999)
-    k = (r * PROFILE_BINS).astype(int)
-    s = np.bincount(k, weights=hmax, minlength=PROFILE_BINS)
-    c = np.bincount(k, minlength=PROFILE_BINS)
-    return np.where(c > 0, s / np.maximum(c, 1), 0.0) / max(height, 1e-6)
+    """Surface texture and highlights of one object's pixels (perception.texture, batched)."""
+    return texture_batch([crop], [mask])[0]
 
 
 def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
@@ -139,15 +85,20 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     img_w = shape[1]
     r = view.pixels // img_w - y0
     c = view.pixels % img_w - x0
-    grid = np.full((y1 - y0, w, 3), np.nan)
-    grid[r, c] = view.local
+    h = y1 - y0
     o = 2
-    if grid.shape[0] <= 2 * o or grid.shape[1] <= 2 * o:
+    if h <= 2 * o or w <= 2 * o:
         return np.zeros(TILT_BINS)
-    dx = grid[o:-o, 2 * o:] - grid[o:-o, :-2 * o]
-    dy = grid[2 * o:, o:-o] - grid[:-2 * o, o:-o]
-    n = np.cross(dx, dy).reshape(-1, 3)
-    norm = np.linalg.norm(n, axis=1)
+    pos = np.full((h, w), -1, np.intp)                 # crop pixel -> row of view.local
+    pos[r, c] = np.arange(len(r))
+    m = pos >= 0
+    ok = m[o:-o, 2 * o:] & m[o:-o, :-2 * o] & m[2 * o:, o:-o] & m[:-2 * o, o:-o]   # all 4 neighbours
+    i, j = np.nonzero(ok)
+    loc = view.local
+    dx = loc[pos[i + o, j + 2 * o]] - loc[pos[i + o, j]]
+    dy = loc[pos[i + 2 * o, j + o]] - loc[pos[i, j + o]]
+    n = cross3(dx, dy)
+    norm = norm3(n)
     ok = np.isfinite(norm) & (norm > 1e-12)
     if ok.sum() < 5:
         return np.zeros(TILT_BINS)
@@ -155,47 +106,93 @@ def _tilt_histogram(view: SegmentView, shape: tuple[int, int]) -> np.ndarray:
     return _hist(cz, TILT_BINS, 0, 1.0000001)
 
 
-def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
-    """``loc``: a subsample of the view's support-frame points."""
-    h = max(view.height, 1e-3)
-    long_, short = max(view.footprint[0], 1e-3), max(view.footprint[1], 1e-3)
-    cells, hmax = view.cells, view.hmax
-    centres = (cells + 0.5) * voxel
-    area = len(cells) * voxel ** 2
-    ctr = centres.mean(0)
-    ca, sa = np.cos(view.angle), np.sin(view.angle)
-    u = (centres - ctr) @ np.array([ca, sa])
-    v = (centres - ctr) @ np.array([-sa, ca])
-    rad = np.hypot(u / max(long_ / 2, 1e-6), v / max(short / 2, 1e-6))
-    kr = (np.clip(rad, 0, 0.999) * RADIAL_BINS).astype(int)
-    rs = np.bincount(kr, weights=hmax, minlength=RADIAL_BINS)
-    rc = np.bincount(kr, minlength=RADIAL_BINS)
-    radial = np.where(rc > 0, rs / np.maximum(rc, 1), 0.0) / h
-    pts = loc - loc.mean(0)
-    ev = np.sort(np.linalg.eigvalsh(pts.T @ pts / max(len(pts) - 1, 1) + 1e-12 * np.eye(3)))[::-1]
-    obs = np.floor(view.local[:, :2] / voxel).astype(np.int64)
-    observed_frac = len(np.unique(obs[:, 0] * 100_003 + obs[:, 1])) / max(len(cells), 1)
-    hn = hmax / h
-    hq = np.percentile(hn, [10, 50])
-    return np.concatenate([
-        [h, long_, short, np.cbrt(max(view.volume, 1e-9)), np.log(max(view.volume, 1e-9)),
-         h / long_, short / long_, h / short, area / (long_ * short), view.volume / max(area * h, 1e-9),
-         observed_frac, ev[1] / ev[0], ev[2] / ev[0], np.sqrt(ev[0]), hq[0], hq[1], hn.std()],
-        _hist(loc[:, 2] / h, Z_BINS, 0, 1.05), _hist(hn, Z_BINS, 0, 1.05),
-        _folded_profile(u, long_ / 2, hmax, h), _folded_profile(v, short / 2, hmax, h), radial,
-        _tilt_histogram(view, image_shape),
-        [len(view.pixels) / max(area * 1e4, 1e-6)],
+def _group_hist(values: np.ndarray, g: fastnp.Groups, bins: int, lo: float, hi: float) -> np.ndarray:
+    """``_hist`` per group: (groups, bins)."""
+    k = np.clip(((values - lo) * (bins / (hi - lo))).astype(np.int64), 0, bins - 1)
+    h = np.bincount(g.ids * bins + k, minlength=len(g.count) * bins).reshape(-1, bins).astype(float)
+    return h / np.maximum(h.sum(1, keepdims=True), 1.0)
+
+
+def _group_profile(k: np.ndarray, g: fastnp.Groups, weights: np.ndarray, bins: int) -> np.ndarray:
+    """Mean of ``weights`` per (group, bin ``k``), 0 for empty bins: (groups, bins)."""
+    idx = g.ids * bins + k
+    n = len(g.count) * bins
+    s = np.bincount(idx, weights=weights, minlength=n).reshape(-1, bins)
+    c = np.bincount(idx, minlength=n).reshape(-1, bins)
+    return np.where(c > 0, s / np.maximum(c, 1), 0.0)
+
+
+def shape_batch(views: list[SegmentView], locs: list[np.ndarray], image_shape: tuple[int, int],
+                voxel: float) -> np.ndarray:
+    """(N, 52) 3-D shape features of N objects; ``locs``: subsamples of the views'
+    support-frame points. All objects in one pass except the tilt histograms."""
+    n = len(views)
+    h = np.maximum([v.height for v in views], 1e-3)
+    long_ = np.maximum([v.footprint[0] for v in views], 1e-3)
+    short = np.maximum([v.footprint[1] for v in views], 1e-3)
+    vol = np.array([v.volume for v in views])
+    gc = fastnp.Groups(np.repeat(np.arange(n), [len(v.cells) for v in views]), n)
+    centres = (np.concatenate([v.cells for v in views]) + 0.5) * voxel
+    hmax = np.concatenate([v.hmax for v in views])
+    area = gc.count * voxel ** 2
+    ang = np.array([v.angle for v in views])
+    ca, sa = np.cos(ang)[gc.ids], np.sin(ang)[gc.ids]
+    d = centres - gc.mean(centres)[gc.ids]
+    u = d[:, 0] * ca + d[:, 1] * sa
+    w = d[:, 1] * ca - d[:, 0] * sa
+    rad = np.hypot(u / np.maximum(long_ / 2, 1e-6)[gc.ids], w / np.maximum(short / 2, 1e-6)[gc.ids])
+    radial = _group_profile((np.clip(rad, 0, 0.999) * RADIAL_BINS).astype(int), gc, hmax, RADIAL_BINS) / h[:, None]
+
+    def folded(coord: np.ndarray, half: np.ndarray) -> np.ndarray:
+        r = np.clip(np.abs(coord) / np.maximum(half, 1e-6)[gc.ids], 0, 0.999)
+        return _group_profile((r * PROFILE_BINS).astype(int), gc, hmax, PROFILE_BINS) / np.maximum(h, 1e-6)[:, None]
+
+    gl = fastnp.Groups(np.repeat(np.arange(n), [len(p) for p in locs]), n)
+    loc = np.concatenate(locs)
+    pts = loc - gl.mean(loc)[gl.ids]
+    cov = gl.sum(pts[:, :, None] * pts[:, None, :]) / np.maximum(gl.count - 1, 1)[:, None, None] + 1e-12 * np.eye(3)
+    ev = np.sort(np.linalg.eigvalsh(cov), axis=1)[:, ::-1]
+    obs = np.floor(np.concatenate([v.local[:, :2] for v in views]) / voxel).astype(np.int64)
+    key = obs[:, 0] * 100_003 + obs[:, 1]
+    key = key - key.min()
+    obj = np.repeat(np.arange(n), [len(v.local) for v in views])
+    seen = np.unique(obj * (int(key.max()) + 1) + key) // (int(key.max()) + 1)
+    observed_frac = np.bincount(seen, minlength=n) / np.maximum(gc.count, 1)
+    hn = hmax / h[gc.ids]
+    hq = gc.percentiles(hn, [10, 50])
+    tilt = np.array([_tilt_histogram(v, image_shape) for v in views])
+    return np.column_stack([
+        h, long_, short, np.cbrt(np.maximum(vol, 1e-9)), np.log(np.maximum(vol, 1e-9)),
+        h / long_, short / long_, h / short, area / (long_ * short), vol / np.maximum(area * h, 1e-9),
+        observed_frac, ev[:, 1] / ev[:, 0], ev[:, 2] / ev[:, 0], np.sqrt(ev[:, 0]), hq[:, 0], hq[:, 1], gc.std(hn),
+        _group_hist(loc[:, 2] / h[gl.ids], gl, Z_BINS, 0, 1.05), _group_hist(hn, gc, Z_BINS, 0, 1.05),
+        folded(u, long_ / 2), folded(w, short / 2), radial, tilt,
+        np.array([len(v.pixels) for v in views]) / np.maximum(area * 1e4, 1e-6),
     ])
+
+
+def shape_features(view: SegmentView, loc: np.ndarray, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    """3-D shape features of one object (``shape_batch`` of one)."""
+    return shape_batch([view], [loc], image_shape, voxel)[0]
 
 
 MAX_POINTS = 1500          # colour and height statistics use at most this many points
 
 
+def frame_features(views: list[SegmentView], image_shape: tuple[int, int], voxel: float) -> np.ndarray:
+    """(N, F) feature vectors of a frame's segmented objects, computed together (each row is
+    the same as that object's ``object_features``)."""
+    if not views:
+        return np.zeros((0, 0))
+    tex = texture_batch([v.rgb_crop for v in views], [v.mask_crop for v in views])
+    steps = [max(1, len(v.pixels) // MAX_POINTS) for v in views]
+    locs = [v.local[::k] for v, k in zip(views, steps)]
+    col = colour_batch([v.colors[::k] for v, k in zip(views, steps)], [p[:, 2] for p in locs],
+                       np.array([v.height for v in views]))
+    shape = shape_batch(views, locs, image_shape, voxel)
+    return np.nan_to_num(np.hstack([col, tex, shape]).astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+
+
 def object_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:
     """The full feature vector of one segmented object."""
-    step = max(1, len(view.pixels) // MAX_POINTS)
-    loc = view.local[::step]
-    f = np.concatenate([colour_features(view.colors[::step], loc[:, 2], view.height),
-                        texture_features(view.rgb_crop, view.mask_crop),
-                        shape_features(view, loc, image_shape, voxel)])
-    return np.nan_to_num(f.astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    return frame_features([view], image_shape, voxel)[0]

@@ -16,9 +16,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import ndimage
-from scipy.spatial import ConvexHull, QhullError
 
+from perception import fastnp
 from perception.cloud import OrganisedCloud, gravity_aligned_transform, transform, transform_plane
 from perception.records import PerceivedObject
 from perception.segmentation.common import Segment, SegmentationResult
@@ -65,16 +64,40 @@ def frame_geometry(frame, result: SegmentationResult) -> FrameGeometry:
     return FrameGeometry(pts, frame.rgb, to_plane, to_world, transform_plane(result.plane, to_world))
 
 
+def hull_2d(xy: np.ndarray) -> np.ndarray:
+    """Indices of the convex hull's vertices, counter-clockwise (Andrew's monotone chain;
+    collinear points are dropped). Exact for integer coordinates; cheaper than qhull for the
+    few dozen points of a footprint's row extremes."""
+    order = np.lexsort((xy[:, 1], xy[:, 0])).tolist()
+    pts = [tuple(p) for p in xy.tolist()]
+
+    def chain(idx: list[int]) -> list[int]:
+        out: list[int] = []
+        for i in idx:
+            px, py = pts[i]
+            while len(out) >= 2:
+                ax, ay = pts[out[-2]]
+                bx, by = pts[out[-1]]
+                if (bx - ax) * (py - ay) - (by - ay) * (px - ax) > 0:
+                    break
+                out.pop()
+            out.append(i)
+        return out
+
+    lower, upper = chain(order), chain(order[::-1])
+    return np.array(lower[:-1] + upper[:-1], np.intp)
+
+
 def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
     """Sides (long, short) and angle of the minimum-area rectangle around 2-D points."""
     if len(xy) < 3:
         ext = np.ptp(xy, 0) if len(xy) else np.zeros(2)
         return float(ext.max()), float(ext.min()), 0.0
-    try:
-        hull = xy[ConvexHull(xy).vertices]
-    except QhullError:
+    vert = hull_2d(xy)
+    if len(vert) < 3:                                  # all points on one line
         ext = np.ptp(xy, 0)
         return float(ext.max()), float(ext.min()), 0.0
+    hull = xy[vert]
     edges = np.diff(np.vstack([hull, hull[:1]]), axis=0)
     ang = np.arctan2(edges[:, 1], edges[:, 0])
     c, s = np.cos(ang), np.sin(ang)
@@ -84,24 +107,35 @@ def min_area_rectangle(xy: np.ndarray) -> tuple[float, float, float]:
     h = np.ptp(ry, 0)
     k = int(np.argmin(w * h))
     long_, short = (w[k], h[k]) if w[k] >= h[k] else (h[k], w[k])
-    return float(long_), float(short), float(ang[k] if w[k] >= h[k] else ang[k] + np.pi / 2)
+    a = float(ang[k] if w[k] >= h[k] else ang[k] + np.pi / 2)
+    return float(long_), float(short), (a + np.pi / 2) % np.pi - np.pi / 2     # axis: [-pi/2, pi/2)
 
 
 def _row_extremes(cells: np.ndarray) -> np.ndarray:
-    """The first and last cell of every grid row: same convex hull as all cells, far fewer
-    (and less degenerate) points for qhull."""
-    order = np.lexsort((cells[:, 1], cells[:, 0]))
-    c = cells[order]
-    first = np.r_[True, c[1:, 0] != c[:-1, 0]]
-    last = np.r_[c[1:, 0] != c[:-1, 0], True]
-    return (np.unique(np.vstack([c[first], c[last]]), axis=0) + 0.5).astype(float)
+    """Cell centres that can be convex-hull vertices of row-major ``cells`` (as ``columns``
+    gives them): the first and last cell of every row, less those with a row above and a row
+    below reaching at least as far out on the same side (they lie inside the hull or on it).
+    Row-major order is kept, which is the order the hull scan wants."""
+    new_row = cells[1:, 0] != cells[:-1, 0]
+    first, last = cells[np.r_[True, new_row]], cells[np.r_[new_row, True]]
+    lo, hi = first[:, 1].astype(float), last[:, 1].astype(float)
+    inf = np.array([np.inf])
+    out_lo = (lo < np.r_[inf, np.minimum.accumulate(lo)[:-1]]) | \
+        (lo < np.r_[np.minimum.accumulate(lo[::-1])[:-1][::-1], inf])
+    out_hi = (hi > np.r_[-inf, np.maximum.accumulate(hi)[:-1]]) | \
+        (hi > np.r_[np.maximum.accumulate(hi[::-1])[:-1][::-1], -inf])
+    both = np.empty((2 * len(first), 2), cells.dtype)
+    both[0::2], both[1::2] = first, last
+    keep = np.empty(2 * len(first), bool)
+    keep[0::2], keep[1::2] = out_lo, out_hi & (last[:, 1] != first[:, 1])
+    return (both[keep] + 0.5).astype(float)
 
 
 def robust_extents(xy: np.ndarray, angle: float, trim: float = 0.5) -> tuple[float, float]:
     """Long and short extents along ``angle`` and its normal, trimming ``trim`` % per side
     (a few noisy edge points must not widen the object)."""
     c, s = np.cos(angle), np.sin(angle)
-    q = np.percentile(xy @ np.array([[c, -s], [s, c]]), [trim, 100 - trim], axis=0)
+    q = fastnp.percentile(xy @ np.array([[c, -s], [s, c]]), [trim, 100 - trim])
     a, b = q[1] - q[0]
     return (float(a), float(b)) if a >= b else (float(b), float(a))
 
@@ -113,18 +147,21 @@ def columns(local: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
     filled by closing the footprint and taking the neighbours' maximum height.
     """
     cell = np.floor(local[:, :2] / voxel).astype(np.int64)
-    lo = cell.min(0) - 2
+    lo = fastnp.min0(cell) - 2
     ij = cell - lo
-    shape = tuple(ij.max(0) + 3)
+    shape = tuple(fastnp.max0(ij) + 3)
     grid = np.full(shape, -np.inf)
     np.maximum.at(grid, (ij[:, 0], ij[:, 1]), local[:, 2])
     occ = np.isfinite(grid)
-    filled = ndimage.binary_fill_holes(ndimage.binary_closing(occ, np.ones((3, 3), bool)))
-    near_max = ndimage.maximum_filter(np.where(occ, grid, -np.inf), size=3)
-    near_max = np.where(np.isfinite(near_max), near_max, 0.0)
-    hmax = np.where(occ, grid, near_max)
+    filled = fastnp.fill_holes(fastnp.close3x3(occ))
     i, j = np.nonzero(filled)
-    return np.stack([i, j], 1) + lo, np.maximum(hmax[i, j], 0.0)
+    hmax = grid[i, j]
+    miss = ~occ[i, j]
+    if miss.any():                     # filled-in cells: the 3x3 neighbours' maximum (0 if none)
+        mi, mj = i[miss], j[miss]
+        near = np.max([grid[mi + di, mj + dj] for di in (-1, 0, 1) for dj in (-1, 0, 1)], axis=0)
+        hmax[miss] = np.where(np.isfinite(near), near, 0.0)
+    return np.stack([i, j], 1) + lo, np.maximum(hmax, 0.0)
 
 
 def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
@@ -134,16 +171,17 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
     cam_pts = geo.points[pix]
     local = transform(cam_pts, geo.to_plane)
     z = local[:, 2]
-    zmax = float(np.percentile(z, 99))
+    zs = np.sort(z)
+    zmax = float(fastnp.percentile_sorted(zs, 99))
     top_layer = z >= zmax - TOP_LAYER
-    height = float(np.median(z[top_layer]))
+    height = float(fastnp.median(z[top_layer]))
     cells, hmax = columns(local, voxel)
     n_vox = np.maximum(np.ceil(hmax / voxel - 0.5), 1)          # voxels per column, rounded
     volume = float(n_vox.sum() * voxel ** 3)
     centres = (cells + 0.5) * voxel
     wts = n_vox / n_vox.sum()
     centroid_local = np.array([*(centres * wts[:, None]).sum(0), float((n_vox * voxel / 2 * wts).sum())])
-    angle = min_area_rectangle(_row_extremes(cells) * voxel)[2]
+    angle = min_area_rectangle(_row_extremes(cells))[2]      # in cell units: exact hull, same angle
     long_, short = robust_extents(local[:, :2], angle, EDGE_TRIM)
     width = long_
     top_xy = local[top_layer, :2].mean(0)
@@ -175,12 +213,12 @@ def true_id(frame, pix: np.ndarray) -> str | None:
     ids = getattr(frame, "body_ids", None) or {}
     if seg is None or not ids:
         return None
-    uids = seg.reshape(-1)[pix]
-    known = np.isin(uids, list(ids))
-    if not known.any():
-        return None
-    vals, counts = np.unique(uids[known], return_counts=True)
-    return ids[int(vals[np.argmax(counts)])]
+    vals, counts = np.unique(seg.reshape(-1)[pix], return_counts=True)
+    best, best_n = None, 0
+    for v, n in zip(vals.tolist(), counts.tolist()):       # the most frequent known body
+        if v in ids and n > best_n:
+            best, best_n = v, n
+    return None if best is None else ids[best]
 
 
 def build_objects(frame, result: SegmentationResult, voxel: float) -> tuple[list[PerceivedObject], list[SegmentView], FrameGeometry]:

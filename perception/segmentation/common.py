@@ -13,7 +13,8 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
-from perception.cloud import rgb_to_lab, transform
+from perception import fastnp
+from perception.cloud import dot3, rgb_to_lab, transform
 from robot.errors import PerceptionError
 
 
@@ -95,20 +96,26 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
             i = parent[i]
         return i
 
-    lo = np.array([p.min(0) for p in parts]) if n else np.zeros((0, 3))
-    hi = np.array([p.max(0) for p in parts]) if n else np.zeros((0, 3))
+    lo = np.array([fastnp.min0(p) for p in parts]) if n else np.zeros((0, 3))
+    hi = np.array([fastnp.max0(p) for p in parts]) if n else np.zeros((0, 3))
     near = np.all((lo[:, None, :] - tolerance <= hi[None, :, :]) & (lo[None, :, :] - tolerance <= hi[:, None, :]), -1)
-    trees: dict[int, cKDTree] = {}
     for i, j in zip(*np.nonzero(np.triu(near, 1))):
-        if True:
-            if find(i) == find(j):
-                continue
-            a, b = (i, j) if len(parts[i]) >= len(parts[j]) else (j, i)
-            if a not in trees:
-                trees[a] = cKDTree(parts[a])
-            d, _ = trees[a].query(parts[b], k=1, distance_upper_bound=tolerance)
-            if np.isfinite(d).any():
-                parent[find(i)] = find(j)
+        if find(i) == find(j):
+            continue
+        a, b = (i, j) if len(parts[i]) >= len(parts[j]) else (j, i)
+        # only points inside the other part's box grown by the tolerance can be that close
+        pa = parts[a][np.all((parts[a] > lo[b] - tolerance) & (parts[a] < hi[b] + tolerance), 1)]
+        pb = parts[b][np.all((parts[b] > lo[a] - tolerance) & (parts[b] < hi[a] + tolerance), 1)]
+        if len(pa) == 0 or len(pb) == 0:
+            continue
+        if len(pa) * len(pb) <= 2_000:
+            d2 = ((pb[:, None, :] - pa[None, :, :]) ** 2).sum(-1)
+            close = bool((d2 < tolerance ** 2).any())
+        else:
+            d, _ = cKDTree(pa).query(pb, k=1, distance_upper_bound=tolerance)
+            close = bool(np.isfinite(d).any())
+        if close:
+            parent[find(i)] = find(j)
     groups: dict[int, list[int]] = {}
     for i in range(n):
         groups.setdefault(find(i), []).append(i)
@@ -118,18 +125,27 @@ def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:
 def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
     """Deterministic 2-means (farthest-point init): labels and centres."""
     x = np.ascontiguousarray(x, np.float64)
-    c0 = x[np.argmax(((x - x.mean(0)) ** 2).sum(1))]
-    c1 = x[np.argmax(((x - c0) ** 2).sum(1))]
+    sq = dot3 if x.shape[1] == 3 else (lambda a, b: (a * b).sum(1))   # dot3: same sums, faster
+    d0 = x - x.mean(0)
+    c0 = x[np.argmax(sq(d0, d0))]
+    d1 = x - c0
+    c1 = x[np.argmax(sq(d1, d1))]
     centres = np.stack([c0, c1])
     lab = np.zeros(len(x), np.int64)
+    prev = None
     for _ in range(iters):
         # nearer centre by the sign of the projection on the centre difference
         d = centres[1] - centres[0]
         lab = (x @ d > 0.5 * (centres[1] @ centres[1] - centres[0] @ centres[0])).astype(np.int64)
+        if prev is not None and np.array_equal(lab, prev):
+            break                                   # converged: the centres would not move
+        prev = lab
         n = np.bincount(lab, minlength=2)
         if n.min() == 0:
             break
-        sums = np.stack([np.bincount(lab, weights=x[:, k], minlength=2) for k in range(x.shape[1])], 1)
+        dims = x.shape[1]                           # one bincount for both centres and all dims
+        sums = np.bincount((lab[:, None] * dims + np.arange(dims)).ravel(), weights=x.ravel(),
+                           minlength=2 * dims).reshape(2, dims)
         centres = sums / n[:, None]
     return lab, centres
 
@@ -157,10 +173,12 @@ def _inside_container(part: np.ndarray, rest: np.ndarray) -> bool:
     rises clearly above rest's floor."""
     if len(part) < 10 or len(rest) < 30:
         return False
-    floor, rim = np.percentile(rest[:, 2], 15), np.percentile(rest[:, 2], 95)
-    if rim - floor < 0.03 or np.median(part[:, 2]) < floor + 0.02:
+    rz = np.sort(rest[:, 2])
+    floor, rim = fastnp.percentile_sorted(rz, 15), fastnp.percentile_sorted(rz, 95)
+    if rim - floor < 0.03 or fastnp.median(part[:, 2]) < floor + 0.02:
         return False
-    lo, hi = np.percentile(rest[:, :2], 2, axis=0), np.percentile(rest[:, :2], 98, axis=0)
+    rxy = fastnp.sort0(rest[:, :2])
+    lo, hi = fastnp.percentile_sorted(rxy, 2), fastnp.percentile_sorted(rxy, 98)
     within = np.all((part[:, :2] >= lo) & (part[:, :2] <= hi), axis=1)
     return float(within.mean()) > 0.8
 
@@ -210,8 +228,8 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     q = transform(points_flat[sub], to_plane)
     h = q[:, 2]
     ha, hb = h[lab == 0], h[lab == 1]
-    upper, lower = (ha, hb) if np.median(ha) > np.median(hb) else (hb, ha)
-    stacked = np.percentile(upper, 10) > np.percentile(lower, 90)
+    upper, lower = (ha, hb) if fastnp.median(ha) > fastnp.median(hb) else (hb, ha)
+    stacked = fastnp.percentile(upper, 10) > fastnp.percentile(lower, 90)
     ij = np.floor(q[:, :2] / 0.01).astype(np.int64)
     key = ij[:, 0] * 100_003 + ij[:, 1]
     cells = [np.unique(key[lab == k]) for k in range(2)]

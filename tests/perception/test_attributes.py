@@ -89,3 +89,25 @@ def test_some_training_blocks_rest_on_blocks_or_inside_containers():
             assert s.z == base.size[2]
         else:
             assert NAMES[base.name].container and max(s.size[:2]) <= 0.45 * min(base.size[:2]) + 1e-9
+
+
+def test_softmax_probabilities_equal_scikit_learn():
+    from perception.attributes import softmax_proba
+
+    X, y = _blobs(k=5)
+    model = fit_kind(X, y, 1.0)
+    Xt, _ = _blobs(seed=2, k=5)
+    assert np.array_equal(softmax_proba(model, Xt), model.predict_proba(Xt))
+    two = fit_kind(X[y < "c2"], y[y < "c2"], 1.0)            # binary: scikit-learn's own path
+    assert np.array_equal(softmax_proba(two, Xt), two.predict_proba(Xt))
+
+
+@pytest.mark.slow
+def test_one_pool_for_both_splits_gives_the_same_views_as_separate_runs(config):
+    from perception.training import generate, generate_splits
+
+    tr, te = generate_splits(config, [(2, "train"), (1, "test")], workers=2)
+    tr1, te1 = generate(config, 2, "train", workers=1), generate(config, 1, "test", workers=1)
+    assert np.array_equal(tr.X, tr1.X) and np.array_equal(te.X, te1.X) and len(tr.X) > 0
+    assert all(np.array_equal(tr.labels[k], tr1.labels[k]) for k in ATTRIBUTE_KINDS)
+    assert (tr.frames, te.frames) == (2, 1)
