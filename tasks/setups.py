@@ -23,9 +23,11 @@ ROUND_SIZE = {"bowl": (0.17, 0.17, 0.06), "bucket": (0.17, 0.17, 0.11)}
 BLOCK_SIZES = {"cuboid": (0.05, 0.05, 0.05), "triangular": (0.05, 0.05, 0.045), "cylinder": (0.05, 0.05, 0.05)}
 DISTRACTORS = (("cup", "white", "cylinder", (0.058, 0.058, 0.08)), ("apple", "red", "ellipsoid", (0.06, 0.06, 0.056)),
                ("can", "silver", "cylinder", (0.052, 0.052, 0.09)))
+RESTARTS = 30
 ROW_Y = (0.51, 0.67)            # blocks in front, containers behind
-SPACING = 0.11                  # m between centres: room for the fingers, and a 6 cm gap between 5 cm
-                                # blocks (the paper's 5 cm clustering joins closer same-coloured objects)
+SIDE = 0.05                     # m, footprint side of a block (distractors are at most 1 cm wider)
+GAP = 0.055                     # m between footprints: room for the fingers, and wider than the paper's
+                                # 5 cm clustering tolerance (closer same-coloured objects are one segment)
 
 
 @dataclass(frozen=True)
@@ -40,18 +42,26 @@ class Setup:
         return {"surface": "ground", "objects": [dict(o) for o in self.objects]}
 
 
+def _apart(dx: float, dy: float) -> bool:
+    """Two objects (footprints up to ``SIDE`` square, axis-aligned) this far apart keep ``GAP``
+    between their footprints, corner to corner too."""
+    gx, gy = max(abs(dx) - SIDE, 0.0), max(abs(dy) - SIDE, 0.0)
+    return float(np.hypot(gx, gy)) >= GAP
+
+
 def _positions(rng: np.random.Generator, n: int, taken: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    out: list[tuple[float, float]] = []
-    for _ in range(400 * max(n, 1)):
+    for _ in range(RESTARTS):                  # greedy rejection sampling, restarted when stuck
+        out: list[tuple[float, float]] = []
+        for _ in range(200 * max(n, 1)):
+            if len(out) == n:
+                return out
+            x = float(rng.uniform(-0.27, 0.27))
+            y = float(rng.uniform(*ROW_Y))
+            if all(_apart(x - a, y - b) for a, b in taken + out):
+                out.append((round(x, 3), round(y, 3)))
         if len(out) == n:
-            break
-        x = float(rng.uniform(-0.27, 0.27))
-        y = float(rng.uniform(*ROW_Y))
-        if all(np.hypot(x - a, y - b) >= SPACING for a, b in taken + out):
-            out.append((round(x, 3), round(y, 3)))
-    if len(out) < n:
-        raise RuntimeError(f"could not place {n} objects apart; lower the count")
-    return out
+            return out
+    raise RuntimeError(f"could not place {n} objects apart; lower the count")
 
 
 def _containers(rng: np.random.Generator, n: int, kinds: tuple[str, ...] = ("box",)) -> list[dict]:
