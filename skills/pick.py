@@ -96,10 +96,12 @@ class PickUp(Skill):
             if z1 - z0 < 0.9 * cfg.skills.lift_height or not still_held:
                 arm.release()
                 return self._abort(context, f"{name.capitalize()} slipped out of my gripper.", None)
+            offset = _offset_from_palm(arm, body)
             arm.home()
-            if body not in arm.grasp_report().both:      # lost on the way to the parking pose
-                arm.open_gripper()
-                return SkillResult(Status.GRASP_FAILED, f"I dropped {name}.", self.target)
+            moved = float(np.linalg.norm(_offset_from_palm(arm, body) - offset))
+            if body not in arm.grasp_report().both and moved > HOLD_SHIFT:   # lost on the way home
+                arm.open_gripper()                       # (pads may part from a sloped face while
+                return SkillResult(Status.GRASP_FAILED, f"I dropped {name}.", self.target)   # it stays put)
         except SimulationError as e:
             return SkillResult(Status.FAILURE, f"Something went wrong while picking up {name}: {e}.", self.target)
         top = top_point(self.target)
@@ -113,3 +115,16 @@ class PickUp(Skill):
             arm.follow([plan.via], "backing off")       # from wherever the descent stopped
         arm.home()
         return SkillResult(Status.GRASP_FAILED, sentence, self.target)
+
+
+HOLD_SHIFT = 0.01     # m an object may shift against the palm and still count as held
+
+
+def _offset_from_palm(arm, body: int) -> np.ndarray:
+    """Where ``body`` is relative to the palm, in the palm's frame (constant while it is held)."""
+    ps = p.getLinkState(arm.uid, arm.palm, computeForwardKinematics=True, physicsClientId=arm.client)
+    bpos, _ = p.getBasePositionAndOrientation(body, physicsClientId=arm.client)
+    inv_pos, inv_orn = p.invertTransform(ps[0], ps[1])
+    rel, _ = p.multiplyTransforms(inv_pos, inv_orn, bpos, [0, 0, 0, 1])
+    return np.array(rel)
+

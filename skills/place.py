@@ -116,7 +116,8 @@ def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -
 
 
 WALL_MARGIN = 0.012        # m kept between a put-in object and the container's wall
-RELEASE_OPENING = 0.01     # m the jaws open beyond the held object to let go of it
+RELEASE_OPENING = 0.01     # m the jaws open at least beyond the held object to let go of it
+FULL_OPENING = 0.069       # m between the pads, fully open (PG70: 2 x 34.5 mm)
 FINGER_THICKNESS = 0.012   # m, PG70 finger along its closing direction (robot.lwa3 finger_size)
 FINGER_CLEAR = 0.016       # m from a finger centre to a wall or content: half its 22 mm width + margin
 CONTENT_RISE = 0.015       # m above the inner floor: points higher than this are contents
@@ -224,6 +225,7 @@ class PutDown(Skill):
         self.dest = dest
         self.plan: ColumnPlan | None = None
         self.spot: Spot | None = None
+        self.release = FULL_OPENING      # jaw opening (m) that lets go of the object at the spot
 
     def check(self, context: SkillContext) -> SkillResult | None:
         arm, cfg = context.arm, context.config
@@ -237,11 +239,13 @@ class PutDown(Skill):
         except NoPlace as e:
             return SkillResult(Status.NO_PLACE, str(e))
         yaw0 = info.yaw if info is not None else 0.0    # keep the heading it was picked up with,
-        opening = arm.opening() + RELEASE_OPENING       # or turn it a quarter if the fingers fit better
+        narrow = arm.opening() + RELEASE_OPENING        # or turn it a quarter if the fingers fit better
         pairs = [(sp, yaw0 + turn) for sp in spots for turn in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
-        fits = [pr for pr in pairs if finger_clearance(pr[0], pr[1], opening) >= FINGER_CLEAR]
-        pairs = fits or sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], opening))
+        fits = [pr for pr in pairs if finger_clearance(pr[0], pr[1], narrow) >= FINGER_CLEAR]
+        pairs = fits or sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], narrow))
         for spot, yaw in pairs[: self.max_spot_trials]:
+            self.release = max((w for w in (FULL_OPENING, narrow + 0.03, narrow)
+                                if finger_clearance(spot, yaw, w) >= FINGER_CLEAR), default=narrow)
             z_tcp = spot.bottom + below + cfg.skills.place_drop
             z_via = max(cfg.skills.transit_height, z_tcp + cfg.skills.approach_height)
             try:
@@ -260,8 +264,10 @@ class PutDown(Skill):
         name = arm.held_info.label if arm.held_info is not None else "it"
         try:
             run_down(arm, plan)
-            arm.open_gripper(arm.opening() + RELEASE_OPENING)   # releases the constraint first; a
-            run_up(arm, plan)                                   # narrow opening keeps off the walls
+            arm.open_gripper(self.release)          # releases the constraint first; as wide as the
+            if body in arm.grasp_report().both:     # walls and contents allow, wider if it still clings
+                arm.open_gripper()
+            run_up(arm, plan)
             arm.home()
             arm.open_gripper()
             world.settle([body], what=f"{name} after putting it down")
