@@ -130,6 +130,7 @@ tasks:
   max_replans: 3             # failed or unconfirmed moves tolerated during replay
   member_probability: 0.25   # an object counts as one of "the blocks" if p(block) >= this, or block is its top label
   group_probability: 0.02    # sorting with more values than containers: an object may take any value it gives >= this
+  merge_probability: 0.15    # a value only one object has joins another value it gives >= this (one misread shape)
 
 bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
   seed: 2016                 # scenes and instruction writers

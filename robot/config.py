@@ -190,6 +190,7 @@ class TasksConfig:
     max_replans: int = 3                 # failed or unconfirmed moves tolerated during replay
     member_probability: float = 0.25     # an object is one of "the blocks" if p(block) >= this (or top label)
     group_probability: float = 0.02      # a sort may read an object's value as any label it gives >= this
+    merge_probability: float = 0.15      # a value only one object has joins another it gives >= this
 
 
 @dataclass(frozen=True)

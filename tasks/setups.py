@@ -18,7 +18,7 @@ TASK_TYPES = ("sort_color", "sort_shape", "put_away", "stack")
 BLOCK_COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "pink", "white", "black")
 CONTAINER_COLORS = {"box": ("brown", "white", "red", "blue"), "bowl": ("white", "blue", "red", "green", "black"),
                     "bucket": ("blue", "red", "yellow", "green", "gray")}
-CONTAINER_SIZES = {2: (0.20, 0.16, 0.07), 3: (0.17, 0.14, 0.07)}
+CONTAINER_SIZES = {2: (0.20, 0.16, 0.07), 3: (0.15, 0.14, 0.07)}   # 3 x 15 cm keeps 6 cm gaps
 ROUND_SIZE = {"bowl": (0.17, 0.17, 0.06), "bucket": (0.17, 0.17, 0.11)}
 BLOCK_SIZES = {"cuboid": (0.05, 0.05, 0.05), "triangular": (0.05, 0.05, 0.045), "cylinder": (0.05, 0.05, 0.05)}
 DISTRACTORS = (("cup", "white", "cylinder", (0.058, 0.058, 0.08)), ("apple", "red", "ellipsoid", (0.06, 0.06, 0.056)),
@@ -65,7 +65,7 @@ def _positions(rng: np.random.Generator, n: int, taken: list[tuple[float, float]
 
 
 def _containers(rng: np.random.Generator, n: int, kinds: tuple[str, ...] = ("box",)) -> list[dict]:
-    xs = {1: [float(rng.uniform(-0.15, 0.15))], 2: [-0.15, 0.15], 3: [-0.205, 0.0, 0.205]}[n]
+    xs = {1: [float(rng.uniform(-0.15, 0.15))], 2: [-0.15, 0.15], 3: [-0.21, 0.0, 0.21]}[n]
     used: set[tuple[str, str]] = set()
     out = []
     for i, x in enumerate(xs):

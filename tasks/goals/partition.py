@@ -8,7 +8,7 @@ mapping where the same value and container reappear, the rest by minimal travel
 """
 from __future__ import annotations
 
-from collections import defaultdict
+from collections import Counter, defaultdict
 from itertools import combinations
 
 import numpy as np
@@ -63,19 +63,39 @@ def explain(groups: list[list[dict[str, str]]], attribute: str) -> tuple[float, 
     return explained / total, chosen
 
 
+def merge_singletons(values: dict[str, str], dists: dict[str, dict[str, float]], min_p: float) -> dict[str, str]:
+    """A value only one object has is read as another value some object has, if that object
+    gives it at least ``min_p`` (one block misread as an arch among cuboids); the least sure
+    lone objects are considered first, and a value several objects share is preferred."""
+    out = dict(values)
+    counts = Counter(out.values())
+    for k in sorted(values, key=lambda k: (dists[k].get(values[k], 0.0), k)):
+        v = out[k]
+        if counts[v] != 1:
+            continue
+        others = [w for w, n in counts.items() if w != v and n >= 1 and dists[k].get(w, 0.0) >= min_p]
+        if others:
+            w = max(others, key=lambda w: (counts[w], dists[k].get(w, 0.0), w))
+            out[k] = w
+            counts[v] -= 1
+            counts[w] += 1
+    return out
+
+
 def group_values(facts: WorldFacts, keys: list[str], attribute: str, most: int,
-                 min_p: float) -> dict[str, str] | None:
+                 min_p: float, merge_p: float | None = None) -> dict[str, str] | None:
     """Each object's ``attribute`` value using at most ``most`` distinct values, or None.
 
-    The top labels when they use few enough values; otherwise the set of ``most`` values that
+    The top labels when they use few enough values (with lone misreads merged, see
+    ``merge_singletons``, if ``merge_p`` is given); otherwise the set of ``most`` values that
     best explains the objects' label distributions (each object takes its likeliest value in
     the set), provided every object gives its value at least ``min_p``. So one misread shape
     does not make a sort impossible, while three clearly different colours for two boxes do.
     """
     top = {k: facts.get(k).labels.get(attribute) or "unknown" for k in keys}
-    if len(set(top.values())) <= most:
-        return top
     dists = {k: facts.get(k).probs.get(attribute) or {top[k]: 1.0} for k in keys}
+    if len(set(top.values())) <= most:
+        return top if merge_p is None else merge_singletons(top, dists, merge_p)
     candidates = sorted({lab for d in dists.values() for lab, _ in sorted(d.items(), key=lambda kv: -kv[1])[:3]})
     best, best_score = None, -1.0
     for chosen in combinations(candidates, min(most, len(candidates))):
@@ -146,7 +166,8 @@ class PartitionGoal(GoalKind):
             return Targets.refuse(f"I see no {task.objects.bare()} to {task.word}.")
         if not boxes:
             return Targets.refuse(f"I can't {task.word} {noun}: I see no containers.")
-        labels = group_values(facts, objs, attribute, len(boxes), settings.group_probability)
+        labels = group_values(facts, objs, attribute, len(boxes), settings.group_probability,
+                              settings.merge_probability)
         if labels is None:
             n = len({facts.get(k).labels.get(attribute) for k in objs})
             m = len(boxes)
@@ -196,7 +217,8 @@ class PartitionGoal(GoalKind):
         holds: dict[str, set[str]] = defaultdict(set)
         homes: dict[str, set[str]] = defaultdict(set)
         used = {facts.location(k).target for k in objs if facts.location(k).kind == "in"}
-        labels = group_values(facts, objs, attribute, max(1, len(used)), settings.group_probability) or {
+        labels = group_values(facts, objs, attribute, max(1, len(used)), settings.group_probability,
+                              settings.merge_probability) or {
             k: facts.get(k).labels.get(attribute) or "unknown" for k in objs}
         for k in objs:
             o = facts.get(k)

@@ -65,3 +65,17 @@ def test_resting_on_the_rim_or_above_a_full_box_is_not_in_it():
                 block("low", "green", 0.06, 0.7, z0=0.01)])
     assert f.location(key_of(f, "rim")).kind != "in"
     assert f.location(key_of(f, "low")) == Location("in", key_of(f, "b"))
+
+
+def test_a_lone_misread_value_joins_a_shared_one_it_gives_enough_probability():
+    from tasks.goals.partition import merge_singletons
+
+    values = {"a": "cuboid", "b": "cuboid", "c": "arch", "d": "triangular", "e": "triangular", "f": "cylinder"}
+    dists = {"a": {"cuboid": 0.9}, "b": {"cuboid": 0.8}, "c": {"arch": 0.55, "cuboid": 0.4},
+             "d": {"triangular": 0.9}, "e": {"triangular": 0.9}, "f": {"cylinder": 0.9, "cuboid": 0.1}}
+    out = merge_singletons(values, dists, 0.25)
+    assert out["c"] == "cuboid" and out["f"] == "cylinder"       # f is sure of itself: kept apart
+    assert {k: v for k, v in out.items() if k != "c"} == {k: v for k, v in values.items() if k != "c"}
+    lone = merge_singletons({"p": "arch", "q": "cuboid"}, {"p": {"arch": 0.79, "cuboid": 0.2},
+                                                          "q": {"cuboid": 0.69, "arch": 0.14}}, 0.15)
+    assert lone == {"p": "cuboid", "q": "cuboid"}                # two lone misreads of one shape
