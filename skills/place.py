@@ -84,14 +84,14 @@ class Spot:
     keep_clear: np.ndarray | None = None
 
 
-def finger_clearance(spot: Spot, yaw: float, opening: float) -> float:
-    """Distance from the two finger centres, jaws ``opening`` apart along ``yaw``, to the nearest
-    point the spot must keep clear of (inf if none). Fingers pressed against a wall and a
-    neighbour when they open would lift the container by friction."""
+def finger_clearance(spot: Spot, yaw: float, opening: float, thickness: float) -> float:
+    """Distance from the two finger centres (fingers ``thickness`` thick, jaws ``opening`` apart
+    along ``yaw``) to the nearest point the spot must keep clear of (inf if none). Fingers pressed
+    against a wall and a neighbour when they open would lift the container by friction."""
     if spot.keep_clear is None or not len(spot.keep_clear):
         return float("inf")
     u = np.array([math.cos(yaw), math.sin(yaw)])
-    reach = 0.5 * opening + 0.5 * FINGER_THICKNESS
+    reach = 0.5 * opening + 0.5 * thickness
     tips = np.stack([spot.xy + reach * u, spot.xy - reach * u])
     return float(np.min(np.linalg.norm(spot.keep_clear[None, :, :] - tips[:, None, :], axis=2)))
 
@@ -117,8 +117,6 @@ def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -
 
 WALL_MARGIN = 0.012        # m kept between a put-in object and the container's wall
 RELEASE_OPENING = 0.01     # m the jaws open at least beyond the held object to let go of it
-FULL_OPENING = 0.069       # m between the pads, fully open (PG70: 2 x 34.5 mm)
-FINGER_THICKNESS = 0.012   # m, PG70 finger along its closing direction (robot.lwa3 finger_size)
 FINGER_CLEAR = 0.016       # m from a finger centre to a wall or content: half its 22 mm width + margin
 CONTENT_RISE = 0.015       # m above the inner floor: points higher than this are contents
 
@@ -225,7 +223,7 @@ class PutDown(Skill):
         self.dest = dest
         self.plan: ColumnPlan | None = None
         self.spot: Spot | None = None
-        self.release = FULL_OPENING      # jaw opening (m) that lets go of the object at the spot
+        self.release: float | None = None    # jaw opening (m) that lets go at the spot (None: fully)
 
     def check(self, context: SkillContext) -> SkillResult | None:
         arm, cfg = context.arm, context.config
@@ -240,12 +238,16 @@ class PutDown(Skill):
             return SkillResult(Status.NO_PLACE, str(e))
         yaw0 = info.yaw if info is not None else 0.0    # keep the heading it was picked up with,
         narrow = arm.opening() + RELEASE_OPENING        # or turn it a quarter if the fingers fit better
-        pairs = [(sp, yaw0 + turn) for sp in spots for turn in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
-        fits = [pr for pr in pairs if finger_clearance(pr[0], pr[1], narrow) >= FINGER_CLEAR]
-        pairs = fits or sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], narrow))
+        full, thick = 2 * arm.geometry.finger_stroke, arm.geometry.finger_size[0]
+
+        def clear(spot: Spot, yaw: float, opening: float) -> bool:
+            return finger_clearance(spot, yaw, opening, thick) >= FINGER_CLEAR
+
+        pairs = [(sp, yaw0 + t) for sp in spots for t in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
+        pairs = [pr for pr in pairs if clear(pr[0], pr[1], narrow)] or \
+            sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], narrow, thick))
         for spot, yaw in pairs[: self.max_spot_trials]:
-            self.release = max((w for w in (FULL_OPENING, narrow + 0.03, narrow)
-                                if finger_clearance(spot, yaw, w) >= FINGER_CLEAR), default=narrow)
+            self.release = max((w for w in (full, narrow + 0.03, narrow) if clear(spot, yaw, w)), default=narrow)
             z_tcp = spot.bottom + below + cfg.skills.place_drop
             z_via = max(cfg.skills.transit_height, z_tcp + cfg.skills.approach_height)
             try:

@@ -123,7 +123,7 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
         sentence = (f"I made {len(done)} move{'s' if len(done) != 1 else ''}, but now I can't see "
                     f"{task.objects.noun()} any more to check the result (they may be hidden in the containers).")
     elif failures:
-        sentence = f"I could not finish: {failures[-1]}. {check.sentence}"
+        sentence = f"I could not finish: {failures[-1].rstrip('.')}. {check.sentence}"
     else:
         sentence = check.sentence
     return ReplayResult(check.ok, sentence, done, replans, check, failures, len(first.moves), unconfirmed)

@@ -45,3 +45,17 @@ def test_stack_geometry():
 def test_describe_uses_the_most_probable_labels():
     assert describe(perceived_box(0, (0, 0.6), (0.05, 0.05, 0.05), color="green", name="block")) == "the green block"
     assert describe(None) == "it"
+
+
+def test_finger_clearance_measures_from_the_finger_centres_along_the_closing_direction():
+    import math
+
+    from skills.place import Spot, finger_clearance
+
+    wall = np.array([[0.10, y] for y in np.linspace(-0.05, 0.05, 11)])     # a wall at x = 10 cm
+    spot = Spot(np.array([0.0, 0.0]), 0.0, "in the box", wall)
+    # jaws 6 cm apart along x, fingers 1.2 cm thick: centres at x = +-3.6 cm, 6.4 cm from the wall
+    assert math.isclose(finger_clearance(spot, 0.0, 0.06, 0.012), 0.064, abs_tol=1e-9)
+    # turned a quarter the fingers sit at y = +-3.6 cm; the nearest wall sample is (10, 4) cm
+    assert math.isclose(finger_clearance(spot, 0.5 * math.pi, 0.06, 0.012), math.hypot(0.10, 0.004), abs_tol=1e-9)
+    assert finger_clearance(Spot(np.zeros(2), 0.0, "on the ground"), 0.0, 0.06, 0.012) == float("inf")
