@@ -1,7 +1,6 @@
 """The LWA3 in a live world: motion accuracy, parking out of the camera's view, a real pick."""
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import pybullet as p
@@ -27,28 +26,17 @@ def spawn_block(world, xy, size=0.05, mass=0.1, color=(0.8, 0.1, 0.1, 1)):
     return uid
 
 
-def robot_pixels(world, config, uid, w=160, h=120):
-    """Pixels of ``uid`` in a segmentation render from the configured Kinect pose."""
-    cam = config.camera
-    view = p.computeViewMatrix(cam.mount_xyz, cam.look_at, [0, 0, 1], physicsClientId=world.client)
-    fov = math.degrees(2 * math.atan(cam.height / 2 / cam.fy))
-    proj = p.computeProjectionMatrixFOV(fov, cam.width / cam.height, 0.2, 8.0, physicsClientId=world.client)
-    _, _, _, _, seg = p.getCameraImage(w, h, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=world.client)
-    seg = np.asarray(seg).reshape(h, w)
-    return int(np.sum((seg >= 0) & ((seg & ((1 << 24) - 1)) == uid)))
-
-
 def floor_contacts(world, arm):
     return p.getContactPoints(bodyA=arm.uid, bodyB=world.floor, physicsClientId=world.client)
 
 
-def test_parked_robot_is_invisible_to_the_camera(world, config, arm):
+def test_parked_robot_is_invisible_to_the_camera(world, config, arm, camera_pixels):
     world.step(60)
-    assert robot_pixels(world, config, arm.uid) == 0
+    assert camera_pixels(world, config, arm.uid) == 0
     assert not arm.model.hits_base()
 
 
-def test_moves_reach_their_targets_without_touching_the_floor(world, config, arm):
+def test_moves_reach_their_targets_without_touching_the_floor(world, config, arm, camera_pixels):
     for xyz, yaw in (([0.25, 0.55, 0.03], 0.3), ([-0.28, 0.90, 0.03], -1.0), ([0.0, 0.72, 0.40], 1.4)):
         arm.move_top_down(xyz, yaw)
         pose = arm.tcp_pose()
@@ -57,7 +45,7 @@ def test_moves_reach_their_targets_without_touching_the_floor(world, config, arm
         assert not floor_contacts(world, arm)
     arm.home()
     np.testing.assert_allclose(arm.current().q, config.arm.park, atol=0.01)
-    assert robot_pixels(world, config, arm.uid) == 0
+    assert camera_pixels(world, config, arm.uid) == 0
 
 
 def test_gripper_opens_to_69_mm_and_closes(world, arm):

@@ -69,14 +69,3 @@ def perceived_box(segment, centre_xy, size, yaw=0.0, z0=0.0, color="red", name="
 def pose_of(world, uid):
     pos, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
     return np.array(pos), np.array(orn)
-
-
-def camera_pixels(world, config, uid, w=160, h=120):
-    """Pixels of body ``uid`` in a segmentation render from the configured Kinect pose."""
-    cam = config.camera
-    view = p.computeViewMatrix(cam.mount_xyz, cam.look_at, [0, 0, 1], physicsClientId=world.client)
-    fov = math.degrees(2 * math.atan(cam.height / 2 / cam.fy))
-    proj = p.computeProjectionMatrixFOV(fov, cam.width / cam.height, 0.2, 8.0, physicsClientId=world.client)
-    _, _, _, _, seg = p.getCameraImage(w, h, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=world.client)
-    seg = np.asarray(seg).reshape(h, w)
-    return int(np.sum((seg >= 0) & ((seg & ((1 << 24) - 1)) == uid)))

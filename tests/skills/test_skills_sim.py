@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from skill_helpers import camera_pixels, perceived_box, pose_of, spawn_block, spawn_open_box
+from skill_helpers import perceived_box, pose_of, spawn_block, spawn_open_box
 from skills import InContainer, OnGround, OnObject, PickUp, PutDown, Status
 
 CUBE = (0.05, 0.05, 0.05)
@@ -26,7 +26,7 @@ def assert_unchanged(world, arm, before, bodies):
     assert world.sim_time == t
 
 
-def test_pick_up_and_put_on_another_block(world, context, config):
+def test_pick_up_and_put_on_another_block(world, context, config, camera_pixels):
     a = spawn_block(world, (-0.12, 0.62), yaw=0.3)
     b = spawn_block(world, (0.15, 0.82), color=(0.1, 0.6, 0.1, 1))
     world.settle([a, b])
