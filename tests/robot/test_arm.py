@@ -1,7 +1,6 @@
 """The LWA3 in a live world: motion accuracy, parking out of the camera's view, a real pick."""
 from __future__ import annotations
 
-
 import numpy as np
 import pybullet as p
 import pytest
