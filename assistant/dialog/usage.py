@@ -36,9 +36,11 @@ class Usage:
         """One line: skill success and median per-command cost over the turns that moved."""
         picks, puts = sum(u.picks for u in turns), sum(u.puts for u in turns)
         ok_p, ok_d = sum(u.picks_ok for u in turns), sum(u.puts_ok for u in turns)
-        acting = [u for u in turns if u.picks or u.puts] or turns
+        acting = [u for u in turns if u.picks or u.puts]
+        which = f"median of {len(acting)} that moved" if acting else f"median of {len(turns)}, none moved"
+        acting = acting or turns
         med = statistics.median
         return (f"skills: {ok_p}/{picks} picks and {ok_d}/{puts} puts succeeded; per command "
-                f"(median of {len(acting)} that moved): wall {med(u.wall_s for u in acting):.1f} s, "
+                f"({which}): wall {med(u.wall_s for u in acting):.1f} s, "
                 f"simulated {med(u.sim_s for u in acting):.1f} s, perception "
                 f"{med(u.perception_ms / max(u.frames, 1) for u in acting):.0f} ms per frame")

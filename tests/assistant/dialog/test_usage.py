@@ -18,3 +18,8 @@ def test_summary_counts_skills_and_takes_medians_over_moving_turns():
     assert "2/2 picks and 1/1 puts" in line
     assert "median of 2 that moved" in line and "wall 2.0 s" in line and "simulated 10.0 s" in line
     assert "perception 125 ms per frame" in line
+
+
+def test_summary_of_turns_that_moved_nothing_says_so():
+    line = Usage.summary([Usage(0.2, 0.0, 40.0, 1), Usage(0.4, 0.0, 60.0, 1)])
+    assert "0/0 picks" in line and "median of 2, none moved" in line and "wall 0.3 s" in line
