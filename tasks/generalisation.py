@@ -187,10 +187,13 @@ def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, 
             report.outcomes.append(out)
             mark = "ok" if out.ok else f"FAIL: {out.cause}"
             log(f"  [{i}/{len(jobs)} {time.perf_counter() - t0:.0f} s] {out.task_type} seed {out.seed}: {mark}")
-    finally:
+    except BaseException:
         if pool is not None:
-            pool.close()
-            pool.join()
+            pool.terminate()            # an interrupt or a failed setup stops the workers too
+        raise
+    if pool is not None:
+        pool.close()
+        pool.join()
     report.outcomes.sort(key=lambda o: (types.index(o.task_type), o.seed))
     for task_type in types:
         done = [o for o in report.outcomes if o.task_type == task_type]
