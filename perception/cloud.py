@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from perception.fastnp import dilate3x3, erode3x3
 from robot.kinect import Intrinsics
 
 
@@ -112,24 +113,8 @@ def _block_sum(r: np.ndarray) -> np.ndarray:
 
 
 def open3x3(mask: np.ndarray) -> np.ndarray:
-    """Binary opening with a 3x3 square (drops specks and 1-2 px threads), by shifted ANDs/ORs."""
-    def erode(m: np.ndarray) -> np.ndarray:
-        r = np.zeros_like(m)
-        r[:, 1:-1] = m[:, :-2] & m[:, 1:-1] & m[:, 2:]
-        out = np.zeros_like(m)
-        out[1:-1] = r[:-2] & r[1:-1] & r[2:]
-        return out
-
-    def dilate(m: np.ndarray) -> np.ndarray:
-        r = m.copy()
-        r[:, 1:] |= m[:, :-1]
-        r[:, :-1] |= m[:, 1:]
-        out = r.copy()
-        out[1:] |= r[:-1]
-        out[:-1] |= r[1:]
-        return out
-
-    return dilate(erode(mask))
+    """Binary opening with a 3x3 square (drops specks and 1-2 px threads): erosion then dilation."""
+    return dilate3x3(erode3x3(mask))
 
 
 def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,

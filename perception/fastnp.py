@@ -75,26 +75,30 @@ def median(x: np.ndarray) -> np.ndarray:
     return median_sorted(sort0(x))
 
 
-def close3x3(mask: np.ndarray) -> np.ndarray:
-    """``ndimage.binary_closing(mask, np.ones((3, 3)))``: dilation then erosion by shifted
-    ORs/ANDs, with the image outside the array counting as background for both."""
-    d = mask.copy()
-    d[:, 1:] |= mask[:, :-1]
-    d[:, :-1] |= mask[:, 1:]
-    r = d.copy()
-    r[1:] |= d[:-1]
-    r[:-1] |= d[1:]
-    e = r.copy()
-    e[:, 1:] &= r[:, :-1]
-    e[:, :-1] &= r[:, 1:]
-    e[:, 0] = False
-    e[:, -1] = False
-    out = e.copy()
-    out[1:] &= e[:-1]
-    out[:-1] &= e[1:]
-    out[0] = False
-    out[-1] = False
+def dilate3x3(mask: np.ndarray) -> np.ndarray:
+    """Binary dilation by a 3x3 square, as shifted ORs (outside the array is background)."""
+    r = mask.copy()
+    r[:, 1:] |= mask[:, :-1]
+    r[:, :-1] |= mask[:, 1:]
+    out = r.copy()
+    out[1:] |= r[:-1]
+    out[:-1] |= r[1:]
     return out
+
+
+def erode3x3(mask: np.ndarray) -> np.ndarray:
+    """Binary erosion by a 3x3 square, as shifted ANDs (outside the array is background, so the
+    border rows and columns are cleared)."""
+    r = np.zeros_like(mask)
+    r[:, 1:-1] = mask[:, :-2] & mask[:, 1:-1] & mask[:, 2:]
+    out = np.zeros_like(mask)
+    out[1:-1] = r[:-2] & r[1:-1] & r[2:]
+    return out
+
+
+def close3x3(mask: np.ndarray) -> np.ndarray:
+    """``ndimage.binary_closing(mask, np.ones((3, 3)))``: dilation then erosion."""
+    return erode3x3(dilate3x3(mask))
 
 
 CROSS = ndimage.generate_binary_structure(2, 1)     # 4-connectivity

@@ -83,3 +83,12 @@ def test_block_sum_matches_numpy_reduction_order():
     d = np.random.default_rng(5).random((40, 4, 60, 4)).astype(np.float32)
     assert np.array_equal(_block_sum(d), d.sum(axis=(1, 3)))
     assert _block_sum(np.ones((1, 4, 1, 4), np.float32))[0, 0] == 16.0
+
+
+def test_open3x3_equals_scipy_opening():
+    from perception.cloud import open3x3
+
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        m = rng.random((23, 31)) < 0.6
+        assert np.array_equal(open3x3(m), ndimage.binary_opening(m, np.ones((3, 3), bool)))
