@@ -117,7 +117,7 @@ def spots_on_object(dest: OnObject, held_radius: float, context: SkillContext) -
 
 WALL_MARGIN = 0.012        # m kept between a put-in object and the container's wall
 RELEASE_OPENING = 0.01     # m the jaws open at least beyond the held object to let go of it
-FINGER_CLEAR = 0.016       # m from a finger centre to a wall or content: half its 22 mm width + margin
+FINGER_MARGIN = 0.005      # m kept beyond half a finger's width between its centre and a wall or content
 CONTENT_RISE = 0.015       # m above the inner floor: points higher than this are contents
 
 
@@ -238,12 +238,14 @@ class PutDown(Skill):
             return SkillResult(Status.NO_PLACE, str(e))
         yaw0 = info.yaw if info is not None else 0.0    # keep the heading it was picked up with,
         narrow = arm.opening() + RELEASE_OPENING        # or turn it a quarter if the fingers fit better
-        full, thick = 2 * arm.geometry.finger_stroke, arm.geometry.finger_size[0]
+        g = arm.geometry
+        full, thick, need = 2 * g.finger_stroke, g.finger_size[0], 0.5 * g.finger_size[1] + FINGER_MARGIN
 
         def clear(spot: Spot, yaw: float, opening: float) -> bool:
-            return finger_clearance(spot, yaw, opening, thick) >= FINGER_CLEAR
+            return finger_clearance(spot, yaw, opening, thick) >= need
 
-        pairs = [(sp, yaw0 + t) for sp in spots for t in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
+        pairs = [(sp, yaw0 + t) for sp in spots
+                 for t in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
         pairs = [pr for pr in pairs if clear(pr[0], pr[1], narrow)] or \
             sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], narrow, thick))
         for spot, yaw in pairs[: self.max_spot_trials]:

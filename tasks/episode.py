@@ -92,13 +92,13 @@ class TeachingEpisode:
     def evidence(self, final: Percept | WorldFacts | None = None) -> Evidence:
         last = as_facts(final, self.settings) if final is not None else (
             self.steps[-1].after if self.steps else WorldFacts({}))
-        steps = tuple(s.evidence() for s in self.steps)
-        s = self.settings
+        steps = tuple(step.evidence() for step in self.steps)
+        cfg = self.settings
 
         def member(o: ObjectFacts) -> bool:
-            return self.objects.matches(o, s.member_probability)
+            return self.objects.matches(o, cfg.member_probability)
 
-        last = relabel(last, placements_of(steps, self.objects), s, member, self.objects.name)   # tasks.memory
+        last = relabel(last, placements_of(steps, self.objects), cfg, member, self.objects.name)   # tasks.memory
         return Evidence(self.task, self.objects, self.criterion, steps, last)
 
     def close(self, final: Percept | WorldFacts | None = None) -> Inference:
