@@ -43,6 +43,7 @@ perception:
     max_object_height: 0.6   # m above the plane; taller clusters are not objects of interest
     edge_jump: 0.02          # m, fast mode: neighbour pixels farther apart are not joined
     split_color_delta: 20.0  # colour distance (a*, b*, 0.3 L*) that splits a stacked cluster
+    split_contents: true     # objects standing in an open box split off by geometry (same colour as the box)
   relations:
     mode: improved           # paper: Alg. 1 and 2 as published; improved: ours (see perception/relations.py)
     delta_x: 0.02            # m, Alg. 2 thresholds
@@ -131,6 +132,7 @@ tasks:
   member_probability: 0.25   # an object counts as one of "the blocks" if p(block) >= this, or block is its top label
   group_probability: 0.02    # sorting with more values than containers: an object may take any value it gives >= this
   merge_probability: 0.15    # a value only one object has joins another value it gives >= this (one misread shape)
+  merge_overlap: 0.75        # value groups whose mean label distributions overlap this much (Bhattacharyya) are one
 
 bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
   seed: 2016                 # scenes and instruction writers

@@ -164,9 +164,18 @@ def columns(local: np.ndarray, voxel: float) -> tuple[np.ndarray, np.ndarray]:
     return np.stack([i, j], 1) + lo, np.maximum(hmax, 0.0)
 
 
+BASE_PERCENTILE = 3     # % of a segment's heights: where its visible bottom is
+LIFTED = 0.02           # m: a segment whose bottom is this far above the plane rests on something
+
+
 def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
             frame=None) -> tuple[PerceivedObject, SegmentView]:
-    """Metrics of one segment: world centroid, height, width, volume, top, bbox, mask, id."""
+    """Metrics of one segment: world centroid, height, width, volume, top, bbox, mask, id.
+
+    The view the classifiers get measures an object that rests on another one (the top of a
+    tower, a block on a box's floor seen above its walls) from its own visible bottom, so a
+    block on a block has a block's height and volume, not a tower's (the object's own
+    ``height`` stays the height of its top above the plane, for grounding and grasping)."""
     pix = seg.pixels
     cam_pts = geo.points[pix]
     local = transform(cam_pts, geo.to_plane)
@@ -200,6 +209,12 @@ def measure(seg: Segment, geo: FrameGeometry, voxel: float, index: int,
                           volume=volume, points=transform(cam_pts, geo.to_world), colors=colors, bbox=bbox,
                           pixel_mask=mask, top=top, id=true_id(frame, pix) if frame is not None else None)
     x0, y0, x1, y1 = bbox
+    base = float(fastnp.percentile_sorted(zs, BASE_PERCENTILE))
+    if base > LIFTED:                  # resting on something: describe its own shape from its bottom up
+        local = local - np.array([0.0, 0.0, base])
+        hmax = np.maximum(hmax - base, 0.0)
+        height -= base
+        volume = float(np.maximum(np.ceil(hmax / voxel - 0.5), 1).sum() * voxel ** 3)
     view = SegmentView(local=local, colors=colors, pixels=pix, bbox=bbox,
                        rgb_crop=geo.rgb[y0:y1, x0:x1], mask_crop=mask[y0:y1, x0:x1], height=height,
                        width=float(width), volume=volume, footprint=(long_, short), angle=angle,

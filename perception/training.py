@@ -39,7 +39,7 @@ TEST_HEIGHT = 1.30
 ATYPICAL_COLOR = 0.25          # chance of any catalogue colour instead of the name's typical ones
 ATYPICAL_MATERIAL = 0.15
 MIN_PURITY = 0.7               # segment pixels that must belong to its object to be labelled
-STACK_CHANCE = 0.3             # a placed block gets another block on top (seen from the side below)
+STACK_CHANCE = 0.45            # a flat-topped block gets another block on top (seen from the side below)
 FILL_CHANCE = 0.4              # an open container gets a block inside (partly hidden by its walls)
 CONTAINER_FLOOR = 0.01         # m, height a block inside a container stands at
 
@@ -133,7 +133,7 @@ def _resting_on(base: ObjectSpec, rng: np.random.Generator, held: set[tuple[str,
     from robot.materials import COLORS
 
     container = NAMES[base.name].container
-    if base.name == "block" and rng.random() < STACK_CHANCE:
+    if base.name == "block" and base.shape != "triangular" and rng.random() < STACK_CHANCE:   # nothing rests on a ridge
         z = base.size[2]
     elif container and min(base.size[:2]) >= 0.11 and rng.random() < FILL_CHANCE:
         z = CONTAINER_FLOOR

@@ -66,6 +66,7 @@ class SegmentationConfig:
     max_object_height: float = 0.6       # m above the plane; taller clusters are not objects
     edge_jump: float = 0.02              # m, fast mode: neighbour pixels farther apart are not joined
     split_color_delta: float = 20.0      # colour distance (a*, b*, 0.3 L*) that splits a cluster
+    split_contents: bool = True          # split objects standing in an open container off by geometry
 
 
 @dataclass(frozen=True)
@@ -191,6 +192,7 @@ class TasksConfig:
     member_probability: float = 0.25     # an object is one of "the blocks" if p(block) >= this (or top label)
     group_probability: float = 0.02      # a sort may read an object's value as any label it gives >= this
     merge_probability: float = 0.15      # a value only one object has joins another it gives >= this
+    merge_overlap: float = 0.75          # value groups whose mean distributions overlap this much are one
 
 
 @dataclass(frozen=True)

@@ -8,8 +8,10 @@ somewhere, the frame under-reports them. Two remedies, both only where perceptio
 not already see a member of the task:
 
 - ``relabel``: an object perceived where something was put (resting on the object it was put
-  on, or inside the container it was put in, same colour) keeps the labels the placed object
-  had when it was picked.
+  on, or inside the container it was put in, same colour, not one that was there before) keeps
+  the labels the placed object had when it was picked, even when it is still read as a member:
+  a cylinder seen on another block in a box reads as a cuboid, and the re-plan would move it
+  again.
 - ``remember``: besides, each put into a container the frame does not account for adds a
   remembered object there (key ``m0``, ``m1`` ...; for checks only, never for skills).
 
@@ -36,6 +38,7 @@ class Placement:
     moved: ObjectFacts
     dest: ObjectFacts
     relation: Literal["in", "on"] = "in"
+    before: tuple[ObjectFacts, ...] = ()     # what was already in the container then (not this put)
 
 
 Member = Callable[[ObjectFacts], bool]
@@ -61,17 +64,35 @@ def _stand_in(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
     return min(pool, default=None, key=lambda k: abs(facts.get(k).height - obj.height))
 
 
+PREVIOUS_WITHIN = 0.02    # m: a content this near where a same-coloured one stood before the put is that one
+
+
+def _was_there(obj: ObjectFacts, before: tuple[ObjectFacts, ...]) -> bool:
+    return any(b.labels.get("color") == obj.labels.get("color")
+               and float(np.linalg.norm(b.xy() - obj.xy())) <= PREVIOUS_WITHIN for b in before)
+
+
 def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksConfig,
             member: Member, name: str | None = None) -> WorldFacts:
-    """Objects perceived where the robot put something, but not read as members, take the
-    placed object's labels (and a stacked-on object its own, from when it was the destination)."""
+    """Objects perceived where the robot put something take the placed object's labels from when
+    it was picked (and a stacked-on object its own, from when it was the destination); members
+    only when their colour agrees, non-members first; each perceived object stands for one put."""
     objects = dict(facts.objects)
+    claimed: set[str] = set()
     changed = False
 
     def claim(key: str | None, src: ObjectFacts) -> None:
+        """``key`` is the object ``src`` became: a member only if the colour agrees."""
         nonlocal changed
-        if key is not None and not member(objects[key]):
-            objects[key] = _take_labels(objects[key], src, name)
+        if key is None or key in claimed:
+            return
+        seen = objects[key]
+        if member(seen) and seen.labels.get("color") != src.labels.get("color"):
+            return
+        claimed.add(key)
+        new = _take_labels(seen, src, name)
+        if new.labels != seen.labels or new.container != seen.container:
+            objects[key] = new
             changed = True
 
     for p in placements:
@@ -84,8 +105,10 @@ def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksC
             claim(tops[0] if tops else None, p.moved)
         else:
             c = container_near(facts, p.dest, settings.keep_within)
-            same = [k for k in (facts.inside(c) if c else []) if not member(objects[k])
-                    and objects[k].labels.get("color") == p.moved.labels.get("color")]
+            same = [k for k in (facts.inside(c) if c else []) if k not in claimed
+                    and facts.get(k).labels.get("color") == p.moved.labels.get("color")
+                    and not _was_there(facts.get(k), p.before)]
+            same.sort(key=lambda k: member(facts.get(k)))          # non-members first (stable)
             claim(same[0] if same else None, p.moved)
     if not changed:
         return facts

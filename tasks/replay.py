@@ -101,7 +101,8 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
                 break
         else:
             if move.dest_kind in ("in", "on") and move.dest is not None:
-                placed.append(Placement(facts.get(move.obj), facts.get(move.dest), move.dest_kind))
+                before = tuple(facts.get(k) for k in facts.inside(move.dest)) if move.dest_kind == "in" else ()
+                placed.append(Placement(facts.get(move.obj), facts.get(move.dest), move.dest_kind, before))
             if not _confirmed(move, facts, new_facts, s):
                 unconfirmed += 1     # e.g. an object hidden in its container; the re-plan decides
         facts = relabel(new_facts, placed, s, member, task.objects.name)   # what it put stays what it was

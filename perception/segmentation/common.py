@@ -150,7 +150,12 @@ def _kmeans2(x: np.ndarray, iters: int = 6) -> tuple[np.ndarray, np.ndarray]:
     return lab, centres
 
 
-def colour_code(rgb: np.ndarray, chroma_cap: float = 30.0, l_weight: float = 0.3) -> np.ndarray:
+LIGHTNESS_WEIGHT = 0.3      # colour_code's down-weighting of L*
+ACHROMATIC_CHROMA = 10.0    # capped chroma below which both groups count as white / grey / black
+ACHROMATIC_DL = 45.0        # L* apart for a stacked achromatic pair (shading of one white object: <= 35)
+
+
+def colour_code(rgb: np.ndarray, chroma_cap: float = 30.0, l_weight: float = LIGHTNESS_WEIGHT) -> np.ndarray:
     """Shading-tolerant colour coordinates: CIELAB hue at a chroma capped at ``chroma_cap``
     (lit and shaded faces of one object differ in chroma and lightness, rarely in hue) plus a
     down-weighted L* (which still tells white from black)."""
@@ -208,7 +213,9 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     2-means in shading-tolerant colour space; the split is kept only when the two colours
     differ by more than ``delta`` AND the groups are separable in space: one lies above the
     other (stack), their footprints barely overlap, or one stands inside the other as in an open
-    container (then it may be a small part of the cluster). Each colour group is then split into
+    container (then it may be a small part of the cluster). A stack of two achromatic colours
+    (black on white) also splits when their L* differ by ``ACHROMATIC_DL``, more than shading
+    makes of one white object. Each colour group is then split into
     pieces farther than ``tolerance`` apart (see ``split_apart``). Recurses ``depth`` times.
     ``to_plane`` (4x4) maps camera points to the support frame (z = height above the plane).
     """
@@ -237,7 +244,10 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
     small = int(np.argmin(frac))
     inside = _inside_container(q[lab == small], q[lab != small])
-    if (frac.min() < min_fraction or separation < delta) and not inside:
+    chroma = np.hypot(centres[:, 1], centres[:, 2])
+    light_dark = (stacked and float(chroma.max()) < ACHROMATIC_CHROMA       # black on white: the
+                  and abs(float(centres[0, 0] - centres[1, 0])) / LIGHTNESS_WEIGHT >= ACHROMATIC_DL)  # L* weight hides it
+    if (frac.min() < min_fraction or separation < delta) and not (inside or light_dark):
         return [seg]
     if not (stacked or apart or inside):
         return [seg]

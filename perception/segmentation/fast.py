@@ -18,6 +18,7 @@ from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_tran
                               valid_depth)
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             merge_close, split_by_colour)
+from perception.segmentation.contents import split_contents
 from robot.config import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
@@ -77,8 +78,10 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
             pix = np.sort(np.concatenate([parts[i] for i in g]))
             if len(pix) < cfg.min_cluster_points:
                 continue
-            segments.extend(split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta,
-                                            cfg.cluster_tolerance))
+            for part in split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta,
+                                        cfg.cluster_tolerance):
+                pieces = split_contents(part.pixels, cloud, to_plane) if cfg.split_contents else [part.pixels]
+                segments.extend(Segment(p) for p in pieces)
         segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
                               timing_ms={"plane": t_plane, "clusters": _ms(t1)})

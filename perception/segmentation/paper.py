@@ -16,6 +16,7 @@ import open3d as o3d
 from perception.cloud import backproject, gravity_aligned_transform, valid_depth
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             split_by_colour)
+from perception.segmentation.contents import split_contents
 from robot.config import SegmentationConfig
 
 
@@ -77,7 +78,9 @@ def segment_paper(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
             if counts[k] < cfg.min_cluster_points:
                 continue
             seg = Segment(np.sort(pix_sorted[bounds[k]:bounds[k + 1]]))
-            segments.extend(split_by_colour(seg, rgb_flat, pts, to_plane, cfg.split_color_delta, cfg.cluster_tolerance))
+            for part in split_by_colour(seg, rgb_flat, pts, to_plane, cfg.split_color_delta, cfg.cluster_tolerance):
+                pieces = split_contents(part.pixels, pts, to_plane) if cfg.split_contents else [part.pixels]
+                segments.extend(Segment(p) for p in pieces)
         segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=pts,
                               timing_ms={"plane": t_plane, "clusters": _ms(t1)})

@@ -82,20 +82,55 @@ def merge_singletons(values: dict[str, str], dists: dict[str, dict[str, float]],
     return out
 
 
+def overlap(a: dict[str, float], b: dict[str, float]) -> float:
+    """Bhattacharyya coefficient of two label distributions (1: the same, 0: disjoint)."""
+    return float(sum(np.sqrt(a[v] * b.get(v, 0.0)) for v in a))
+
+
+def merge_overlapping(values: dict[str, str], dists: dict[str, dict[str, float]], min_overlap: float) -> dict[str, str]:
+    """Groups whose objects the classifier cannot tell apart are one group: while the mean
+    label distributions of two value groups overlap by ``min_overlap`` or more, the group
+    joins the value the two together give the most probability. Cubes read half as cuboid,
+    half as arch (an arch's tunnel is hidden from most views) give overlapping groups; a
+    cylinder block that gives "cuboid" 0.15 beside cubes that give "cylinder" nothing does not."""
+    out = dict(values)
+    for _ in range(len(set(values.values()))):
+        groups: dict[str, list[str]] = defaultdict(list)
+        for k, v in out.items():
+            groups[v].append(k)
+        means = {v: {lab: sum(dists[k].get(lab, 0.0) for k in ks) / len(ks)
+                     for lab in {lab for k in ks for lab in dists[k]}} for v, ks in groups.items()}
+        pairs = [(overlap(means[a], means[b]), a, b) for a, b in combinations(sorted(groups), 2)]
+        best = max(pairs, default=None)
+        if best is None or best[0] < min_overlap:
+            break
+        _, a, b = best
+        both = groups[a] + groups[b]
+        into = max((a, b), key=lambda v: (sum(dists[k].get(v, 0.0) for k in both), v))
+        for k in both:
+            out[k] = into
+    return out
+
+
 def group_values(facts: WorldFacts, keys: list[str], attribute: str, most: int,
-                 min_p: float, merge_p: float | None = None) -> dict[str, str] | None:
+                 min_p: float, merge_p: float | None = None, min_overlap: float | None = None) -> dict[str, str] | None:
     """Each object's ``attribute`` value using at most ``most`` distinct values, or None.
 
     The top labels when they use few enough values (with lone misreads merged, see
-    ``merge_singletons``, if ``merge_p`` is given); otherwise the set of ``most`` values that
+    ``merge_singletons``, if ``merge_p`` is given, and groups the classifier cannot tell apart
+    merged, see ``merge_overlapping``, if ``min_overlap`` is given); otherwise the set of ``most`` values that
     best explains the objects' label distributions (each object takes its likeliest value in
     the set), provided every object gives its value at least ``min_p``. So one misread shape
     does not make a sort impossible, while three clearly different colours for two boxes do.
     """
     top = {k: facts.get(k).labels.get(attribute) or "unknown" for k in keys}
     dists = {k: facts.get(k).probs.get(attribute) or {top[k]: 1.0} for k in keys}
+    if merge_p is not None:
+        top = merge_singletons(top, dists, merge_p)
+    if min_overlap is not None:
+        top = merge_overlapping(top, dists, min_overlap)
     if len(set(top.values())) <= most:
-        return top if merge_p is None else merge_singletons(top, dists, merge_p)
+        return top
     candidates = sorted({lab for d in dists.values() for lab, _ in sorted(d.items(), key=lambda kv: -kv[1])[:3]})
     best, best_score = None, -1.0
     for chosen in combinations(candidates, min(most, len(candidates))):
@@ -167,7 +202,7 @@ class PartitionGoal(GoalKind):
         if not boxes:
             return Targets.refuse(f"I can't {task.word} {noun}: I see no containers.")
         labels = group_values(facts, objs, attribute, len(boxes), settings.group_probability,
-                              settings.merge_probability)
+                              settings.merge_probability, settings.merge_overlap)
         if labels is None:
             n = len({facts.get(k).labels.get(attribute) for k in objs})
             m = len(boxes)
@@ -218,7 +253,7 @@ class PartitionGoal(GoalKind):
         homes: dict[str, set[str]] = defaultdict(set)
         used = {facts.location(k).target for k in objs if facts.location(k).kind == "in"}
         labels = group_values(facts, objs, attribute, max(1, len(used)), settings.group_probability,
-                              settings.merge_probability) or {
+                              settings.merge_probability, settings.merge_overlap) or {
             k: facts.get(k).labels.get(attribute) or "unknown" for k in objs}
         for k in objs:
             o = facts.get(k)

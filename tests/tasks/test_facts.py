@@ -79,3 +79,18 @@ def test_a_lone_misread_value_joins_a_shared_one_it_gives_enough_probability():
     lone = merge_singletons({"p": "arch", "q": "cuboid"}, {"p": {"arch": 0.79, "cuboid": 0.2},
                                                           "q": {"cuboid": 0.69, "arch": 0.14}}, 0.15)
     assert lone == {"p": "cuboid", "q": "cuboid"}                # two lone misreads of one shape
+
+
+def test_value_groups_the_classifier_cannot_tell_apart_are_one_group():
+    from tasks.goals.partition import merge_overlapping
+
+    cubes = {"a": {"cuboid": 0.74, "arch": 0.26}, "b": {"arch": 0.77, "cuboid": 0.22},
+             "c": {"cuboid": 0.51, "arch": 0.48}, "d": {"arch": 0.6, "cuboid": 0.38}}
+    cyl = {"e": {"cylinder": 0.78, "cuboid": 0.15, "arch": 0.05}, "f": {"triangular": 0.99, "arch": 0.01}}
+    dists = {**cubes, **cyl}
+    values = {k: max(d, key=d.get) for k, d in dists.items()}
+    out = merge_overlapping(values, dists, 0.75)
+    assert len({out[k] for k in cubes}) == 1                   # half read as arch: still one group
+    assert out["e"] == "cylinder" and out["f"] == "triangular"  # told apart: kept
+    clear = {"p": {"red": 0.98, "orange": 0.02}, "q": {"orange": 0.97, "red": 0.03}}
+    assert merge_overlapping({"p": "red", "q": "orange"}, clear, 0.75) == {"p": "red", "q": "orange"}

@@ -74,3 +74,24 @@ def test_relabel_leaves_objects_perception_reads_as_members():
     after = _facts([block("a", "red", -0.1), block("b", "blue", -0.1, z0=0.05)])
     placed = [Placement(before.get(key_of(before, "b")), before.get(key_of(before, "a")), "on")]
     assert relabel(after, placed, S, _member, "block") is after
+
+
+def test_a_placed_member_misread_inside_keeps_the_shape_it_had_when_picked():
+    before = _facts([block("c", "purple", -0.2, shape="cylinder"), box("bb", "brown", 0.15)])
+    after = _facts([box("bb", "brown", 0.15), block("c", "purple", 0.15, 0.80, shape="cuboid", z0=0.01)])
+    placed = [Placement(before.get(key_of(before, "c")), before.get(key_of(before, "bb")))]
+    f = relabel(after, placed, S, _member, "block")
+    assert f.get(key_of(after, "c")).labels["shape"] == "cylinder"
+
+
+def test_a_same_coloured_object_already_in_the_container_is_not_taken_for_the_put():
+    before = _facts([block("c", "purple", -0.2, shape="cylinder"), box("bb", "brown", 0.15),
+                     block("old", "purple", 0.10, 0.80, shape="cuboid", z0=0.01)])
+    after = _facts([box("bb", "brown", 0.15), block("old", "purple", 0.10, 0.80, shape="cuboid", z0=0.01),
+                    block("c", "purple", 0.20, 0.80, shape="cuboid", z0=0.01)])
+    bb = key_of(before, "bb")
+    placed = [Placement(before.get(key_of(before, "c")), before.get(bb), "in",
+                        tuple(before.get(k) for k in before.inside(bb)))]
+    f = relabel(after, placed, S, _member, "block")
+    assert f.get(key_of(after, "old")).labels["shape"] == "cuboid"
+    assert f.get(key_of(after, "c")).labels["shape"] == "cylinder"

@@ -1,0 +1,56 @@
+"""Objects standing in an open container are split off by geometry (perception/segmentation/contents.py)."""
+from __future__ import annotations
+
+import numpy as np
+
+from perception.segmentation.contents import split_contents
+
+STEP = 0.004     # m between synthetic surface points (about a Kinect pixel at the robot's range)
+
+
+def _grid(x0: float, x1: float, y0: float, y1: float, z: float) -> np.ndarray:
+    xs, ys = np.meshgrid(np.arange(x0, x1, STEP), np.arange(y0, y1, STEP))
+    return np.column_stack([xs.ravel(), ys.ravel(), np.full(xs.size, z)])
+
+
+def _box(w: float = 0.15, d: float = 0.14, h: float = 0.07) -> np.ndarray:
+    """Floor at 5 mm and the four walls' top rims and inner faces (the parts a camera above sees)."""
+    floor = _grid(-w / 2 + 0.005, w / 2 - 0.005, -d / 2 + 0.005, d / 2 - 0.005, 0.005)
+    walls = []
+    for z in np.arange(0.01, h, STEP):
+        walls.append(np.column_stack([np.arange(-w / 2, w / 2, STEP), np.full(len(np.arange(-w / 2, w / 2, STEP)), d / 2), np.full(len(np.arange(-w / 2, w / 2, STEP)), z)]))
+        ys = np.arange(-d / 2, d / 2, STEP)
+        walls += [np.column_stack([np.full(len(ys), x), ys, np.full(len(ys), z)]) for x in (-w / 2, w / 2)]
+    return np.vstack([floor, *walls])
+
+
+def _block(cx: float, cy: float, side: float = 0.05, top: float = 0.055) -> np.ndarray:
+    return _grid(cx - side / 2, cx + side / 2, cy - side / 2, cy + side / 2, top)
+
+
+def _split(points: np.ndarray) -> list[np.ndarray]:
+    return split_contents(np.arange(len(points)), points, np.eye(4))
+
+
+def test_a_block_in_a_box_of_its_colour_becomes_its_own_segment():
+    box, block = _box(), _block(0.03, -0.02)
+    floor_under = np.linalg.norm(box[:, :2] - [0.03, -0.02], ord=np.inf, axis=1) < 0.025
+    box = box[~(floor_under & (box[:, 2] < 0.01))]           # the block hides the floor under it
+    parts = _split(np.vstack([box, block]))
+    assert len(parts) == 2
+    assert set(parts[1].tolist()) == set(range(len(box), len(box) + len(block)))
+
+
+def test_two_blocks_apart_in_a_box_are_two_segments():
+    parts = _split(np.vstack([_box(0.20, 0.16), _block(-0.05, 0.0), _block(0.05, 0.0)]))
+    assert len(parts) == 3
+
+
+def test_an_empty_box_a_small_object_and_a_bowl_stay_whole():
+    assert len(_split(_box())) == 1
+    assert len(_split(_block(0.0, 0.0))) == 1
+    xs, ys = np.meshgrid(np.arange(-0.08, 0.08, STEP), np.arange(-0.08, 0.08, STEP))
+    r = np.hypot(xs, ys).ravel()
+    keep = r < 0.08
+    bowl = np.column_stack([xs.ravel()[keep], ys.ravel()[keep], 0.005 + 0.06 * (r[keep] / 0.08) ** 2])
+    assert len(_split(bowl)) == 1                              # its curved inside is no content
