@@ -16,6 +16,7 @@ import numpy as np
 
 from perception.attributes import AttributeModels
 from perception.features import frame_features
+from perception.towers import split_towers
 from perception.objects import build_objects
 from perception.records import Percept
 from perception.segmentation import SEGMENTERS, segment
@@ -52,6 +53,10 @@ class Perceiver:
             X = frame_features(views, frame.depth.shape, seg_cfg.voxel_size)
             for obj, labels in zip(objects, models.label_dicts(X)):
                 obj.labels = labels
+            if self.config.perception.attributes.split_towers:
+                voxel, shape = seg_cfg.voxel_size, frame.depth.shape
+                objects, views = split_towers(objects, views, geo, voxel, frame,
+                                              lambda vs: models.label_dicts(frame_features(vs, shape, voxel)))
         t2 = time.perf_counter()
         objects.sort(key=lambda o: (float(o.centroid[0]), float(o.centroid[1])))
         for i, o in enumerate(objects):

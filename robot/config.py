@@ -90,6 +90,7 @@ class AttributesConfig:
     quick_views: int = 40                # rendered frames for `train --quick`
     cache_dir: str = ".cache/models"
     default_models: Literal["full", "quick"] = "full"   # what Perceiver(config) loads (tests: quick)
+    split_towers: bool = True            # cut a segment too tall for the kind it reads as (perception/towers.py)
 
 
 @dataclass(frozen=True)

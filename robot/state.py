@@ -60,11 +60,23 @@ def true_state(world) -> dict[str, ObjectState]:
         uid = objects[o.id]
         material, shape, size = o.resolved()
         lo, hi = (np.array(v, float) for v in p.getAABB(uid, physicsClientId=world.client))
-        _, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
+        pos, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
         yaw = float(p.getEulerFromQuaternion(orn)[2])
+        if NAMES[o.name].container:
+            lo, hi = _container_box(np.asarray(pos, float), yaw, size, float(lo[2]))
         out[o.id] = ObjectState(o.id, o.name, o.color, shape, material, (lo + hi) / 2, yaw, lo, hi,
                                 size, spec.surface_z, uid)
     return out
+
+
+def _container_box(pos: np.ndarray, yaw: float, size, bottom: float) -> tuple[np.ndarray, np.ndarray]:
+    """A container's axis-aligned box from its pose and size: pybullet's AABB of a compound
+    collision shape (floor slab + walls) covers only part of it (a 17 x 11 cm bucket measured
+    15 x 6 cm), which put objects standing inside its walls "above the rim"."""
+    c, s = abs(np.cos(yaw)), abs(np.sin(yaw))
+    hx = 0.5 * (size[0] * c + size[1] * s)
+    hy = 0.5 * (size[0] * s + size[1] * c)
+    return (np.array([pos[0] - hx, pos[1] - hy, bottom]), np.array([pos[0] + hx, pos[1] + hy, bottom + size[2]]))
 
 
 def _over(a: ObjectState, b: ObjectState, tol: float = OVERHANG_TOL) -> bool:

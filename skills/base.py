@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import enum
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
@@ -30,13 +30,31 @@ class Status(enum.Enum):
     NO_PLACE = "no_place"            # no free spot for the destination
 
 
+@dataclass(frozen=True)
+class PutRecord:
+    """Where the robot itself put an object into a container (its footprint radius): the
+    camera cannot see into a tall bucket, but the next put there must keep clear of it."""
+
+    xy: np.ndarray
+    radius: float
+
+
+FORGET_WITHIN = 0.03     # m: picking an object up here forgets a put record this near
+
+
 @dataclass
 class SkillContext:
-    """What a skill acts with: the world, the arm in it, the configuration."""
+    """What a skill acts with: the world, the arm in it, the configuration, and what the robot
+    itself put into containers (``PutDown`` adds, ``PickUp`` removes; ``spots_in_container``
+    reads)."""
 
     world: World
     arm: Arm
     config: Config
+    puts: list[PutRecord] = field(default_factory=list)
+
+    def forget_puts_near(self, xy: np.ndarray) -> None:
+        self.puts[:] = [r for r in self.puts if float(np.linalg.norm(r.xy - np.asarray(xy)[:2])) > FORGET_WITHIN]
 
 
 @dataclass

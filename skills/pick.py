@@ -105,6 +105,7 @@ class PickUp(Skill):
         except SimulationError as e:
             return SkillResult(Status.FAILURE, f"Something went wrong while picking up {name}: {e}.", self.target)
         top = top_point(self.target)
+        context.forget_puts_near(top[:2])
         return SkillResult(Status.SUCCESS, f"I picked up {name}.", self.target, body,
                            np.array([top[0], top[1], top[2] - own_height(self.target)]))
 

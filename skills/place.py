@@ -18,7 +18,7 @@ import numpy as np
 from perception.records import PerceivedObject
 from robot.errors import SimulationError, UnreachableError
 from robot.scene import WORKSPACE_X, WORKSPACE_Y
-from skills.base import Skill, SkillContext, SkillResult, Status, register
+from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status, register
 from skills.geometry import bottom_z, describe, footprint, top_point
 from skills.motion import ColumnPlan, plan_column, run_down, run_up
 
@@ -119,6 +119,20 @@ WALL_MARGIN = 0.012        # m kept between a put-in object and the container's 
 RELEASE_OPENING = 0.01     # m the jaws open at least beyond the held object to let go of it
 FINGER_MARGIN = 0.005      # m kept beyond half a finger's width between its centre and a wall or content
 CONTENT_RISE = 0.015       # m above the inner floor: points higher than this are contents
+SPOT_GRID = 9              # spots per side of the inner floor grid
+CONTENT_GAP = 0.01         # m beyond the held object's half side a spot keeps from contents
+PUT_SPAN = 0.71            # of a footprint radius: a square's half side (half diagonal x 1/sqrt 2)
+ROUND_WALL = 0.015         # m inside a round container's footprint circle where its wall is
+
+
+ROUND_SHAPES = ("cylinder", "bowl", "circular")
+
+
+def is_round(container: PerceivedObject) -> bool:
+    """A bowl or bucket (as its shape reads): spots and walls follow the circle its footprint
+    rectangle inscribes, whose corners are outside the container."""
+    shape = container.labels.get("shape") or {}
+    return bool(shape) and max(shape, key=shape.get) in ROUND_SHAPES
 
 
 def spots_in_container(dest: InContainer, held_radius: float, context: SkillContext) -> list[Spot]:
@@ -126,8 +140,11 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
 
     Contents are the perceived objects standing inside its footprint, plus any of the
     container's own points inside the walls that rise above its floor (an object segmented
-    together with the box). A grid over the floor is ranked by clearance from them, so a second object goes
-    beside the first instead of onto it.
+    together with the box). A grid over the floor (inside the inscribed circle for a round
+    container) is ranked by clearance from them, so a second object goes beside the first
+    instead of onto it; among spots free enough the one nearest a wall comes first, and of those
+    the one snuggest to what is there, which leaves room for the next object (a centred first
+    block leaves a round bucket no room for a second, two on opposite sides none for a third).
     """
     fp = footprint(dest.container)
     name = dest.label or describe(dest.container)
@@ -140,25 +157,41 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
     v = np.array([-u[1], u[0]])
     pts = np.asarray(dest.container.points, float).reshape(-1, 3)
     rel = pts[:, :2] - fp.centre
-    inner = (np.abs(rel @ u) < 0.5 * fp.length - 0.008) & (np.abs(rel @ v) < 0.5 * fp.width - 0.008)
+    round_ = is_round(dest.container)
+    if round_:                                     # a round wall's inside face is no content
+        inner = ((rel @ u) / (0.5 * fp.length - ROUND_WALL)) ** 2 + ((rel @ v) / (0.5 * fp.width - ROUND_WALL)) ** 2 < 1
+    else:
+        inner = (np.abs(rel @ u) < 0.5 * fp.length - 0.008) & (np.abs(rel @ v) < 0.5 * fp.width - 0.008)
     contents = pts[inner & (pts[:, 2] > floor + CONTENT_RISE), :2]
+    for r in context.puts:                         # what it put there itself (a tall bucket hides it)
+        rel_r = r.xy - fp.centre
+        if abs(rel_r @ u) < 0.5 * fp.length and abs(rel_r @ v) < 0.5 * fp.width:
+            t = np.linspace(0, 2 * math.pi, 12, endpoint=False)
+            disk = r.xy + PUT_SPAN * r.radius * np.column_stack([np.cos(t), np.sin(t)])
+            contents = np.vstack([contents, r.xy[None, :], disk])
     for o in dest.others:                          # objects perceived apart from the container
         if o.segment != dest.container.segment:
             rel_o = np.asarray(o.centroid, float)[:2] - fp.centre
             if abs(rel_o @ u) < 0.5 * fp.length and abs(rel_o @ v) < 0.5 * fp.width:
                 contents = np.vstack([contents, np.asarray(o.points, float).reshape(-1, 3)[:, :2]])
-    steps_l = np.linspace(-max(half_l, 0.0), max(half_l, 0.0), 5)
-    steps_w = np.linspace(-max(half_w, 0.0), max(half_w, 0.0), 5)
-    grid = np.array([fp.centre + a * u + b * v for a in steps_l for b in steps_w])
+    steps_l = np.linspace(-max(half_l, 0.0), max(half_l, 0.0), SPOT_GRID)
+    steps_w = np.linspace(-max(half_w, 0.0), max(half_w, 0.0), SPOT_GRID)
+    ab = [(a, b) for a in steps_l for b in steps_w
+          if not round_ or (a / max(half_l, 1e-6)) ** 2 + (b / max(half_w, 1e-6)) ** 2 <= 1 + 1e-9]
+    grid = np.array([fp.centre + a * u + b * v for a, b in ab])
     if len(contents):
         clearance = np.min(np.linalg.norm(grid[:, None, :] - contents[None, ::7, :], axis=2), axis=1)
     else:
         clearance = np.full(len(grid), np.inf)
     centrality = np.linalg.norm(grid - fp.centre, axis=1)
-    order = np.lexsort((centrality, -np.minimum(clearance, held_radius + 0.02)))
+    enough = np.minimum(clearance, PUT_SPAN * held_radius + CONTENT_GAP)
+    order = np.lexsort((np.round(clearance, 3), -np.round(centrality, 3), -enough))   # free enough, near a wall, snug
     il, iw = 0.5 * fp.length - 0.008, 0.5 * fp.width - 0.008            # inner wall faces
-    ring = [fp.centre + a * u + b * v for a in np.arange(-il, il + 1e-9, 0.01) for b in (-iw, iw)]
-    ring += [fp.centre + a * u + b * v for b in np.arange(-iw, iw + 1e-9, 0.01) for a in (-il, il)]
+    if round_:                                                          # a bowl's or bucket's wall
+        ring = [fp.centre + il * math.cos(t) * u + iw * math.sin(t) * v for t in np.linspace(0, 2 * math.pi, 64)]
+    else:
+        ring = [fp.centre + a * u + b * v for a in np.arange(-il, il + 1e-9, 0.01) for b in (-iw, iw)]
+        ring += [fp.centre + a * u + b * v for b in np.arange(-iw, iw + 1e-9, 0.01) for a in (-il, il)]
     keep = np.vstack([np.array(ring), contents[::3]]) if len(contents) else np.array(ring)
     return [Spot(grid[i], floor, f"in {name}", keep) for i in order]
 
@@ -266,6 +299,7 @@ class PutDown(Skill):
         assert plan is not None and spot is not None, "check() plans before execute()"
         body = arm.held_body
         name = arm.held_info.label if arm.held_info is not None else "it"
+        radius = arm.held_info.radius if arm.held_info is not None else 0.04
         try:
             run_down(arm, plan)
             arm.open_gripper(self.release)          # releases the constraint first; as wide as the
@@ -278,4 +312,6 @@ class PutDown(Skill):
         except SimulationError as e:
             return SkillResult(Status.FAILURE, f"Something went wrong while putting {name} down: {e}.", body=body)
         where = np.array([spot.xy[0], spot.xy[1], spot.bottom])
+        if isinstance(self.dest, InContainer):
+            context.puts.append(PutRecord(np.array(spot.xy, float), radius))
         return SkillResult(Status.SUCCESS, f"I put {name} {spot.phrase}.", body=body, position=where)

@@ -207,7 +207,7 @@ def split_apart(pix: np.ndarray, points_flat: np.ndarray, tolerance: float, samp
 
 
 def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarray,
-                    delta: float, tolerance: float, min_fraction: float = 0.12, depth: int = 2) -> list[Segment]:
+                    delta: float, tolerance: float, min_fraction: float = 0.12, depth: int = 3) -> list[Segment]:
     """Split a cluster into differently coloured objects that are stacked or side by side.
 
     2-means in shading-tolerant colour space; the split is kept only when the two colours

@@ -53,3 +53,17 @@ def test_a_block_on_a_block_in_a_bowl_is_in_the_bowl_but_not_one_beside_it():
     state = {s.id: s for s in (bowl, low, high, out, on_out)}
     assert container_of(low, state) == "bowl" and in_container(high, bowl, state)
     assert container_of(out, state) is None and container_of(on_out, state) is None
+
+
+def test_a_bucket_in_pybullet_is_as_tall_and_wide_as_its_size(config):
+    from robot.scene import build_scene, parse_scene
+    from robot.state import true_state
+    from robot.world import World
+
+    scene = {"surface": "ground", "objects": [
+        {"id": "c", "name": "bucket", "color": "yellow", "size": [0.17, 0.17, 0.11], "at": [0.0, 0.8], "yaw_deg": 30}]}
+    with World(config) as world:
+        build_scene(world, parse_scene(scene, "<bucket>"))
+        s = true_state(world)["c"]
+    assert abs(s.top - s.bottom - 0.11) < 0.003                       # pybullet's own AABB said 0.06
+    assert 0.17 <= s.aabb_max[0] - s.aabb_min[0] < 0.24          # its footprint, turned 30 degrees

@@ -28,6 +28,7 @@ class _Cfg:
 
 class _Ctx:
     config = _Cfg
+    puts: list = []
 
 
 def test_every_destination_kind_yields_a_spot():
@@ -43,3 +44,24 @@ def test_every_destination_kind_yields_a_spot():
     ground = DESTINATIONS[OnGround](examples[OnGround], 0.035, _Ctx)[0]
     assert ground.xy[1] < 0.7 - 0.05 and abs(ground.xy[0]) < 0.01 and ground.bottom == pytest.approx(0.0)
     assert ground.phrase == "in front of the green block"
+
+
+def test_a_put_the_camera_cannot_see_keeps_the_next_spot_clear_and_round_spots_stay_in_the_circle():
+    import numpy as np
+
+    from skills.base import PutRecord
+    from skills.place import is_round, spots_in_container
+
+    bucket = perceived_box(1, (0.0, 0.8), (0.17, 0.17, 0.11), name="bucket", color="yellow", open_top=True)
+    bucket.labels["shape"] = {"cylinder": 0.9, "cuboid": 0.1}
+    assert is_round(bucket)
+
+    class Ctx(_Ctx):
+        puts = [PutRecord(np.array([0.0, 0.77]), 0.035)]
+
+    first = spots_in_container(InContainer(bucket), 0.035, _Ctx)[0].xy
+    nxt = spots_in_container(InContainer(bucket), 0.035, Ctx)[0].xy
+    assert np.linalg.norm(first - [0.0, 0.8]) > 0.02                 # off centre: room for the next
+    assert np.linalg.norm(nxt - [0.0, 0.77]) > 0.035                  # clear of the hidden block
+    for sp in spots_in_container(InContainer(bucket), 0.035, _Ctx):
+        assert np.linalg.norm(sp.xy - [0.0, 0.8]) <= 0.085 - 0.012 - 0.035 + 1e-6
