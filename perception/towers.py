@@ -4,7 +4,7 @@ Two same-coloured blocks stacked are one segment (the colour split has nothing t
 classifiers, which never saw a 10 cm block, call it an orange or a bag. But the robot knows the
 sizes its object kinds come in (``robot.catalogue``): when a segment is taller than any object
 of the kind it is read as could be, ``split_towers`` tries cutting it at each height in turn
-and keeps the cut whose lower and upper parts both read confidently as kinds of plausible size
+and keeps the cut whose lower and upper parts both read confidently as one kind of plausible size
 (the upper part is then measured from its own bottom, like any object resting on another).
 """
 from __future__ import annotations
@@ -23,18 +23,18 @@ HEIGHT_SLACK = 1.08      # measured height may exceed the kind's tallest catalog
 LONG_SLACK = 0.7         # ... and its footprint's long side may fall this far below the kind's smallest
 MIN_PART = 0.025         # m: the lowest object a cut may leave below or above it
 CUT_STEP = 0.005         # m between tried cut heights
-MIN_P = 0.5              # both parts' names at least this probable
+MIN_P = 0.9              # both parts read as that kind at least this surely
 MAX_WIDTH = 0.09         # m: wider segments are not towers of small objects
 Labeller = Callable[[list[SegmentView]], list[dict[str, dict[str, float]]]]
 
 
-def plausible(view: SegmentView, name: str) -> bool:
+def plausible(view: SegmentView, name: str, low: bool = False) -> bool:
     """Could a ``name`` in some catalogue shape be as tall as ``view`` (measured from its own
-    bottom) and have a footprint as short?"""
+    bottom) and have a footprint as short (and, with ``low``, be as low)?"""
     from robot.catalogue import NAMES
 
-    return any(view.height <= HEIGHT_SLACK * s.max_size[2] and view.footprint[0] >= LONG_SLACK * max(s.min_size[:2])
-               for s in NAMES[name].shapes.values())
+    return any((not low or s.min_size[2] / HEIGHT_SLACK <= view.height) and view.height <= HEIGHT_SLACK * s.max_size[2]
+               and view.footprint[0] >= LONG_SLACK * max(s.min_size[:2]) for s in NAMES[name].shapes.values())
 
 
 @dataclass(frozen=True)
@@ -71,7 +71,7 @@ def best_cut(obj: PerceivedObject, pixels: np.ndarray, geo: FrameGeometry, voxel
     for i, (h, (lo, lv), (up, uv)) in enumerate(tried):
         la, lb = labels[2 * i], labels[2 * i + 1]
         (na, pa), (nb, pb) = _top(la), _top(lb)
-        if min(pa, pb) < MIN_P or not (plausible(lv, na) and plausible(uv, nb)):
+        if na != nb or min(pa, pb) < MIN_P or not (plausible(lv, na, True) and plausible(uv, nb, True)):
             continue
         score = float(np.log(pa) + np.log(pb))
         if best is None or score > best.score:

@@ -142,9 +142,10 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
     container's own points inside the walls that rise above its floor (an object segmented
     together with the box). A grid over the floor (inside the inscribed circle for a round
     container) is ranked by clearance from them, so a second object goes beside the first
-    instead of onto it; among spots free enough the one nearest a wall comes first, and of those
-    the one snuggest to what is there, which leaves room for the next object (a centred first
-    block leaves a round bucket no room for a second, two on opposite sides none for a third).
+    instead of onto it. In a box the most central of the freest spots comes first (the jaws can
+    open wide there; near a wall one finger pinched a block against it and carried it away); in a
+    round container the one nearest the wall and snuggest to what is there (a centred first block
+    leaves a bucket no room for a second).
     """
     fp = footprint(dest.container)
     name = dest.label or describe(dest.container)
@@ -184,8 +185,11 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
     else:
         clearance = np.full(len(grid), np.inf)
     centrality = np.linalg.norm(grid - fp.centre, axis=1)
-    enough = np.minimum(clearance, PUT_SPAN * held_radius + CONTENT_GAP)
-    order = np.lexsort((np.round(clearance, 3), -np.round(centrality, 3), -enough))   # free enough, near a wall, snug
+    if round_:          # free enough, near the wall, snug: a centred first block fills a bucket
+        enough = np.minimum(clearance, PUT_SPAN * held_radius + CONTENT_GAP)
+        order = np.lexsort((np.round(clearance, 3), -np.round(centrality, 3), -enough))
+    else:               # free, then central: the jaws can open wide away from the walls
+        order = np.lexsort((centrality, -np.minimum(clearance, held_radius + 0.02)))
     il, iw = 0.5 * fp.length - 0.008, 0.5 * fp.width - 0.008            # inner wall faces
     if round_:                                                          # a bowl's or bucket's wall
         ring = [fp.centre + il * math.cos(t) * u + iw * math.sin(t) * v for t in np.linspace(0, 2 * math.pi, 64)]
@@ -303,8 +307,9 @@ class PutDown(Skill):
         try:
             run_down(arm, plan)
             arm.open_gripper(self.release)          # releases the constraint first; as wide as the
-            if body in arm.grasp_report().both:     # walls and contents allow, wider if it still clings
-                arm.open_gripper()
+            touch = arm.grasp_report()              # walls and contents allow, wider if a pad still
+            if body in touch.left or body in touch.right:   # touches it (pinched against a wall by
+                arm.open_gripper()                  # one finger, it would be carried up)
             run_up(arm, plan)
             arm.home()
             arm.open_gripper()

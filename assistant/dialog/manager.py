@@ -162,7 +162,7 @@ class DialogManager:
             if "target" in chosen:
                 targets = chosen["target"]
             else:
-                r = self.resolver.resolve(cmd.target, percept, self.last_place)
+                r = self.resolver.resolve(cmd.target, percept, self.last_place, graspable=True)
                 if r.question:
                     return self._ask(cmd, "target", r, percept, chosen)
                 if not r.ok:

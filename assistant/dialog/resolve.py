@@ -45,6 +45,22 @@ def said_label(ref: Reference) -> str | None:
     return "the " + describe_node(ref.chain.target_node, with_group=not ref.plural)
 
 
+COVER_REACH = 0.6        # of the wider object's width: centres this close are one above the other
+COVER_GAP = 0.02         # m: a lower object's top and an upper one's bottom this close touch
+
+
+def covered(obj: PerceivedObject, percept: Percept) -> bool:
+    """Something rests on ``obj``: a higher object above it whose bottom meets its top."""
+    for o in percept.objects:
+        if o.segment == obj.segment or o.height <= obj.height + 0.01:
+            continue
+        near = float(np.linalg.norm(o.centroid[:2] - obj.centroid[:2])) <= COVER_REACH * max(o.width, obj.width)
+        bottom = float(np.percentile(np.asarray(o.points)[:, 2], 5)) if len(o.points) else o.height
+        if near and bottom >= obj.height - COVER_GAP:
+            return True
+    return False
+
+
 class Resolver:
     """Grounds references in the current percept with the configured solver."""
 
@@ -53,7 +69,10 @@ class Resolver:
         self.lexicon = lexicon
 
     def resolve(self, ref: Reference, percept: Percept, last_place: np.ndarray | None,
-                exclude: set[int] = frozenset()) -> Resolved:
+                exclude: set[int] = frozenset(), graspable: bool = False) -> Resolved:
+        """``graspable``: the reference is to be picked up, so of equally likely candidates only
+        those with nothing resting on them count ("the red object" on a tower of two red blocks
+        is its top one)."""
         if ref.anaphora or ref.chain is None:
             return self._anaphora(percept, last_place)
         if ref.plural:
@@ -71,6 +90,11 @@ class Resolver:
         if g.ambiguous:
             cands = g.ambiguous_candidates(self.config.grounding.ambiguity_ratio)
             objs = [o for c in cands for o in percept.objects if o.segment == c.segment]
+            if graspable and len(objs) > 1:
+                free = [o for o in objs if not covered(o, percept)]
+                if len(free) == 1:
+                    return Resolved(objects=free, grounding=g, label=said_label(ref))
+                objs = free or objs
             if len(objs) > 1:
                 q = clarification_question(head_words(ref), objs, percept, self.config)
                 return Resolved(question=q, candidates=objs, grounding=g)

@@ -48,7 +48,8 @@ def test_scene_json_matches_the_contract(quick_config, capsys, tmp_path):
 
 
 def test_real_frame_files_give_null_ids_and_gravity_aligned_metrics(config, quick_config, capsys, tmp_path):
-    frame = render_boxes(config, [Box(-0.1, 0.70, (0.05, 0.05, 0.05), RED), Box(0.1, 0.75, (0.06, 0.04, 0.09), BLUE)])
+    # block-sized boxes: a segment taller than any catalogue kind it reads as is cut as a tower (perception/towers.py)
+    frame = render_boxes(config, [Box(-0.1, 0.70, (0.05, 0.05, 0.05), RED), Box(0.1, 0.75, (0.06, 0.04, 0.07), BLUE)])
     Image.fromarray(frame.rgb).save(tmp_path / "c.png")
     Image.fromarray(np.round(frame.depth * 1000).astype(np.uint16)).save(tmp_path / "d.png")
     code = main(["--config", str(quick_config), "perceive", "--color", str(tmp_path / "c.png"),
@@ -56,7 +57,7 @@ def test_real_frame_files_give_null_ids_and_gravity_aligned_metrics(config, quic
     assert code == 0
     objs = json.loads(capsys.readouterr().out)["objects"]
     assert [o["id"] for o in objs] == [None, None]
-    assert sorted(round(o["height"], 2) for o in objs) == [0.05, 0.09]
+    assert sorted(round(o["height"], 2) for o in objs) == [0.05, 0.07]
     left, right = objs                                      # numbered left to right in the image
     assert left["centroid"][0] < right["centroid"][0]
     assert right["centroid"][1] > left["centroid"][1]      # farther from the camera: larger y

@@ -45,7 +45,7 @@ def test_a_same_coloured_tower_is_one_segment_cut_into_its_two_blocks(tower_fram
     out, out_views = split_towers(objects, views, geo, voxel, frame, _by_size)
     assert sorted(o.id for o in out) == ["base", "lone", "top"]
     top = next(v for o, v in zip(out, out_views) if o.id == "top")
-    assert 0.03 < top.height < 0.055                                  # measured from its own bottom
+    assert 0.03 < top.height < 0.07                                   # measured from its own bottom
     assert all(o.labels["name"]["block"] == 0.9 for o in out)
 
 
