@@ -5,6 +5,7 @@ classifiers, which never saw a 10 cm block, call it an orange or a bag. But the 
 sizes its object kinds come in (``robot.catalogue``): when a segment is taller than any object
 of the kind it is read as could be, ``split_towers`` tries cutting it at each height in turn
 and keeps the cut whose lower and upper parts both read confidently as one kind of plausible size
+(more confidently when the whole already read as that kind)
 (the upper part is then measured from its own bottom, like any object resting on another).
 """
 from __future__ import annotations
@@ -23,7 +24,8 @@ HEIGHT_SLACK = 1.08      # measured height may exceed the kind's tallest catalog
 LONG_SLACK = 0.7         # ... and its footprint's long side may fall this far below the kind's smallest
 MIN_PART = 0.025         # m: the lowest object a cut may leave below or above it
 CUT_STEP = 0.005         # m between tried cut heights
-MIN_P = 0.9              # both parts read as that kind at least this surely
+MIN_P = 0.6              # both parts read as that kind at least this surely ...
+MIN_P_SAME = 0.9         # ... or this, when the whole already reads as that kind (a jar misread as a tall block)
 MAX_WIDTH = 0.09         # m: wider segments are not towers of small objects
 Labeller = Callable[[list[SegmentView]], list[dict[str, dict[str, float]]]]
 
@@ -71,7 +73,8 @@ def best_cut(obj: PerceivedObject, pixels: np.ndarray, geo: FrameGeometry, voxel
     for i, (h, (lo, lv), (up, uv)) in enumerate(tried):
         la, lb = labels[2 * i], labels[2 * i + 1]
         (na, pa), (nb, pb) = _top(la), _top(lb)
-        if na != nb or min(pa, pb) < MIN_P or not (plausible(lv, na, True) and plausible(uv, nb, True)):
+        need = MIN_P_SAME if na == _top(obj.labels)[0] else MIN_P
+        if na != nb or min(pa, pb) < need or not (plausible(lv, na, True) and plausible(uv, nb, True)):
             continue
         score = float(np.log(pa) + np.log(pb))
         if best is None or score > best.score:
