@@ -196,10 +196,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--limit", type=int, default=None, help="first N commands only")
     ap.add_argument("--out", default="docs/SPEECH.md")
     ap.add_argument("--config", default=None)
+    ap.add_argument("--commands", default=str(COMMANDS),
+                    help="command set YAML (tests/assistant/speech/tuning.yaml: the tuning set)")
     args = ap.parse_args(argv)
     config = load_config(args.config)
     recognizer = make_recognizer(config)
-    commands = load_commands()
+    commands = load_commands(Path(args.commands))
     cache = config.resolve(config.speech.cache_dir) / "wav"
     t0 = time.perf_counter()
     results = []
