@@ -106,13 +106,20 @@ speech:
   vosk_model: null           # path to an unpacked Vosk model directory
   sample_rate: 16000
   task_words: [sort, stack, arrange, tidy up, clean up, organize, put away]   # task verbs the grammar knows
-  min_confidence: 0.7        # n-best posterior share of the heard action frame below this: the robot repeats what it heard and asks
+  min_confidence: 0.5        # calibrated confidence below this: the robot repeats what it heard and asks (chosen on the tuning set, docs/SPEECH.md)
   silence_db: -50.0          # dBFS floor of the energy VAD (quieter audio is silence: no action)
   search: lm                 # lm: trigram of grammar samples + n-best grammar rescoring (best, docs/SPEECH.md); fsg: minimal word automaton; jsgf: pocketsphinx's JSGF expansion (seconds per command)
   vocabulary: core           # core: the lexicon's first (usual) words per entry; full: every synonym
   lm_sentences: 20000        # grammar samples counted into the trigram
   nbest: 50                  # n-best hypotheses: searched for a grammar sentence (lm) and weighed for the confidence
   lm_weight: 10.0            # lm search: language weight (pocketsphinx -lw)
+  lm_discount: 0.1           # back-off mass of the grammar trigram (tuned on tests/assistant/speech/tuning.yaml)
+  rescore: lattice           # lattice: best grammar path of the word lattice (grammar DFA weighted by the LM sample); nbest: first grammar sentence of the n-best
+  lattice_lw: 15.0           # lattice rescoring: weight of the grammar DFA's log-probabilities
+  lattice_wip: -0.4          # lattice rescoring: log word insertion penalty
+  lattice_filler: -30.0      # lattice rescoring: log penalty per silence / noise segment
+  lattice_paths: 10          # k-best grammar paths kept for the lattice posterior
+  confidence: calibrated     # calibrated: logistic model fitted on the tuning set (assistant/speech/calibration.yaml); posterior: n-best frame posterior
   posterior_scale: 100.0     # the confidence weights n-best hypotheses by score ** posterior_scale
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding
   noise_db: -60.0            # dBFS noise floor (seeded) added before decoding: digital silence confuses the acoustic model

@@ -154,13 +154,20 @@ class SpeechConfig:
     vosk_model: str | None = None
     sample_rate: int = 16000
     task_words: list[str] = field(default_factory=lambda: ["sort", "stack", "arrange", "tidy up", "clean up", "organize", "put away"])
-    min_confidence: float = 0.7          # n-best frame posterior below this: repeated back and confirmed
+    min_confidence: float = 0.5          # calibrated confidence below this: repeated back and confirmed
     silence_db: float = -50.0            # dBFS: quieter 10 ms frames never count as speech
     search: Literal["lm", "fsg", "jsgf"] = "lm"   # pocketsphinx: trigram + n-best rescoring | minimal automaton | raw JSGF
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
     lm_sentences: int = 20000            # grammar samples the trigram is counted from
     nbest: int = 50                      # n-best hypotheses: grammar rescoring (lm) and the confidence
     lm_weight: float = 10.0              # lm search: language weight (pocketsphinx -lw; en-us default 6.5)
+    lm_discount: float = 0.1             # back-off mass of the grammar trigram (ArpaBoLM discount_mass)
+    rescore: Literal["lattice", "nbest"] = "lattice"   # lm search: best grammar path in the word lattice | first grammar sentence of the n-best
+    lattice_lw: float = 15.0             # lattice rescoring: weight of the grammar DFA's log-probabilities
+    lattice_wip: float = -0.4            # lattice rescoring: log word insertion penalty
+    lattice_filler: float = -30.0        # lattice rescoring: log penalty per silence / noise segment
+    lattice_paths: int = 10              # k-best grammar paths kept (the lattice posterior)
+    confidence: Literal["calibrated", "posterior"] = "calibrated"   # logistic model of assistant/speech/calibration.yaml | n-best frame posterior
     posterior_scale: float = 100.0       # n-best scores are raised to this power for the frame posterior
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding
     noise_db: float = -60.0              # dBFS of the seeded noise floor added before decoding
@@ -173,6 +180,10 @@ class SpeechConfig:
             raise ConfigError(f"speech.posterior_scale is {self.posterior_scale}; use a positive number")
         if not 0 <= self.pad_ms <= 2000:
             raise ConfigError(f"speech.pad_ms is {self.pad_ms}; use 0..2000 ms")
+        if not 0.0 < self.lm_discount < 1.0:
+            raise ConfigError(f"speech.lm_discount is {self.lm_discount}; use a share in (0, 1)")
+        if self.lattice_paths < 1:
+            raise ConfigError(f"speech.lattice_paths is {self.lattice_paths}; use 1 or more")
         if not -120.0 <= self.noise_db <= -20.0:
             raise ConfigError(f"speech.noise_db is {self.noise_db}; use -120..-20 dBFS (-60 is a quiet room)")
 

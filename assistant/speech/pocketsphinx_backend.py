@@ -10,20 +10,24 @@ hypothesis' action frame (assistant/speech/confidence.py).
 from __future__ import annotations
 
 import itertools
+import math
+import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from assistant.speech.base import Framer, Recognizer, Validator
-from assistant.speech.confidence import frame_posterior
+from assistant.speech.confidence import frame_posterior, lattice_posterior, load_calibration
 from assistant.speech.grammar import CommandGrammar, command_grammar
 from assistant.speech.fsg import cached_fsg
+from assistant.speech.lattice import free_path, grammar_dfa, grammar_paths, read_slf
 from assistant.speech.lm import cached_lm
 from assistant.speech.pronounce import Pronouncer
 from robot.config import Config
 from robot.errors import SpeechError
 
 SEARCH = "commands"
+FREE_WORD_LOGP = math.log(1.0 / 500.0)     # the free lattice path: any of ~500 words, uniformly
 
 
 def _model_dir() -> Path:
@@ -64,12 +68,17 @@ class PocketsphinxRecognizer(Recognizer):
                 self.decoder.add_jsgf_string(SEARCH, self.grammar.jsgf)
             else:
                 lm = cached_lm(self.grammar, config.resolve(config.speech.cache_dir),
-                               config.speech.lm_sentences, config.seed)
+                               config.speech.lm_sentences, config.seed, config.speech.lm_discount)
                 self.decoder.add_lm_file(SEARCH, str(lm))
         except (RuntimeError, ValueError) as e:
             raise SpeechError(f"pocketsphinx refused the generated grammar ({e}); a grammar word may "
                               "lack a pronunciation: add it to assistant/speech/domain.dict") from None
         self.decoder.activate_search(SEARCH)
+        s = config.speech
+        self.lattice = s.search == "lm" and s.rescore == "lattice"
+        self.dfa = grammar_dfa(self.grammar, s.lm_sentences, config.seed) if self.lattice else None
+        self.calibration = load_calibration() if s.confidence == "calibrated" and self.lattice else None
+        self._tmp = tempfile.TemporaryDirectory(prefix="ps-lattice-")
 
     def accepts(self, text: str) -> bool:
         return self.grammar.accepts(text)
@@ -92,6 +101,19 @@ class PocketsphinxRecognizer(Recognizer):
             pass
         return out
 
+    def _lattice_paths(self) -> tuple[list[tuple[str, float]], float, float]:
+        """k-best grammar paths of the last utterance's lattice, the free-path score and the frames."""
+        s = self.config.speech
+        path = Path(self._tmp.name) / "utt.slf"
+        try:
+            self.decoder.get_lattice().write_htk(str(path))
+        except (RuntimeError, AttributeError):
+            return [], -math.inf, 1.0
+        lat = read_slf(path.read_text(encoding="utf-8"))
+        paths = grammar_paths(lat, self.dfa, s.lattice_lw, s.lattice_wip, s.lattice_filler, s.lattice_paths)
+        free = free_path(lat, s.lattice_wip + s.lattice_lw * FREE_WORD_LOGP, s.lattice_filler)
+        return paths, free, max(1.0, 100.0 * max(lat.times, default=0.0))
+
     def _decode(self, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
         hyp = self._run(self.decoder, audio)
         if hyp is None or not hyp.hypstr.strip():
@@ -105,7 +127,38 @@ class PocketsphinxRecognizer(Recognizer):
         # the n-best scores share one scale; the first-best only stands in when the list is empty
         alts = alts or [(hyp.hypstr, 1.0)]
         key = self.framer or (lambda words: words)
-        confidence = frame_posterior(alts, text, key, self.grammar.accepts,
-                                     self.config.speech.posterior_scale)
-        return text, confidence, {"posterior": float(hyp.prob), "nbest_rank": float(rank),
-                                  "first_best": hyp.hypstr}
+        details: dict[str, float | str] = {"posterior": float(hyp.prob), "nbest_rank": float(rank),
+                                           "first_best": hyp.hypstr, "nbest_choice": text}
+        paths = self._lattice_paths() if self.lattice else None
+        if not paths or not paths[0]:
+            confidence = frame_posterior(alts, text, key, self.grammar.accepts, self.config.speech.posterior_scale)
+            return text, confidence, details
+        paths, free, frames = paths
+        nbest_choice, text = text, paths[0][0]
+        features = self._features(paths, free, frames, text, nbest_choice, hyp.hypstr, alts, key)
+        details.update({f"f_{k}": v for k, v in features.items()})
+        if self.calibration is not None:
+            confidence = self.calibration(features)
+        else:
+            confidence = features["lattice_posterior"]
+        return text, confidence, details
+
+    def _features(self, paths, free: float, frames: float, text: str, nbest_choice: str, first: str,
+                  alts: list[tuple[str, float]], key) -> dict[str, float]:
+        """The evidence the calibrated confidence weighs (names: confidence.FEATURES)."""
+        frame_of = {w: (key(w) if self.grammar.accepts(w) else None) for w, _ in paths}
+        target = frame_of[text]
+        other = next((sc for w, sc in paths if frame_of[w] != target), paths[-1][1] - 50.0)
+        look = frame_of.get
+        return {
+            "lattice_posterior": lattice_posterior(paths, text, look, 0.1),
+            "lattice_posterior_sharp": lattice_posterior(paths, text, look, 0.3),
+            "lattice_posterior_flat": lattice_posterior(paths, text, look, 0.03),
+            "frame_margin": min(50.0, paths[0][1] - other) / 10.0,
+            "free_gap": (free - paths[0][1]) / frames,
+            "nbest_posterior": frame_posterior(alts, text, key, self.grammar.accepts,
+                                               self.config.speech.posterior_scale),
+            "nbest_agrees": float(self.grammar.accepts(nbest_choice) and key(nbest_choice) == target),
+            "first_best": float(first == text),
+            "length": len(text.split()) / 10.0,
+        }
