@@ -119,6 +119,7 @@ speech:
   lattice_wip: -0.4          # lattice rescoring: log word insertion penalty
   lattice_filler: -30.0      # lattice rescoring: log penalty per silence / noise segment
   lattice_paths: 10          # k-best grammar paths kept for the lattice posterior
+  max_free_gap: 0.0          # lattice: asked, whatever the confidence, when the best grammar-free lattice path beats the hypothesis by more than this (log-likelihood per frame)
   confidence: calibrated     # calibrated: logistic model fitted on the tuning set (assistant/speech/calibration.yaml); posterior: n-best frame posterior
   posterior_scale: 100.0     # the confidence weights n-best hypotheses by score ** posterior_scale
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding

@@ -167,6 +167,7 @@ class SpeechConfig:
     lattice_wip: float = -0.4            # lattice rescoring: log word insertion penalty
     lattice_filler: float = -30.0        # lattice rescoring: log penalty per silence / noise segment
     lattice_paths: int = 10              # k-best grammar paths kept (the lattice posterior)
+    max_free_gap: float = 0.0            # lattice: asked when the grammar-free lattice path beats the hypothesis by more (log-lik per frame)
     confidence: Literal["calibrated", "posterior"] = "calibrated"   # logistic model of assistant/speech/calibration.yaml | n-best frame posterior
     posterior_scale: float = 100.0       # n-best scores are raised to this power for the frame posterior
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding

@@ -1,11 +1,14 @@
-"""pocketsphinx 5 back end: decode over the command grammar, confidence from the n-best list.
+"""pocketsphinx 5 back end: decode over the command grammar, confidence from a calibrated model.
 
 One decoder is created per recogniser and reused for every utterance. It searches the command
-grammar (``speech.search``: ``lm`` = a trigram of grammar samples with n-best grammar rescoring,
-the default and the most accurate; ``fsg`` = the grammar's minimal word automaton; ``jsgf`` = the
-JSGF itself, which pocketsphinx expands into seconds-per-sentence FSGs here), with pronunciations
-added for words cmudict lacks. The confidence is the n-best posterior share of the chosen
-hypothesis' action frame (assistant/speech/confidence.py).
+grammar (``speech.search``: ``lm`` = a trigram of grammar samples, the default and the most
+accurate; ``fsg`` = the grammar's minimal word automaton; ``jsgf`` = the JSGF itself, which
+pocketsphinx expands into seconds-per-sentence FSGs here), with pronunciations added for words
+cmudict lacks. After the ``lm`` search the hypothesis is the best grammar path of the word lattice
+(``speech.rescore: lattice``, assistant/speech/lattice.py) or the first grammar sentence of the
+n-best list (``nbest``). The confidence is a logistic model of lattice and n-best evidence fitted
+on the tuning set (``speech.confidence: calibrated``) or the n-best posterior share of the chosen
+hypothesis' action frame (``posterior``; assistant/speech/confidence.py).
 """
 from __future__ import annotations
 
@@ -141,6 +144,10 @@ class PocketsphinxRecognizer(Recognizer):
             confidence = self.calibration(features)
         else:
             confidence = features["lattice_posterior"]
+        if features["free_gap"] > self.config.speech.max_free_gap:
+            # words outside the grammar explain the audio much better: likely not a command at all
+            details["reason"] = "a grammar-free reading fits the audio better"
+            confidence = 0.0
         return text, confidence, details
 
     def _features(self, paths, free: float, frames: float, text: str, nbest_choice: str, first: str,
