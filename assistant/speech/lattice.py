@@ -15,8 +15,12 @@ import math
 import re
 from collections import defaultdict
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from assistant.speech.fsg import Automaton
+
+if TYPE_CHECKING:
+    from assistant.speech.grammar import CommandGrammar
 
 _FIELD = re.compile(r"(\w+)=(\S+)")
 _FILLERS = {"!NULL", "!SENT_START", "!SENT_END", "<s>", "</s>", "<sil>"}
@@ -109,7 +113,7 @@ def grammar_paths(lat: Lattice, dfa: WeightedDfa, lw: float, wip: float, filler_
     out_links: dict[int, list[tuple[int, float]]] = defaultdict(list)
     for s, e, a in lat.links:
         out_links[s].append((e, a))
-    # beams[(node, q)] = list of (score, words tuple), at most k, distinct word tuples
+    # beams[(node, q)]: word tuple -> best score, at most k distinct word tuples
     beams: dict[tuple[int, int], dict[tuple[str, ...], float]] = defaultdict(dict)
     beams[(lat.start, dfa.start)][()] = 0.0
     by_node: dict[int, list[int]] = defaultdict(list)
@@ -168,7 +172,7 @@ def free_path(lat: Lattice, word_penalty: float, filler_penalty: float) -> float
 _DFAS: dict[tuple[str, int, int], WeightedDfa] = {}
 
 
-def grammar_dfa(grammar, n_sentences: int, seed: int) -> WeightedDfa:
+def grammar_dfa(grammar: "CommandGrammar", n_sentences: int, seed: int) -> WeightedDfa:
     """The grammar's minimal DFA weighted by the LM's own seeded sample (memoised per process)."""
     from assistant.speech.fsg import minimal_dfa  # noqa: PLC0415
     from assistant.speech.lm import corpus  # noqa: PLC0415

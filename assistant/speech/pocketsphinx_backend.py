@@ -150,8 +150,9 @@ class PocketsphinxRecognizer(Recognizer):
             confidence = 0.0
         return text, confidence, details
 
-    def _features(self, paths, free: float, frames: float, text: str, nbest_choice: str, first: str,
-                  alts: list[tuple[str, float]], key) -> dict[str, float]:
+    def _features(self, paths: list[tuple[str, float]], free: float, frames: float, text: str,
+                  nbest_choice: str, first: str, alts: list[tuple[str, float]],
+                  key: Framer) -> dict[str, float]:
         """The evidence the calibrated confidence weighs (names: confidence.FEATURES)."""
         frame_of = {w: (key(w) if self.grammar.accepts(w) else None) for w, _ in paths}
         target = frame_of[text]
