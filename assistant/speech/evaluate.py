@@ -114,7 +114,9 @@ LIMITS = [
     "with lw 3 / 1 or wider beams still ~45 % on a 20-command probe); FSG-vs-LM agreement as a confidence "
     "signal; lm_weight 6.5 or 15 (473 / 458 right frames against 485 at 10); LM discount 0.02 (468) "
     "and 0.5 (469, the old default) against 0.1 (485); remove_noise off (identical output); a logistic "
-    "confidence over n-best-only features (rank, grammar share, score gap: no better than the posterior). "
+    "confidence over n-best-only features (rank, grammar share, score gap: no better than the posterior); "
+    "for the lattice rescoring, fwdflat off (515 right frames against 519) and wider beams 1e-60 / 1e-40 "
+    "(521, a third slower); lattice_lw 3-30 and filler penalties 0 to -60 were the grid the defaults come from. "
     "Earlier, on subsets of the test set: VTLN warps 0.8-1.2, a wider beam, 300-best, a -50 dBFS floor.",
     "- A right hypothesis whose competitors mean other commands is asked about, which costs accuracy: "
     "that is the price of executing fewer wrong commands (see the trade-off table).", ""]
