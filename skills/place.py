@@ -142,10 +142,10 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
     container's own points inside the walls that rise above its floor (an object segmented
     together with the box). A grid over the floor (inside the inscribed circle for a round
     container) is ranked by clearance from them, so a second object goes beside the first
-    instead of onto it. In a box the most central of the freest spots comes first (the jaws can
-    open wide there; near a wall one finger pinched a block against it and carried it away); in a
-    round container the one nearest the wall and snuggest to what is there (a centred first block
-    leaves a bucket no room for a second).
+    instead of onto it; among spots free enough the one nearest a wall comes first, and of those
+    the one snuggest to what is there, which leaves room for the next object (a centred first
+    block leaves a round bucket no room for a second). ``PutDown`` then prefers a heading whose
+    jaws can open fully there (along the wall, not towards it).
     """
     fp = footprint(dest.container)
     name = dest.label or describe(dest.container)
@@ -185,11 +185,8 @@ def spots_in_container(dest: InContainer, held_radius: float, context: SkillCont
     else:
         clearance = np.full(len(grid), np.inf)
     centrality = np.linalg.norm(grid - fp.centre, axis=1)
-    if round_:          # free enough, near the wall, snug: a centred first block fills a bucket
-        enough = np.minimum(clearance, PUT_SPAN * held_radius + CONTENT_GAP)
-        order = np.lexsort((np.round(clearance, 3), -np.round(centrality, 3), -enough))
-    else:               # free, then central: the jaws can open wide away from the walls
-        order = np.lexsort((centrality, -np.minimum(clearance, held_radius + 0.02)))
+    enough = np.minimum(clearance, PUT_SPAN * held_radius + CONTENT_GAP)   # free enough, near a wall, snug:
+    order = np.lexsort((np.round(clearance, 3), -np.round(centrality, 3), -enough))   # room for the next
     il, iw = 0.5 * fp.length - 0.008, 0.5 * fp.width - 0.008            # inner wall faces
     if round_:                                                          # a bowl's or bucket's wall
         ring = [fp.centre + il * math.cos(t) * u + iw * math.sin(t) * v for t in np.linspace(0, 2 * math.pi, 64)]
@@ -285,6 +282,8 @@ class PutDown(Skill):
                  for t in ((0.0, 0.5 * math.pi) if sp.keep_clear is not None else (0.0,))]
         pairs = [pr for pr in pairs if clear(pr[0], pr[1], narrow)] or \
             sorted(pairs, key=lambda pr: -finger_clearance(pr[0], pr[1], narrow, thick))
+        pairs.sort(key=lambda pr: not clear(pr[0], pr[1], full))   # stable: jaws that can open wide first
+        # (a finger opened only a little next to a wall pinched the block against it and carried it off)
         for spot, yaw in pairs[: self.max_spot_trials]:
             self.release = max((w for w in (full, narrow + 0.03, narrow) if clear(spot, yaw, w)), default=narrow)
             z_tcp = spot.bottom + below + cfg.skills.place_drop
