@@ -4,8 +4,7 @@ A block seen from the side in a tower, or partly hidden by a box's walls, is rea
 one standing free (the classifiers learn from free-standing views), and two same-coloured blocks
 side by side in a box are one segment to the camera (the 5 cm clustering tolerance is wider than
 the room a box leaves between them). So after the robot (or the teacher through it) put objects
-somewhere, the frame under-reports them. Two remedies, both only where perception itself does
-not already see a member of the task:
+somewhere, the frame under-reports or misreads them. Two remedies:
 
 - ``relabel``: an object perceived where something was put (resting on the object it was put
   on, or inside the container it was put in, same colour, not one that was there before) keeps

@@ -25,6 +25,7 @@ from robot.scene import build_scene, load_scene
 from robot.state import ObjectState, true_state
 from robot.world import World
 from skills import InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext, Status
+from skills.base import PutRecord
 from tasks.library import TaskLibrary
 
 
@@ -42,6 +43,7 @@ class RobotBody:
         self.last_frame = None
         self.last_percept: Percept | None = None
         self.used = Usage()                  # running totals, see assistant.dialog.usage
+        self.puts: list[PutRecord] = []      # what the robot put into containers in this scene
 
     def load_scene(self, path: str | Path) -> None:
         spec = load_scene(path)                  # validate before tearing anything down
@@ -52,6 +54,7 @@ class RobotBody:
         self.arm.home()
         self.kinect = Kinect(self.world, self.config.camera)
         self.held = None
+        self.puts = []
 
     def _require(self) -> World:
         if self.world is None:
@@ -59,7 +62,7 @@ class RobotBody:
         return self.world
 
     def context(self) -> SkillContext:
-        return SkillContext(world=self._require(), arm=self.arm, config=self.config)
+        return SkillContext(world=self._require(), arm=self.arm, config=self.config, puts=self.puts)
 
     def perceive(self) -> Percept:
         world = self._require()
