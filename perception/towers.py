@@ -4,9 +4,9 @@ Two same-coloured blocks stacked are one segment (the colour split has nothing t
 classifiers, which never saw a 10 cm block, call it an orange or a bag. But the robot knows the
 sizes its object kinds come in (``robot.catalogue``): when a segment is taller than any object
 of the kind it is read as could be, ``split_towers`` tries cutting it at each height in turn
-and keeps the cut whose lower and upper parts both read confidently as one kind of plausible size
-(more confidently when the whole already read as that kind)
-(the upper part is then measured from its own bottom, like any object resting on another).
+and keeps the cut whose lower and upper parts both read confidently as one kind of plausible size,
+more confidently when the whole already read as that kind (the upper part is measured from its
+own bottom, like any object resting on another).
 """
 from __future__ import annotations
 

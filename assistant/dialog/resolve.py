@@ -11,6 +11,7 @@ from assistant.language.command import Reference
 from perception.records import PerceivedObject, Percept
 from robot.config import Config
 from robot.errors import GroundingError
+from skills.geometry import stacked_on
 
 ANAPHORA_RADIUS = 0.08   # m: "it" is the perceived object nearest where we last put something
 
@@ -45,20 +46,9 @@ def said_label(ref: Reference) -> str | None:
     return "the " + describe_node(ref.chain.target_node, with_group=not ref.plural)
 
 
-COVER_REACH = 0.6        # of the wider object's width: centres this close are one above the other
-COVER_GAP = 0.02         # m: a lower object's top and an upper one's bottom this close touch
-
-
 def covered(obj: PerceivedObject, percept: Percept) -> bool:
-    """Something rests on ``obj``: a higher object above it whose bottom meets its top."""
-    for o in percept.objects:
-        if o.segment == obj.segment or o.height <= obj.height + 0.01:
-            continue
-        near = float(np.linalg.norm(o.centroid[:2] - obj.centroid[:2])) <= COVER_REACH * max(o.width, obj.width)
-        bottom = float(np.percentile(np.asarray(o.points)[:, 2], 5)) if len(o.points) else o.height
-        if near and bottom >= obj.height - COVER_GAP:
-            return True
-    return False
+    """Something rests on ``obj`` (the same test PickUp uses to find a stack's top)."""
+    return any(stacked_on(o, obj) for o in percept.objects if o.segment != obj.segment)
 
 
 class Resolver:

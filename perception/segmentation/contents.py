@@ -93,10 +93,10 @@ def split_contents(pix: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarra
         if len(spare):
             d, _ = cKDTree(local[at]).query(local[spare], k=1, distance_upper_bound=PIECE_GAP)
             at = np.union1d(at, spare[np.isfinite(d)])
-        contents.append(pix[at])
+        contents.append(at)
     if not contents:
         return [pix]
     taken = np.zeros(len(pix), bool)
-    for piece in contents:
-        taken[np.searchsorted(pix, piece)] = True
-    return [pix[~taken], *contents]
+    for at in contents:
+        taken[at] = True
+    return [pix[~taken], *(pix[at] for at in contents)]
