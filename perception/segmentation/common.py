@@ -206,6 +206,50 @@ def split_apart(pix: np.ndarray, points_flat: np.ndarray, tolerance: float, samp
     return [pix[full == k] for k in range(n) if np.any(full == k)]
 
 
+def _separable(qa: np.ndarray, qb: np.ndarray) -> tuple[bool, bool, bool]:
+    """(stacked, apart, inside) for two groups of support-frame points: one lies above the
+    other, their 1 cm footprint cells barely overlap, or the smaller stands inside the larger
+    as in an open container."""
+    ha, hb = qa[:, 2], qb[:, 2]
+    upper, lower = (ha, hb) if fastnp.median(ha) > fastnp.median(hb) else (hb, ha)
+    stacked = fastnp.percentile(upper, 10) > fastnp.percentile(lower, 90)
+    cells = []
+    for q in (qa, qb):
+        ij = np.floor(q[:, :2] / 0.01).astype(np.int64)
+        cells.append(np.unique(ij[:, 0] * 100_003 + ij[:, 1]))
+    inter = len(np.intersect1d(cells[0], cells[1], assume_unique=True))
+    apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
+    small, big = (qa, qb) if len(qa) <= len(qb) else (qb, qa)
+    return stacked, apart, _inside_container(small, big)
+
+
+MIN_PIECE_PIXELS = 60     # a colour piece split off on its own has at least this many pixels ...
+MIN_PIECE_RISE = 0.015    # m ... and this much height spread: an object, not a flat patch of another colour
+
+
+def _separable_pieces(pix_small: np.ndarray, q_big: np.ndarray, points_flat: np.ndarray,
+                      to_plane: np.ndarray, tolerance: float, minority: bool) -> list[np.ndarray]:
+    """The spatial pieces of the other colour group that are separable from the rest on their
+    own: 2-means puts a block in a box and another block beside it into one group, which as a
+    whole is neither inside nor apart. A ``minority`` group (too few pixels to trust a stacked
+    reading: a highlight on a top face) only splits where it stands apart or inside. A piece
+    must be a solid (some height spread), not a flat patch on another object's surface."""
+    pieces = split_apart(pix_small, points_flat, tolerance)
+    if len(pieces) < 2 and not minority:
+        return []                        # the group as a whole was judged already
+    out = []
+    for piece in pieces:
+        if len(piece) < MIN_PIECE_PIXELS:
+            continue
+        q = transform(points_flat[piece[:: max(1, len(piece) // 300)]], to_plane)
+        if float(np.ptp(q[:, 2])) < MIN_PIECE_RISE:
+            continue
+        stacked, apart, inside = _separable(q, q_big)
+        if apart or inside or (stacked and not minority):
+            out.append(piece)
+    return out
+
+
 def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarray,
                     delta: float, tolerance: float, min_fraction: float = 0.12, depth: int = 3) -> list[Segment]:
     """Split a cluster into differently coloured objects that are stacked or side by side.
@@ -215,9 +259,12 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     other (stack), their footprints barely overlap, or one stands inside the other as in an open
     container (then it may be a small part of the cluster). A stack of two achromatic colours
     (black on white) also splits when their L* differ by ``ACHROMATIC_DL``, more than shading
-    makes of one white object. Each colour group is then split into
-    pieces farther than ``tolerance`` apart (see ``split_apart``). Recurses ``depth`` times.
-    ``to_plane`` (4x4) maps camera points to the support frame (z = height above the plane).
+    makes of one white object. When the other colour group as a whole is not separable, or too
+    small to trust, its spatial pieces are judged one by one (a block in a box plus another
+    beside it; a block's face peeking out beside a box). Each colour
+    group is then split into pieces farther than ``tolerance`` apart (see ``split_apart``).
+    Recurses ``depth`` times. ``to_plane`` (4x4) maps camera points to the support frame
+    (z = height above the plane).
     """
     pix = seg.pixels
     if depth <= 0 or len(pix) < 80:
@@ -231,30 +278,27 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     frac = np.bincount(lab, minlength=2) / len(lab)
     if frac.min() < INSIDE_MIN_FRACTION:
         return [seg]
-    sub = pix[::step]                                  # decide on the sample, assign all if kept
-    q = transform(points_flat[sub], to_plane)
-    h = q[:, 2]
-    ha, hb = h[lab == 0], h[lab == 1]
-    upper, lower = (ha, hb) if fastnp.median(ha) > fastnp.median(hb) else (hb, ha)
-    stacked = fastnp.percentile(upper, 10) > fastnp.percentile(lower, 90)
-    ij = np.floor(q[:, :2] / 0.01).astype(np.int64)
-    key = ij[:, 0] * 100_003 + ij[:, 1]
-    cells = [np.unique(key[lab == k]) for k in range(2)]
-    inter = len(np.intersect1d(cells[0], cells[1], assume_unique=True))
-    apart = inter < 0.1 * min(len(cells[0]), len(cells[1]))
+    q = transform(points_flat[pix[::step]], to_plane)     # decide on the sample, assign all if kept
     small = int(np.argmin(frac))
-    inside = _inside_container(q[lab == small], q[lab != small])
+    stacked, apart, inside = _separable(q[lab == small], q[lab != small])
     chroma = np.hypot(centres[:, 1], centres[:, 2])
     light_dark = (stacked and float(chroma.max()) < ACHROMATIC_CHROMA       # black on white: the
                   and abs(float(centres[0, 0] - centres[1, 0])) / LIGHTNESS_WEIGHT >= ACHROMATIC_DL)  # L* weight hides it
-    if (frac.min() < min_fraction or separation < delta) and not (inside or light_dark):
-        return [seg]
-    if not (stacked or apart or inside):
+    minority = frac.min() < min_fraction and not (inside or light_dark)
+    if separation < delta and not (inside or light_dark):
         return [seg]
     full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
+    if (stacked or apart or inside) and not minority:
+        groups = [pix[full == k] for k in range(2)]
+    else:
+        pieces = _separable_pieces(pix[full == small], q[lab != small], points_flat, to_plane, tolerance, minority)
+        if not pieces:
+            return [seg]
+        taken = np.concatenate(pieces)
+        groups = [np.setdiff1d(pix, taken, assume_unique=True)] + pieces
     out = []
-    for k in range(2):
-        for piece in split_apart(pix[full == k], points_flat, tolerance):
+    for group in groups:
+        for piece in split_apart(group, points_flat, tolerance):
             out.extend(split_by_colour(Segment(piece), rgb_flat, points_flat, to_plane, delta, tolerance,
                                        min_fraction, depth - 1))
     return out

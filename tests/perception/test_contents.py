@@ -4,29 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from perception.segmentation.contents import split_contents
-
-STEP = 0.004     # m between synthetic surface points (about a Kinect pixel at the robot's range)
-
-
-def _grid(x0: float, x1: float, y0: float, y1: float, z: float) -> np.ndarray:
-    xs, ys = np.meshgrid(np.arange(x0, x1, STEP), np.arange(y0, y1, STEP))
-    return np.column_stack([xs.ravel(), ys.ravel(), np.full(xs.size, z)])
-
-
-def _box(w: float = 0.15, d: float = 0.14, h: float = 0.07) -> np.ndarray:
-    """Floor at 5 mm and the four walls' top rims and inner faces (the parts a camera above sees)."""
-    floor = _grid(-w / 2 + 0.005, w / 2 - 0.005, -d / 2 + 0.005, d / 2 - 0.005, 0.005)
-    walls = []
-    for z in np.arange(0.01, h, STEP):
-        walls.append(np.column_stack([np.arange(-w / 2, w / 2, STEP), np.full(len(np.arange(-w / 2, w / 2, STEP)), d / 2), np.full(len(np.arange(-w / 2, w / 2, STEP)), z)]))
-        ys = np.arange(-d / 2, d / 2, STEP)
-        walls += [np.column_stack([np.full(len(ys), x), ys, np.full(len(ys), z)]) for x in (-w / 2, w / 2)]
-    return np.vstack([floor, *walls])
-
-
-def _block(cx: float, cy: float, side: float = 0.05, top: float = 0.055) -> np.ndarray:
-    return _grid(cx - side / 2, cx + side / 2, cy - side / 2, cy + side / 2, top)
-
+from synthetic import STEP, block as _block, box as _box
 
 def _split(points: np.ndarray) -> list[np.ndarray]:
     return split_contents(np.arange(len(points)), points, np.eye(4))
