@@ -116,12 +116,18 @@ def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksC
 
 def container_near(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:
     """The object of ``facts`` standing where container ``obj`` stood: a container, or anything
-    about as wide (a box merged with its contents may be misread as another kind of object)."""
-    pool = [k for k, o in facts.objects.items() if o.container or o.width >= 0.7 * obj.width]
-    best = min(pool, default=None, key=lambda c: float(np.linalg.norm(facts.get(c).xy() - obj.xy())))
-    if best is None or float(np.linalg.norm(facts.get(best).xy() - obj.xy())) > within:
-        return None
-    return best
+    about as wide (a box merged with its contents may be misread as another kind of object).
+    A container in reach wins over a nearer wide object: contents merged into one wide segment
+    (two same-coloured blocks side by side) can sit nearer the box's old centre than the box."""
+    def dist(k: str) -> float:
+        return float(np.linalg.norm(facts.get(k).xy() - obj.xy()))
+
+    for pool in ([k for k, o in facts.objects.items() if o.container],
+                 [k for k, o in facts.objects.items() if o.width >= 0.7 * obj.width]):
+        best = min((k for k in pool if dist(k) <= within), default=None, key=dist)
+        if best is not None:
+            return best
+    return None
 
 
 def _unaccounted(placed: list[ObjectFacts], seen: list[ObjectFacts]) -> list[ObjectFacts]:
