@@ -15,6 +15,7 @@ import numpy as np
 
 from perception.records import ATTRIBUTE_KINDS, Percept, PerceivedObject
 from robot.config import TasksConfig
+from skills.geometry import footprint as min_area_footprint
 
 RelationKind = Literal["in", "on"]
 LocationKind = Literal["in", "on", "ground"]
@@ -54,6 +55,7 @@ class ObjectFacts:
     container: bool = False
     scene_id: str | None = None             # true scene id: scoring and reports only
     probs: dict[str, dict[str, float]] = field(default_factory=dict)   # kind -> label -> p
+    outline: tuple[float, float, float, float, float] | None = None  # containers: cx, cy, yaw, long, short (m, rad)
 
     def label(self, kind: str) -> str | None:
         return self.labels.get(kind)
@@ -194,21 +196,39 @@ def object_facts(obj: PerceivedObject, containers: frozenset[str] | None = None)
         half = obj.width / 2.0
         x0, y0, x1, y1 = c[0] - half, c[1] - half, c[0] + half, c[1] + half
         bottom = float(max(0.0, 2 * c[2] - obj.height))
+    container = labels.get("name") in containers
+    outline = None
+    if container and len(pts) >= 5:       # a turned box's axis-aligned bounds reach past its corners
+        fp = min_area_footprint(obj)
+        outline = (float(fp.centre[0]), float(fp.centre[1]), float(fp.yaw), float(fp.length), float(fp.width))
     return ObjectFacts(
         key=object_key(obj), labels=labels, confidence=conf,
         position=(float(c[0]), float(c[1]), float(c[2])), height=float(obj.height),
         width=float(obj.width), volume=float(obj.volume), bottom=bottom,
         footprint=(float(x0), float(y0), float(x1), float(y1)),
-        container=labels.get("name") in containers, scene_id=obj.id,
-        probs={str(k): {str(lab): float(v) for lab, v in d.items()} for k, d in obj.labels.items()})
+        container=container, scene_id=obj.id,
+        probs={str(k): {str(lab): float(v) for lab, v in d.items()} for k, d in obj.labels.items()},
+        outline=outline)
+
+
+def _over_footprint(x: float, y: float, c: ObjectFacts, margin: float) -> bool:
+    """Is (x, y) over container ``c``: its oriented outline when known (a box turned 45 degrees
+    has axis-aligned bounds reaching 3 cm past its walls, over a block standing beside it),
+    else its axis-aligned footprint."""
+    if c.outline is not None:
+        cx, cy, yaw, long_, short = c.outline
+        dx, dy = x - cx, y - cy
+        u = dx * np.cos(yaw) + dy * np.sin(yaw)
+        v = -dx * np.sin(yaw) + dy * np.cos(yaw)
+        return abs(u) <= long_ / 2 + margin and abs(v) <= short / 2 + margin
+    x0, y0, x1, y1 = c.footprint
+    return x0 - margin <= x <= x1 + margin and y0 - margin <= y <= y1 + margin
 
 
 def _inside(a: ObjectFacts, c: ObjectFacts, s: TasksConfig) -> bool:
-    x0, y0, x1, y1 = c.footprint
-    m = s.in_margin
     x, y, _ = a.position
-    return (x0 - m <= x <= x1 + m and y0 - m <= y <= y1 + m   # centre over the footprint
-            and a.bottom < c.height)                          # and its lowest point below the rim
+    return (_over_footprint(x, y, c, s.in_margin)   # centre over the footprint
+            and a.bottom < c.height)                # and its lowest point below the rim
 
 
 def _on(a: ObjectFacts, b: ObjectFacts, s: TasksConfig) -> bool:
