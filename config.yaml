@@ -141,7 +141,7 @@ tasks:
   member_probability: 0.25   # an object counts as one of "the blocks" if p(block) >= this, or block is its top label
   group_probability: 0.02    # sorting with more values than containers: an object may take any value it gives >= this
   merge_probability: 0.15    # a value only one object has joins another value it gives >= this (one misread shape)
-  merge_overlap: 0.75        # value groups whose mean label distributions overlap this much (Bhattacharyya) are one
+  merge_overlap: 0.9         # value groups whose mean label distributions, on their two values, overlap this much (Bhattacharyya) are one
 
 bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
   seed: 2016                 # scenes and instruction writers

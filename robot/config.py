@@ -205,7 +205,7 @@ class TasksConfig:
     member_probability: float = 0.25     # an object is one of "the blocks" if p(block) >= this (or top label)
     group_probability: float = 0.02      # a sort may read an object's value as any label it gives >= this
     merge_probability: float = 0.15      # a value only one object has joins another it gives >= this
-    merge_overlap: float = 0.75          # value groups whose mean distributions overlap this much are one
+    merge_overlap: float = 0.9           # value groups whose mean distributions (on the two values) overlap this much are one
 
 
 @dataclass(frozen=True)

@@ -82,17 +82,24 @@ def merge_singletons(values: dict[str, str], dists: dict[str, dict[str, float]],
     return out
 
 
-def overlap(a: dict[str, float], b: dict[str, float]) -> float:
-    """Bhattacharyya coefficient of two label distributions (1: the same, 0: disjoint)."""
-    return float(sum(np.sqrt(a[v] * b.get(v, 0.0)) for v in a))
+def _pair_overlap(a: dict[str, float], b: dict[str, float], va: str, vb: str) -> float:
+    """Overlap of two groups' mean distributions restricted to their two values ``va``, ``vb``
+    and renormalised: how well the classifier tells these two values apart, whatever mass
+    both groups also give a third label (cylinders and cubes both half "arch" are not alike)."""
+    ra = np.array([a.get(va, 0.0), a.get(vb, 0.0)])
+    rb = np.array([b.get(va, 0.0), b.get(vb, 0.0)])
+    if ra.sum() <= 0 or rb.sum() <= 0:
+        return 0.0
+    return float(np.sqrt(ra / ra.sum() * rb / rb.sum()).sum())
 
 
 def merge_overlapping(values: dict[str, str], dists: dict[str, dict[str, float]], min_overlap: float) -> dict[str, str]:
     """Groups whose objects the classifier cannot tell apart are one group: while the mean
-    label distributions of two value groups overlap by ``min_overlap`` or more, the group
-    joins the value the two together give the most probability. Cubes read half as cuboid,
-    half as arch (an arch's tunnel is hidden from most views) give overlapping groups; a
-    cylinder block that gives "cuboid" 0.15 beside cubes that give "cylinder" nothing does not."""
+    label distributions of two value groups, restricted to the two values, overlap by
+    ``min_overlap`` or more (Bhattacharyya), the group joins the value the two together give
+    the most probability. Cubes read half as cuboid, half as arch (an arch's tunnel is hidden
+    from most views) give overlapping groups; a cylinder block that gives "cuboid" 0.15 beside
+    cubes that give "cylinder" nothing does not."""
     out = dict(values)
     for _ in range(len(set(values.values()))):
         groups: dict[str, list[str]] = defaultdict(list)
@@ -100,7 +107,7 @@ def merge_overlapping(values: dict[str, str], dists: dict[str, dict[str, float]]
             groups[v].append(k)
         means = {v: {lab: sum(dists[k].get(lab, 0.0) for k in ks) / len(ks)
                      for lab in {lab for k in ks for lab in dists[k]}} for v, ks in groups.items()}
-        pairs = [(overlap(means[a], means[b]), a, b) for a, b in combinations(sorted(groups), 2)]
+        pairs = [(_pair_overlap(means[a], means[b], a, b), a, b) for a, b in combinations(sorted(groups), 2)]
         best = max(pairs, default=None)
         if best is None or best[0] < min_overlap:
             break

@@ -89,8 +89,13 @@ def test_value_groups_the_classifier_cannot_tell_apart_are_one_group():
     cyl = {"e": {"cylinder": 0.78, "cuboid": 0.15, "arch": 0.05}, "f": {"triangular": 0.99, "arch": 0.01}}
     dists = {**cubes, **cyl}
     values = {k: max(d, key=d.get) for k, d in dists.items()}
-    out = merge_overlapping(values, dists, 0.75)
+    out = merge_overlapping(values, dists, 0.9)
     assert len({out[k] for k in cubes}) == 1                   # half read as arch: still one group
     assert out["e"] == "cylinder" and out["f"] == "triangular"  # told apart: kept
     clear = {"p": {"red": 0.98, "orange": 0.02}, "q": {"orange": 0.97, "red": 0.03}}
-    assert merge_overlapping({"p": "red", "q": "orange"}, clear, 0.75) == {"p": "red", "q": "orange"}
+    assert merge_overlapping({"p": "red", "q": "orange"}, clear, 0.9) == {"p": "red", "q": "orange"}
+    # cylinders and cubes that both give "arch" a share are still told apart (seen in a replay)
+    both_arch = {"g": {"cylinder": 0.5, "cuboid": 0.23, "arch": 0.21}, "h": {"cylinder": 0.86, "arch": 0.08, "cuboid": 0.05},
+                 "i": {"cuboid": 0.52, "arch": 0.46}, "j": {"cuboid": 0.49, "arch": 0.28, "cylinder": 0.22}}
+    kept = {k: max(d, key=d.get) for k, d in both_arch.items()}
+    assert merge_overlapping(kept, both_arch, 0.9) == kept
