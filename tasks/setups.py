@@ -26,8 +26,9 @@ DISTRACTORS = (("cup", "white", "cylinder", (0.058, 0.058, 0.08)), ("apple", "re
 RESTARTS = 30
 ROW_Y = (0.51, 0.67)            # blocks in front, containers behind
 SIDE = 0.05                     # m, footprint side of a block (distractors are at most 1 cm wider)
-GAP = 0.055                     # m between footprints: room for the fingers, and wider than the paper's
-                                # 5 cm clustering tolerance (closer same-coloured objects are one segment)
+GAP = 0.055                     # m between footprints (blocks, and blocks to containers): room for the
+                                # fingers, and wider than the paper's 5 cm clustering tolerance (closer
+                                # objects are one cluster; same-coloured ones stay one segment)
 
 
 @dataclass(frozen=True)
@@ -49,7 +50,22 @@ def _apart(dx: float, dy: float) -> bool:
     return float(np.hypot(gx, gy)) >= GAP
 
 
-def _positions(rng: np.random.Generator, n: int, taken: list[tuple[float, float]]) -> list[tuple[float, float]]:
+def _clear_of(x: float, y: float, containers: list[dict]) -> bool:
+    """A block footprint at (x, y) keeps ``GAP`` from every container's footprint (corners too):
+    a block nearer a box than the clustering tolerance is one segment with it."""
+    for c in containers:
+        if "at" not in c:
+            continue
+        w, d = c["size"][0], c["size"][1]
+        gx = max(abs(x - c["at"][0]) - (SIDE + w) / 2, 0.0)
+        gy = max(abs(y - c["at"][1]) - (SIDE + d) / 2, 0.0)
+        if float(np.hypot(gx, gy)) < GAP:
+            return False
+    return True
+
+
+def _positions(rng: np.random.Generator, n: int, taken: list[tuple[float, float]],
+               containers: list[dict] | None = None) -> list[tuple[float, float]]:
     for _ in range(RESTARTS):                  # greedy rejection sampling, restarted when stuck
         out: list[tuple[float, float]] = []
         for _ in range(200 * max(n, 1)):
@@ -57,7 +73,7 @@ def _positions(rng: np.random.Generator, n: int, taken: list[tuple[float, float]
                 return out
             x = float(rng.uniform(-0.27, 0.27))
             y = float(rng.uniform(*ROW_Y))
-            if all(_apart(x - a, y - b) for a, b in taken + out):
+            if all(_apart(x - a, y - b) for a, b in taken + out) and _clear_of(x, y, containers or []):
                 out.append((round(x, 3), round(y, 3)))
         if len(out) == n:
             return out
@@ -84,7 +100,7 @@ def _containers(rng: np.random.Generator, n: int, kinds: tuple[str, ...] = ("box
 
 
 def _blocks(rng, labels: list[tuple[str, str]], containers: list[dict], disorder: bool) -> list[dict]:
-    pos = _positions(rng, len(labels), [])
+    pos = _positions(rng, len(labels), [], containers)
     blocks = [{"id": f"b{i + 1}", "name": "block", "color": c, "shape": s, "size": list(BLOCK_SIZES[s]), "at": list(p)}
               for i, ((c, s), p) in enumerate(zip(labels, pos))]
     if disorder and len(blocks) >= 3:
@@ -103,9 +119,9 @@ def _blocks(rng, labels: list[tuple[str, str]], containers: list[dict], disorder
     return blocks
 
 
-def _distractors(rng, n: int, taken: list[dict]) -> list[dict]:
+def _distractors(rng, n: int, taken: list[dict], containers: list[dict] | None = None) -> list[dict]:
     spots = [tuple(o["at"]) for o in taken if "at" in o and o.get("name") == "block"]
-    pos = _positions(rng, n, spots)
+    pos = _positions(rng, n, spots, containers)
     out = []
     for i, p in enumerate(pos):
         name, color, shape, size = DISTRACTORS[int(rng.integers(len(DISTRACTORS)))]
@@ -140,7 +156,7 @@ def random_setup(task_type: str, seed: int) -> Setup:
         labels = [(str(rng.choice(BLOCK_COLORS)), str(rng.choice(["cuboid", "triangular"])))
                   for _ in range(int(rng.integers(2, most + 1)))]
         blocks = _blocks(rng, labels, containers, disorder=True)
-        objs = containers + blocks + _distractors(rng, int(rng.integers(0, 2)), blocks)
+        objs = containers + blocks + _distractors(rng, int(rng.integers(0, 2)), blocks, containers)
     elif task_type == "stack":
         n = int(rng.choice([3, 4, 4]))
         labels = [(str(c), "cuboid") for c in rng.choice(BLOCK_COLORS, size=n, replace=False)]

@@ -1,6 +1,8 @@
 """Generalisation harness at plan level: seeded setups, teaching by steps, replay judged on truth."""
 from __future__ import annotations
 
+import numpy as np
+
 from robot.config import TasksConfig
 from tasks.generalisation import markdown, run, symbolic_world
 from tasks.setups import TASK_TYPES, minimum_moves, random_setup, to_items
@@ -14,6 +16,22 @@ def test_setups_are_seeded_and_varied():
             s = random_setup(t, seed)
             assert len(to_items(s)) == len(s.objects)
             assert 0 <= minimum_moves(t, s.objects) <= len(s.objects)
+
+
+def test_setup_footprints_keep_the_gap_to_each_other_and_to_containers():
+    from tasks.setups import GAP, SIDE
+
+    def rect(o: dict) -> tuple[float, float, float, float]:
+        w, d = (o["size"][0], o["size"][1]) if o["name"] in ("box", "bowl", "bucket") else (SIDE, SIDE)
+        return o["at"][0], o["at"][1], w / 2, d / 2
+
+    for t in TASK_TYPES:
+        for seed in range(20):
+            placed = [rect(o) for o in random_setup(t, seed).objects if "at" in o]
+            for i, (x, y, hw, hd) in enumerate(placed):
+                for x2, y2, hw2, hd2 in placed[i + 1:]:
+                    gap = np.hypot(max(abs(x - x2) - hw - hw2, 0), max(abs(y - y2) - hd - hd2, 0))
+                    assert gap >= GAP - 1e-3 or (hw > SIDE and hw2 > SIDE), (t, seed)   # containers sit in a row
 
 
 def test_minimum_moves_on_known_setups():
