@@ -4,7 +4,7 @@ from __future__ import annotations
 from tasks.definition import ObjectFilter
 from tasks.episode import TeachingEpisode
 from tasks.facts import WorldFacts, facts_from_percept
-from tasks.symbolic import Item, SymbolicWorld
+from tasks.symbolic import Item, SymbolicWorld  # noqa: F401  (Item: for tests)
 
 
 def block(iid: str, color: str, x: float, y: float = 0.62, shape: str = "cuboid",

@@ -27,6 +27,28 @@ def test_block_inside_box_is_in_it_and_next_to_it_is_not():
     assert f.inside(key_of(f, "b")) == [key_of(f, "in")]
 
 
+def test_a_block_beside_a_turned_box_is_not_in_it():
+    import dataclasses
+
+    import numpy as np
+
+    p = SymbolicWorld([box("b", "brown", 0.0, 0.7), block("beside", "red", 0.12, 0.58)]).percept()
+    turned = []
+    for o in p.objects:
+        if o.id == "b":     # the box turned 45 degrees about its centre: its corners reach out
+            c, s = np.cos(np.pi / 4), np.sin(np.pi / 4)
+            d = o.points[:, :2] - o.centroid[:2]
+            pts = o.points.copy()
+            pts[:, :2] = o.centroid[:2] + d @ np.array([[c, s], [-s, c]])
+            o = dataclasses.replace(o, points=pts)
+        turned.append(o)
+    f = facts_from_percept(dataclasses.replace(p, objects=turned))
+    box_facts, beside = f.get(key_of(f, "b")), f.get(key_of(f, "beside"))
+    x0, y0, x1, y1 = box_facts.footprint
+    assert x0 <= beside.position[0] <= x1 and y0 <= beside.position[1] <= y1   # inside the axis-aligned bounds
+    assert f.location(key_of(f, "beside")) == Location("ground")
+
+
 def test_stack_gives_direct_support_only():
     f = _facts([block("a", "red", 0.0), block("b", "green", 0.0, z0=0.05), block("c", "blue", 0.0, z0=0.10),
                 block("d", "red", 0.07)])

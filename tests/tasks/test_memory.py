@@ -95,3 +95,18 @@ def test_a_same_coloured_object_already_in_the_container_is_not_taken_for_the_pu
     f = relabel(after, placed, S, _member, "block")
     assert f.get(key_of(after, "old")).labels["shape"] == "cuboid"
     assert f.get(key_of(after, "c")).labels["shape"] == "cylinder"
+
+
+def test_the_box_is_found_again_even_with_a_wide_merged_object_nearer_its_old_centre():
+    # two same-coloured blocks side by side in the box read as one wide "bag" right where the
+    # box's centre was; the box itself was seen 1 cm off
+    from task_helpers import Item
+
+    small = dict(name="box", color="brown", shape="cuboid", material="paper", size=(0.15, 0.14, 0.07))
+    before = _facts([block("g", "green", -0.2, shape="triangular"), Item("bb", xy=(0.15, 0.80), **small)])
+    pair = Item("pp", "bag", "purple", "bag", "fabric", (0.11, 0.06, 0.05), (0.15, 0.80), 0.01)
+    after = _facts([Item("bb", xy=(0.16, 0.80), **small), pair,
+                    block("g", "green", 0.21, 0.80, shape="cuboid", z0=0.01)])
+    placed = [Placement(before.get(key_of(before, "g")), before.get(key_of(before, "bb")))]
+    f = relabel(after, placed, S, _member, "block")
+    assert f.get(key_of(after, "g")).labels["shape"] == "triangular"
