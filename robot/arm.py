@@ -17,6 +17,7 @@ import tempfile
 import weakref
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable, Iterator
 
 import numpy as np
 import pybullet as p
@@ -196,6 +197,34 @@ class Arm:
             cur = wp
         return out
 
+    def _drive(self, path: list[JointTarget], linear: bool, max_steps: int | None, what: str) -> Iterator[int]:
+        """Command ``path`` at the speed limits one simulation step at a time; yields the number
+        of waypoints fully reached after every step."""
+        cur = self.current()
+        timing = self._timing(path, cur, linear)
+        if max_steps is not None and sum(timing) > max_steps:
+            raise SimulationError(f"{what} would take {sum(timing)} steps, more than the cap of {max_steps} "
+                                  "(skills.max_motion_steps)")
+        for i, (wp, n) in enumerate(zip(path, timing)):
+            for k in range(1, n + 1):
+                a = k / n
+                self._command(JointTarget(cur.base + (wp.base - cur.base) * a, cur.q + (wp.q - cur.q) * a))
+                self.world.step()
+                yield i + (k == n)
+            cur = wp
+
+    def _settle_on(self, goal: JointTarget, what: str, stop: Callable[[], bool] | None = None) -> int:
+        """Hold ``goal`` until reached (or ``stop``), capped at ``arm.settle_steps``; steps taken."""
+        for i in range(self.cfg.settle_steps):
+            now = self.current()
+            err = max(float(np.max(np.abs(now.q - goal.q))), float(np.max(np.abs(now.base - goal.base))))
+            if err < self.cfg.motion_tolerance or (stop is not None and stop()):
+                return i
+            self._command(goal)
+            self.world.step()
+        raise SimulationError(f"{what} did not reach its target within {self.cfg.settle_steps} steps "
+                              f"(still {err:.3f} rad/m off); something blocks it, or raise arm.settle_steps")
+
     def follow(self, path: list[JointTarget], what: str = "the arm", linear: bool = False,
                max_steps: int | None = None) -> int:
         """Drive through ``path`` at the speed limits, then wait (capped) until the last point is reached.
@@ -203,29 +232,21 @@ class Arm:
         ``linear``: the points are a straight-line TCP segment; also cap the TCP speed.
         ``max_steps``: refuse (before moving) a trajectory longer than this many steps.
         """
-        cur = self.current()
-        timing = self._timing(path, cur, linear)
-        if max_steps is not None and sum(timing) > max_steps:
-            raise SimulationError(f"{what} would take {sum(timing)} steps, more than the cap of {max_steps} "
-                                  "(skills.max_motion_steps)")
-        steps = 0
-        for wp, n in zip(path, timing):
-            for k in range(1, n + 1):
-                a = k / n
-                self._command(JointTarget(cur.base + (wp.base - cur.base) * a, cur.q + (wp.q - cur.q) * a))
-                self.world.step()
-            steps += n
-            cur = wp
-        goal = path[-1] if path else cur
-        for i in range(self.cfg.settle_steps):
-            now = self.current()
-            err = max(float(np.max(np.abs(now.q - goal.q))), float(np.max(np.abs(now.base - goal.base))))
-            if err < self.cfg.motion_tolerance:
-                return steps + i
-            self._command(goal)
-            self.world.step()
-        raise SimulationError(f"{what} did not reach its target within {self.cfg.settle_steps} steps "
-                              f"(still {err:.3f} rad/m off); something blocks it, or raise arm.settle_steps")
+        steps = sum(1 for _ in self._drive(path, linear, max_steps, what))
+        return steps + self._settle_on(path[-1] if path else self.current(), what)
+
+    def follow_until(self, path: list[JointTarget], stop: Callable[[], bool], what: str = "the arm",
+                     max_steps: int | None = None) -> int:
+        """``follow`` a straight-line ``path`` but halt where it is as soon as ``stop()`` is true (a
+        guarded move: a held object touching down). Returns the waypoints fully reached."""
+        reached = 0
+        for reached in self._drive(path, True, max_steps, what):
+            if stop():
+                self._command(self.current())
+                return reached
+        if path:
+            self._settle_on(path[-1], what, stop)
+        return len(path)
 
     def move_to_q(self, target: JointTarget | np.ndarray, what: str = "the arm") -> int:
         """Move to a configuration (a bare 7-vector keeps the base where it is)."""

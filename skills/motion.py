@@ -6,6 +6,7 @@ is reported with nothing moved; the ``run_*`` helpers then execute the stored jo
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -48,8 +49,21 @@ def run_down(arm: Arm, plan: ColumnPlan) -> None:
     arm.follow(plan.down, "descending", linear=True, max_steps=cap)
 
 
-def run_up(arm: Arm, plan: ColumnPlan) -> None:
-    arm.follow(plan.up, "rising", linear=True, max_steps=arm.config.skills.max_motion_steps)
+def run_up(arm: Arm, plan: ColumnPlan, reached: int | None = None) -> None:
+    """Straight up to the via height; after a descent halted at ``reached`` waypoints, only the
+    part of ``plan.up`` above where the hand stopped."""
+    path = plan.up if reached is None else plan.up[len(plan.down) - reached:]
+    if path:
+        arm.follow(path, "rising", linear=True, max_steps=arm.config.skills.max_motion_steps)
+
+
+def run_down_guarded(arm: Arm, plan: ColumnPlan, touched: Callable[[], bool]) -> int:
+    """``run_down`` that stops the descent once ``touched()`` (the held object rests on
+    something): a put onto contents the camera under-reported sets the object down on them
+    instead of pushing the container away. Returns the down waypoints reached."""
+    cap = arm.config.skills.max_motion_steps
+    arm.follow([plan.via], "moving over the target", max_steps=cap)
+    return arm.follow_until(plan.down, touched, "descending", max_steps=cap)
 
 
 def check_transit(arm: Arm, start: JointTarget, end: JointTarget) -> None:

@@ -14,13 +14,14 @@ from dataclasses import dataclass, field
 from typing import Callable, Literal, Union
 
 import numpy as np
+import pybullet as p
 
 from perception.records import PerceivedObject
 from robot.errors import SimulationError, UnreachableError
 from robot.scene import WORKSPACE_X, WORKSPACE_Y
 from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status, register
 from skills.geometry import bottom_z, describe, footprint, top_point
-from skills.motion import ColumnPlan, plan_column, run_down, run_up
+from skills.motion import ColumnPlan, plan_column, run_down_guarded, run_up
 
 Relation = Literal["left", "right", "in_front_of", "behind"]
 DIRECTIONS: dict[str, tuple[float, float]] = {
@@ -82,6 +83,19 @@ class Spot:
     bottom: float
     phrase: str
     keep_clear: np.ndarray | None = None
+
+
+SUPPORT_FORCE = 2.0     # N of upward contact force on the held object: it rests on something
+                        # (more than a 5 cm wooden block weighs, so the arm is pressing it down)
+
+
+def resting(arm, body: int | None) -> bool:
+    """Is the held ``body`` pushed up by something other than the arm (it has touched down)?"""
+    if body is None:
+        return False
+    up = sum(c[9] * c[7][2] for c in p.getContactPoints(bodyA=body, physicsClientId=arm.client)
+             if c[2] != arm.uid)
+    return up > SUPPORT_FORCE
 
 
 def finger_clearance(spot: Spot, yaw: float, opening: float, thickness: float) -> float:
@@ -304,12 +318,12 @@ class PutDown(Skill):
         name = arm.held_info.label if arm.held_info is not None else "it"
         radius = arm.held_info.radius if arm.held_info is not None else 0.04
         try:
-            run_down(arm, plan)
+            reached = run_down_guarded(arm, plan, lambda: resting(arm, body))
             arm.open_gripper(self.release)          # releases the constraint first; as wide as the
             touch = arm.grasp_report()              # walls and contents allow, wider if a pad still
             if body in touch.left or body in touch.right:   # touches it (pinched against a wall by
                 arm.open_gripper()                  # one finger, it would be carried up)
-            run_up(arm, plan)
+            run_up(arm, plan, reached)
             arm.home()
             arm.open_gripper()
             world.settle([body], what=f"{name} after putting it down")
