@@ -56,6 +56,7 @@ class ObjectFacts:
     scene_id: str | None = None             # true scene id: scoring and reports only
     probs: dict[str, dict[str, float]] = field(default_factory=dict)   # kind -> label -> p
     outline: tuple[float, float, float, float, float] | None = None  # containers: cx, cy, yaw, long, short (m, rad)
+    recalled: bool = False                  # labels from the robot's memory of picking it (tasks.memory)
 
     def label(self, kind: str) -> str | None:
         return self.labels.get(kind)

@@ -52,7 +52,8 @@ def _named(src: ObjectFacts, name: str | None) -> tuple[dict[str, str], dict[str
 
 def _take_labels(target: ObjectFacts, src: ObjectFacts, name: str | None) -> ObjectFacts:
     labels, probs = _named(src, name)
-    return replace(target, labels=labels, probs=probs, confidence=dict(src.confidence), container=False)
+    return replace(target, labels=labels, probs=probs, confidence=dict(src.confidence), container=False,
+                   recalled=True)
 
 
 def _stand_in(facts: WorldFacts, obj: ObjectFacts, within: float) -> str | None:

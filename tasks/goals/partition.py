@@ -63,15 +63,18 @@ def explain(groups: list[list[dict[str, str]]], attribute: str) -> tuple[float, 
     return explained / total, chosen
 
 
-def merge_singletons(values: dict[str, str], dists: dict[str, dict[str, float]], min_p: float) -> dict[str, str]:
+def merge_singletons(values: dict[str, str], dists: dict[str, dict[str, float]], min_p: float,
+                     fixed: frozenset[str] = frozenset()) -> dict[str, str]:
     """A value only one object has is read as another value some object has, if that object
     gives it at least ``min_p`` (one block misread as an arch among cuboids); the least sure
-    lone objects are considered first, and a value several objects share is preferred."""
+    lone objects are considered first, and a value several objects share is preferred.
+    ``fixed`` objects keep theirs: labels recalled from a pick are no misread, and such an
+    object may stand for several (two same-coloured blocks side by side are one segment)."""
     out = dict(values)
     counts = Counter(out.values())
     for k in sorted(values, key=lambda k: (dists[k].get(values[k], 0.0), k)):
         v = out[k]
-        if counts[v] != 1:
+        if counts[v] != 1 or k in fixed:
             continue
         others = [w for w, n in counts.items() if w != v and n >= 1 and dists[k].get(w, 0.0) >= min_p]
         if others:
@@ -133,7 +136,7 @@ def group_values(facts: WorldFacts, keys: list[str], attribute: str, most: int,
     top = {k: facts.get(k).labels.get(attribute) or "unknown" for k in keys}
     dists = {k: facts.get(k).probs.get(attribute) or {top[k]: 1.0} for k in keys}
     if merge_p is not None:
-        top = merge_singletons(top, dists, merge_p)
+        top = merge_singletons(top, dists, merge_p, frozenset(k for k in keys if facts.get(k).recalled))
     if min_overlap is not None:
         top = merge_overlapping(top, dists, min_overlap)
     if len(set(top.values())) <= most:

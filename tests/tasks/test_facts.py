@@ -101,6 +101,10 @@ def test_a_lone_misread_value_joins_a_shared_one_it_gives_enough_probability():
     lone = merge_singletons({"p": "arch", "q": "cuboid"}, {"p": {"arch": 0.79, "cuboid": 0.2},
                                                           "q": {"cuboid": 0.69, "arch": 0.14}}, 0.15)
     assert lone == {"p": "cuboid", "q": "cuboid"}                # two lone misreads of one shape
+    recalled = merge_singletons({"p": "arch", "q": "cuboid"}, {"p": {"arch": 0.79, "cuboid": 0.2},
+                                                              "q": {"cuboid": 0.69, "arch": 0.14}}, 0.15,
+                                fixed=frozenset({"p"}))
+    assert recalled == {"p": "arch", "q": "cuboid"}              # p's label is from memory: kept
 
 
 def test_value_groups_the_classifier_cannot_tell_apart_are_one_group():
