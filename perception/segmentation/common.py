@@ -170,6 +170,8 @@ def colour_code(rgb: np.ndarray, chroma_cap: float = 30.0, l_weight: float = LIG
 
 INSIDE_MIN_FRACTION = 0.03   # an object in a box may show few pixels beside the box's walls and floor
 INSIDE_DELTA_FACTOR = 0.5    # ... and a colour close to the box's (a red block in a brown box)
+STACKED_DELTA_FACTOR = 0.75  # a stack splits at a closer colour (orange on yellow: 18.5); one object's
+                             # two 2-means groups, stacked and 12 %+ each, measured <= 11.4 (376 segments)
 
 
 def _inside_container(part: np.ndarray, rest: np.ndarray) -> bool:
@@ -255,7 +257,8 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     """Split a cluster into differently coloured objects that are stacked or side by side.
 
     2-means in shading-tolerant colour space; the split is kept only when the two colours
-    differ by more than ``delta`` AND the groups are separable in space: one lies above the
+    differ by more than ``delta`` (0.75 ``delta`` for a stack, whose geometry is evidence
+    enough: orange on yellow) AND the groups are separable in space: one lies above the
     other (stack), their footprints barely overlap, or one stands inside the other as in an open
     container (then it may be a small part of the cluster). A stack of two achromatic colours
     (black on white) also splits when their L* differ by ``ACHROMATIC_DL``, more than shading
@@ -285,7 +288,8 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     light_dark = (stacked and float(chroma.max()) < ACHROMATIC_CHROMA       # black on white: the
                   and abs(float(centres[0, 0] - centres[1, 0])) / LIGHTNESS_WEIGHT >= ACHROMATIC_DL)  # L* weight hides it
     minority = frac.min() < min_fraction and not (inside or light_dark)
-    if separation < delta and not (inside or light_dark):
+    close_stack = stacked and separation >= STACKED_DELTA_FACTOR * delta
+    if separation < delta and not (inside or light_dark or close_stack):
         return [seg]
     full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
     if (stacked or apart or inside) and not minority:

@@ -55,3 +55,20 @@ def test_a_flat_patch_on_a_box_floor_stays_with_the_box():
     patch &= b[:, 2] < 0.01                                 # floor points only
     parts = [(b[~patch], RED), (b[patch], WHITE)]
     assert len(_split(parts)) == 1
+
+
+def test_a_stack_splits_at_a_closer_colour_than_a_side_by_side_pair():
+    ORANGE, YELLOW = (240, 130, 35), (228, 205, 45)      # colour separation 18.8 (< 20, > 15)
+    base, top = _solid(0.0, 0.0), _solid(0.0, 0.0, top=0.095)
+    base = base[base[:, 2] < 0.049]                       # the base's top face is under the upper block
+    top = top[top[:, 2] > 0.052]                          # the upper block's faces, above the base
+    segs = _split([(base, YELLOW), (top, ORANGE)])
+    assert len(segs) == 2
+    beside = _split([(_solid(0.0, 0.0), YELLOW), (_solid(0.052, 0.0), ORANGE)])
+    assert len(beside) == 1                               # side by side that close: no split
+
+
+def test_shading_never_splits_one_block():
+    b = _solid(0.0, 0.0)
+    lit = b[:, 2] >= 0.049                               # the top face is lit, the front face shaded
+    assert len(_split([(b[lit], (200, 40, 40)), (b[~lit], (140, 28, 28))])) == 1
