@@ -142,6 +142,7 @@ tasks:
   group_probability: 0.02    # sorting with more values than containers: an object may take any value it gives >= this
   merge_probability: 0.15    # a value only one object has joins another value it gives >= this (one misread shape)
   merge_overlap: 0.9         # value groups whose mean label distributions, on their two values, overlap this much (Bhattacharyya) are one
+  track_within: 0.015        # m: during a replay, an object still standing within this of where it stood keeps the mean of its label readings (0: off, one frame only)
 
 bench:                       # RBT-SCENE-sim / NL-INST-sim benchmark (bench/, `robot-assistant bench`)
   seed: 2016                 # scenes and instruction writers

@@ -206,6 +206,7 @@ class TasksConfig:
     group_probability: float = 0.02      # a sort may read an object's value as any label it gives >= this
     merge_probability: float = 0.15      # a value only one object has joins another it gives >= this
     merge_overlap: float = 0.9           # value groups whose mean distributions (on the two values) overlap this much are one
+    track_within: float = 0.015          # m: an object still standing here in the next frame averages its labels (0: off)
 
 
 @dataclass(frozen=True)

@@ -57,6 +57,7 @@ class ObjectFacts:
     probs: dict[str, dict[str, float]] = field(default_factory=dict)   # kind -> label -> p
     outline: tuple[float, float, float, float, float] | None = None  # containers: cx, cy, yaw, long, short (m, rad)
     recalled: bool = False                  # labels from the robot's memory of picking it (tasks.memory)
+    views: int = 1                          # frames whose readings its labels average (tasks.tracking)
 
     def label(self, kind: str) -> str | None:
         return self.labels.get(kind)

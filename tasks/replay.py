@@ -3,8 +3,9 @@
 Object keys are only valid in the frame they come from, so after each move the scene is
 perceived again and the task re-planned, keeping the roles already bound (containers, tower
 base) by position. A failed or unconfirmed move counts against ``tasks.max_replans``; the
-total number of moves is capped too. The goal is verified on the last perception, plus the
-objects this replay put into containers that the frame no longer tells apart (``tasks.memory``).
+total number of moves is capped too. Objects that stood still keep the mean of their readings
+(``tasks.tracking``). The goal is verified on the last perception, plus the objects this replay
+put into containers that the frame no longer tells apart (``tasks.memory``).
 """
 from __future__ import annotations
 
@@ -20,6 +21,7 @@ from tasks.goals import GoalCheck
 from tasks.goals.base import bound_containers
 from tasks.memory import Placement, is_remembered, relabel, remember
 from tasks.planner import Move, Plan, plan
+from tasks.tracking import track
 from tasks.verify import verify
 
 
@@ -105,7 +107,8 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
                 placed.append(Placement(facts.get(move.obj), facts.get(move.dest), move.dest_kind, before))
             if not _confirmed(move, facts, new_facts, s):
                 unconfirmed += 1     # e.g. an object hidden in its container; the re-plan decides
-        facts = relabel(new_facts, placed, s, member, task.objects.name)   # what it put stays what it was
+        # what stood still keeps its readings so far, what it put the labels it had when picked
+        facts = relabel(track(new_facts, facts, s), placed, s, member, task.objects.name)
         current = plan(task, facts, criterion, keep=current.bindings, settings=s)   # roles kept by position
         if current.impossible:
             failures.append(current.sentence)
