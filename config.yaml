@@ -108,7 +108,7 @@ speech:
   vosk_model: null           # path to an unpacked Vosk model directory
   sample_rate: 16000
   task_words: [sort, stack, arrange, tidy up, clean up, organize, put away]   # task verbs the grammar knows
-  min_confidence: 0.5        # calibrated confidence below this: the robot repeats what it heard and asks (chosen on the tuning set, docs/SPEECH.md)
+  min_confidence: 0.3        # confidence below this: the robot repeats what it heard and asks (chosen on the tuning set for vtln grid, docs/SPEECH.md; 0.5 for vtln off)
   silence_db: -50.0          # dBFS floor of the energy VAD (quieter audio is silence: no action)
   search: lm                 # lm: trigram of grammar samples + n-best grammar rescoring (best, docs/SPEECH.md); fsg: minimal word automaton; jsgf: pocketsphinx's JSGF expansion (seconds per command)
   vocabulary: core           # core: the lexicon's first (usual) words per entry; full: every synonym
@@ -124,6 +124,9 @@ speech:
   max_free_gap: 0.0          # lattice: asked, whatever the confidence, when the best grammar-free lattice path beats the hypothesis by more than this (log-likelihood per frame)
   confidence: calibrated     # calibrated: logistic model fitted on the tuning set (assistant/speech/calibration.yaml); posterior: n-best frame posterior
   posterior_scale: 100.0     # the confidence weights n-best hypotheses by score ** posterior_scale
+  vtln: grid                 # vocal tract length normalisation: grid = an utterance below vtln_accept is also decoded at the other warps and the readings vote on the action frame; off = one unwarped decode (the old behaviour; use min_confidence 0.5 with it)
+  vtln_warps: [1.0, 0.88, 1.12]   # frequency warp factors (pocketsphinx inverse_linear: f / warp), first pass first (chosen on the tuning set, docs/SPEECH.md)
+  vtln_accept: 0.9           # vtln grid: a first-pass calibrated confidence at or above this keeps the first reading (one decode)
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding
   noise_db: -60.0            # dBFS noise floor (seeded) added before decoding: digital silence confuses the acoustic model
   cache_dir: .cache/speech   # generated language models

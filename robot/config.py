@@ -156,7 +156,7 @@ class SpeechConfig:
     vosk_model: str | None = None
     sample_rate: int = 16000
     task_words: list[str] = field(default_factory=lambda: ["sort", "stack", "arrange", "tidy up", "clean up", "organize", "put away"])
-    min_confidence: float = 0.5          # calibrated confidence below this: repeated back and confirmed
+    min_confidence: float = 0.3          # confidence below this: repeated back and confirmed (0.5 with vtln off)
     silence_db: float = -50.0            # dBFS: quieter 10 ms frames never count as speech
     search: Literal["lm", "fsg", "jsgf"] = "lm"   # pocketsphinx: trigram + n-best rescoring | minimal automaton | raw JSGF
     vocabulary: Literal["core", "full"] = "core"   # core: the lexicon's usual words; full: every synonym
@@ -172,6 +172,9 @@ class SpeechConfig:
     max_free_gap: float = 0.0            # lattice: asked when the grammar-free lattice path beats the hypothesis by more (log-lik per frame)
     confidence: Literal["calibrated", "posterior"] = "calibrated"   # logistic model of assistant/speech/calibration.yaml | n-best frame posterior
     posterior_scale: float = 100.0       # n-best scores are raised to this power for the frame posterior
+    vtln: Literal["off", "grid"] = "grid"   # off: one unwarped decode | grid: unconfident utterances also decoded at the other warps, frame vote
+    vtln_warps: list[float] = field(default_factory=lambda: [1.0, 0.88, 1.12])   # frequency warps (inverse_linear); the first is the first pass
+    vtln_accept: float = 0.9             # vtln grid: a first-pass confidence at or above this skips the other warps
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding
     noise_db: float = -60.0              # dBFS of the seeded noise floor added before decoding
     cache_dir: str = ".cache/speech"
@@ -187,6 +190,11 @@ class SpeechConfig:
             raise ConfigError(f"speech.lm_discount is {self.lm_discount}; use a share in (0, 1)")
         if self.lattice_paths < 1:
             raise ConfigError(f"speech.lattice_paths is {self.lattice_paths}; use 1 or more")
+        if not self.vtln_warps or any(not 0.7 <= w <= 1.4 for w in self.vtln_warps):
+            raise ConfigError(f"speech.vtln_warps is {self.vtln_warps}; give one or more warp factors in "
+                              "0.7..1.4, the first (usually 1.0) decoded first")
+        if not 0.0 <= self.vtln_accept <= 1.0:
+            raise ConfigError(f"speech.vtln_accept is {self.vtln_accept}; use a confidence in [0, 1]")
         if not -120.0 <= self.noise_db <= -20.0:
             raise ConfigError(f"speech.noise_db is {self.noise_db}; use -120..-20 dBFS (-60 is a quiet room)")
 

@@ -8,7 +8,9 @@ cmudict lacks. After the ``lm`` search the hypothesis is the best grammar path o
 (``speech.rescore: lattice``, assistant/speech/lattice.py) or the first grammar sentence of the
 n-best list (``nbest``). The confidence is a logistic model of lattice and n-best evidence fitted
 on the tuning set (``speech.confidence: calibrated``) or the n-best posterior share of the chosen
-hypothesis' action frame (``posterior``; assistant/speech/confidence.py).
+hypothesis' action frame (``posterior``; assistant/speech/confidence.py). With ``speech.vtln: grid``
+an unconfident utterance is decoded again at other frequency warps and the readings vote on the
+action frame (assistant/speech/vtln.py).
 """
 from __future__ import annotations
 
@@ -26,6 +28,7 @@ from assistant.speech.fsg import cached_fsg
 from assistant.speech.lattice import free_path, grammar_dfa, grammar_paths, read_slf
 from assistant.speech.lm import cached_lm
 from assistant.speech.pronounce import Pronouncer
+from assistant.speech.vtln import Reading, accept_first, vote
 from robot.config import Config
 from robot.errors import SpeechError
 
@@ -82,6 +85,7 @@ class PocketsphinxRecognizer(Recognizer):
         self.dfa = grammar_dfa(self.grammar, s.lm_sentences, config.seed) if self.lattice else None
         self.calibration = load_calibration() if s.confidence == "calibrated" and self.lattice else None
         self._tmp = tempfile.TemporaryDirectory(prefix="ps-lattice-")
+        self._warp: float | None = None         # front end unwarped until speech.vtln asks for a warp
 
     def accepts(self, text: str) -> bool:
         return self.grammar.accepts(text)
@@ -117,7 +121,37 @@ class PocketsphinxRecognizer(Recognizer):
         free = free_path(lat, s.lattice_wip + s.lattice_lw * FREE_WORD_LOGP, s.lattice_filler)
         return paths, free, max(1.0, 100.0 * max(lat.times, default=0.0))
 
+    def _set_warp(self, warp: float) -> None:
+        """Rebuild only the front end with mel filters warped by ``warp`` (inverse_linear: f / warp)."""
+        if warp == self._warp:
+            return
+        cfg = self.decoder.config
+        cfg["warp_type"] = "inverse_linear"
+        cfg["warp_params"] = f"{warp:g}"
+        self.decoder.reinit_feat(cfg)
+        self._warp = warp
+
     def _decode(self, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
+        s = self.config.speech
+        if s.vtln == "off":
+            return self._decode_once(audio)
+        readings: list[Reading] = []
+        for warp in s.vtln_warps:
+            self._set_warp(warp)
+            readings.append(Reading(warp, *self._decode_once(audio)))
+            if len(readings) == 1 and accept_first(readings[0], s.vtln_accept):
+                break
+        if len(readings) == 1:
+            chosen, confidence, agree = readings[0], readings[0].confidence, 1
+        else:
+            key = self.framer or (lambda words: words)
+            chosen, confidence, agree = vote(readings, lambda w: key(w) if self.grammar.accepts(w) else None)
+        details = dict(chosen.details)
+        details.update({"vtln_warp": chosen.warp, "vtln_decodes": float(len(readings)),
+                        "vtln_agree": float(agree), "single_confidence": chosen.confidence})
+        return chosen.text, confidence, details
+
+    def _decode_once(self, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
         hyp = self._run(self.decoder, audio)
         if hyp is None or not hyp.hypstr.strip():
             return "", 0.0, {"reason": "no sentence of the grammar fits the audio"}
