@@ -118,7 +118,13 @@ LIMITS = [
     "for the lattice rescoring, fwdflat off (515 right frames against 519) and wider beams 1e-60 / 1e-40 "
     "(521, a third slower); lattice_lw 3-30 and filler penalties 0 to -60 were the grid the defaults come from. "
     "Earlier, on subsets of the test set: one global VTLN warp 0.8-1.2 (per-utterance warps: see above), "
-    "a wider beam, 300-best, a -50 dBFS floor.",
+    "a wider beam, 300-best, a -50 dBFS floor. With VTLN, on the tuning subset above (right / wrong / "
+    "out-of-grammar executions at 0.5 with one unwarped decode: 162 / 28 / 2): the decoder's word insertion "
+    "probability 1.0 instead of 0.65 (162 / 29 / 2) and silprob 0.1 instead of 0.005 (163 / 29 / 2) did nothing; "
+    "topn 8 instead of 4 Gaussians (168 / 27 / 4, half again as slow; with the 3-warp vote 174 / 27 / 4 at 0.3, "
+    "171 / 20 / 3 at 0.4) executes more out-of-grammar speech than the rule allows, so it was not adopted (the "
+    "calibration was not refitted for it). cmninit does nothing here: the model's feat.params sets batch CMN "
+    "(each utterance's own mean).",
     "- A right hypothesis whose competitors mean other commands is asked about, which costs accuracy: "
     "that is the price of executing fewer wrong commands (see the trade-off table).", ""]
 
