@@ -175,8 +175,14 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
         lines += ["", "Before VTLN (`speech.vtln: off`, min_confidence 0.5; the run at commit f37b8a3, whose code path "
                   "`vtln: off` still is): en-us-170 81.1 %, en-us-140 79.5 %, en+m3-170 55.7 %, en+f3-140 32.8 %, "
                   "en-gb-170 59.0 %, kal-170 91.8 %; 62 wrong executions, out-of-grammar rejected 47/48, median "
-                  "decode 360-581 ms per voice. The trade-off rows are not comparable across the two: with "
-                  "`vtln: grid` the confidence of a voted reading is the share of the warps' confidence mass."]
+                  "decode 360-581 ms per voice; over all voices 488 right and 62 wrong commands and 1 "
+                  f"out-of-grammar utterance executed. This run at min_confidence {s.min_confidence:g}: "
+                  f"{'{} right, {} wrong, {} out-of-grammar'.format(*_executed_at(results, s.min_confidence))}; "
+                  "VTLN's extra right readings come with extra wrong ones on this command set, although on the "
+                  "tuning subset the vote at 0.3 executed no more wrong commands than the single decode at 0.5 "
+                  "(see the trade-off table for other thresholds; min_confidence was not chosen on it). The "
+                  "trade-off rows are not comparable across the two: with `vtln: grid` the confidence of a voted "
+                  "reading is the share of the warps' confidence mass."]
     lines += ["", f"Total evaluation time {seconds:.0f} s (one process; the machine was shared, so decode "
               "times are noisy).", "",
               "## How it works", "",

@@ -63,3 +63,16 @@ def test_needs_confirmation_rules():
     assert not dataclasses.replace(h, text="").needs_confirmation
     assert dataclasses.replace(h, text="").unrecognised
     assert NO_MODEL.startswith("Vosk needs a model")
+
+
+def test_vtln_warps_rebuild_the_front_end_and_unconfident_audio_is_decoded_at_every_warp(sphinx):
+    sphinx._set_warp(1.12)
+    assert sphinx.decoder.config["warp_params"] == "1.12" and sphinx.decoder.config["warp_type"] == "inverse_linear"
+    # a loud rising chirp is speech to the VAD but no command: the first pass is not confident
+    t = np.arange(24000) / 16000.0
+    chirp = 8000 * np.sin(2 * np.pi * (200 + 400 * t) * t)
+    quiet = np.zeros(8000)
+    h = sphinx.recognize(np.round(np.concatenate([quiet, chirp, quiet])).astype(np.int16))
+    assert h.speech_detected and h.confidence < sphinx.config.speech.vtln_accept
+    assert h.details["vtln_decodes"] == len(sphinx.config.speech.vtln_warps)
+    assert h.details["vtln_warp"] in sphinx.config.speech.vtln_warps
