@@ -33,7 +33,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=str(CALIBRATION))
     args = ap.parse_args(argv)
     config = load_config(None)
-    config = dataclasses.replace(config, speech=dataclasses.replace(config.speech, confidence="posterior"))
+    # fitted per decode without warping: speech.vtln's vote combines these per-decode confidences
+    config = dataclasses.replace(config, speech=dataclasses.replace(config.speech, confidence="posterior", vtln="off"))
     recognizer = make_recognizer(config)
     tuning = load_commands(TUNING)
     cache = config.resolve(config.speech.cache_dir) / "wav"
