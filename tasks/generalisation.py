@@ -241,8 +241,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--types", default=",".join(TASK_TYPES))
     ap.add_argument("--perception", choices=("full", "oracle"), default="full", help="sim level only")
     ap.add_argument("--workers", type=int, default=1, help="sim level: replay setups in this many processes")
-    ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"))
+    ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"),
+                    help="markdown report (a directory: TASKS.md in it)")
     args = ap.parse_args(argv)
+    out = Path(args.out)
+    if out.is_dir():                 # decided before the (long) runs, not after them
+        out = out / "TASKS.md"
     config = load_config()
     types = tuple(t for t in args.types.split(",") if t)
     reports = []
@@ -258,7 +262,6 @@ def main(argv: list[str] | None = None) -> int:
                                factory, config.tasks, workers=args.workers, perception=args.perception))
         finally:
             factory.close()
-    out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(markdown(reports))
     print(f"wrote {out}")
