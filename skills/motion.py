@@ -42,11 +42,17 @@ def plan_column(arm: Arm, xy, z_low: float, z_via: float, yaw: float) -> ColumnP
     return ColumnPlan(np.array([x, y]), yaw, z_low, z_via, via, down, up)
 
 
-def run_down(arm: Arm, plan: ColumnPlan) -> None:
-    """Transit (joints and base together) to the via pose, then straight down."""
+def run_down(arm: Arm, plan: ColumnPlan, touched: Callable[[], bool] | None = None) -> int:
+    """Transit (joints and base together) to the via pose, then straight down; with ``touched``
+    the descent is guarded and stops once ``touched()`` (the held object rests on something: a
+    put onto contents the camera under-reported sets the object down on them instead of pushing
+    the container away). Returns the down waypoints reached."""
     cap = arm.config.skills.max_motion_steps
     arm.follow([plan.via], "moving over the target", max_steps=cap)
-    arm.follow(plan.down, "descending", linear=True, max_steps=cap)
+    if touched is None:
+        arm.follow(plan.down, "descending", linear=True, max_steps=cap)
+        return len(plan.down)
+    return arm.follow_until(plan.down, touched, "descending", max_steps=cap)
 
 
 def run_up(arm: Arm, plan: ColumnPlan, reached: int | None = None) -> None:
@@ -55,15 +61,6 @@ def run_up(arm: Arm, plan: ColumnPlan, reached: int | None = None) -> None:
     path = plan.up if reached is None else plan.up[len(plan.down) - reached:]
     if path:
         arm.follow(path, "rising", linear=True, max_steps=arm.config.skills.max_motion_steps)
-
-
-def run_down_guarded(arm: Arm, plan: ColumnPlan, touched: Callable[[], bool]) -> int:
-    """``run_down`` that stops the descent once ``touched()`` (the held object rests on
-    something): a put onto contents the camera under-reported sets the object down on them
-    instead of pushing the container away. Returns the down waypoints reached."""
-    cap = arm.config.skills.max_motion_steps
-    arm.follow([plan.via], "moving over the target", max_steps=cap)
-    return arm.follow_until(plan.down, touched, "descending", max_steps=cap)
 
 
 def check_transit(arm: Arm, start: JointTarget, end: JointTarget) -> None:

@@ -21,7 +21,7 @@ from robot.errors import SimulationError, UnreachableError
 from robot.scene import WORKSPACE_X, WORKSPACE_Y
 from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status, register
 from skills.geometry import bottom_z, describe, footprint, top_point
-from skills.motion import ColumnPlan, plan_column, run_down_guarded, run_up
+from skills.motion import ColumnPlan, plan_column, run_down, run_up
 
 Relation = Literal["left", "right", "in_front_of", "behind"]
 DIRECTIONS: dict[str, tuple[float, float]] = {
@@ -318,7 +318,7 @@ class PutDown(Skill):
         name = arm.held_info.label if arm.held_info is not None else "it"
         radius = arm.held_info.radius if arm.held_info is not None else 0.04
         try:
-            reached = run_down_guarded(arm, plan, lambda: resting(arm, body))
+            reached = run_down(arm, plan, lambda: resting(arm, body))
             arm.open_gripper(self.release)          # releases the constraint first; as wide as the
             touch = arm.grasp_report()              # walls and contents allow, wider if a pad still
             if body in touch.left or body in touch.right:   # touches it (pinched against a wall by

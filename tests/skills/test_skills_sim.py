@@ -120,7 +120,7 @@ def test_refusals_move_nothing(world, context):
 def test_a_guarded_descent_stops_when_the_held_block_touches_down(world, context):
     # a descent planned 8 mm too low (a misjudged floor) would press the block into the floor
     # until the motion times out; the guard stops it on contact
-    from skills.motion import plan_column, run_down_guarded, run_up
+    from skills.motion import plan_column, run_down, run_up
     from skills.place import resting
 
     a = spawn_block(world, (-0.12, 0.62))
@@ -130,7 +130,7 @@ def test_a_guarded_descent_stops_when_the_held_block_touches_down(world, context
     assert not resting(arm, a)                                              # carried: nothing below
     z_low = arm.held_info.below_tcp - 0.008
     plan = plan_column(arm, (0.10, 0.60), z_low, 0.30, 0.0)
-    reached = run_down_guarded(arm, plan, lambda: resting(arm, a))
+    reached = run_down(arm, plan, lambda: resting(arm, a))
     assert reached < len(plan.down) and resting(arm, a)
     assert pose_of(world, a)[0][2] == pytest.approx(0.025, abs=0.006)       # standing on the floor
     arm.open_gripper()
