@@ -43,25 +43,23 @@ class Setup:
         return {"surface": "ground", "objects": [dict(o) for o in self.objects]}
 
 
+def _gap(dx: float, dy: float, reach_x: float, reach_y: float) -> float:
+    """Corner-to-corner gap between two axis-aligned footprints whose centres are (dx, dy) apart
+    and whose half sides add up to ``reach_x``, ``reach_y``."""
+    return float(np.hypot(max(abs(dx) - reach_x, 0.0), max(abs(dy) - reach_y, 0.0)))
+
+
 def _apart(dx: float, dy: float) -> bool:
     """Two objects (footprints up to ``SIDE`` square, axis-aligned) this far apart keep ``GAP``
     between their footprints, corner to corner too."""
-    gx, gy = max(abs(dx) - SIDE, 0.0), max(abs(dy) - SIDE, 0.0)
-    return float(np.hypot(gx, gy)) >= GAP
+    return _gap(dx, dy, SIDE, SIDE) >= GAP
 
 
 def _clear_of(x: float, y: float, containers: list[dict]) -> bool:
     """A block footprint at (x, y) keeps ``GAP`` from every container's footprint (corners too):
     a block nearer a box than the clustering tolerance is one segment with it."""
-    for c in containers:
-        if "at" not in c:
-            continue
-        w, d = c["size"][0], c["size"][1]
-        gx = max(abs(x - c["at"][0]) - (SIDE + w) / 2, 0.0)
-        gy = max(abs(y - c["at"][1]) - (SIDE + d) / 2, 0.0)
-        if float(np.hypot(gx, gy)) < GAP:
-            return False
-    return True
+    return all(_gap(x - c["at"][0], y - c["at"][1], (SIDE + c["size"][0]) / 2, (SIDE + c["size"][1]) / 2) >= GAP
+               for c in containers if "at" in c)
 
 
 def _positions(rng: np.random.Generator, n: int, taken: list[tuple[float, float]],
