@@ -2,7 +2,7 @@
 
 Perception never reads this: it works from the camera's pixels and depth. The relation helpers
 decide from axis-aligned bounding boxes with small tolerances (a few millimetres of contact
-margin and settling).
+margin and settling), and from pybullet's contacts where a tilted object's box misleads.
 """
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ from robot.catalogue import NAMES
 
 CONTACT_TOL = 0.012     # m, gap between a bottom and a supporting top still counted as resting on it
 OVERHANG_TOL = 0.01     # m, how far a centre may lie outside the supporter's footprint
+SUPPORT_NORMAL_Z = 0.7  # a contact whose normal (towards the object) is this close to vertical bears it
 
 
 @dataclass
@@ -33,6 +34,7 @@ class ObjectState:
     size: tuple[float, float, float]   # catalogue extents (x, y, z) of the object
     surface_z: float = 0.0      # height of the scene's support surface (floor or table top)
     uid: int = -1               # pybullet body
+    supported_by: tuple[str, ...] = ()   # scene objects bearing it from below (pybullet contacts)
 
     @property
     def bottom(self) -> float:
@@ -65,8 +67,18 @@ def true_state(world) -> dict[str, ObjectState]:
         if NAMES[o.name].container:
             lo, hi = _container_box(np.asarray(pos, float), yaw, size, float(lo[2]))
         out[o.id] = ObjectState(o.id, o.name, o.color, shape, material, (lo + hi) / 2, yaw, lo, hi,
-                                size, spec.surface_z, uid)
+                                size, spec.surface_z, uid, _supporters(world.client, uid, objects))
     return out
+
+
+def _supporters(client: int, uid: int, objects: dict[str, int]) -> tuple[str, ...]:
+    """Scene objects touching ``uid`` with a near-vertical contact normal pointing up at it: what
+    it rests on. A tilted block's bounding box reaches below the top of the block it lies on, so
+    the box test alone calls a block bridging two tilted ones loose."""
+    ids = {v: k for k, v in objects.items()}
+    found = {ids[c[2]] for c in p.getContactPoints(bodyA=uid, physicsClientId=client)
+             if c[2] in ids and c[2] != uid and c[7][2] >= SUPPORT_NORMAL_Z}
+    return tuple(sorted(found))
 
 
 def _container_box(pos: np.ndarray, yaw: float, size, bottom: float) -> tuple[np.ndarray, np.ndarray]:
@@ -86,8 +98,11 @@ def _over(a: ObjectState, b: ObjectState, tol: float = OVERHANG_TOL) -> bool:
 
 
 def on_top_of(a: ObjectState, b: ObjectState) -> bool:
-    """a rests on b's top (stacked), not inside it."""
-    return a.id != b.id and _over(a, b) and abs(a.bottom - b.top) <= CONTACT_TOL
+    """a rests on b's top (stacked), not inside it: its centre over b's footprint, and its bottom
+    at b's top or b (not a container: that is ``inside``) bearing it by contact (tilted
+    boxes overlap in height)."""
+    return a.id != b.id and _over(a, b) and (abs(a.bottom - b.top) <= CONTACT_TOL
+                                            or (b.id in a.supported_by and not b.container))
 
 
 def inside(a: ObjectState, container: ObjectState) -> bool:
@@ -108,7 +123,8 @@ def container_of(a: ObjectState, state: dict[str, ObjectState]) -> str | None:
         home = next((c.id for c in state.values() if inside(cur, c)), None)
         if home is not None:
             return home if _over(a, state[home], tol=0.0) else None
-        support = next((o for o in state.values() if o.id not in seen and on_top_of(cur, o)), None)
+        support = next((o for o in state.values()           # a container's rim is no pile in it
+                        if o.id not in seen and not o.container and on_top_of(cur, o)), None)
         if support is None:
             return None
         seen.add(support.id)

@@ -67,3 +67,46 @@ def test_a_bucket_in_pybullet_is_as_tall_and_wide_as_its_size(config):
         s = true_state(world)["c"]
     assert abs(s.top - s.bottom - 0.11) < 0.003                       # pybullet's own AABB said 0.06
     assert 0.17 <= s.aabb_max[0] - s.aabb_min[0] < 0.24          # its footprint, turned 30 degrees
+
+
+def test_a_tilted_supporter_bears_by_contact_and_a_rim_is_no_pile():
+    from robot.state import container_of
+
+    base = _obj("a", "block", [0, 0.7, 0], [0.05, 0.75, 0.07])             # tilted: its box is tall
+    top = _obj("b", "block", [0.005, 0.705, 0.05], [0.055, 0.755, 0.10])
+    assert not on_top_of(top, base)                                         # 2 cm into the box
+    top.supported_by = ("a",)
+    assert on_top_of(top, base)
+    bowl = _obj("bowl", "bowl", [-0.06, 0.64, 0], [0.06, 0.76, 0.06])
+    on_rim = _obj("r", "block", [-0.025, 0.675, 0.065], [0.025, 0.725, 0.115])
+    on_rim.supported_by = ("bowl",)
+    assert container_of(on_rim, {s.id: s for s in (bowl, on_rim)}) is None   # nothing in the bowl bears it
+
+
+def test_a_block_bridging_two_blocks_in_a_bowl_is_in_the_bowl(config):
+    """Two blocks settle on a bowl's curved floor and a third on both, its bottom above the rim:
+    the generalisation test had called it loose, having taken the rim for its support."""
+    import pybullet as p
+
+    from robot.scene import build_scene, parse_scene
+    from robot.state import container_of, true_state
+    from robot.world import World
+
+    cube = [0.05, 0.05, 0.05]
+    scene = {"surface": "ground", "objects": [
+        {"id": "c", "name": "bowl", "color": "white", "size": [0.17, 0.17, 0.06], "at": [0.0, 0.8]},
+        {"id": "a", "name": "block", "color": "red", "size": cube, "at": [0.2, 0.6]},
+        {"id": "b", "name": "block", "color": "green", "size": cube, "at": [0.25, 0.7]},
+        {"id": "t", "name": "block", "color": "blue", "size": cube, "at": [-0.2, 0.6]}]}
+    with World(config) as world:
+        build_scene(world, parse_scene(scene, "<bridge>"))
+        uid = world.objects
+        for oid, y, z in (("a", 0.775, 0.04), ("b", 0.825, 0.04)):
+            p.resetBasePositionAndOrientation(uid[oid], [0, y, z], [0, 0, 0, 1], physicsClientId=world.client)
+        world.settle(uid.values())
+        p.resetBasePositionAndOrientation(uid["t"], [0, 0.8, 0.13], [0, 0, 0, 1], physicsClientId=world.client)
+        world.settle(uid.values())
+        state = true_state(world)
+    t = state["t"]
+    assert t.bottom > state["c"].top and set(t.supported_by) == {"a", "b"}
+    assert container_of(state["a"], state) == "c" and container_of(t, state) == "c"
