@@ -6,7 +6,9 @@ afresh each time: a cube that gave "cuboid" 0.54 in two frames may give "arch" 0
 ``track`` pairs each object of the new frame with the same-coloured object of the previous one
 standing where it stands (same footprint centre and top, within ``tasks.track_within``) and
 gives it the mean of their label distributions, weighted by the frames behind each. Objects
-that moved, or are new, keep their fresh reading.
+that moved, or are new, keep their fresh reading, and so does one whose cover changed: a block
+read under another (its faces half hidden, a cube once read "cylinder" 0.99 three times) is read
+afresh once that one is taken off.
 """
 from __future__ import annotations
 
@@ -24,6 +26,12 @@ TOP_WITHIN = 0.01     # m: the object's top has not moved either (nothing was st
 def _same_spot(a: ObjectFacts, b: ObjectFacts, within: float) -> bool:
     return (a.labels.get("color") == b.labels.get("color")
             and float(np.linalg.norm(a.xy() - b.xy())) <= within and abs(a.height - b.height) <= TOP_WITHIN)
+
+
+def _covers(facts: WorldFacts, key: str) -> frozenset[str]:
+    """The colours of what stands on ``key``: the same cover in two frames keys match by colour."""
+    return frozenset(str(facts.objects[r.subject].labels.get("color")) for r in facts.relations
+                     if r.kind == "on" and r.target == key and r.subject in facts.objects)
 
 
 def _mean(new: ObjectFacts, old: ObjectFacts, containers: frozenset[str]) -> ObjectFacts:
@@ -50,7 +58,8 @@ def track(new: WorldFacts, previous: WorldFacts | None, settings: TasksConfig) -
     changed = False
     for key, obj in new.objects.items():
         match = next((k for k, o in free.items()
-                      if not is_remembered(k) and _same_spot(obj, o, settings.track_within)), None)
+                      if not is_remembered(k) and _same_spot(obj, o, settings.track_within)
+                      and _covers(previous, k) == _covers(new, key)), None)
         if match is None:
             continue
         objects[key] = _mean(obj, free.pop(match), containers)

@@ -39,3 +39,15 @@ def test_a_moved_or_recoloured_object_reads_afresh_and_tracking_can_be_off():
     assert track(other, first, S) is other
     same = _frame([block("a", "orange", 0.0)], {"a": {"arch": 0.6, "cuboid": 0.4}})
     assert track(same, first, dataclasses.replace(S, track_within=0.0)) is same
+
+
+def test_a_block_uncovered_since_the_last_frame_reads_afresh():
+    below = block("a", "orange", 0.0)
+    first = _frame([below, block("b", "pink", 0.0, z0=0.05), box("c", "brown", -0.2)],
+                   {"a": {"cylinder": 0.95, "cuboid": 0.05}})
+    a_key = key_of(first, "a")
+    assert any(r.kind == "on" and r.target == a_key for r in first.relations)
+    second = track(_frame([below, block("b", "pink", 0.15), box("c", "brown", -0.2)],
+                          {"a": {"cuboid": 0.6, "cylinder": 0.4}}), first, S)
+    a = second.get(key_of(second, "a"))
+    assert a.labels["shape"] == "cuboid" and a.views == 1
