@@ -19,7 +19,7 @@ Objects perceived elsewhere are never overridden.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Callable, Iterable, Literal
 
 import numpy as np
@@ -39,6 +39,7 @@ class Placement:
     dest: ObjectFacts
     relation: Literal["in", "on"] = "in"
     before: tuple[ObjectFacts, ...] = ()     # what was already in the container then (not this put)
+    reading: dict[str, str] = field(default_factory=dict)   # labels the plan grouped it by (Targets.readings)
 
 
 Member = Callable[[ObjectFacts], bool]
@@ -49,6 +50,16 @@ def _named(src: ObjectFacts, name: str | None) -> tuple[dict[str, str], dict[str
     if name is None:
         return dict(src.labels), dict(src.probs)
     return {**src.labels, "name": name}, {**src.probs, "name": {name: 1.0}}
+
+
+def as_planned(obj: ObjectFacts, reading: dict[str, str]) -> ObjectFacts:
+    """``obj`` with the labels the plan grouped it by: a cylinder read "cuboid" 0.57 that the plan
+    took for a cylinder (its group's value) went into the cylinders' box, and recalling its raw
+    reading afterwards would send it on to a cuboids' box."""
+    if all(obj.labels.get(k) == v for k, v in reading.items()):
+        return obj
+    confidence = {**obj.confidence, **{k: float(obj.probs.get(k, {}).get(v, 0.0)) for k, v in reading.items()}}
+    return replace(obj, labels={**obj.labels, **reading}, confidence=confidence)
 
 
 def _take_labels(target: ObjectFacts, src: ObjectFacts, name: str | None) -> ObjectFacts:
@@ -82,8 +93,9 @@ def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksC
     claimed: set[str] = set()
     changed = False
 
-    def claim(key: str | None, src: ObjectFacts) -> None:
-        """``key`` is the object ``src`` became: a member only if the colour agrees."""
+    def claim(key: str | None, src: ObjectFacts, reading: dict[str, str] | None = None) -> None:
+        """``key`` is the object ``src`` became: a member only if the colour agrees (as read, not
+        as the plan grouped it); it takes ``src``'s labels and the plan's ``reading``."""
         nonlocal changed
         if key is None or key in claimed:
             return
@@ -91,7 +103,7 @@ def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksC
         if member(seen) and seen.labels.get("color") != src.labels.get("color"):
             return
         claimed.add(key)
-        new = _take_labels(seen, src, name)
+        new = as_planned(_take_labels(seen, src, name), reading or {})
         if new.labels != seen.labels or new.container != seen.container:
             objects[key] = new
             changed = True
@@ -110,7 +122,7 @@ def relabel(facts: WorldFacts, placements: Iterable[Placement], settings: TasksC
                     and facts.get(k).labels.get("color") == p.moved.labels.get("color")
                     and not _was_there(facts.get(k), p.before)]
             same.sort(key=lambda k: member(facts.get(k)))          # non-members first (stable)
-            claim(same[0] if same else None, p.moved)
+            claim(same[0] if same else None, p.moved, p.reading)
     if not changed:
         return facts
     return WorldFacts(objects, relations(objects, settings), facts.percept)
@@ -157,7 +169,7 @@ def remember(facts: WorldFacts, placements: Iterable[Placement], settings: Tasks
     for p in placements:
         c = container_near(facts, p.dest, settings.keep_within) if p.relation == "in" else None
         if c is not None:
-            by_container.setdefault(c, []).append(p.moved)
+            by_container.setdefault(c, []).append(as_planned(p.moved, p.reading))   # as relabel left it
     objects = dict(facts.objects)
     extra: list[Relation] = []
     for c, placed in by_container.items():

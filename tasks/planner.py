@@ -57,6 +57,7 @@ class Plan:
     criterion: str | None = None
     facts: WorldFacts | None = field(default=None, repr=False, compare=False)
     definition: TaskDefinition | None = field(default=None, repr=False, compare=False)   # as replayed
+    readings: dict[str, dict[str, str]] = field(default_factory=dict, repr=False)   # Targets.readings
 
     @property
     def goal_moves(self) -> int:
@@ -183,7 +184,8 @@ def plan(task: TaskDefinition, facts: WorldFacts, criterion: str | None = None,
     targets = kind.targets(task, facts, criterion, keep, s, _container_key(container))
 
     def made(moves: list[Move], sentence: str, impossible: bool = False) -> Plan:
-        return Plan(task.word, moves, sentence, impossible, targets.bindings, criterion, facts, task)
+        return Plan(task.word, moves, sentence, impossible, targets.bindings, criterion, facts, task,
+                    targets.readings)
 
     if targets.impossible:
         return made([], targets.sentence, True)

@@ -104,7 +104,8 @@ def execute(task: TaskDefinition, first: Plan, step_fn: StepFn, perceive_fn: Per
         else:
             if move.dest_kind in ("in", "on") and move.dest is not None:
                 before = tuple(facts.get(k) for k in facts.inside(move.dest)) if move.dest_kind == "in" else ()
-                placed.append(Placement(facts.get(move.obj), facts.get(move.dest), move.dest_kind, before))
+                placed.append(Placement(facts.get(move.obj), facts.get(move.dest), move.dest_kind, before,
+                                        current.readings.get(move.obj, {})))
             if not _confirmed(move, facts, new_facts, s):
                 unconfirmed += 1     # e.g. an object hidden in its container; the re-plan decides
         # what stood still keeps its readings so far, what it put the labels it had when picked

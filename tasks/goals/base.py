@@ -121,6 +121,7 @@ class Targets:
     rank: dict[str, int] = field(default_factory=dict)   # preferred order (lower first)
     impossible: bool = False
     facts: WorldFacts | None = field(default=None, compare=False)   # the facts as the goal read them
+    readings: dict[str, dict[str, str]] = field(default_factory=dict)   # labels it grouped objects by
 
     @staticmethod
     def refuse(sentence: str) -> "Targets":

@@ -251,7 +251,8 @@ class PartitionGoal(GoalKind):
         parts = [f"{group_noun(attribute, v, task.objects.name)} in {facts.get(fixed[v]).describe()}"
                  for v in values]
         sentence = "I'll put " + (", ".join(parts[:-1]) + " and " + parts[-1] if len(parts) > 1 else parts[0]) + "."
-        return Targets(placements, sentence, bindings, rank, facts=facts)
+        readings = {k: {attribute: labels[k]} for k in objs}     # a merged misread takes its group's value
+        return Targets(placements, sentence, bindings, rank, facts=facts, readings=readings)
 
     def verify(self, task: TaskDefinition, facts: WorldFacts, criterion: str | None,
                settings: TasksConfig) -> GoalCheck:

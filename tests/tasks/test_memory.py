@@ -110,3 +110,18 @@ def test_the_box_is_found_again_even_with_a_wide_merged_object_nearer_its_old_ce
     placed = [Placement(before.get(key_of(before, "g")), before.get(key_of(before, "bb")))]
     f = relabel(after, placed, S, _member, "block")
     assert f.get(key_of(after, "g")).labels["shape"] == "triangular"
+
+
+def test_a_placed_member_is_recalled_as_the_plan_grouped_it_not_as_it_was_read():
+    # read "cuboid" when picked, grouped with the cylinders (a merged misread), put in their box
+    before = _facts([block("c", "blue", -0.2, shape="cuboid"), box("bb", "brown", 0.15)])
+    after = _facts([box("bb", "brown", 0.15), block("c", "blue", 0.15, 0.80, shape="cuboid", z0=0.01)])
+    placed = [Placement(before.get(key_of(before, "c")), before.get(key_of(before, "bb")),
+                        reading={"shape": "cylinder"})]
+    f = relabel(after, placed, S, _member, "block")
+    c = f.get(key_of(after, "c"))
+    assert c.labels["shape"] == "cylinder" and c.recalled and c.labels["color"] == "blue"
+    # the colour check that pairs the put with what is seen uses the colour as read
+    recoloured = [Placement(placed[0].moved, placed[0].dest, reading={"color": "purple"})]
+    g = relabel(after, recoloured, S, _member, "block")
+    assert g.get(key_of(after, "c")).labels["color"] == "purple"

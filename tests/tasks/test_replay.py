@@ -261,3 +261,4 @@ def test_a_misread_shape_does_not_make_sorting_by_shape_impossible():
     facts = facts_from_percept(p0)
     dest = {facts.get(m.obj).scene_id: m.dest for m in p.moves}
     assert dest["a"] == dest["c"] != dest["b"]
+    assert p.readings[key_of(facts, "c")] == {"shape": "cuboid"}      # what a put of c is recalled as
