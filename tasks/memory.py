@@ -10,8 +10,9 @@ somewhere, the frame under-reports or misreads them. Two remedies:
   on, or inside the container it was put in, same colour, not one that was there before) keeps
   the labels the placed object had when it was picked, even when it is still read as a member:
   a cylinder seen on another block in a box reads as a cuboid, and the re-plan would move it
-  again. Such objects are marked ``recalled`` (a sort never merges their value away as a lone
-  misread).
+  again. Where the plan grouped it by another value than it read (a lone misread merged into
+  a group), it keeps that value: that is the box it went to. Such objects are marked
+  ``recalled`` (a sort never merges their value away as a lone misread).
 - ``remember``: besides, each put into a container the frame does not account for adds a
   remembered object there (key ``m0``, ``m1`` ...; for checks only, never for skills).
 
