@@ -125,6 +125,28 @@ LIMITS = [
     "171 / 20 / 3 at 0.4) executes more out-of-grammar speech than the rule allows, so it was not adopted (the "
     "calibration was not refitted for it). cmninit does nothing here: the model's feat.params sets batch CMN "
     "(each utterance's own mean).",
+    "- Online speaker adaptation over a session (tried at commit 54cd498, not adopted; each voice's VTLN "
+    'tuning subset heard in file order as one session, the reference text never used): the subset was '
+    'decoded at ten warps 0.80-1.30, and the shipped 1 / 0.88 / 1.12 vote scored from those decodes gives '
+    '172 right / 28 wrong / 1 out-of-grammar executions at 0.3 (170 / 27 / 1 when VTLN was tuned). A '
+    'session warp chosen online from evidence summed over the utterances heard so far (3, 5 or 8 warm-up '
+    'utterances decoded at all ten warps; evidence: calibrated confidence, acoustic log-likelihood per '
+    'frame of the first-best, agreement with the voted frame, or the confidence of the agreeing '
+    'readings), then a vote over it and its two grid neighbours: 165-173 / 26-40 / 1-5, with 0.25-1.3 '
+    "more decodes per utterance; weighting each warp's vote by its session agreement rate: 169-171 / "
+    '32-39 / 1. The best centre warp per voice chosen in hindsight, an upper bound for any session warp '
+    'choice, gives 176 / 22 / 3, and the right frame is read at any of the ten warps for only 192 of the '
+    '240 commands against 186 at the three warps: the remaining errors are not a matter of the warp '
+    "(en+f3-140's best single warp is 1.18, 21 right against 19 unwarped). Carrying the cepstral mean "
+    "over the session (pocketsphinx `cmn live` per warp, started from the session's first utterance's own "
+    "batch mean) instead of each utterance's own mean: 169 / 22 / 1 at 0.3, 171 / 26 / 1 at 0.27, 164 / "
+    '18 / 0 at 0.4 (batch 164 / 22 / 1), 160 / 9 / 0 at 0.5 (batch 157 / 15 / 1): fewer wrong executions '
+    'at every threshold from 0.27 to 0.5, but under the rule above no more right ones (171 at 0.27 '
+    'against 172 at 0.3; at 0.3 en-us-140 lost 5 right, the other voices gained 2); started from the '
+    "model's default mean instead, 163 / 24 / 1 (unwarped, the first command of 5 of the 6 sessions was "
+    'misread). Refitting the calibration under the session mean might turn its fewer wrong executions '
+    'into more right ones; not tried. MLLR (`-mllr`) was not tried: estimating a transform needs the '
+    "front end's feature vectors, which pocketsphinx's Python API does not return.",
     "- A right hypothesis whose competitors mean other commands is asked about, which costs accuracy: "
     "that is the price of executing fewer wrong commands (see the trade-off table).", ""]
 
