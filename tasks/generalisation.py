@@ -233,6 +233,12 @@ def markdown(reports: list[Report]) -> str:
     return "\n".join(lines)
 
 
+def report_path(out: Path) -> Path:
+    """Where ``--out`` puts the report: TASKS.md inside a directory, or inside a new path without
+    a suffix (``--out runs/today``, as for ``bench --out``); a path with a suffix is the file."""
+    return out / "TASKS.md" if out.is_dir() or (not out.exists() and not out.suffix) else out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m tasks.generalisation", description=__doc__.splitlines()[0])
     ap.add_argument("--level", choices=("plan", "sim", "both"), default="both")
@@ -242,11 +248,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--perception", choices=("full", "oracle"), default="full", help="sim level only")
     ap.add_argument("--workers", type=int, default=1, help="sim level: replay setups in this many processes")
     ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"),
-                    help="markdown report (a directory: TASKS.md in it)")
+                    help="markdown report (a directory, or a new path without a suffix: TASKS.md in it)")
     args = ap.parse_args(argv)
-    out = Path(args.out)
-    if out.is_dir():                 # decided before the (long) runs, not after them
-        out = out / "TASKS.md"
+    out = report_path(Path(args.out))    # decided before the (long) runs, not after them
     config = load_config()
     types = tuple(t for t in args.types.split(",") if t)
     reports = []

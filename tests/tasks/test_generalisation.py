@@ -54,3 +54,11 @@ def test_every_task_type_generalises_on_a_few_setups():
     assert report.learned["sort"] == "Put the blocks into containers so that each container holds one color."
     text = markdown([report])
     assert "| sort_shape | 3 | 3 | 100.0 % |" in text
+
+
+def test_the_report_goes_into_a_directory_or_a_new_path_without_a_suffix(tmp_path):
+    from tasks.generalisation import report_path
+
+    assert report_path(tmp_path) == tmp_path / "TASKS.md"
+    assert report_path(tmp_path / "run1") == tmp_path / "run1" / "TASKS.md"
+    assert report_path(tmp_path / "tasks.md") == tmp_path / "tasks.md"
