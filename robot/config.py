@@ -175,6 +175,7 @@ class SpeechConfig:
     vtln: Literal["off", "grid"] = "grid"   # off: one unwarped decode | grid: unconfident utterances also decoded at the other warps, frame vote
     vtln_warps: list[float] = field(default_factory=lambda: [1.0, 0.88, 1.12])   # frequency warps (inverse_linear); the first is the first pass
     vtln_accept: float = 0.9             # vtln grid: a first-pass confidence at or above this skips the other warps
+    cmn: Literal["utterance", "session"] = "session"   # cepstral mean: each utterance's own (batch) | carried over the session, per warp (live)
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding
     noise_db: float = -60.0              # dBFS of the seeded noise floor added before decoding
     cache_dir: str = ".cache/speech"

@@ -94,6 +94,9 @@ class Recognizer(abc.ABC):
         return Hypothesis(text, float(confidence), in_grammar, self.name, self.min_confidence, parses,
                           True, 1000.0 * (time.perf_counter() - t0), details)
 
+    def reset_session(self) -> None:
+        """A new speaker or session begins; back ends that adapt over a session forget it here."""
+
     def recognize_file(self, path: str | Path) -> Hypothesis:
         """Decode any WAV file (resampled to 16 kHz mono)."""
         return self.recognize(read_wav(path, SAMPLE_RATE))

@@ -60,6 +60,15 @@ def frame_posterior(nbest: Iterable[tuple[str, float]], chosen: str, key: Key,
 FEATURES = ("lattice_posterior", "lattice_posterior_sharp", "lattice_posterior_flat", "frame_margin",
             "free_gap", "nbest_posterior", "nbest_agrees", "first_best", "length")
 CALIBRATION = Path(__file__).with_name("calibration.yaml")
+# each speech.cmn setting keeps the calibration fitted under it (the features' scale differs)
+CALIBRATIONS = {"utterance": CALIBRATION, "session": Path(__file__).with_name("calibration_session.yaml")}
+
+
+def calibration_path(cmn: str) -> Path:
+    """The calibration file fitted under cepstral mean normalisation ``cmn`` (speech.cmn)."""
+    if cmn not in CALIBRATIONS:
+        raise ValueError(f"no calibration for speech.cmn {cmn!r}; use one of {', '.join(CALIBRATIONS)}")
+    return CALIBRATIONS[cmn]
 
 
 @dataclass(frozen=True)

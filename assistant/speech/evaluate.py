@@ -18,6 +18,7 @@ from pathlib import Path
 import yaml
 
 from assistant.speech.base import Hypothesis, Recognizer, make_recognizer
+from assistant.speech.confidence import calibration_path
 from assistant.speech.synth import VOICES, Voice, available, cached_wav
 from robot.config import Config, load_config
 from robot.errors import LanguageError
@@ -91,8 +92,10 @@ class VoiceResult:
 
 def run_voice(recognizer: Recognizer, voice: Voice, commands: CommandSet, cache: Path,
               limit: int | None = None) -> VoiceResult:
-    """Synthesise (cached), recognise and score every command (or the first ``limit``) with one voice."""
+    """Synthesise (cached), recognise and score every command (or the first ``limit``), then the
+    out-of-grammar utterances, with one voice as one session (the typed text is never decoded from)."""
     result = VoiceResult(voice)
+    recognizer.reset_session()        # each voice is one session, heard in file order
     for text in commands.commands[:limit]:
         heard = recognizer.recognize_file(cached_wav(text, voice, cache))
         result.trials.append(Trial(text, heard, frame(text), frame(heard.text) if heard.text else None))
@@ -125,7 +128,8 @@ LIMITS = [
     "171 / 20 / 3 at 0.4) executes more out-of-grammar speech than the rule allows, so it was not adopted (the "
     "calibration was not refitted for it). cmninit does nothing here: the model's feat.params sets batch CMN "
     "(each utterance's own mean).",
-    "- Online speaker adaptation over a session (tried at commit 54cd498, not adopted; each voice's VTLN "
+    "- Online speaker adaptation over a session (tried at commit 54cd498: a session warp was not adopted, the "
+    "session cepstral mean later was; each voice's VTLN "
     'tuning subset heard in file order as one session, the reference text never used): the subset was '
     'decoded at ten warps 0.80-1.30, and the shipped 1 / 0.88 / 1.12 vote scored from those decodes gives '
     '172 right / 28 wrong / 1 out-of-grammar executions at 0.3 (170 / 27 / 1 when VTLN was tuned). A '
@@ -138,14 +142,12 @@ LIMITS = [
     'choice, gives 176 / 22 / 3, and the right frame is read at any of the ten warps for only 192 of the '
     '240 commands against 186 at the three warps: the remaining errors are not a matter of the warp '
     "(en+f3-140's best single warp is 1.18, 21 right against 19 unwarped). Carrying the cepstral mean "
-    "over the session (pocketsphinx `cmn live` per warp, started from the session's first utterance's own "
-    "batch mean) instead of each utterance's own mean: 169 / 22 / 1 at 0.3, 171 / 26 / 1 at 0.27, 164 / "
-    '18 / 0 at 0.4 (batch 164 / 22 / 1), 160 / 9 / 0 at 0.5 (batch 157 / 15 / 1): fewer wrong executions '
-    'at every threshold from 0.27 to 0.5, but under the rule above no more right ones (171 at 0.27 '
-    'against 172 at 0.3; at 0.3 en-us-140 lost 5 right, the other voices gained 2); started from the '
-    "model's default mean instead, 163 / 24 / 1 (unwarped, the first command of 5 of the 6 sessions was "
-    'misread). Refitting the calibration under the session mean might turn its fewer wrong executions '
-    'into more right ones; not tried. MLLR (`-mllr`) was not tried: estimating a transform needs the '
+    "over the session (see How it works) with the batch-mean calibration, scored from decodes at all three "
+    "warps: 169 / 22 / 1 at 0.3, 171 / 26 / 1 at 0.27, 164 / 18 / 0 at 0.4, 160 / 9 / 0 at 0.5, no more right "
+    "executions than the batch mean; started from the model's default mean instead of the first utterance's own, "
+    "163 / 24 / 1 (unwarped, the first command of 5 of the 6 sessions was misread). With the calibration refitted "
+    "under it, it was adopted (`speech.cmn: session`). "
+    "MLLR (`-mllr`) was not tried: estimating a transform needs the "
     "front end's feature vectors, which pocketsphinx's Python API does not return.",
     "- A right hypothesis whose competitors mean other commands is asked about, which costs accuracy: "
     "that is the price of executing fewer wrong commands (see the trade-off table).", ""]
@@ -175,7 +177,7 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
              f"vocabulary `{s.vocabulary}`, vtln `{s.vtln}`"
              + (f" (warps {', '.join(f'{w:g}' for w in s.vtln_warps)}, first pass kept at confidence >= {s.vtln_accept:g})"
                 if s.vtln == "grid" else "")
-             + f", min_confidence {s.min_confidence}. A command is right when the parse of the recognised text "
+             + f", cmn `{s.cmn}`, min_confidence {s.min_confidence}. A command is right when the parse of the recognised text "
              "has the same action frame (`Command.summary()`: kind, target annotation, plural, destination, "
              "task, criterion) as the typed text and the hypothesis is executed without asking.", "",
              "| voice | commands | right | accuracy | asked (not executed) | executed wrongly | "
@@ -205,6 +207,13 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
                   "(see the trade-off table for other thresholds; min_confidence was not chosen on it). The "
                   "trade-off rows are not comparable across the two: with `vtln: grid` the confidence of a voted "
                   "reading is the share of the warps' confidence mass."]
+    if s.cmn == "session":
+        lines += ["", "Before the session cepstral mean (`speech.cmn: utterance` with its own calibration, "
+                  "min_confidence 0.3; the run at commit ba149c7, whose code path `cmn: utterance` still is): "
+                  "en-us-170 85.2 %, en-us-140 86.1 %, en+m3-170 61.5 %, en+f3-140 39.3 %, en-gb-170 65.6 %, "
+                  "kal-170 94.3 %; 81 wrong executions, out-of-grammar rejected 48/48, median decode 664-1748 ms "
+                  "per voice; over all voices 527 right and 81 wrong commands and 0 out-of-grammar utterances "
+                  "executed."]
     lines += ["", f"Total evaluation time {seconds:.0f} s (one process; the machine was shared, so decode "
               "times are noisy).", "",
               "## How it works", "",
@@ -227,8 +236,9 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
               "behaviour, also the fallback when the lattice has no grammar path) it is the first n-best "
               "hypothesis that is a grammar sentence. `search: fsg`: the minimal automaton searched directly "
               "(much worse, see below). `search: jsgf`: pocketsphinx's JSGF expansion, seconds per command.",
-              "- Confidence (`confidence: calibrated`): a logistic model (`assistant/speech/calibration.yaml`, "
-              "written by `python -m assistant.speech.calibrate`) over the lattice posterior of the heard action "
+              f"- Confidence (`confidence: calibrated`): a logistic model (`assistant/speech/{calibration_path(s.cmn).name}`, "
+              "written by `python -m assistant.speech.calibrate` under the configured `speech.cmn`; each setting "
+              "keeps its own file) over the lattice posterior of the heard action "
               "frame at three softmax sharpnesses, the score margin to the best path with another frame, the "
               "gap to the best grammar-free lattice path per frame, the n-best frame posterior (score ** "
               f"{s.posterior_scale:g}), whether the n-best rescoring chose the same frame, whether the decoder's "
@@ -249,6 +259,14 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
               "largest total wins, its most confident reading is the hypothesis, and the confidence is the total "
               "divided by the number of warps decoded. The calibration itself is unchanged (fitted per decode "
               "without warping). `speech.vtln: off` is the old single decode (use min_confidence 0.5 with it).",
+              "- Cepstral mean (`speech.cmn: session`, `assistant/speech/session.py`): the model normalises each "
+              "utterance by a cepstral mean. With `utterance` (the old behaviour) it is the utterance's own "
+              "(batch) mean; with `session` the recogniser carries it over the session, one mean per warp: the "
+              "first utterance at a warp uses its own mean, every later one starts pocketsphinx's live CMN from "
+              "the mean the previous utterance at that warp left. A command's own mean depends on its few words; "
+              "the running mean is a steadier estimate of speaker and channel. `Recognizer.reset_session()` "
+              "starts a new session (the evaluation and the calibration reset it per voice and hear each voice's "
+              "commands in file order, then its out-of-grammar sentences; the typed text is never used).",
               "- Words missing from cmudict get pronunciations from `assistant/speech/domain.dict`, "
               "plural and compound rules, or a letter-to-sound guess (never for the core vocabulary).",
               "- What was tuned on what: `tests/assistant/speech/tuning.yaml` (`python -m assistant.speech.tuneset`: "
@@ -271,7 +289,17 @@ def report(results: list[VoiceResult], config: Config, seconds: float) -> str:
               "reading 176 / 41 / 6; the frame vote over 5 warps at 0.3 174 / 28 / 2, over 0.94 / 1 / 1.06 "
               "173 / 31 / 3, over 0.88 / 1 / 1.12 170 / 27 / 1 (kept: 3 decodes instead of 5), and with the "
               "first pass kept at confidence >= 0.9 still 170 / 27 / 1 while 35 % of the utterances need one "
-              "decode only (>= 0.8: 170 / 30 / 1). The test command set was not decoded until these were fixed.",
+              "decode only (>= 0.8: 170 / 30 / 1). The test command set was not decoded until these were fixed. "
+              "Session CMN was chosen on the same subset, with its calibration refitted under it on the whole "
+              "tuning set (`calibration_session.yaml`; in-sample, one unwarped decode: 489 right / 64 wrong / 0 "
+              "out-of-grammar at 0.5 against 489 / 79 / 3 for the batch-mean calibration): with the 3-warp vote, "
+              "right / wrong / out-of-grammar executions at 0.3 172 / 22 / 1 against 172 / 29 / 1 with "
+              "`cmn: utterance` (both decoded in session order, 2.28 and 2.43 decodes per utterance), at 0.4 "
+              "166 / 16 / 0 against 163 / 21 / 1, at 0.5 160 / 10 / 0 against 157 / 15 / 1 (fewer wrong "
+              "executions at every threshold, the same or more right ones). min_confidence "
+              "stays 0.3: the rule above on a 0.05 grid keeps 0.3 (0.25 executes 2 out-of-grammar sentences); on "
+              "a 0.01 grid it would pick 0.27 (176 / 23 / 1), a step too fine for 240 commands, not taken. "
+              "The test command set was decoded once with it, after these were fixed.",
               "", "## Failures", ""]
     for r in results:
         bad = [t for t in r.trials if not t.correct]

@@ -10,7 +10,8 @@ n-best list (``nbest``). The confidence is a logistic model of lattice and n-bes
 on the tuning set (``speech.confidence: calibrated``) or the n-best posterior share of the chosen
 hypothesis' action frame (``posterior``; assistant/speech/confidence.py). With ``speech.vtln: grid``
 an unconfident utterance is decoded again at other frequency warps and the readings vote on the
-action frame (assistant/speech/vtln.py).
+action frame (assistant/speech/vtln.py). With ``speech.cmn: session`` the cepstral mean is carried
+from utterance to utterance, per warp (assistant/speech/session.py).
 """
 from __future__ import annotations
 
@@ -22,12 +23,13 @@ from pathlib import Path
 import numpy as np
 
 from assistant.speech.base import Framer, Recognizer, Validator
-from assistant.speech.confidence import frame_posterior, lattice_posterior, load_calibration
+from assistant.speech.confidence import calibration_path, frame_posterior, lattice_posterior, load_calibration
 from assistant.speech.grammar import CommandGrammar, command_grammar
 from assistant.speech.fsg import cached_fsg
 from assistant.speech.lattice import free_path, grammar_dfa, grammar_paths, read_slf
 from assistant.speech.lm import cached_lm
 from assistant.speech.pronounce import Pronouncer
+from assistant.speech.session import CepstralSession
 from assistant.speech.vtln import Reading, accept_first, vote
 from robot.config import Config
 from robot.errors import SpeechError
@@ -83,9 +85,15 @@ class PocketsphinxRecognizer(Recognizer):
         s = config.speech
         self.lattice = s.search == "lm" and s.rescore == "lattice"
         self.dfa = grammar_dfa(self.grammar, s.lm_sentences, config.seed) if self.lattice else None
-        self.calibration = load_calibration() if s.confidence == "calibrated" and self.lattice else None
+        calibrated = s.confidence == "calibrated" and self.lattice
+        self.calibration = load_calibration(calibration_path(s.cmn)) if calibrated else None
         self._tmp = tempfile.TemporaryDirectory(prefix="ps-lattice-")
-        self._warp: float | None = None         # front end unwarped until speech.vtln asks for a warp
+        self._front: tuple[float | None, str] = (None, "batch")   # (warp, cmn) the front end was built with
+        self.session = CepstralSession()
+
+    def reset_session(self) -> None:
+        """A new speaker or session: forget the carried cepstral means (speech.cmn: session)."""
+        self.session.reset()
 
     def accepts(self, text: str) -> bool:
         return self.grammar.accepts(text)
@@ -121,24 +129,39 @@ class PocketsphinxRecognizer(Recognizer):
         free = free_path(lat, s.lattice_wip + s.lattice_lw * FREE_WORD_LOGP, s.lattice_filler)
         return paths, free, max(1.0, 100.0 * max(lat.times, default=0.0))
 
-    def _set_warp(self, warp: float) -> None:
-        """Rebuild only the front end with mel filters warped by ``warp`` (inverse_linear: f / warp)."""
-        if warp == self._warp:
-            return
-        cfg = self.decoder.config
-        cfg["warp_type"] = "inverse_linear"
-        cfg["warp_params"] = f"{warp:g}"
-        self.decoder.reinit_feat(cfg)
-        self._warp = warp
+    def _prepare(self, warp: float | None) -> None:
+        """Set the front end up for the next utterance: mel filters warped by ``warp``
+        (inverse_linear: f / warp; None: never warped), and with ``speech.cmn: session`` live CMN
+        started from the mean the last utterance at this warp left (its own batch mean the first time).
+        Only the front end is rebuilt, and only when the warp or the CMN mode changes."""
+        mean = self.session.mean(warp or 1.0) if self.config.speech.cmn == "session" else None
+        front = (warp, "batch" if mean is None else "live")
+        if front != self._front:
+            cfg = self.decoder.config
+            if warp is not None:
+                cfg["warp_type"] = "inverse_linear"
+                cfg["warp_params"] = f"{warp:g}"
+            cfg["cmn"] = front[1]
+            self.decoder.reinit_feat(cfg)
+            self._front = front
+        if mean is not None:
+            self.decoder.set_cmn(mean)
+
+    def _decode_at(self, warp: float | None, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
+        """One decode at ``warp``; the cepstral mean it leaves is kept for the session."""
+        self._prepare(warp)
+        out = self._decode_once(audio)
+        if self.config.speech.cmn == "session":
+            self.session.update(warp or 1.0, self.decoder.get_cmn(False))
+        return out
 
     def _decode(self, audio: np.ndarray) -> tuple[str, float, dict[str, float | str]]:
         s = self.config.speech
         if s.vtln == "off":
-            return self._decode_once(audio)
+            return self._decode_at(None, audio)
         readings: list[Reading] = []
         for warp in s.vtln_warps:
-            self._set_warp(warp)
-            readings.append(Reading(warp, *self._decode_once(audio)))
+            readings.append(Reading(warp, *self._decode_at(warp, audio)))
             if len(readings) == 1 and accept_first(readings[0], s.vtln_accept):
                 break
         if len(readings) == 1:

@@ -66,7 +66,7 @@ def test_needs_confirmation_rules():
 
 
 def test_vtln_warps_rebuild_the_front_end_and_unconfident_audio_is_decoded_at_every_warp(sphinx):
-    sphinx._set_warp(1.12)
+    sphinx._prepare(1.12)
     assert sphinx.decoder.config["warp_params"] == "1.12" and sphinx.decoder.config["warp_type"] == "inverse_linear"
     # a loud rising chirp is speech to the VAD but no command: the first pass is not confident
     t = np.arange(24000) / 16000.0
