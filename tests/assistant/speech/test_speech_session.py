@@ -93,12 +93,15 @@ def test_a_session_recogniser_keeps_one_mean_per_decoded_warp(config):
     cfg = dataclasses.replace(config, speech=dataclasses.replace(config.speech, cmn="session"))
     rec = make_recognizer(cfg, "pocketsphinx")
     t = np.arange(24000) / 16000.0
-    chirp = np.round(np.concatenate([np.zeros(8000), 8000 * np.sin(2 * np.pi * (200 + 400 * t) * t),
-                                     np.zeros(8000)])).astype(np.int16)
-    first = rec.recognize(chirp)
+
+    def chirp(f0: float, rate: float) -> np.ndarray:
+        tone = 8000 * np.sin(2 * np.pi * (f0 + rate * t) * t)
+        return np.round(np.concatenate([np.zeros(8000), tone, np.zeros(8000)])).astype(np.int16)
+
+    first = rec.recognize(chirp(200, 400))
     assert set(rec.session.means) == set(cfg.speech.vtln_warps[:int(first.details["vtln_decodes"])])
     before = dict(rec.session.means)
-    rec.recognize(chirp)
-    assert rec._front[1] == "live" and rec.session.means != before   # the second started from the first's mean
+    rec.recognize(chirp(900, 1200))              # other audio, started live from the first's mean
+    assert rec._front[1] == "live" and rec.session.means[1.0] != before[1.0]
     rec.reset_session()
     assert rec.session.means == {}

@@ -17,12 +17,12 @@ from assistant.speech.synth import VOICES, available
 
 pytestmark = pytest.mark.slow
 
-# Floors under the accuracy measured on this machine (docs/SPEECH.md, vtln grid: kal-170 94.3 %,
-# en-us-170 85.2 %, right and executed; 91.8 / 81.1 % before VTLN); the goal is 0.95, which
-# no voice reaches yet.
+# Floors under the accuracy measured on this machine (docs/SPEECH.md, vtln grid + session CMN:
+# kal-170 92.6 %, en-us-170 88.5 %, right and executed; 94.3 / 85.2 % with the per-utterance mean,
+# 91.8 / 81.1 % before VTLN); the goal is 0.95, which no voice reaches yet.
 FULL_SET_FLOOR = {"kal-170": 0.88, "en-us-170": 0.77}
-# At most this share of the full set may be executed as a different action (measured with vtln grid:
-# 5 and 8 of 122; 3 and 5 before VTLN, when the ceiling was 0.06).
+# At most this share of the full set may be executed as a different action (measured with session
+# CMN: 4 and 5 of 122; 5 and 8 with the per-utterance mean; 3 and 5 before VTLN, when the ceiling was 0.06).
 WRONG_EXECUTION_CEILING = 0.07
 # espeak-ng en-us on every 4th command (31): the padding + noise floor fix lifted the right action
 # frames from 11 to 27; 21 of them (0.68) were also confident enough to be executed (n-best gate).
