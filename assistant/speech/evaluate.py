@@ -149,6 +149,7 @@ LIMITS = [
     "under it, it was adopted (`speech.cmn: session`). "
     "MLLR (`-mllr`) was not tried: estimating a transform needs the "
     "front end's feature vectors, which pocketsphinx's Python API does not return.",
+    "- Session CMN on this command set, in the run above against the `cmn: utterance` run at ba149c7 (right (wrong) executions per voice): en-us-170 108 (5) against 104 (8), en-us-140 103 (7) against 105 (9), en+m3-170 77 (19) against 75 (18), en+f3-140 51 (18) against 48 (23), en-gb-170 76 (19) against 80 (18), kal-170 113 (4) against 115 (5); 528 / 72 against 527 / 81, but 2 out-of-grammar utterances executed against 0, both at the end of the en+m3-170 session: `please open the window for me` → `please put away them floor` (confidence 0.60) and `play some music` → `please move the cup` (0.36). On the tuning subset session CMN executed no more out-of-grammar sentences (1 against 1 at 0.3, 0 against 1 at 0.4 and 0.5); 8 per voice are too few to tell the two apart, and min_confidence was not changed after this run.",
     "- A right hypothesis whose competitors mean other commands is asked about, which costs accuracy: "
     "that is the price of executing fewer wrong commands (see the trade-off table).", ""]
 
