@@ -127,6 +127,7 @@ speech:
   vtln: grid                 # vocal tract length normalisation: grid = an utterance below vtln_accept is also decoded at the other warps and the readings vote on the action frame; off = one unwarped decode (the old behaviour; use min_confidence 0.5 with it)
   vtln_warps: [1.0, 0.88, 1.12]   # frequency warp factors (pocketsphinx inverse_linear: f / warp), first pass first (chosen on the tuning set, docs/SPEECH.md)
   vtln_accept: 0.9           # vtln grid: a first-pass calibrated confidence at or above this keeps the first reading (one decode)
+  cmn: session               # cepstral mean: session = carried from utterance to utterance, per warp (its own calibration, docs/SPEECH.md); utterance = each utterance's own mean
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding
   noise_db: -60.0            # dBFS noise floor (seeded) added before decoding: digital silence confuses the acoustic model
   cache_dir: .cache/speech   # generated language models
