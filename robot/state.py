@@ -56,6 +56,7 @@ def true_state(world) -> dict[str, ObjectState]:
     if spec is None:
         return {}
     out: dict[str, ObjectState] = {}
+    ids = {v: k for k, v in objects.items()}
     for o in spec.objects:
         if o.id not in objects:
             continue
@@ -67,15 +68,14 @@ def true_state(world) -> dict[str, ObjectState]:
         if NAMES[o.name].container:
             lo, hi = _container_box(np.asarray(pos, float), yaw, size, float(lo[2]))
         out[o.id] = ObjectState(o.id, o.name, o.color, shape, material, (lo + hi) / 2, yaw, lo, hi,
-                                size, spec.surface_z, uid, _supporters(world.client, uid, objects))
+                                size, spec.surface_z, uid, _supporters(world.client, uid, ids))
     return out
 
 
-def _supporters(client: int, uid: int, objects: dict[str, int]) -> tuple[str, ...]:
+def _supporters(client: int, uid: int, ids: dict[int, str]) -> tuple[str, ...]:
     """Scene objects touching ``uid`` with a near-vertical contact normal pointing up at it: what
     it rests on. A tilted block's bounding box reaches below the top of the block it lies on, so
-    the box test alone calls a block bridging two tilted ones loose."""
-    ids = {v: k for k, v in objects.items()}
+    the box test alone calls a block bridging two tilted ones loose. ``ids``: body -> scene id."""
     found = {ids[c[2]] for c in p.getContactPoints(bodyA=uid, physicsClientId=client)
              if c[2] in ids and c[2] != uid and c[7][2] >= SUPPORT_NORMAL_Z}
     return tuple(sorted(found))

@@ -28,10 +28,13 @@ def _same_spot(a: ObjectFacts, b: ObjectFacts, within: float) -> bool:
             and float(np.linalg.norm(a.xy() - b.xy())) <= within and abs(a.height - b.height) <= TOP_WITHIN)
 
 
-def _covers(facts: WorldFacts, key: str) -> frozenset[str]:
-    """The colours of what stands on ``key``: the same cover in two frames keys match by colour."""
-    return frozenset(str(facts.objects[r.subject].labels.get("color")) for r in facts.relations
-                     if r.kind == "on" and r.target == key and r.subject in facts.objects)
+def _covers(facts: WorldFacts) -> dict[str, frozenset[str]]:
+    """Per key, the colours of what stands on it: the same cover in two frames keys match by colour."""
+    out: dict[str, set[str]] = {}
+    for r in facts.relations:
+        if r.kind == "on" and r.subject in facts.objects:
+            out.setdefault(r.target, set()).add(str(facts.objects[r.subject].labels.get("color")))
+    return {k: frozenset(v) for k, v in out.items()}
 
 
 def _mean(new: ObjectFacts, old: ObjectFacts, containers: frozenset[str]) -> ObjectFacts:
@@ -56,10 +59,12 @@ def track(new: WorldFacts, previous: WorldFacts | None, settings: TasksConfig) -
     objects = dict(new.objects)
     free = dict(previous.objects)
     changed = False
+    was, now = _covers(previous), _covers(new)
+    bare = frozenset()
     for key, obj in new.objects.items():
         match = next((k for k, o in free.items()
                       if not is_remembered(k) and _same_spot(obj, o, settings.track_within)
-                      and _covers(previous, k) == _covers(new, key)), None)
+                      and was.get(k, bare) == now.get(key, bare)), None)
         if match is None:
             continue
         objects[key] = _mean(obj, free.pop(match), containers)
