@@ -131,6 +131,7 @@ speech:
   pad_ms: 300                # ms of silence padded at both ends of the speech before decoding
   noise_db: -60.0            # dBFS noise floor (seeded) added before decoding: digital silence confuses the acoustic model
   cache_dir: .cache/speech   # generated language models
+  adaptation: null           # speech profile directory (`robot-assistant adapt`, docs/SPEECH.md); null: pocketsphinx's wheel model, speaker-independent
 
 tasks:
   library: tasks.yaml        # learned tasks (YAML, written atomically)

@@ -179,6 +179,7 @@ class SpeechConfig:
     pad_ms: int = 300                    # silence padded at both ends of the speech span before decoding
     noise_db: float = -60.0              # dBFS of the seeded noise floor added before decoding
     cache_dir: str = ".cache/speech"
+    adaptation: str | None = None        # speech profile directory (`robot-assistant adapt`); None: the wheel model as is
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_confidence <= 1.0:

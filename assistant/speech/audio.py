@@ -122,6 +122,13 @@ def condition(audio: np.ndarray, pad_ms: int = 300, noise_db: float = -60.0, see
     return np.clip(np.round(x), -32768, 32767).astype(np.int16)
 
 
+def decodable(audio: np.ndarray, silence_db: float, pad_ms: int, noise_db: float, seed: int) -> np.ndarray | None:
+    """The speech span the VAD finds, padded and with the noise floor (``condition``): what every
+    decoder and the acoustic adaptation see; None when the audio is silence."""
+    span = find_speech(audio, min_level_db=silence_db)
+    return None if span.empty else condition(audio[span.start:span.end], pad_ms, noise_db, seed)
+
+
 def is_silence(audio: np.ndarray, min_level_db: float = -50.0) -> bool:
     """True when the VAD finds no speech in ``audio``."""
     return find_speech(audio, min_level_db=min_level_db).empty

@@ -14,7 +14,7 @@ from typing import Callable
 
 import numpy as np
 
-from assistant.speech.audio import SAMPLE_RATE, condition, find_speech, read_wav
+from assistant.speech.audio import SAMPLE_RATE, decodable, read_wav
 from robot.config import Config
 from robot.errors import SpeechError
 
@@ -81,12 +81,11 @@ class Recognizer(abc.ABC):
                               f"{audio.dtype} with shape {audio.shape}; use recognize_file() or "
                               "assistant.speech.audio.to_int16_mono() to convert")
         t0 = time.perf_counter()
-        span = find_speech(audio, min_level_db=self.silence_db)
-        if span.empty:
+        s = self.config.speech
+        speech = decodable(audio, self.silence_db, s.pad_ms, s.noise_db, self.config.seed)
+        if speech is None:
             return Hypothesis("", 0.0, False, self.name, self.min_confidence, None, False,
                               1000.0 * (time.perf_counter() - t0), {"reason": "silence"})
-        s = self.config.speech
-        speech = condition(audio[span.start:span.end], s.pad_ms, s.noise_db, self.config.seed)
         text, confidence, details = self._decode(speech)
         text = " ".join(text.lower().split())
         in_grammar = bool(text) and self.accepts(text)

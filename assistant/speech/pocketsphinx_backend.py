@@ -11,7 +11,8 @@ on the tuning set (``speech.confidence: calibrated``) or the n-best posterior sh
 hypothesis' action frame (``posterior``; assistant/speech/confidence.py). With ``speech.vtln: grid``
 an unconfident utterance is decoded again at other frequency warps and the readings vote on the
 action frame (assistant/speech/vtln.py). With ``speech.cmn: session`` the cepstral mean is carried
-from utterance to utterance, per warp (assistant/speech/session.py).
+from utterance to utterance, per warp (assistant/speech/session.py). ``speech.adaptation`` loads a
+speech profile (MAP means or an MLLR transform, assistant/speech/adapt.py) over the wheel model.
 """
 from __future__ import annotations
 
@@ -22,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from assistant.speech.adapt import load_profile, wheel_model
 from assistant.speech.base import Framer, Recognizer, Validator
 from assistant.speech.confidence import calibration_path, frame_posterior, lattice_posterior, load_calibration
 from assistant.speech.grammar import CommandGrammar, command_grammar
@@ -36,12 +38,6 @@ from robot.errors import SpeechError
 
 SEARCH = "commands"
 FREE_WORD_LOGP = math.log(1.0 / 500.0)     # the free lattice path: any of ~500 words, uniformly
-
-
-def _model_dir() -> Path:
-    import pocketsphinx  # noqa: PLC0415
-
-    return Path(pocketsphinx.get_model_path()) / "en-us"
 
 
 class PocketsphinxRecognizer(Recognizer):
@@ -60,11 +56,13 @@ class PocketsphinxRecognizer(Recognizer):
             raise SpeechError(f"{config.source}: speech.sample_rate is {config.speech.sample_rate}; "
                               "the pocketsphinx US-English model needs 16000")
         self.grammar = grammar or command_grammar(config)
-        model = _model_dir()
+        model = wheel_model().parent
         self.pronouncer = Pronouncer()
+        profile = load_profile(config.resolve(config.speech.adaptation)) if config.speech.adaptation else None
+        self.profile = profile
         self.decoder = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
                                         lm=None, samprate=16000, loglevel="FATAL", fsgusefiller=False,
-                                        lw=config.speech.lm_weight))
+                                        lw=config.speech.lm_weight, **(profile.decoder_options() if profile else {})))
         for word, prons in self.pronouncer.missing(self.grammar.words).items():
             for k, phones in enumerate(prons):
                 self.decoder.add_word(word if k == 0 else f"{word}({k + 1})", phones, False)

@@ -16,10 +16,11 @@ from typing import Callable
 import yaml
 
 from assistant.speech.grammar import SAMPLING_ODDS, CommandGrammar, command_grammar
-from robot.config import load_config
+from robot.config import Config, load_config
 
 TUNING = Path(__file__).resolve().parents[2] / "tests" / "assistant" / "speech" / "tuning.yaml"
 SEED = 20261213        # not the LM's seed: the LM corpus and the tuning set are different samples
+ADAPT_SEED = 20261214  # the acoustic adaptation sentences: a third sample, disjoint from both sets
 
 # Out-of-grammar speech for tuning (everyday requests a robot might overhear), none in commands.yaml.
 OUT_OF_GRAMMAR = ("where is the nearest train station", "can you hear me now", "set an alarm for seven",
@@ -41,6 +42,16 @@ def sample_sentences(grammar: CommandGrammar, frame: Callable[[str], str | None]
         if frame(text) is not None:
             out[text] = None
     return list(out)
+
+
+def adaptation_sentences(config: Config, n: int) -> list[str]:
+    """``n`` seeded grammar sentences for acoustic adaptation, none in the test or the tuning set,
+    so a profile built from them is scored on sentences it never heard."""
+    from assistant.speech.evaluate import COMMANDS, frame, load_commands  # noqa: PLC0415
+
+    held = [load_commands(COMMANDS), load_commands(TUNING)]
+    exclude = {t for c in held for t in (*c.commands, *c.out_of_grammar)}
+    return sample_sentences(command_grammar(config), frame, n, seed=ADAPT_SEED, exclude=exclude)
 
 
 def main(argv: list[str] | None = None) -> int:

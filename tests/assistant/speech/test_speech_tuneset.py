@@ -22,3 +22,13 @@ def test_sampling_is_seeded_and_excludes(config):
     assert a == sample_sentences(grammar, lambda t: "x", 20, seed=3) and len(set(a)) == 20
     assert not set(sample_sentences(grammar, lambda t: "x", 20, seed=3, exclude=set(a[:5]))) & set(a[:5])
     assert all(frame(t) is not None for t in load_commands(TUNING).commands[:10])
+
+
+def test_adaptation_sentences_are_a_third_disjoint_sample(config):
+    from assistant.speech.tuneset import adaptation_sentences  # noqa: PLC0415
+
+    sentences = adaptation_sentences(config, 30)
+    assert len(sentences) == 30 and sentences == adaptation_sentences(config, 30)
+    held = load_commands(TUNING), load_commands()
+    assert not set(sentences) & {t for c in held for t in (*c.commands, *c.out_of_grammar)}
+    assert all(frame(t) is not None for t in sentences)

@@ -1,0 +1,95 @@
+"""Speech profiles: checked on load, built with sphinxtrain from recordings, loaded by pocketsphinx."""
+from __future__ import annotations
+
+import dataclasses
+import shutil
+
+import pytest
+
+from assistant.cli import main as cli
+from assistant.speech.adapt import TOOLS, _tool, adapt, load_profile, read_recordings, wheel_model
+from assistant.speech.base import make_recognizer
+from assistant.speech.enrol import synthetic_recordings, voices_named
+from assistant.speech.synth import VOICES, available
+from robot.errors import SpeechError
+
+
+def _profile(tmp_path, method="map", write=True):
+    (tmp_path / "profile.yaml").write_text(f"method: {method}\nutterances: 3\nspeakers: [a]\n")
+    if write:
+        (tmp_path / ("means" if method == "map" else "mllr_matrix")).write_bytes(b"x")
+    return tmp_path
+
+
+def test_profile_loads_and_names_its_decoder_option(tmp_path):
+    p = load_profile(_profile(tmp_path))
+    assert (p.method, p.utterances, p.speakers) == ("map", 3, ("a",))
+    assert p.decoder_options() == {"mean": str(tmp_path / "means")}
+    assert load_profile(_profile(tmp_path, "mllr")).decoder_options() == {"mllr": str(tmp_path / "mllr_matrix")}
+
+
+@pytest.mark.parametrize("setup, words", [
+    (lambda d: d, "no profile.yaml"),
+    (lambda d: _profile(d, "lda"), "method is 'lda'"),
+    (lambda d: _profile(d, "map", write=False), "needs"),
+])
+def test_bad_profiles_say_how_to_fix(tmp_path, setup, words):
+    with pytest.raises(SpeechError, match=words) as e:
+        load_profile(setup(tmp_path))
+    assert "robot-assistant adapt" in str(e.value) or "use one of" in str(e.value)
+
+
+def test_recordings_file_is_checked(tmp_path):
+    (tmp_path / "a.wav").write_bytes(b"")
+    (tmp_path / "ok.yaml").write_text("recordings:\n  - {wav: a.wav, text: Pick up  the block}\n")
+    (r,) = read_recordings(tmp_path / "ok.yaml")
+    assert r.wav == (tmp_path / "a.wav").resolve() and r.text == "pick up the block"
+    (tmp_path / "bad.yaml").write_text("- {wav: b.wav, text: hello}\n")
+    with pytest.raises(SpeechError, match="does not exist"):
+        read_recordings(tmp_path / "bad.yaml")
+    (tmp_path / "empty.yaml").write_text("- {wav: a.wav}\n")
+    with pytest.raises(SpeechError, match="needs `wav` and `text`"):
+        read_recordings(tmp_path / "empty.yaml")
+    with pytest.raises(SpeechError, match="unknown voice 'nobody'"):
+        voices_named("kal-170,nobody")
+
+
+def test_cli_reports_a_bad_recordings_file_without_a_traceback(tmp_path, capsys):
+    assert cli(["adapt", "--out", str(tmp_path / "p"), "--recordings", str(tmp_path / "none.yaml")]) != 0
+    assert "no such recordings file" in capsys.readouterr().err
+
+
+def test_a_missing_profile_stops_the_recogniser(config, tmp_path):
+    cfg = dataclasses.replace(config, speech=dataclasses.replace(config.speech, adaptation=str(tmp_path)))
+    with pytest.raises(SpeechError, match="speech.adaptation"):
+        make_recognizer(cfg)
+
+
+def _tools_or_skip():
+    try:
+        for name in TOOLS:
+            _tool(name)
+    except SpeechError as e:
+        pytest.skip(str(e))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("method", ["map", "mllr"])
+def test_adapted_profile_is_built_and_decodes(config, tmp_path, method):
+    _tools_or_skip()
+    voice = VOICES["kal-170"] if available(VOICES["kal-170"]) else VOICES["en-us-170"]
+    if not available(voice):
+        pytest.skip("no synthesiser installed")
+    recordings = synthetic_recordings(config, [voice], 12)
+    profile = adapt(recordings, tmp_path / "profile", config, method)
+    assert profile.utterances == 12 and profile.speakers == (voice.name,)
+    if method == "map":      # same Gaussians, moved means
+        wheel = (wheel_model() / "means").read_bytes()
+        ours = profile.parameters.read_bytes()
+        assert len(ours) == len(wheel) and ours != wheel
+    else:                    # one class, three feature streams of 13 dimensions
+        assert profile.parameters.read_text().split()[:3] == ["1", "3", "13"]
+    cfg = dataclasses.replace(config, speech=dataclasses.replace(config.speech, adaptation=str(profile.path)))
+    heard = make_recognizer(cfg).recognize_file(recordings[0].wav)
+    assert heard.text == recordings[0].text
+    shutil.rmtree(tmp_path / "profile")
