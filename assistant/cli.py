@@ -51,12 +51,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--tasks", default=None, help="task library file (default from config)")
 
     s = sub.add_parser("adapt", help="adapt the speech model to its speakers (a speech profile)")
-    s.add_argument("--out", required=True, help="profile directory to write")
+    s.add_argument("--out", default=None, help="profile directory to write")
     s.add_argument("--recordings", default=None, help="YAML list of {wav, text}: your own recordings")
     s.add_argument("--voices", default="all", help="synthetic voices to enrol (without --recordings)")
     s.add_argument("-n", type=int, default=150, help="adaptation sentences per synthetic voice")
     s.add_argument("--method", choices=["map", "mllr"], default="map")
     s.add_argument("--keep", default=None, help="keep the work directory (features, logs) here")
+    s.add_argument("--write-prompts", default=None, metavar="FILE.yaml",
+                   help="write -n sentences to record as a --recordings file and stop")
 
     s = sub.add_parser("train", help="train the attribute classifiers")
     s.add_argument("--quick", action="store_true")

@@ -10,14 +10,34 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
+import yaml
+
 from assistant.speech.adapt import adapt, read_recordings
 from assistant.speech.enrol import synthetic_recordings, voices_named
-from assistant.speech.tuneset import ADAPT_SEED
+from assistant.speech.tuneset import ADAPT_SEED, adaptation_sentences
 from robot.config import Config
+from robot.errors import SpeechError
+
+
+def write_prompts(config: Config, path: Path, n: int) -> None:
+    """A --recordings template: ``n`` adaptation sentences, each with the WAV file to record it to."""
+    if path.exists():
+        raise SpeechError(f"{path} exists; choose another --write-prompts file")
+    items = [{"wav": f"rec/{k + 1:03d}.wav", "text": t} for k, t in enumerate(adaptation_sentences(config, n))]
+    path.write_text("# Record each sentence to its file (16 kHz mono, e.g. `arecord -r 16000 -c 1 -f S16_LE "
+                    "rec/001.wav`),\n# then: robot-assistant adapt --recordings " + path.name + " --out PROFILE\n"
+                    + yaml.safe_dump({"recordings": items}, sort_keys=False, width=120), encoding="utf-8")
 
 
 def run(args, config: Config) -> int:
     t0 = time.perf_counter()
+    if args.write_prompts:
+        write_prompts(config, Path(args.write_prompts), args.n)
+        print(f"wrote {args.n} prompts to {args.write_prompts}; record them, then run "
+              f"robot-assistant adapt --recordings {args.write_prompts} --out PROFILE")
+        return 0
+    if not args.out:
+        raise SpeechError("robot-assistant adapt needs --out DIR (the profile to write), or --write-prompts FILE")
     if args.recordings:
         recordings = read_recordings(args.recordings)
         note = f"recordings from {args.recordings}"

@@ -263,11 +263,14 @@ def report(results: list[VoiceResult], config: Config, seconds: float, enrol: in
               "a 0.01 grid it would pick 0.27 (176 / 23 / 1), a step too fine for 240 commands, not taken. "
               "The test command set was decoded once with it, after these were fixed. "
               "Adaptation was chosen on the same subset (right / wrong / out-of-grammar executions at 0.3; "
-              "unadapted 172 / 22 / 1), each profile adapted from 150 adaptation sentences per voice: one "
-              "global MLLR transform for all six voices 190 / 16 / 1; MAP for all six voices together, means, "
-              "variances, mixture weights and transitions 232 / 4 / 0, means only 233 / 2 / 1; MAP means per "
-              "voice (each voice enrolled alone) 237 / 1 / 0, kept. The test command set was decoded once "
-              "with per-voice enrolment, after this choice.",
+              "unadapted 172 / 22 / 1), each profile adapted from 150 sentences per voice of a first "
+              "prototype sample (seed 777): one global MLLR transform for all six voices 190 / 16 / 1; MAP for "
+              "all six voices together, means, variances, mixture weights and transitions 232 / 4 / 0, means "
+              "only 233 / 2 / 1; MAP means per voice (each voice enrolled alone) 237 / 1 / 0, kept. With the "
+              "shipped adaptation sample (`ADAPT_SEED`) per-voice enrolment gives 231 / 5 / 0 there (en-us-170 "
+              "38 / 1, en-us-140 38 / 1, en+m3-170 39 / 1, en+f3-140 38 / 2, en-gb-170 38 / 0, kal-170 40 / 0 "
+              "of 40), so which 150 sentences a voice reads moves the result by a few commands. The test "
+              "command set was decoded once with per-voice enrolment, after this choice.",
               "", "## Failures", ""]
     for r in results:
         bad = [t for t in r.trials if not t.correct]

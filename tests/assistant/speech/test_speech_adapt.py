@@ -93,3 +93,16 @@ def test_adapted_profile_is_built_and_decodes(config, tmp_path, method):
     heard = make_recognizer(cfg).recognize_file(recordings[0].wav)
     assert heard.text == recordings[0].text
     shutil.rmtree(tmp_path / "profile")
+
+
+def test_prompts_file_is_a_recordings_template(config, tmp_path, capsys):
+    path = tmp_path / "prompts.yaml"
+    assert cli(["adapt", "--write-prompts", str(path), "-n", "4"]) == 0
+    with pytest.raises(SpeechError, match="rec/001.wav does not exist"):
+        read_recordings(path)                      # nothing recorded yet
+    (tmp_path / "rec").mkdir()
+    for k in range(1, 5):
+        (tmp_path / "rec" / f"{k:03d}.wav").write_bytes(b"")
+    assert [r.wav.name for r in read_recordings(path)] == ["001.wav", "002.wav", "003.wav", "004.wav"]
+    assert cli(["adapt", "--write-prompts", str(path)]) != 0 and "exists" in capsys.readouterr().err
+    assert cli(["adapt"]) != 0 and "needs --out" in capsys.readouterr().err
