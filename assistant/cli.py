@@ -25,6 +25,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--scene", default=None)
     s.add_argument("--gui", action="store_true")
     s.add_argument("--speech", default=None, metavar="mic|FILE.wav")
+    s.add_argument("--profile", default=None, metavar="DIR",
+                   help="speech profile from `robot-assistant adapt` (overrides speech.adaptation)")
     s.add_argument("--tasks", default=None, help="task library file (default from config)")
 
     s = sub.add_parser("perceive", help="segment a frame and label its objects")

@@ -1,6 +1,7 @@
 """`robot-assistant chat`: a typed (or spoken) conversation with the simulated robot."""
 from __future__ import annotations
 
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -19,7 +20,7 @@ def run(args, config: Config) -> int:
             print(f"warning: {warning}", file=sys.stderr)
         print(f"robot> Hello. I see the scene {scene.name}. Tell me what to do (\"quit\" to stop).")
         if args.speech:
-            return _speech_loop(session, config, args.speech)
+            return _speech_loop(session, config, args.speech, args.profile)
         while True:
             try:
                 text = input("you> ").strip()
@@ -41,10 +42,13 @@ def _say(session: Session, text: str) -> None:
         print(f"robot> {e}")
 
 
-def _speech_loop(session: Session, config: Config, source: str) -> int:
+def _speech_loop(session: Session, config: Config, source: str, profile: str | None = None) -> int:
     """Recognise a WAV file (or the microphone), confirm doubtful hypotheses, then act."""
-    from assistant.speech import make_recognizer
+    from assistant.speech.base import make_recognizer
 
+    if profile:                 # a user's path: relative to where they run the command
+        config = dataclasses.replace(config, speech=dataclasses.replace(config.speech,
+                                                                        adaptation=str(Path(profile).resolve())))
     recognizer = make_recognizer(config)
     while True:
         if source == "mic":
