@@ -55,7 +55,7 @@ def _speech_loop(session: Session, config: Config, source: str, profile: str | N
             from assistant.speech.audio import listen
 
             print("robot> (listening...)")
-            hyp = recognizer.recognize(listen(config.speech.sample_rate))
+            hyp = recognizer.recognize(listen(rate=config.speech.sample_rate, min_level_db=config.speech.silence_db))
         else:
             hyp = recognizer.recognize_file(source)
         if not hyp.text:

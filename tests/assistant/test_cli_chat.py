@@ -29,3 +29,21 @@ def test_a_missing_profile_is_a_sentence_not_a_traceback(spoken, capsys, tmp_pat
     assert main(["chat", "--scene", SCENE, "--speech", str(spoken), "--profile", str(tmp_path)]) != 0
     err = capsys.readouterr().err
     assert "speech.adaptation" in err and "robot-assistant adapt" in err and "Traceback" not in err
+
+
+def test_the_microphone_loop_records_at_the_configured_rate(spoken, capsys, monkeypatch, config):
+    # No microphone on the test machine: the capture is replaced by the synthesised command, then Ctrl-C.
+    import assistant.speech.audio as audio  # noqa: PLC0415
+
+    calls = []
+
+    def capture(seconds: float = 5.0, rate: int = 16000, min_level_db: float = -50.0):
+        calls.append((seconds, rate, min_level_db))
+        if len(calls) > 1:
+            raise KeyboardInterrupt
+        return audio.read_wav(spoken)
+
+    monkeypatch.setattr(audio, "listen", capture)
+    assert main(["chat", "--scene", SCENE, "--speech", "mic"]) == 130
+    assert calls[0] == (5.0, config.speech.sample_rate, config.speech.silence_db)
+    assert "you (heard)> pick up the yellow block" in capsys.readouterr().out
