@@ -27,7 +27,6 @@ class CepstralSession:
     """The cepstral mean left by the last utterance heard at each warp (pocketsphinx's text form)."""
 
     means: dict[float, str] = field(default_factory=dict)
-    decodes: int = 0
 
     def mean(self, warp: float) -> str | None:
         """The mean to start an utterance at ``warp`` from; None: use the utterance's own (batch)."""
@@ -37,9 +36,7 @@ class CepstralSession:
         """Remember the mean after an utterance decoded at ``warp``."""
         parse_mean(mean)
         self.means[warp] = mean
-        self.decodes += 1
 
     def reset(self) -> None:
         """Forget every mean: the next utterance is normalised by its own mean again."""
         self.means.clear()
-        self.decodes = 0

@@ -24,9 +24,9 @@ def test_the_mean_is_carried_per_warp_and_reset():
     s.update(0.88, MEAN.replace("51.1", "50.9"))
     assert s.mean(1.0) == MEAN and s.mean(0.88).startswith("50.9") and s.mean(1.12) is None
     s.update(1.0, MEAN.replace("51.1", "52"))      # the latest utterance's mean replaces the last
-    assert parse_mean(s.mean(1.0))[0] == 52.0 and s.decodes == 3
+    assert parse_mean(s.mean(1.0))[0] == 52.0
     s.reset()
-    assert s.means == {} and s.decodes == 0 and s.mean(1.0) is None
+    assert s.means == {} and s.mean(1.0) is None
 
 
 def test_a_malformed_mean_is_refused():

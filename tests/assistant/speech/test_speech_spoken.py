@@ -14,6 +14,7 @@ import pytest
 from assistant.speech.base import make_recognizer
 from assistant.speech.evaluate import load_commands, run_voice
 from assistant.speech.synth import VOICES, available
+from robot.errors import SpeechError
 
 pytestmark = pytest.mark.slow
 
@@ -61,6 +62,25 @@ def test_full_command_set_with_one_voice(recognizer, wav_cache):
     for t in result.trials:
         if t.heard.text and not t.heard.needs_confirmation:
             assert t.heard.in_grammar and t.heard.parses
+
+
+def test_an_enrolled_voice_on_the_full_set(config, wav_cache):
+    # The voice the wheel model hears worst, enrolled as the evaluation enrols it (docs/SPEECH.md).
+    from assistant.speech.adapt import TOOLS, _tool  # noqa: PLC0415
+    from assistant.speech.evaluate import ENROL, enrolled  # noqa: PLC0415
+
+    voice = VOICES[ENROLLED_VOICE]
+    _needs(voice)
+    try:
+        for name in TOOLS:
+            _tool(name)
+    except SpeechError as e:
+        pytest.skip(str(e))
+    commands = load_commands()
+    result = run_voice(make_recognizer(enrolled(config, voice, ENROL)), voice, commands, wav_cache)
+    assert result.accuracy >= ENROLLED_FLOOR, [(t.typed, t.heard.text) for t in result.trials if not t.correct]
+    assert result.wrong_executions <= ENROLLED_WRONG_CEILING * len(result.trials)
+    assert result.oog_rejected == len(commands.out_of_grammar)
 
 
 def test_an_espeak_voice_on_a_subset(recognizer, wav_cache):
