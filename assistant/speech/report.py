@@ -150,7 +150,7 @@ def report(results: list[VoiceResult], config: Config, seconds: float, enrol: in
                   "out-of-grammar utterance executed. "
                   + (f"This run at min_confidence {s.min_confidence:g}: "
                      f"{'{} right, {} wrong, {} out-of-grammar'.format(*_executed_at(results, s.min_confidence))}; "
-                     if not enrol else "The speaker-independent run at 35b89d2 (below) at min_confidence 0.3: "
+                     if not enrol else "The speaker-independent run at 35b89d2 (above) at min_confidence 0.3: "
                      "528 right, 72 wrong, 2 out-of-grammar; ")
                   + 
                   "VTLN's extra right readings come with extra wrong ones on this command set, although on the "

@@ -18,9 +18,9 @@ from robot.errors import SpeechError
 
 pytestmark = pytest.mark.slow
 
-# Floors under the accuracy measured on this machine (docs/SPEECH.md, vtln grid + session CMN:
-# kal-170 92.6 %, en-us-170 88.5 %, right and executed; 94.3 / 85.2 % with the per-utterance mean,
-# 91.8 / 81.1 % before VTLN); the issue's goal is 0.95, which no voice reaches yet.
+# Floors under the speaker-independent accuracy measured on this machine (docs/SPEECH.md "Before
+# enrolment", vtln grid + session CMN: kal-170 92.6 %, en-us-170 88.5 %, right and executed; 94.3 / 85.2 %
+# with the per-utterance mean, 91.8 / 81.1 % before VTLN). Enrolled voices reach the 95 % goal (below).
 FULL_SET_FLOOR = {"kal-170": 0.88, "en-us-170": 0.77}
 # At most this share of the full set may be executed as a different action (measured with session
 # CMN: 4 and 5 of 122; 5 and 8 with the per-utterance mean; 3 and 5 before VTLN, when the ceiling was 0.06).
@@ -28,6 +28,11 @@ WRONG_EXECUTION_CEILING = 0.07
 # espeak-ng en-us on every 4th command (31): the padding + noise floor fix lifted the right action
 # frames from 11 to 27; 21 of them (0.68) were also confident enough to be executed (n-best gate).
 SUBSET_FLOOR = 0.65
+# Enrolled (docs/SPEECH.md, 150 adaptation sentences, MAP): en+f3-140 97.5 % right, 2 of 122 executed
+# wrongly, out-of-grammar 8/8 rejected; 41.8 % and 18 wrong without enrolment.
+ENROLLED_VOICE = "en+f3-140"
+ENROLLED_FLOOR = 0.93
+ENROLLED_WRONG_CEILING = 0.04
 
 
 @pytest.fixture(scope="module")
