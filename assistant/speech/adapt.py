@@ -119,7 +119,7 @@ def wheel_model() -> Path:
 def base_model(work: Path) -> Path:
     """A copy of the wheel model in the form sphinxtrain reads: text mdef, float mixture weights."""
     src, dst = wheel_model(), work / "base"
-    shutil.copytree(src, dst)
+    shutil.copytree(src, dst, dirs_exist_ok=True)     # --keep may name a directory used before
     _run("pocketsphinx_mdef_convert", ["-text", str(src / "mdef"), str(dst / "mdef.txt")], work / "mdef.log")
     write_s3(dst / "mixture_weights", read_sendump(src / "sendump"))
     return dst
@@ -138,7 +138,7 @@ def _features(recordings: list[Recording], config: Config, work: Path, model: Pa
     """Condition each recording as the recogniser does and compute its features (sphinx_fe)."""
     s = config.speech
     audio_dir = work / "audio"
-    audio_dir.mkdir()
+    audio_dir.mkdir(exist_ok=True)
     kept: list[Recording] = []
     ids: list[str] = []
     for r in recordings:
@@ -161,15 +161,23 @@ def _features(recordings: list[Recording], config: Config, work: Path, model: Pa
     return kept
 
 
-def _accumulate(work: Path, model: Path) -> Path:
-    """Baum-Welch statistics of the recordings against their transcripts (bw)."""
+def _accumulate(work: Path, model: Path, total: int) -> tuple[Path, int]:
+    """Baum-Welch statistics of the recordings against their transcripts (bw); the number aligned.
+    bw skips ("ignored") a recording whose audio cannot be aligned to its text."""
     acc = work / "accum"
-    acc.mkdir()
+    acc.mkdir(exist_ok=True)
+    log = work / "bw.log"
     _run("bw", ["-hmmdir", str(model), "-moddeffn", str(model / "mdef.txt"), "-ts2cbfn", ".ptm.", *STREAMS,
                 "-cmn", "batch", "-dictfn", str(work / "adapt.dict"), "-fdictfn", str(model / "noisedict"),
                 "-ctlfn", str(work / "adapt.fileids"), "-lsnfn", str(work / "adapt.transcription"),
-                "-cepdir", str(work / "audio"), "-cepext", "mfc", "-accumdir", str(acc)], work / "bw.log")
-    return acc
+                "-cepdir", str(work / "audio"), "-cepext", "mfc", "-accumdir", str(acc)], log)
+    ignored = sum(line.rstrip().endswith(" ignored") for line in log.read_text(errors="replace").splitlines())
+    if ignored >= total:
+        raise SpeechError("no recording could be aligned to its text; check that each `text` is what its WAV says")
+    if ignored:
+        print(f"  warning: {ignored} of {total} recordings could not be aligned to their text and were "
+              f"left out (see {log} with --keep)", file=sys.stderr)
+    return acc, total - ignored
 
 
 def _solve(method: Method, work: Path, model: Path, acc: Path, out: Path) -> None:
@@ -179,7 +187,7 @@ def _solve(method: Method, work: Path, model: Path, acc: Path, out: Path) -> Non
                             "-outmllrfn", str(target), "-accumdir", str(acc)], work / "mllr_solve.log")
         return
     scratch = work / "map"                   # map_adapt writes every parameter; the profile keeps the means
-    scratch.mkdir()
+    scratch.mkdir(exist_ok=True)
     _run("map_adapt", ["-moddeffn", str(model / "mdef.txt"), "-ts2cbfn", ".ptm.",
                        "-meanfn", str(model / "means"), "-varfn", str(model / "variances"),
                        "-mixwfn", str(model / "mixture_weights"), "-tmatfn", str(model / "transition_matrices"),
@@ -207,12 +215,12 @@ def adapt(recordings: list[Recording], out: str | Path, config: Config, method: 
         kept = _features(recordings, config, work, model)
         _dictionary(kept, work / "adapt.dict")
         print("adapt: Baum-Welch statistics (bw)", file=sys.stderr, flush=True)
-        acc = _accumulate(work, model)
+        acc, aligned = _accumulate(work, model, len(kept))
         print(f"adapt: solving ({'map_adapt' if method == 'map' else 'mllr_solve'})", file=sys.stderr, flush=True)
         out.mkdir(parents=True, exist_ok=True)
         _solve(method, work, model, acc, out)
     speakers = sorted({r.speaker for r in kept})
-    meta = {"method": method, "utterances": len(kept), "speakers": speakers,
+    meta = {"method": method, "utterances": aligned, "speakers": speakers,
             "model": "pocketsphinx wheel en-us", "note": note}
     (out / PROFILE).write_text("# Written by `robot-assistant adapt` (assistant/speech/adapt.py).\n"
                                + yaml.safe_dump(meta, sort_keys=False), encoding="utf-8")

@@ -4,7 +4,8 @@ A real user enrols by recording prompts (``robot-assistant adapt --recordings``)
 enrols each synthetic voice the same way: it speaks the seeded adaptation sentences
 (``tuneset.adaptation_sentences``, disjoint from the tuning and the test sets), a MAP profile is
 adapted from them (assistant/speech/adapt.py), and the voice's test commands are decoded with it.
-Profiles are cached under ``speech.cache_dir/profiles``, keyed by voice, sentences and method.
+Profiles are cached under ``speech.cache_dir/profiles``, keyed by voice, sentences, method and the
+audio conditioning.
 """
 from __future__ import annotations
 
@@ -46,7 +47,9 @@ def voices_named(names: str) -> list[Voice]:
 def voice_profile(config: Config, voice: Voice, n: int, method: Method = "map") -> Path:
     """The profile of ``voice`` enrolled with ``n`` adaptation sentences (built on first use)."""
     sentences = adaptation_sentences(config, n)
-    key = hashlib.sha1(f"{voice}|{method}|{'|'.join(sentences)}".encode()).hexdigest()[:12]
+    s = config.speech                 # the conditioning the features are computed after
+    conditioning = f"{s.silence_db}|{s.pad_ms}|{s.noise_db}|{config.seed}"
+    key = hashlib.sha1(f"{voice}|{method}|{conditioning}|{'|'.join(sentences)}".encode()).hexdigest()[:12]
     path = config.resolve(config.speech.cache_dir) / "profiles" / f"{voice.name}-{key}"
     if not (path / PROFILE).is_file():
         adapt(synthetic_recordings(config, [voice], n), path, config, method,

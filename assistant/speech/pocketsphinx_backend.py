@@ -59,7 +59,6 @@ class PocketsphinxRecognizer(Recognizer):
         model = wheel_model().parent
         self.pronouncer = Pronouncer()
         profile = load_profile(config.resolve(config.speech.adaptation)) if config.speech.adaptation else None
-        self.profile = profile
         self.decoder = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
                                         lm=None, samprate=16000, loglevel="FATAL", fsgusefiller=False,
                                         lw=config.speech.lm_weight, **(profile.decoder_options() if profile else {})))

@@ -81,7 +81,9 @@ def test_adapted_profile_is_built_and_decodes(config, tmp_path, method):
     if not available(voice):
         pytest.skip("no synthesiser installed")
     recordings = synthetic_recordings(config, [voice], 12)
-    profile = adapt(recordings, tmp_path / "profile", config, method)
+    # a transcript far longer than its audio cannot be aligned: bw leaves it out, and we say so
+    wrong = dataclasses.replace(recordings[1], text=" ".join(["put the red block on the green block"] * 4))
+    profile = adapt([*recordings, wrong], tmp_path / "profile", config, method)
     assert profile.utterances == 12 and profile.speakers == (voice.name,)
     if method == "map":      # same Gaussians, moved means
         wheel = (wheel_model() / "means").read_bytes()
