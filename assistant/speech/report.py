@@ -269,8 +269,12 @@ def report(results: list[VoiceResult], config: Config, seconds: float, enrol: in
               "only 233 / 2 / 1; MAP means per voice (each voice enrolled alone) 237 / 1 / 0, kept. With the "
               "shipped adaptation sample (`ADAPT_SEED`) per-voice enrolment gives 231 / 5 / 0 there (en-us-170 "
               "38 / 1, en-us-140 38 / 1, en+m3-170 39 / 1, en+f3-140 38 / 2, en-gb-170 38 / 0, kal-170 40 / 0 "
-              "of 40), so which 150 sentences a voice reads moves the result by a few commands. The test "
-              "command set was decoded once with per-voice enrolment, after this choice.",
+              "of 40), so which 150 sentences a voice reads moves the result by a few commands. How much a "
+              "speaker must read, per-voice MAP with the first n shipped adaptation sentences: n = 5 203 / 15 / 0, "
+              "n = 20 231 / 5 / 0, n = 150 231 / 5 / 0; per-voice MLLR instead: n = 20 191 / 16 / 0, n = 150 "
+              "189 / 17 / 0 (one transform of all means is too coarse for these voices). The test "
+              "command set was decoded once with per-voice enrolment, after this choice (and again, with the "
+              "same outcome, once the profile cache key also covered the audio conditioning).",
               "", "## Failures", ""]
     for r in results:
         bad = [t for t in r.trials if not t.correct]
