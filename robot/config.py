@@ -184,6 +184,9 @@ class SpeechConfig:
     def __post_init__(self) -> None:
         if not 0.0 <= self.min_confidence <= 1.0:
             raise ConfigError(f"speech.min_confidence is {self.min_confidence}; use a share in [0, 1]")
+        if self.adaptation and self.backend != "pocketsphinx":
+            raise ConfigError(f"speech.adaptation is a pocketsphinx speech profile; the {self.backend} back end "
+                              "cannot use it: set speech.adaptation: null or speech.backend: pocketsphinx")
         if self.posterior_scale <= 0.0:
             raise ConfigError(f"speech.posterior_scale is {self.posterior_scale}; use a positive number")
         if not 0 <= self.pad_ms <= 2000:

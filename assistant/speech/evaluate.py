@@ -22,7 +22,7 @@ from assistant.speech.base import Hypothesis, Recognizer, make_recognizer
 from assistant.speech.report import report
 from assistant.speech.synth import VOICES, Voice, available, cached_wav
 from robot.config import Config, load_config
-from robot.errors import LanguageError
+from robot.errors import LanguageError, RobotAssistantError, SpeechError
 
 COMMANDS = Path(__file__).resolve().parents[2] / "tests" / "assistant" / "speech" / "commands.yaml"
 ENROL = 150          # adaptation sentences per voice before its test commands (docs/SPEECH.md)
@@ -128,6 +128,9 @@ def main(argv: list[str] | None = None) -> int:
                          "0: no enrolment, the configured speech.adaptation")
     args = ap.parse_args(argv)
     config = load_config(args.config)
+    if args.enrol and config.speech.backend != "pocketsphinx":
+        raise SpeechError(f"--enrol builds pocketsphinx profiles; the {config.speech.backend} back end cannot "
+                          "use them: pass --enrol 0")
     shared = None if args.enrol else make_recognizer(config)
     commands = load_commands(Path(args.commands))
     cache = config.resolve(config.speech.cache_dir) / "wav"
@@ -152,4 +155,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except RobotAssistantError as e:        # a missing tool or synthesiser: one sentence, no traceback
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(e.exit_code)

@@ -39,3 +39,10 @@ def test_speech_ranges_name_file_and_key(tmp_path):
         f.write_text(f"speech:\n  {bad}\n")
         with pytest.raises(ConfigError, match=rf"c\.yaml: speech\.{bad.split(':')[0]}"):
             load_config(f)
+
+
+def test_a_speech_profile_needs_pocketsphinx(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("speech:\n  backend: vosk\n  vosk_model: /models/vosk\n  adaptation: profiles/me\n")
+    with pytest.raises(ConfigError, match=r"c\.yaml: speech\.adaptation.*speech\.adaptation: null"):
+        load_config(f)
