@@ -16,6 +16,7 @@ profile needs pocketsphinx only.
 """
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -180,12 +181,13 @@ def _accumulate(work: Path, model: Path, total: int) -> tuple[Path, int]:
     return acc, total - ignored
 
 
-def _solve(method: Method, work: Path, model: Path, acc: Path, out: Path) -> None:
-    target = out / OUTPUT[method]
+def _solve(method: Method, work: Path, model: Path, acc: Path) -> Path:
+    """The adapted parameters, written in the work directory (the profile gets them only when done)."""
+    target = work / OUTPUT[method]
     if method == "mllr":
         _run("mllr_solve", ["-meanfn", str(model / "means"), "-varfn", str(model / "variances"),
                             "-outmllrfn", str(target), "-accumdir", str(acc)], work / "mllr_solve.log")
-        return
+        return target
     scratch = work / "map"                   # map_adapt writes every parameter; the profile keeps the means
     scratch.mkdir(exist_ok=True)
     _run("map_adapt", ["-moddeffn", str(model / "mdef.txt"), "-ts2cbfn", ".ptm.",
@@ -194,6 +196,7 @@ def _solve(method: Method, work: Path, model: Path, acc: Path, out: Path) -> Non
                        "-accumdir", str(acc), "-mapmeanfn", str(target), "-mapvarfn", str(scratch / "variances"),
                        "-mapmixwfn", str(scratch / "mixture_weights"),
                        "-maptmatfn", str(scratch / "transition_matrices")], work / "map_adapt.log")
+    return target
 
 
 def adapt(recordings: list[Recording], out: str | Path, config: Config, method: Method = "map",
@@ -217,13 +220,18 @@ def adapt(recordings: list[Recording], out: str | Path, config: Config, method: 
         print("adapt: Baum-Welch statistics (bw)", file=sys.stderr, flush=True)
         acc, aligned = _accumulate(work, model, len(kept))
         print(f"adapt: solving ({'map_adapt' if method == 'map' else 'mllr_solve'})", file=sys.stderr, flush=True)
+        result = _solve(method, work, model, acc)
         out.mkdir(parents=True, exist_ok=True)
-        _solve(method, work, model, acc, out)
+        partial = out / f".{OUTPUT[method]}.partial"
+        shutil.copyfile(result, partial)
+        os.replace(partial, out / OUTPUT[method])     # an old profile is never left half overwritten
     speakers = sorted({r.speaker for r in kept})
     meta = {"method": method, "utterances": aligned, "speakers": speakers,
             "model": "pocketsphinx wheel en-us", "note": note}
-    (out / PROFILE).write_text("# Written by `robot-assistant adapt` (assistant/speech/adapt.py).\n"
-                               + yaml.safe_dump(meta, sort_keys=False), encoding="utf-8")
+    partial = out / f".{PROFILE}.partial"
+    partial.write_text("# Written by `robot-assistant adapt` (assistant/speech/adapt.py).\n"
+                       + yaml.safe_dump(meta, sort_keys=False), encoding="utf-8")
+    os.replace(partial, out / PROFILE)          # written last: a profile.yaml means a finished profile
     return load_profile(out)
 
 
