@@ -42,7 +42,7 @@ def run(args, config: Config) -> int:
         recordings = read_recordings(args.recordings)
         note = f"recordings from {args.recordings}"
     else:
-        recordings = synthetic_recordings(config, voices_named(args.voices), args.n)
+        recordings = synthetic_recordings(config, voices_named(args.voices), adaptation_sentences(config, args.n))
         note = f"{args.n} adaptation sentences (seed {ADAPT_SEED}) per synthetic voice"
     out = Path(args.out).resolve()          # a user's path: relative to where they run the command
     profile = adapt(recordings, out, config, args.method, note=note,

@@ -1,7 +1,6 @@
 """`robot-assistant chat`: a typed (or spoken) conversation with the simulated robot."""
 from __future__ import annotations
 
-import dataclasses
 import sys
 from pathlib import Path
 
@@ -44,11 +43,11 @@ def _say(session: Session, text: str) -> None:
 
 def _speech_loop(session: Session, config: Config, source: str, profile: str | None = None) -> int:
     """Recognise a WAV file (or the microphone), confirm doubtful hypotheses, then act."""
+    from assistant.speech.adapt import with_profile
     from assistant.speech.base import make_recognizer
 
     if profile:                 # a user's path: relative to where they run the command
-        config = dataclasses.replace(config, speech=dataclasses.replace(config.speech,
-                                                                        adaptation=str(Path(profile).resolve())))
+        config = with_profile(config, Path(profile).resolve())
     recognizer = make_recognizer(config)
     while True:
         if source == "mic":

@@ -16,6 +16,7 @@ profile needs pocketsphinx only.
 """
 from __future__ import annotations
 
+import dataclasses
 import os
 import shutil
 import subprocess
@@ -96,6 +97,17 @@ def _tool(name: str) -> str:
     if found is None:
         raise SpeechError(f"building a speech profile needs `{name}`: apt-get install {TOOLS[name]}")
     return found
+
+
+def require_tools() -> None:
+    """SpeechError naming the Debian package when a tool that builds profiles is missing."""
+    for name in TOOLS:
+        _tool(name)
+
+
+def with_profile(config: Config, path: str | Path) -> Config:
+    """``config`` whose recogniser loads the speech profile at ``path``."""
+    return dataclasses.replace(config, speech=dataclasses.replace(config.speech, adaptation=str(path)))
 
 
 def _run(name: str, args: list[str], log: Path) -> None:
@@ -206,8 +218,7 @@ def adapt(recordings: list[Recording], out: str | Path, config: Config, method: 
         raise SpeechError(f"adaptation method {method!r}; use one of {', '.join(OUTPUT)}")
     if not recordings:
         raise SpeechError("adaptation needs transcribed recordings; none were given")
-    for name in TOOLS:
-        _tool(name)
+    require_tools()
     out = Path(out)
     with tempfile.TemporaryDirectory(prefix="ps-adapt-") as tmp:
         work = keep or Path(tmp)

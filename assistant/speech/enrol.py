@@ -20,13 +20,12 @@ from robot.config import Config
 from robot.errors import SpeechError
 
 
-def synthetic_recordings(config: Config, voices: list[Voice], n: int) -> list[Recording]:
-    """The ``n`` adaptation sentences spoken by each of ``voices`` (synthesised once, cached)."""
+def synthetic_recordings(config: Config, voices: list[Voice], sentences: list[str]) -> list[Recording]:
+    """``sentences`` (usually ``adaptation_sentences``) spoken by each of ``voices`` (synthesised once, cached)."""
     missing = [v.name for v in voices if not available(v)]
     if missing:
         raise SpeechError(f"the synthesiser of {', '.join(missing)} is not installed (make venv installs it)")
     cache = config.resolve(config.speech.cache_dir) / "wav"
-    sentences = adaptation_sentences(config, n)
     out: list[Recording] = []
     for k, voice in enumerate(voices):
         print(f"enrol: {len(sentences)} sentences spoken by {voice.name} ({k + 1}/{len(voices)})",
@@ -52,6 +51,6 @@ def voice_profile(config: Config, voice: Voice, n: int, method: Method = "map") 
     key = hashlib.sha1(f"{voice}|{method}|{conditioning}|{'|'.join(sentences)}".encode()).hexdigest()[:12]
     path = config.resolve(config.speech.cache_dir) / "profiles" / f"{voice.name}-{key}"
     if not (path / PROFILE).is_file():
-        adapt(synthetic_recordings(config, [voice], n), path, config, method,
+        adapt(synthetic_recordings(config, [voice], sentences), path, config, method,
               note=f"{voice.name} enrolled with {n} adaptation sentences")
     return path

@@ -9,7 +9,6 @@ are not executed (no text, or needs_confirmation).
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import statistics
 import sys
 import time
@@ -54,10 +53,10 @@ def frame(text: str) -> str | None:
 
 def enrolled(config: Config, voice: Voice, n: int) -> Config:
     """``config`` with ``voice``'s speech profile, enrolled with ``n`` adaptation sentences."""
-    from assistant.speech.enrol import voice_profile  # noqa: PLC0415 (builds with sphinxtrain)
+    from assistant.speech.adapt import with_profile  # noqa: PLC0415 (builds with sphinxtrain)
+    from assistant.speech.enrol import voice_profile  # noqa: PLC0415
 
-    path = voice_profile(config, voice, n)
-    return dataclasses.replace(config, speech=dataclasses.replace(config.speech, adaptation=str(path)))
+    return with_profile(config, voice_profile(config, voice, n))
 
 
 @dataclass

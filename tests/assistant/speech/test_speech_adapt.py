@@ -7,10 +7,11 @@ import shutil
 import pytest
 
 from assistant.cli import main as cli
-from assistant.speech.adapt import TOOLS, _tool, adapt, load_profile, read_recordings, wheel_model
+from assistant.speech.adapt import adapt, load_profile, read_recordings, require_tools, wheel_model, with_profile
 from assistant.speech.base import make_recognizer
 from assistant.speech.enrol import synthetic_recordings, voices_named
 from assistant.speech.synth import VOICES, available
+from assistant.speech.tuneset import adaptation_sentences
 from robot.errors import SpeechError
 
 
@@ -60,15 +61,13 @@ def test_cli_reports_a_bad_recordings_file_without_a_traceback(tmp_path, capsys)
 
 
 def test_a_missing_profile_stops_the_recogniser(config, tmp_path):
-    cfg = dataclasses.replace(config, speech=dataclasses.replace(config.speech, adaptation=str(tmp_path)))
     with pytest.raises(SpeechError, match="speech.adaptation"):
-        make_recognizer(cfg)
+        make_recognizer(with_profile(config, tmp_path))
 
 
 def _tools_or_skip():
     try:
-        for name in TOOLS:
-            _tool(name)
+        require_tools()
     except SpeechError as e:
         pytest.skip(str(e))
 
@@ -80,7 +79,7 @@ def test_adapted_profile_is_built_and_decodes(config, tmp_path, method):
     voice = VOICES["kal-170"] if available(VOICES["kal-170"]) else VOICES["en-us-170"]
     if not available(voice):
         pytest.skip("no synthesiser installed")
-    recordings = synthetic_recordings(config, [voice], 12)
+    recordings = synthetic_recordings(config, [voice], adaptation_sentences(config, 12))
     # a transcript far longer than its audio cannot be aligned: bw leaves it out, and we say so
     wrong = dataclasses.replace(recordings[1], text=" ".join(["put the red block on the green block"] * 4))
     profile = adapt([*recordings, wrong], tmp_path / "profile", config, method)
@@ -91,8 +90,7 @@ def test_adapted_profile_is_built_and_decodes(config, tmp_path, method):
         assert len(ours) == len(wheel) and ours != wheel
     else:                    # one class, three feature streams of 13 dimensions
         assert profile.parameters.read_text().split()[:3] == ["1", "3", "13"]
-    cfg = dataclasses.replace(config, speech=dataclasses.replace(config.speech, adaptation=str(profile.path)))
-    heard = make_recognizer(cfg).recognize_file(recordings[0].wav)
+    heard = make_recognizer(with_profile(config, profile.path)).recognize_file(recordings[0].wav)
     assert heard.text == recordings[0].text
     shutil.rmtree(tmp_path / "profile")
 

@@ -71,14 +71,13 @@ def test_full_command_set_with_one_voice(recognizer, wav_cache):
 
 def test_an_enrolled_voice_on_the_full_set(config, wav_cache):
     # The voice the wheel model hears worst, enrolled as the evaluation enrols it (docs/SPEECH.md).
-    from assistant.speech.adapt import TOOLS, _tool  # noqa: PLC0415
+    from assistant.speech.adapt import require_tools  # noqa: PLC0415
     from assistant.speech.evaluate import ENROL, enrolled  # noqa: PLC0415
 
     voice = VOICES[ENROLLED_VOICE]
     _needs(voice)
     try:
-        for name in TOOLS:
-            _tool(name)
+        require_tools()
     except SpeechError as e:
         pytest.skip(str(e))
     commands = load_commands()
