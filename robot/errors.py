@@ -45,17 +45,31 @@ class ModelError(RobotAssistantError):
 
 
 class LanguageError(RobotAssistantError):
-    """A sentence could not be parsed, or uses a word the lexicon does not know."""
+    """A sentence could not be parsed, or uses a word the lexicon does not know.
 
-    def __init__(self, message: str, word: str | None = None) -> None:
+    ``kind`` is the machine-readable reason (``ground --json``'s ``error.kind``): by default
+    "unknown_word" when ``word`` is given, else "not_understood"; raise sites may name another.
+    """
+
+    kind: str = "not_understood"
+
+    def __init__(self, message: str, word: str | None = None, kind: str | None = None) -> None:
         super().__init__(message)
         self.word = word
+        self.kind = kind or ("unknown_word" if word else type(self).kind)
 
 
 class GroundingError(RobotAssistantError):
-    """Nothing in the scene fits a reference."""
+    """Nothing in the scene fits a reference (``kind``: "no_match" by default, e.g. "ambiguous")."""
 
     exit_code = 1
+    kind: str = "no_match"
+
+    def __init__(self, message: str = "", kind: str | None = None, word: str | None = None) -> None:
+        super().__init__(message)
+        self.word = word
+        if kind:
+            self.kind = kind
 
 
 class SkillError(RobotAssistantError):
