@@ -16,8 +16,6 @@ from __future__ import annotations
 import dataclasses
 import multiprocessing as mp
 import os
-import sys
-import time
 import zlib
 from dataclasses import dataclass
 from typing import Callable, Iterable
@@ -29,6 +27,7 @@ from perception.objects import build_objects
 from perception.records import ATTRIBUTE_KINDS
 from perception.segmentation import segment
 from robot.config import Config
+from robot.log import ProgressBar  # noqa: F401  (re-exported: a tqdm bar, drawn only on a terminal)
 
 OBJECTS_PER_FRAME = 12
 AREA_X = (-0.45, 0.45)         # m, training objects cover the workspace and its surroundings
@@ -277,25 +276,3 @@ def generate_splits(config: Config, requests: list[tuple[int, str]], seed: int |
         labels = {k: np.array([s.label(k) for s in specs]) for k in ATTRIBUTE_KINDS}
         out.append(LabelledSet(X, labels, n, sum(r[2] for r in part)))
     return out
-
-
-class ProgressBar:
-    """A one-line text progress bar on stderr (no dependency)."""
-
-    def __init__(self, title: str, enabled: bool = True, stream=None) -> None:
-        self.title = title
-        self.enabled = enabled
-        self.stream = stream or sys.stderr
-        self.t0 = time.perf_counter()
-
-    def __call__(self, done: int, total: int) -> None:
-        if not self.enabled:
-            return
-        frac = done / max(total, 1)
-        bar = "#" * int(frac * 30)
-        el = time.perf_counter() - self.t0
-        eta = el / max(frac, 1e-9) - el
-        self.stream.write(f"\r{self.title:<18} [{bar:<30}] {done}/{total} {el:5.0f}s eta {eta:4.0f}s")
-        if done >= total:
-            self.stream.write("\n")
-        self.stream.flush()
