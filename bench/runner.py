@@ -14,7 +14,6 @@ import json
 import multiprocessing as mp
 import os
 import platform
-import sys
 import time
 from dataclasses import dataclass
 from datetime import datetime, timezone
@@ -53,30 +52,19 @@ def select(dataset: Dataset, config: Config, quick: bool) -> BenchSelection:
 
 
 class Progress:
-    """A one-line progress bar on stderr (no dependency; redraws in place)."""
+    """A bench progress bar (tqdm on stderr; drawn only on a terminal, robot/log.py)."""
 
-    def __init__(self, total: int, label: str, stream=sys.stderr, width: int = 30) -> None:
-        self.total, self.label, self.stream, self.width = total, label, stream, width
-        self.done = 0
-        self.t0 = time.perf_counter()
-        self._draw()
+    def __init__(self, total: int, label: str, stream=None) -> None:
+        from robot.log import progress_bar
+
+        self._bar = progress_bar(total, label, stream=stream)
 
     def update(self, n: int = 1, note: str = "") -> None:
-        self.done += n
-        self._draw(note)
-
-    def _draw(self, note: str = "") -> None:
-        frac = self.done / self.total if self.total else 1.0
-        elapsed = time.perf_counter() - self.t0
-        eta = elapsed / self.done * (self.total - self.done) if self.done else 0.0
-        bar = "#" * int(frac * self.width) + "." * (self.width - int(frac * self.width))
-        self.stream.write(f"\r{self.label} [{bar}] {self.done}/{self.total} {elapsed:5.0f}s elapsed, "
-                          f"eta {eta:4.0f}s {note[:30]:<30}")
-        self.stream.flush()
+        self._bar.set_postfix_str(note[:30], refresh=False)
+        self._bar.update(n)
 
     def close(self) -> None:
-        self.stream.write("\n")
-        self.stream.flush()
+        self._bar.close()
 
 
 def _init_worker(config: Config, root: str, models_path: str) -> None:
