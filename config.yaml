@@ -1,5 +1,10 @@
 # robot-assistant configuration. Every key is validated at load (robot/config.py):
 # an unknown key or a bad value is an error naming this file and the key.
+# These are the shipped defaults (the package carries this file as robot/shipped/config.yaml); a
+# config of your own (--config FILE, or config.yaml in the user config directory) needs only the
+# keys it changes. Relative paths (robot/paths.py): .cache/... in the user cache directory,
+# assistant/..., robot/..., bench/... in the installed package, anything else (tasks.yaml) in the
+# user data directory; ROBOT_ASSISTANT_HOME=DIR puts them all under DIR (DIR/.cache, DIR/tasks.yaml).
 seed: 0                      # seeds every random source (scene generation, noise, training)
 
 world:
@@ -134,7 +139,7 @@ speech:
   adaptation: null           # speech profile directory (`robot-assistant adapt`, docs/SPEECH.md); null: pocketsphinx's wheel model, speaker-independent
 
 tasks:
-  library: tasks.yaml        # learned tasks (YAML, written atomically)
+  library: tasks.yaml        # learned tasks (YAML, written atomically), in the user data directory
   in_margin: 0.01            # m a centroid may stick out of a container footprint and still be in it
   on_tolerance: 0.02         # m slack on heights for the in / on relations
   on_overlap: 0.5            # xy centroid distance / larger width below which a rests on b

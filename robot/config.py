@@ -3,6 +3,11 @@
 Every section is a frozen dataclass; ``load_config`` rejects unknown keys and values of the
 wrong type or outside their allowed set, naming the file and the dotted key. Each layer reads
 only its own section; add a tunable by adding a field here and a line in ``config.yaml``.
+
+One source of defaults: the shipped ``robot/shipped/config.yaml`` (the repository's top-level
+``config.yaml``, which it links to). The dataclass defaults below must equal it (a test checks),
+so a partial user config gets exactly the shipped values for every key it leaves out. Which file
+is read, and where relative paths in it point, is robot/paths.py.
 """
 from __future__ import annotations
 
@@ -15,10 +20,11 @@ from typing import Any, Literal
 
 import yaml
 
+from robot import paths
 from robot.errors import ConfigError
 
-REPO_ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_CONFIG = REPO_ROOT / "config.yaml"
+REPO_ROOT = paths.PACKAGE_ROOT           # the directory holding the packages (a checkout's root)
+DEFAULT_CONFIG = paths.SHIPPED_CONFIG    # the shipped defaults
 
 
 @dataclass(frozen=True)
@@ -46,7 +52,7 @@ class CameraConfig:
     depth_sigma_coeff: float = 1.425e-3  # sigma_z = coeff * z^2 (Khoshelham & Elberink 2012)
     baseline: float = 0.075              # m, for disparity quantisation
     disparity_step: float = 0.125        # px
-    render_near: float = 0.05            # m, OpenGL clip planes of the renderer (not the valid range)
+    render_near: float = 0.2             # m, OpenGL clip planes of the renderer (not the valid range)
     render_far: float = 8.0
     shadows: bool = True
     light_direction: list[float] = field(default_factory=lambda: [0.4, -0.5, 1.0])
@@ -254,9 +260,9 @@ class Config:
     source: str = "<defaults>"           # the file this came from (not a YAML key)
 
     def resolve(self, relative: str) -> Path:
-        """A path from the config, relative to the repository root unless absolute."""
-        p = Path(relative)
-        return p if p.is_absolute() else REPO_ROOT / p
+        """A path from the config (robot/paths.py: ``.cache/...`` in the cache directory, shipped
+        data in the package, ``tasks.yaml`` and other state in the user's data directory)."""
+        return paths.resolve(relative)
 
 
 def _check(value: Any, hint: Any, key: str, src: str) -> Any:
@@ -314,13 +320,28 @@ def _build(cls: type, data: dict, prefix: str, src: str) -> Any:
         raise ConfigError(f"{src}: {e}") from None
 
 
+def default_config_path() -> Path:
+    """The config read without ``--config``: the user's (robot/paths.py) if it exists, else the shipped one."""
+    user = paths.user_config()
+    return user if user.is_file() else DEFAULT_CONFIG
+
+
 def load_config(path: str | Path | None = None, overrides: dict | None = None) -> Config:
-    """Load and validate a config file (default: the repository's config.yaml)."""
-    p = Path(path) if path is not None else DEFAULT_CONFIG
+    """Load and validate a config file (default: :func:`default_config_path`).
+
+    A file that was named but does not exist is an error; keys it leaves out get the shipped defaults.
+    """
+    p = Path(path).expanduser() if path is not None else default_config_path()
+    if not p.is_file():
+        what = "is a directory" if p.is_dir() else "not found"
+        raise ConfigError(f"{p}: config file {what}; give an existing YAML file to --config "
+                          f"(a copy of {DEFAULT_CONFIG} is a good start) or leave --config out")
     try:
-        data = yaml.safe_load(p.read_text()) if p.exists() else {}
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
     except yaml.YAMLError as e:
-        raise ConfigError(f"{p}: not valid YAML ({e}); fix the syntax") from None
+        raise ConfigError(f"{p}: not valid YAML ({' '.join(str(e).split())[:300]}); fix the syntax") from None
+    except UnicodeDecodeError as e:
+        raise ConfigError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start}); save it as UTF-8") from None
     if data is None:
         data = {}
     if not isinstance(data, dict):

@@ -2,9 +2,16 @@
 segmentation-render pixel counter for "is it in the camera's view" checks."""
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import pytest
 
 from robot.config import Config, load_config
+
+# Hermetic and stable: the tests keep their state in the repository (config.yaml, .cache/models with
+# the trained classifiers, tasks.yaml), never in the user's directories (robot/paths.py).
+os.environ["ROBOT_ASSISTANT_HOME"] = str(Path(__file__).resolve().parent.parent)
 
 
 @pytest.fixture(scope="session")
