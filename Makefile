@@ -5,14 +5,20 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 SYSPKGS := libusb-1.0-0 espeak-ng sox festival festvox-kallpc16k sphinxtrain sphinxbase-utils pocketsphinx
 PYTEST_ARGS ?=
+# State of `make` runs stays in the checkout (config.yaml, .cache/, tasks.yaml), as the tests' does;
+# an installed robot-assistant uses the user's directories instead (robot/paths.py).
+export ROBOT_ASSISTANT_HOME ?= $(CURDIR)
 
-.PHONY: demo test venv syspkgs bench clean
+.PHONY: demo test test-fast venv syspkgs bench clean
 
 demo: venv
 	MPLBACKEND=Agg $(BIN)/robot-assistant demo --out out/demo
 
 test: venv
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q $(PYTEST_ARGS)
+
+test-fast: venv       # unit tests only: no pybullet scenarios, no full pipeline
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -m "not slow" $(PYTEST_ARGS)
 
 bench: venv
 	MPLBACKEND=Agg $(BIN)/robot-assistant bench --out out/bench
