@@ -17,6 +17,7 @@ from perception.records import PerceivedObject
 from robot.arm import Arm
 from robot.config import Config
 from robot.world import World
+from skills.faults import FaultPlan
 
 
 class Status(enum.Enum):
@@ -46,12 +47,13 @@ FORGET_WITHIN = 0.03     # m: picking an object up here forgets a put record thi
 class SkillContext:
     """What a skill acts with: the world, the arm in it, the configuration, and what the robot
     itself put into containers (``PutDown`` adds, ``PickUp`` removes; ``spots_in_container``
-    reads)."""
+    reads), and an optional ``FaultPlan``."""
 
     world: World
     arm: Arm
     config: Config
     puts: list[PutRecord] = field(default_factory=list)
+    faults: FaultPlan | None = None       # injected faults (tests, soak); None in normal use
 
     def forget_puts_near(self, xy: np.ndarray) -> None:
         self.puts[:] = [r for r in self.puts if float(np.linalg.norm(r.xy - np.asarray(xy)[:2])) > FORGET_WITHIN]

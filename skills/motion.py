@@ -11,8 +11,10 @@ from typing import Callable
 import numpy as np
 
 from robot.arm import Arm
-from robot.errors import UnreachableError
+from robot.errors import SimulationError, UnreachableError
 from robot.ik import JointTarget
+from robot.world import World
+from skills.faults import FaultPlan
 
 TRANSIT_SAMPLES = 16
 TRANSIT_DIP = 0.03          # m the TCP may sink below the lower end of a transit
@@ -42,13 +44,17 @@ def plan_column(arm: Arm, xy, z_low: float, z_via: float, yaw: float) -> ColumnP
     return ColumnPlan(np.array([x, y]), yaw, z_low, z_via, via, down, up)
 
 
-def run_down(arm: Arm, plan: ColumnPlan, touched: Callable[[], bool] | None = None) -> int:
+def run_down(arm: Arm, plan: ColumnPlan, touched: Callable[[], bool] | None = None,
+             faults: FaultPlan | None = None, stage: str = "") -> int:
     """Transit (joints and base together) to the via pose, then straight down; with ``touched``
     the descent is guarded and stops once ``touched()`` (the held object rests on something: a
     put onto contents the camera under-reported sets the object down on them instead of pushing
-    the container away). Returns the down waypoints reached."""
+    the container away). Returns the down waypoints reached. ``faults`` may fail the descent's
+    plan once the arm is over the spot (UnreachableError: an IK failure mid-plan)."""
     cap = arm.config.skills.max_motion_steps
     arm.follow([plan.via], "moving over the target", max_steps=cap)
+    if faults is not None:
+        faults.plan(stage)
     if touched is None:
         arm.follow(plan.down, "descending", linear=True, max_steps=cap)
         return len(plan.down)
@@ -77,3 +83,15 @@ def check_transit(arm: Arm, start: JointTarget, end: JointTarget) -> None:
         if pos[2] < floor or m.hits_base():
             why = "near its own base" if pos[2] >= floor else f"low, at z = {pos[2]:.2f} m"
             raise UnreachableError(f"the move to the spot above the target would pass {why}")
+
+
+def settle_quietly(world: World, body: int | None, max_steps: int | None = None) -> bool:
+    """Wait (capped) until ``body`` is at rest; False if it was still moving at the cap (the
+    caller words the sentence: the world's own message lists pybullet body ids)."""
+    if body is None:
+        return True
+    try:
+        world.settle([body], max_steps=max_steps)
+    except SimulationError:
+        return False
+    return True

@@ -73,6 +73,11 @@ class PickUp(Skill):
         self._radius = footprint(self.target).radius
         return None
 
+    def hold_info(self, name: str | None = None) -> HoldInfo:
+        """How the object will be held once picked (after ``check``): for planning its put."""
+        assert self.plan is not None, "check() plans before hold_info()"
+        return HoldInfo(self._below_tcp, self._radius, name or self.label or describe(self.target), self.plan.yaw)
+
     def execute(self, context: SkillContext) -> SkillResult:
         arm, world, cfg = context.arm, context.world, context.config
         plan = self.plan
@@ -81,15 +86,22 @@ class PickUp(Skill):
         try:
             arm.open_gripper()
             try:
-                run_down(arm, plan)
+                run_down(arm, plan, faults=context.faults, stage="pick")
             except SimulationError:          # a finger landed on the object: back off
                 return self._abort(context, f"I couldn't get my fingers around {name}.", plan)
+            except UnreachableError:         # the plan failed once over it: nothing touched
+                arm.home()
+                return SkillResult(Status.UNREACHABLE, f"I can't reach {name}.", self.target)
             report = arm.close_gripper()
             body = report.body
+            slipped = body is not None and context.faults is not None and context.faults.slips()
+            if slipped:
+                arm.open_gripper(report.opening + 0.006)   # injected: the grip gives way as it lifts
             if body is None:
                 return self._abort(context, f"I couldn't get a grip on {name}.", plan)
             z0 = p.getBasePositionAndOrientation(body, physicsClientId=world.client)[0][2]
-            arm.attach(body, HoldInfo(self._below_tcp, self._radius, name, plan.yaw))
+            if not slipped:
+                arm.attach(body, self.hold_info(name))
             run_up(arm, plan)
             z1 = p.getBasePositionAndOrientation(body, physicsClientId=world.client)[0][2]
             still_held = body in arm.grasp_report().both

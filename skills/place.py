@@ -17,11 +17,12 @@ import numpy as np
 import pybullet as p
 
 from perception.records import PerceivedObject
+from robot.arm import HoldInfo
 from robot.errors import SimulationError, UnreachableError
 from robot.scene import WORKSPACE_X, WORKSPACE_Y
 from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status, register
 from skills.geometry import bottom_z, describe, footprint, top_point
-from skills.motion import ColumnPlan, plan_column, run_down, run_up
+from skills.motion import ColumnPlan, plan_column, run_down, run_up, settle_quietly
 
 Relation = Literal["left", "right", "in_front_of", "behind"]
 DIRECTIONS: dict[str, tuple[float, float]] = {
@@ -71,7 +72,15 @@ class OnGround:
     label: str | None = None          # how to name the landmark in the reply
 
 
-Destination = Union[OnObject, InContainer, OnGround]
+@dataclass
+class AtSpot:
+    """Put it back exactly where it was picked from: its bottom centre ``xyz`` (world)."""
+
+    xyz: np.ndarray
+    phrase: str = "back where it was"
+
+
+Destination = Union[OnObject, InContainer, OnGround, AtSpot]
 
 
 @dataclass(frozen=True)
@@ -255,8 +264,13 @@ def spots_on_ground(dest: OnGround, held_radius: float, context: SkillContext) -
     return spots
 
 
+def spots_at(dest: AtSpot, held_radius: float, context: SkillContext) -> list[Spot]:
+    xyz = np.asarray(dest.xyz, float)
+    return [Spot(xyz[:2].copy(), float(xyz[2]), dest.phrase)]
+
+
 DESTINATIONS: dict[type, Callable[..., list[Spot]]] = {
-    OnObject: spots_on_object, InContainer: spots_in_container, OnGround: spots_on_ground}
+    OnObject: spots_on_object, InContainer: spots_in_container, OnGround: spots_on_ground, AtSpot: spots_at}
 
 
 @register("put down", verbs=("put down", "put", "place", "drop", "set down", "lay down"))
@@ -265,27 +279,37 @@ class PutDown(Skill):
 
     max_spot_trials = 6        # candidate spots planned before giving up as unreachable
 
-    def __init__(self, dest: Destination) -> None:
+    def __init__(self, dest: Destination, stage: str = "put") -> None:
+        """``stage`` names this put for fault injection ("put", or "return" putting it back)."""
         if type(dest) not in DESTINATIONS:
             raise TypeError(f"PutDown needs one of {', '.join(t.__name__ for t in DESTINATIONS)}, got {dest!r}")
         self.dest = dest
+        self.stage = stage
         self.plan: ColumnPlan | None = None
         self.spot: Spot | None = None
         self.release: float | None = None    # jaw opening (m) that lets go at the spot (None: fully)
 
     def check(self, context: SkillContext) -> SkillResult | None:
-        arm, cfg = context.arm, context.config
+        arm = context.arm
         if arm.held_body is None:
             return SkillResult(Status.EMPTY_HAND, "My hand is empty.")
-        info = arm.held_info
+        return self.plan_for(context, arm.held_info, arm.opening())
+
+    def plan_for(self, context: SkillContext, info: HoldInfo | None, held_width: float) -> SkillResult | None:
+        """Choose the spot and plan every pose for an object held as ``info`` with the jaws
+        ``held_width`` apart; used by ``check`` and, before a pick, by ``preflight_move``."""
+        arm, cfg = context.arm, context.config
         below = info.below_tcp if info is not None else 0.03
         radius = info.radius if info is not None else 0.04
         try:
             spots = DESTINATIONS[type(self.dest)](self.dest, radius, context)
         except NoPlace as e:
-            return SkillResult(Status.NO_PLACE, str(e))
+            why = str(e)
+            if why.startswith("It ") and info is not None and info.label not in ("", "it"):
+                why = f"{info.label[0].upper()}{info.label[1:]} {why[3:]}"
+            return SkillResult(Status.NO_PLACE, why)
         yaw0 = info.yaw if info is not None else 0.0    # keep the heading it was picked up with,
-        narrow = arm.opening() + RELEASE_OPENING        # or turn it a quarter if the fingers fit better
+        narrow = held_width + RELEASE_OPENING           # or turn it a quarter if the fingers fit better
         g = arm.geometry
         full, thick, need = 2 * g.finger_stroke, g.finger_size[0], 0.5 * g.finger_size[1] + FINGER_MARGIN
 
@@ -318,7 +342,11 @@ class PutDown(Skill):
         name = arm.held_info.label if arm.held_info is not None else "it"
         radius = arm.held_info.radius if arm.held_info is not None else 0.04
         try:
-            reached = run_down(arm, plan, lambda: resting(arm, body))
+            try:
+                reached = run_down(arm, plan, lambda: resting(arm, body), context.faults, self.stage)
+            except UnreachableError as e:             # a plan that failed on the way: still holding it
+                arm.home()
+                return SkillResult(Status.UNREACHABLE, f"I couldn't finish the move {spot.phrase} ({e}).", body=body)
             arm.open_gripper(self.release)          # releases the constraint first; as wide as the
             touch = arm.grasp_report()              # walls and contents allow, wider if a pad still
             if body in touch.left or body in touch.right:   # touches it (pinched against a wall by
@@ -326,7 +354,10 @@ class PutDown(Skill):
             run_up(arm, plan, reached)
             arm.home()
             arm.open_gripper()
-            world.settle([body], what=f"{name} after putting it down")
+            if not settle_quietly(world, body):
+                return SkillResult(Status.FAILURE, f"I put {name} {spot.phrase}, but it was still moving "
+                                   f"{world.config.world.settle_max_steps * world.config.world.time_step:.0f} s later.",
+                                   body=body, position=np.array([spot.xy[0], spot.xy[1], spot.bottom]))
         except SimulationError as e:
             return SkillResult(Status.FAILURE, f"Something went wrong while putting {name} down: {e}.", body=body)
         where = np.array([spot.xy[0], spot.xy[1], spot.bottom])

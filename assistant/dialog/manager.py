@@ -8,17 +8,18 @@ Task words go to ``teaching.TaskDesk`` (teach, replay, describe).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable, Protocol
 
 import numpy as np
 
 from assistant.dialog.expect import TurnOutcome
-from assistant.dialog.resolve import Resolved, Resolver, head_words, name_of
+from assistant.dialog.resolve import Resolved, Resolver, head_words, name_of, said_label
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.parser import parse
 from perception.records import PerceivedObject, Percept
 from robot.config import Config
+from skills.rules import is_container, top_label
 from robot.errors import LanguageError
 
 
@@ -30,6 +31,7 @@ class Place:
     landmark: PerceivedObject | None = None
     spatial: str | None = None                  # ground: left | right | in_front_of | behind
     region: str | None = None                   # ground without landmark: "leftmost" ...
+    label: str | None = None                    # the user's words for the landmark
 
 
 @dataclass
@@ -37,16 +39,21 @@ class ActResult:
     ok: bool
     sentence: str = ""
     place: np.ndarray | None = None             # where the object ended up (world xyz)
+    acted: bool = False                         # the arm moved (a failure found during motion)
 
 
 class Body(Protocol):
-    """The robot as the dialog sees it (implemented in session.py over skills + perception)."""
+    """The robot as the dialog sees it (implemented in session.py over skills + perception).
+    ``check_move`` decides with nothing moving; ``put_back`` returns the held object to where
+    it was picked from."""
 
     held: PerceivedObject | None
 
     def perceive(self) -> Percept: ...
     def pick(self, obj: PerceivedObject, percept: Percept, label: str | None = None) -> ActResult: ...
     def put(self, place: Place, percept: Percept) -> ActResult: ...
+    def check_move(self, obj: PerceivedObject, place: Place, percept: Percept, label: str | None = None) -> ActResult: ...
+    def put_back(self, percept: Percept | None = None) -> ActResult: ...
 
 
 @dataclass
@@ -78,6 +85,14 @@ class DialogManager:
         self.held_label: str | None = None          # the user's words for what we hold
         self.said: dict[int, str] = {}             # segment -> the user's words, this turn's percept
         self._pick_before: tuple[PerceivedObject, Percept] | None = None
+
+    def reset(self) -> None:
+        """Forget everything about the previous scene (a reload: new objects, empty hand)."""
+        self.pending = None
+        self.last_place = None
+        self.held_label = None
+        self.said = {}
+        self._pick_before = None
 
     # ------------------------------------------------------------------ entry point
     def handle(self, text: str) -> TurnOutcome:
@@ -146,23 +161,30 @@ class DialogManager:
         held = self.body.held
         if not chosen:
             self.said = {}
-        picking = cmd.kind == "pick" or cmd.kind == "move" or (
-            cmd.kind == "put" and cmd.target is not None and not cmd.target.anaphora and held is None)
-        if cmd.kind == "pick" and held is not None:
-            return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
+        if cmd.target is None and cmd.kind in ("pick", "move"):     # "grab", "move": no object
+            verb = cmd.verb if cmd.verb and cmd.verb not in ("pick", "get") else "pick up"
+            return TurnOutcome(reply=f"What should I {verb}?")
+        target = cmd.target
+        if held is not None and target is not None and not target.anaphora and "target" not in chosen:
+            if cmd.kind == "pick":
+                return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
+            if target.plural or not self._means_held(target, percept):   # never swap the named object
+                what = said_label(target) or "that"                      # for the one in the hand
+                return TurnOutcome(reply=f"I'm holding {self._held_name()}, not {what}; "
+                                         f"tell me where to put {self._held_name()} first.")
+            target = None                                                # it names what we hold
+        picking = held is None and (cmd.kind in ("pick", "move") or (
+            cmd.kind == "put" and target is not None and not target.anaphora))
         if cmd.kind == "put" and not picking and held is None:
             return TurnOutcome(reply="I'm not holding anything; my hand is empty.")
-        if picking and held is not None and cmd.kind != "pick":
-            if cmd.target is not None and cmd.target.anaphora:
-                picking = False
-            else:
-                return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
+        if cmd.kind == "pick" and held is not None:
+            return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
         targets: list[PerceivedObject] = []
         if picking:
             if "target" in chosen:
                 targets = chosen["target"]
             else:
-                r = self.resolver.resolve(cmd.target, percept, self.last_place, graspable=True)
+                r = self.resolver.resolve(target, percept, self.last_place, graspable=True)
                 if r.question:
                     return self._ask(cmd, "target", r, percept, chosen)
                 if not r.ok:
@@ -180,7 +202,22 @@ class DialogManager:
             place = place_or_reply
         if not picking:
             return self._put_held(place, percept)
+        if place is not None:                    # every check that can be made before motion
+            for obj in targets:
+                ok = self.body.check_move(obj, place, percept, self.said.get(obj.segment))
+                if not ok.ok:
+                    return TurnOutcome(reply=ok.sentence, grounded=targets[0].id)
         return self._pick_and_place(targets, place, percept, cmd)
+
+    def _means_held(self, ref: Reference, percept: Percept) -> bool:
+        """Does ``ref`` pick out the held object (as last seen) among it and what is in view?"""
+        held = self.body.held
+        if held is None:
+            return False
+        ghost = replace(held, segment=1 + max((o.segment for o in percept.objects), default=0))
+        with_held = Percept([ghost] + list(percept.objects), percept.timing_ms, percept.plane)
+        r = self.resolver.resolve(ref, with_held, None)
+        return any(o is ghost for o in r.objects + r.candidates)
 
     def _place(self, cmd: Command, dest: Destination, percept: Percept, chosen, exclude: set[int]):
         if dest.landmark is None:
@@ -201,13 +238,17 @@ class DialogManager:
             landmark = r.objects[0]
             if r.label:
                 self.said[landmark.segment] = r.label
-        return Place(dest.relation, landmark=landmark, spatial=dest.spatial)
+        return Place(dest.relation, landmark=landmark, spatial=dest.spatial, label=self.said.get(landmark.segment))
 
     def _put_held(self, place: Place, percept: Percept) -> TurnOutcome:
         held = self.body.held
         assert held is not None and place is not None
         res = self.body.put(place, percept)
         if not res.ok:
+            if self.body.held is not None and res.acted:       # failed on the way: still in the hand
+                return TurnOutcome(reply=f"{_clause(res.sentence)}; I'm still holding {self._held_name()}.")
+            if self.body.held is None:
+                self.held_label = None
             return TurnOutcome(reply=res.sentence)
         self.last_place = res.place
         before = self._pick_before
@@ -229,45 +270,67 @@ class DialogManager:
                 current = self.body.perceive()
                 obj = _nearest(current, obj) or obj
                 if place is not None and place.landmark is not None:
-                    place = Place(place.relation, _nearest(current, place.landmark) or place.landmark,
-                                  place.spatial, place.region)
+                    place = replace(place, landmark=_nearest(current, place.landmark) or place.landmark)
             res = self.body.pick(obj, current, self.said.get(obj.segment))
             if not res.ok:
                 return TurnOutcome(reply=" ".join(done + [res.sentence]), grounded=targets[0].id, moved=moved)
             self.last_place = None
+            name = name_of(obj, self.said)
             if place is None:
                 self._pick_before = (obj, current)
-                self.held_label = name_of(obj, self.said)
+                self.held_label = name
                 return TurnOutcome(reply=f"OK, I picked up {self.held_label}.", grounded=obj.id)
+            if place.landmark is not None:          # look again: did the destination move meanwhile?
+                current = self.body.perceive()
+                found = _nearest(current, place.landmark) or _relocate(current, place.landmark)
+                if found is None:
+                    why = f"I can't see {place.label or name_of(place.landmark)} any more"
+                    return self._give_back(done, name, why, targets, moved, current)
+                place = replace(place, landmark=found)
             res = self.body.put(place, current)
             if not res.ok:
-                return TurnOutcome(reply=" ".join(done + [f"I picked up {name_of(obj, self.said)}, but {res.sentence[0].lower()}{res.sentence[1:]}"]),
-                                   grounded=targets[0].id, moved=moved)
+                if self.body.held is None:          # let go of it there, but it did not settle
+                    return TurnOutcome(reply=" ".join(done + [res.sentence]), grounded=targets[0].id, moved=moved)
+                return self._give_back(done, name, _clause(res.sentence, lower=True), targets, moved, current)
             self.last_place = res.place
             if obj.id:
                 moved.append(obj.id)
             if self.on_step:
                 self.on_step(cmd.verb or cmd.kind, obj, place, current, self.body.perceive())
-            done.append(f"I put {name_of(obj, self.said)} {self._where(place)}.")
+            done.append(f"I put {name} {self._where(place)}.")
         if len(done) > 1:
             reply = f"OK, I put {len(done)} objects {self._where(place)}."
         else:
             reply = f"OK, {done[0]}" if done else "Done."
         return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved)
 
+    def _give_back(self, done: list[str], name: str, why: str, targets, moved, percept: Percept) -> TurnOutcome:
+        """A move that failed after the pick: put the object back where it came from, and say so."""
+        back = self.body.put_back(percept)
+        if back.ok:
+            tail = f"I picked up {name}, but {why}, so I put it back where it was."
+        else:
+            self.held_label = name
+            tail = f"I picked up {name}, but {why}, and I couldn't put it back: {_clause(back.sentence, lower=True)}."
+        return TurnOutcome(reply=" ".join(done + [tail]), grounded=targets[0].id, moved=moved)
+
     def _held_name(self) -> str:
         held = self.body.held
-        return self.held_label or (name_of(held) if held is not None else "it")
+        if held is None:
+            return "nothing"
+        return self.held_label or name_of(held)
 
     def _where(self, place: Place | None) -> str:
         if place is None:
             return ""
+        name = place.label or (name_of(place.landmark, self.said) if place.landmark is not None else "")
         if place.relation in ("on", "in") and place.landmark is not None:
-            return f"{'on' if place.relation == 'on' else 'in'} {name_of(place.landmark, self.said)}"
+            into = place.relation == "in" or is_container(place.landmark)
+            return f"{'in' if into else 'on'} {name}"
         if place.landmark is not None and place.spatial:
             phrase = {"left": "to the left of", "right": "to the right of",
                       "in_front_of": "in front of", "behind": "behind"}[place.spatial]
-            return f"on the ground {phrase} {name_of(place.landmark, self.said)}"
+            return f"on the ground {phrase} {name}"
         return "on the ground"
 
 
@@ -283,3 +346,25 @@ def _nearest(percept: Percept, obj: PerceivedObject, within: float = 0.06) -> Pe
         if c < cost:
             best, cost = o, c
     return best
+
+
+def _relocate(percept: Percept, obj: PerceivedObject, within: float = 0.3) -> PerceivedObject | None:
+    """``obj`` moved further than ``_nearest`` follows: the nearest object with the same top name
+    and colour labels and a similar size (within 3 cm), not more than ``within`` away."""
+    want = {k: top_label(obj, k) for k in ("name", "color")}
+    best, dist = None, within
+    for o in percept.objects:
+        if any(top_label(o, k) != v for k, v in want.items()) or abs(o.width - obj.width) > 0.03:
+            continue
+        d = float(np.linalg.norm(o.centroid[:2] - obj.centroid[:2]))
+        if d < dist:
+            best, dist = o, d
+    return best
+
+
+def _clause(sentence: str, lower: bool = False) -> str:
+    """A sentence as a clause: no final full stop, first letter lowered if ``lower`` (not "I")."""
+    s = sentence.strip().rstrip(".")
+    if lower and s and not s.startswith("I ") and not s.startswith("I'"):
+        s = s[0].lower() + s[1:]
+    return s

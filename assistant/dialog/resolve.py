@@ -58,11 +58,13 @@ class Resolver:
         self.config = config
         self.lexicon = lexicon
 
-    def resolve(self, ref: Reference, percept: Percept, last_place: np.ndarray | None,
+    def resolve(self, ref: Reference | None, percept: Percept, last_place: np.ndarray | None,
                 exclude: set[int] = frozenset(), graspable: bool = False) -> Resolved:
         """``graspable``: the reference is to be picked up, so of equally likely candidates only
         those with nothing resting on them count ("the red object" on a tower of two red blocks
-        is its top one)."""
+        is its top one). No reference at all (a bare verb) is a refusal asking for the object."""
+        if ref is None:
+            return Resolved(refusal="Which object do you mean? Please name it.")
         if ref.anaphora or ref.chain is None:
             return self._anaphora(percept, last_place)
         if ref.plural:

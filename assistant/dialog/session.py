@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pybullet as p
 
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.manager import ActResult, DialogManager, Place
@@ -21,39 +22,62 @@ from robot.arm import Arm
 from robot.config import Config
 from robot.errors import SceneError
 from robot.kinect import Kinect
-from robot.scene import build_scene, load_scene
+from robot.scene import WORKSPACE_X, WORKSPACE_Y, SceneSpec, build_scene, load_scene
 from robot.state import ObjectState, true_state
 from robot.world import World
-from skills import InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext, Status
+from skills import (AtSpot, FaultPlan, InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext, Status,
+                    preflight_move)
 from skills.base import PutRecord
+from skills.geometry import describe, footprint
+from skills.place import Destination
+from skills.rules import is_container, refuse_in, refuse_on
 from tasks.library import TaskLibrary
 
 
 class RobotBody:
-    """The robot's side: sees with the Kinect + perception, acts with the PickUp/PutDown skills."""
+    """The robot's side: sees with the Kinect + perception, acts with the PickUp/PutDown skills.
 
-    def __init__(self, config: Config, gui: bool = False, perceiver: Perceiver | None = None) -> None:
+    ``held`` is read from the arm (what its gripper really holds), so a reload or a dropped
+    object can never leave a stale name behind. ``faults`` (a seeded FaultPlan) injects grasp
+    slips, IK failures, lost objects in a frame and objects pushed while carrying.
+    """
+
+    def __init__(self, config: Config, gui: bool = False, perceiver: Perceiver | None = None,
+                 faults: FaultPlan | None = None) -> None:
         self.config = config
         self.gui = gui
         self.perceiver = perceiver or Perceiver(config)
+        self.faults = faults
         self.world: World | None = None
         self.arm: Arm | None = None
         self.kinect: Kinect | None = None
-        self.held: PerceivedObject | None = None
+        self._held: PerceivedObject | None = None
+        self._aim: str | None = None             # scene id of the next put's landmark (faults only)
+        self.origin: np.ndarray | None = None    # where the held object was picked from (bottom centre)
         self.last_frame = None
         self.last_percept: Percept | None = None
         self.used = Usage()                  # running totals, see assistant.dialog.usage
         self.puts: list[PutRecord] = []      # what the robot put into containers in this scene
 
+    @property
+    def held(self) -> PerceivedObject | None:
+        if self.arm is None or self.arm.held_body is None:
+            return None
+        return self._held
+
     def load_scene(self, path: str | Path) -> None:
-        spec = load_scene(path)                  # validate before tearing anything down
+        self.load_spec(load_scene(path))         # validate before tearing anything down
+
+    def load_spec(self, spec: SceneSpec) -> None:
+        """A fresh world with ``spec`` built in it; the hand is empty."""
         self.close()
         self.world = World(self.config, gui=self.gui)
         self.arm = Arm(self.world, self.config)
         build_scene(self.world, spec)
         self.arm.home()
         self.kinect = Kinect(self.world, self.config.camera)
-        self.held = None
+        self._held = None
+        self.origin = None
         self.puts = []
 
     def _require(self) -> World:
@@ -62,39 +86,107 @@ class RobotBody:
         return self.world
 
     def context(self) -> SkillContext:
-        return SkillContext(world=self._require(), arm=self.arm, config=self.config, puts=self.puts)
+        return SkillContext(world=self._require(), arm=self.arm, config=self.config, puts=self.puts,
+                            faults=self.faults)
 
     def perceive(self) -> Percept:
         world = self._require()
         self.last_frame = self.kinect.capture(world.rng)
-        self.last_percept = self.perceiver.perceive(self.last_frame)
-        t = self.last_percept.timing_ms
+        percept = self.perceiver.perceive(self.last_frame)
+        if self.faults is not None:                  # injected: this frame misses an object
+            gone = self.faults.lost([o.id for o in percept.objects if o.id])
+            if gone is not None:
+                percept = Percept([o for o in percept.objects if o.id != gone], percept.timing_ms, percept.plane)
+        self.last_percept = percept
+        t = percept.timing_ms
         self.used = self.used.add(perception_ms=t.get("segmentation", 0.0) + t.get("attributes", 0.0), frames=1)
-        return self.last_percept
+        return percept
 
     def pick(self, obj: PerceivedObject, percept: Percept, label: str | None = None) -> ActResult:
         result = PickUp(obj, others=percept.objects, label=label).run(self.context())
         self.used = self.used.add(picks=1, picks_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
-            self.held = obj
+            self._held = obj
+            self.origin = None if result.position is None else np.asarray(result.position, float)
+            self._push_after_pick()
             return ActResult(True, result.sentence)
         return ActResult(False, result.sentence)
 
+    def _push_after_pick(self) -> None:
+        """Injected: while the robot carries, something else is pushed aside."""
+        if self.faults is None:
+            return
+        world = self._require()
+        held_uid = self.arm.held_body
+        ids = sorted(sid for sid, uid in world.objects.items() if uid != held_uid)
+        aim = self._aim if self._aim in ids else (ids[int(self.faults.rng.integers(len(ids)))] if ids else None)
+        hit = self.faults.push(aim)
+        if hit is None or hit[0] not in world.objects:
+            return
+        uid = world.objects[hit[0]]
+        pos, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
+        x = float(np.clip(pos[0] + hit[1], WORKSPACE_X[0], WORKSPACE_X[1]))
+        y = float(np.clip(pos[1] + hit[2], WORKSPACE_Y[0], WORKSPACE_Y[1]))
+        p.resetBasePositionAndOrientation(uid, [x, y, pos[2] + 0.002], orn, physicsClientId=world.client)
+        world.settle(list(world.objects.values()) if held_uid is None else
+                     [u for u in world.objects.values() if u != held_uid], max_steps=2000)
+
+    def destination(self, place: Place, others: list[PerceivedObject], held_radius: float,
+                    held_name: str) -> Destination | str:
+        """The skill destination for ``place``, or the rule's refusal (skills/rules.py)."""
+        if place.relation in ("on", "in") and place.landmark is not None:
+            if is_container(place.landmark):
+                return InContainer(place.landmark, label=place.label, others=others)
+            if place.relation == "in":
+                return refuse_in(place.landmark, place.label)
+            why = refuse_on(place.landmark, held_radius, others, place.label, held_name)
+            return why if why is not None else OnObject(place.landmark, label=place.label)
+        return OnGround(landmark=place.landmark, relation=place.spatial, others=others, region=place.region,
+                        label=place.label)
+
+    def check_move(self, obj: PerceivedObject, place: Place, percept: Percept, label: str | None = None) -> ActResult:
+        """Would picking ``obj`` and putting it at ``place`` work? Decided with nothing moving."""
+        context = self.context()
+        self._aim = place.landmark.id if place.landmark is not None else None
+        if context.arm.held_body is not None:
+            return ActResult(False, "I'm already holding something.")
+        others = [o for o in percept.objects if o.segment != obj.segment]
+        dest = self.destination(place, others, footprint(obj).radius, label or describe(obj))
+        if isinstance(dest, str):
+            return ActResult(False, dest)
+        failed = preflight_move(obj, percept.objects, dest, context, label)
+        return ActResult(True) if failed is None else ActResult(False, failed.sentence)
+
     def put(self, place: Place, percept: Percept) -> ActResult:
-        others = [o for o in percept.objects if self.held is None or o.segment != self.held.segment]
-        if place.relation == "on":
-            dest = OnObject(place.landmark)
-        elif place.relation == "in":
-            dest = InContainer(place.landmark, others=others)
-        else:
-            dest = OnGround(landmark=place.landmark, relation=place.spatial, others=others, region=place.region)
-        result = PutDown(dest).run(self.context())
+        held = self.held
+        others = [o for o in percept.objects if held is None or o.segment != held.segment]
+        info = self.arm.held_info if self.arm is not None else None
+        dest = self.destination(place, others, info.radius if info else 0.04, info.label if info else "it")
+        if isinstance(dest, str):
+            return ActResult(False, dest)
+        return self._put(dest)
+
+    def put_back(self, percept: Percept | None = None) -> ActResult:
+        """Put the held object back where it was picked from (or, failing that, on free ground)."""
+        if self.held is None:
+            return ActResult(True, "")
+        res = self._put(AtSpot(self.origin), stage="return") if self.origin is not None else ActResult(False)
+        if res.ok or self.held is None:
+            return res
+        others = [o for o in (percept or self.perceive()).objects]
+        return self._put(OnGround(others=others, region=None), stage="return")
+
+    def _put(self, dest: Destination, stage: str = "put") -> ActResult:
+        result = PutDown(dest, stage=stage).run(self.context())
         self.used = self.used.add(puts=1, puts_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
-            self.held = None
+            self._held = None
+            self.origin = None
             spot = getattr(result, "position", None)
             return ActResult(True, result.sentence, None if spot is None else np.asarray(spot, float))
-        return ActResult(False, result.sentence)
+        if self.arm is not None and self.arm.held_body is None:      # let go, but it didn't settle
+            self._held = None
+        return ActResult(False, result.sentence, acted=result.sim_seconds > 0)
 
     def true_state(self) -> dict[str, ObjectState]:
         return true_state(self._require())
@@ -114,14 +206,14 @@ class Session:
     """Dialog manager + robot body + task library; implements the dialog-script protocol."""
 
     def __init__(self, config: Config, scene: str | Path | None = None, tasks_path: str | Path | None = None,
-                 gui: bool = False) -> None:
+                 gui: bool = False, faults: FaultPlan | None = None, perceiver: Perceiver | None = None) -> None:
         self.config = config
         self.warnings: list[str] = []
         path = Path(tasks_path) if tasks_path else config.resolve(config.tasks.library)
         library, warning = TaskLibrary.load_or_empty(path)
         if warning:
             self.warnings.append(warning)
-        self.body = RobotBody(config, gui=gui)
+        self.body = RobotBody(config, gui=gui, perceiver=perceiver, faults=faults)
         self.desk = TaskDesk(config, library)
         self.manager = DialogManager(config, self.body, load_lexicon(config), self.desk)
         if scene is not None:
@@ -129,8 +221,15 @@ class Session:
 
     def load_scene(self, path: Path) -> None:
         self.body.load_scene(path)
-        self.manager.pending = None
-        self.manager.last_place = None
+        self._reloaded()
+
+    def load_spec(self, spec: SceneSpec) -> None:
+        """A scene given as a spec (e.g. ``robot.scene_gen.random_scene``)."""
+        self.body.load_spec(spec)
+        self._reloaded()
+
+    def _reloaded(self) -> None:
+        self.manager.reset()                    # what it holds, "it", pending questions: all new
         self.desk.abandon(self.manager)
 
     def handle(self, text: str) -> TurnOutcome:

@@ -36,6 +36,14 @@ class RecordingBody:
         self.held = next(x for x in self.objects if x.id == o.id)
         return ActResult(True, "")
 
+    def check_move(self, o, place, percept, label=None):
+        return ActResult(True, "")
+
+    def put_back(self, percept=None):
+        self.calls.append(("put back",))
+        self.held = None
+        return ActResult(True, "")
+
     def put(self, place: Place, percept):
         self.calls.append(("put", place.relation, place.landmark.id if place.landmark else None, place.spatial))
         self.held.centroid = (place.landmark.centroid if place.landmark is not None else np.array([0.0, 0.55, 0.0])) \
@@ -105,3 +113,31 @@ def test_it_refers_to_the_last_moved_object(config, lexicon):
     body.calls.clear()
     out = dm.handle("pick it up")
     assert body.calls == [("pick", "o2")], out.reply
+
+
+@pytest.mark.parametrize("text, reply", [("grab", "What should I grab?"), ("pick up", "What should I pick up?"),
+                                         ("move", "What should I move?")])
+def test_a_verb_without_an_object_asks_what(config, lexicon, text, reply):
+    dm, body = manager(config, lexicon, scene())
+    assert dm.handle(text).reply == reply
+    assert body.calls == []
+
+
+def test_a_named_object_is_never_swapped_for_the_held_one(config, lexicon):
+    dm, body = manager(config, lexicon, scene())
+    dm.handle("pick up the green block")
+    out = dm.handle("put the red block on the right in the white box")
+    assert out.reply == ("I'm holding the green block, not the rightmost red block; "
+                         "tell me where to put the green block first.")
+    assert "holding the green block, not the box" in dm.handle("put the box in the box").reply
+    assert body.calls == [("pick", "o2")]
+    out = dm.handle("put the green block in the white box")         # it names what is held
+    assert body.calls[-1] == ("put", "in", "o3", None) and out.reply.startswith("OK")
+
+
+def test_a_reload_forgets_what_was_held(config, lexicon):
+    dm, body = manager(config, lexicon, scene())
+    dm.handle("pick up the green block")
+    body.held = None                                                # a new scene: empty hand
+    dm.reset()
+    assert "not holding anything" in dm.handle("put it on the red block on the left").reply
