@@ -1,88 +1,195 @@
 """`robot-assistant` command line: parses arguments and dispatches to assistant.commands.*.
 
-A RobotAssistantError is printed as one line on stderr (no traceback) with its exit code.
+A RobotAssistantError is one line on stderr (no traceback) and its exit code; with ``--json`` it
+is ``{"schema": 1, "error": {"kind", "message", "word"}}`` on stdout instead. A closed stdout
+(``robot-assistant ground ... | head -1``) ends quietly; Ctrl-C exits 130.
 """
 from __future__ import annotations
 
 import argparse
 import importlib
+import json
+import logging
+import os
 import sys
 
-from robot.config import load_config
+from assistant.commands.output import error_document
 from robot.errors import RobotAssistantError
+
+log = logging.getLogger(__name__)
+
+INTERNAL_ERROR = 70          # EX_SOFTWARE: a bug, not the user's input
+BROKEN_PIPE = 141            # 128 + SIGPIPE, what a shell reports for a writer whose reader left
+
+
+class UsageError(RobotAssistantError):
+    """The command line itself is wrong (unknown option, missing argument)."""
+
+    kind = "usage"
+
+
+class InternalError(RobotAssistantError):
+    """An unexpected exception: a bug, reported as one sentence."""
+
+    kind = "internal"
+    exit_code = INTERNAL_ERROR
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises UsageError (so ``--json`` can answer in JSON) instead of exiting."""
+
+    def error(self, message: str):  # type: ignore[override]
+        raise UsageError(f"{self.prog}: {message} (see {self.prog} --help)")
+
+
+def version() -> str:
+    """The installed distribution's version."""
+    from importlib.metadata import PackageNotFoundError, version as dist_version
+
+    try:
+        return dist_version("robot-assistant")
+    except PackageNotFoundError:         # running from a checkout that was never installed
+        return "0+unknown"
+
+
+def _verbosity(p: argparse.ArgumentParser, top: bool) -> None:
+    default = 0 if top else argparse.SUPPRESS
+    p.add_argument("-v", "--verbose", action="count", default=default,
+                   help="debug messages on stderr, with module names and tracebacks")
+    p.add_argument("-q", "--quiet", action="count", default=default,
+                   help="only warnings and errors on stderr (also hides progress bars)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="robot-assistant", description=__doc__.splitlines()[0])
-    ap.add_argument("--config", default=None, help="config file (default: the repository's config.yaml)")
-    sub = ap.add_subparsers(dest="command", required=True)
+    ap = _Parser(prog="robot-assistant", description=__doc__.splitlines()[0].split(": ", 1)[-1])
+    ap.add_argument("--version", action="version", version=f"%(prog)s {version()}")
+    ap.add_argument("--config", default=None, metavar="FILE",
+                    help="config file (default: config.yaml in the user config directory if present, "
+                         "else the shipped defaults; keys left out keep the shipped values)")
+    _verbosity(ap, top=True)
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    common = _Parser(add_help=False)
+    _verbosity(common, top=False)
 
-    s = sub.add_parser("demo", help="run the paper's scenarios end to end (headless by default)")
-    s.add_argument("--gui", action="store_true")
-    s.add_argument("--out", default="out/demo")
+    def command(name: str, help_text: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help_text, description=help_text, parents=[common])
 
-    s = sub.add_parser("chat", help="typed (or spoken) conversation with the robot")
-    s.add_argument("--scene", default=None)
-    s.add_argument("--gui", action="store_true")
-    s.add_argument("--speech", default=None, metavar="mic|FILE.wav")
+    s = command("demo", "run the paper's scenarios end to end (headless by default)")
+    s.add_argument("--gui", action="store_true", help="show the pybullet window")
+    s.add_argument("--out", default="out/demo", metavar="DIR",
+                   help="where transcript.md, per-turn images and GIFs go (default: out/demo)")
+
+    s = command("chat", "typed (or spoken) conversation with the robot; from a pipe: one reply line per input line")
+    s.add_argument("--scene", default=None, metavar="FILE",
+                   help="scene YAML (default: the shipped scenes/figure10b.yaml; a bare name such as "
+                        "figure2 means a shipped scene)")
+    s.add_argument("--gui", action="store_true", help="show the pybullet window")
+    s.add_argument("--speech", default=None, metavar="mic|FILE.wav",
+                   help="speak instead of typing: the microphone, or one recorded WAV file")
     s.add_argument("--profile", default=None, metavar="DIR",
                    help="speech profile from `robot-assistant adapt` (overrides speech.adaptation)")
-    s.add_argument("--tasks", default=None, help="task library file (default from config)")
+    s.add_argument("--tasks", default=None, metavar="FILE",
+                   help="task library file (default: tasks.library in the config, in the user data directory)")
 
-    s = sub.add_parser("perceive", help="segment a frame and label its objects")
-    s.add_argument("--scene", default=None)
-    s.add_argument("--color", default=None)
-    s.add_argument("--depth", default=None)
+    s = command("perceive", "segment a frame and label its objects")
+    s.add_argument("--scene", default=None, metavar="FILE", help="scene YAML to build and capture with the Kinect")
+    s.add_argument("--color", default=None, metavar="C.png", help="colour image of a real RGB-D frame")
+    s.add_argument("--depth", default=None, metavar="D.png", help="registered depth image of the same frame")
     s.add_argument("--depth-scale", type=float, default=1000.0, help="depth units per metre (default 1000: mm)")
-    s.add_argument("--fx", type=float, default=525.0)
-    s.add_argument("--fy", type=float, default=525.0)
-    s.add_argument("--cx", type=float, default=319.5)
-    s.add_argument("--cy", type=float, default=239.5)
-    s.add_argument("--json", action="store_true")
-    s.add_argument("--out", default=None)
+    s.add_argument("--fx", type=float, default=525.0, help="focal length x of the real frame in pixels (default 525)")
+    s.add_argument("--fy", type=float, default=525.0, help="focal length y in pixels (default 525)")
+    s.add_argument("--cx", type=float, default=319.5, help="principal point x in pixels (default 319.5)")
+    s.add_argument("--cy", type=float, default=239.5, help="principal point y in pixels (default 239.5)")
+    s.add_argument("--json", action="store_true", help="print the JSON contract (errors as JSON too)")
+    s.add_argument("--out", default=None, metavar="DIR", help="write rgb.png, depth.png, overlay.png and objects.ply here")
 
-    s = sub.add_parser("ground", help="find the object each instruction refers to")
-    s.add_argument("--scene", required=True)
-    s.add_argument("instructions", nargs="+")
-    s.add_argument("--json", action="store_true")
-    s.add_argument("--perception", choices=["full", "oracle"], default="full")
+    s = command("ground", "find the object each instruction refers to (one line per instruction)")
+    s.add_argument("--scene", required=True, metavar="FILE", help="scene YAML (or a shipped scene's name)")
+    s.add_argument("instructions", nargs="+", metavar="INSTRUCTION", help="sentences to ground, each one quoted")
+    s.add_argument("--json", action="store_true", help="JSON Lines: one object per instruction (errors as JSON too)")
+    s.add_argument("--perception", choices=["full", "oracle"], default="full",
+                   help="full: simulated Kinect + perception (default); oracle: the simulator's truth")
 
-    s = sub.add_parser("dialog", help="run scripted dialogs (YAML) and check their expectations")
-    s.add_argument("scripts", nargs="+")
-    s.add_argument("--json", action="store_true")
-    s.add_argument("--tasks", default=None, help="task library file (default from config)")
+    s = command("dialog", "run scripted dialogs (YAML) and check their expectations")
+    s.add_argument("scripts", nargs="+", metavar="SCRIPT", help="dialog-script YAML files")
+    s.add_argument("--json", action="store_true", help="one JSON report per script (errors as JSON too)")
+    s.add_argument("--tasks", default=None, metavar="FILE",
+                   help="task library file (default: tasks.library in the config, in the user data directory)")
 
-    s = sub.add_parser("adapt", help="adapt the speech model to its speakers (a speech profile)")
-    s.add_argument("--out", default=None, help="profile directory to write")
-    s.add_argument("--recordings", default=None, help="YAML list of {wav, text}: your own recordings")
-    s.add_argument("--voices", default="all", help="synthetic voices to enrol (without --recordings)")
-    s.add_argument("-n", type=int, default=150, help="adaptation sentences per synthetic voice")
-    s.add_argument("--method", choices=["map", "mllr"], default="map")
-    s.add_argument("--keep", default=None, help="keep the work directory (features, logs) here")
+    s = command("adapt", "adapt the speech model to its speakers (a speech profile)")
+    s.add_argument("--out", default=None, metavar="DIR", help="profile directory to write")
+    s.add_argument("--recordings", default=None, metavar="FILE.yaml", help="YAML list of {wav, text}: your own recordings")
+    s.add_argument("--voices", default="all", help="synthetic voices to enrol (without --recordings; default: all)")
+    s.add_argument("-n", type=int, default=150, help="adaptation sentences per synthetic voice (default 150)")
+    s.add_argument("--method", choices=["map", "mllr"], default="map",
+                   help="map: MAP-adapt the model (default); mllr: one global transform")
+    s.add_argument("--keep", default=None, metavar="DIR", help="keep the work directory (features, logs) here")
     s.add_argument("--write-prompts", default=None, metavar="FILE.yaml",
                    help="write -n sentences to record as a --recordings file and stop")
 
-    s = sub.add_parser("train", help="train the attribute classifiers")
-    s.add_argument("--quick", action="store_true")
+    s = command("train", "train the attribute classifiers")
+    s.add_argument("--quick", action="store_true", help="the small quick models the tests use (fewer rendered views)")
 
-    s = sub.add_parser("bench", help="accuracy and timing tables and plots")
-    s.add_argument("--quick", action="store_true")
-    s.add_argument("--out", default="out/bench")
-    s.add_argument("--workers", type=int, default=None)
+    s = command("bench", "accuracy and timing tables and plots")
+    s.add_argument("--quick", action="store_true", help="a few scenes and writers only (a smoke run)")
+    s.add_argument("--out", default="out/bench", metavar="DIR", help="where results.json, results.md and plots go")
+    s.add_argument("--workers", type=int, default=None, help="processes (default: bench.workers, 0 = one per core)")
     return ap
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+def _wants_json(argv: list[str]) -> bool:
+    return "--json" in argv[: argv.index("--") if "--" in argv else len(argv)]
+
+
+def _report(e: BaseException, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(error_document(e)), flush=True)
+    else:
+        print(f"error: {e}", file=sys.stderr)
+
+
+def _stdout_gone() -> int:
+    """The reader of stdout left: point stdout at devnull so the interpreter's final flush is quiet."""
     try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):      # no real file descriptor (e.g. captured): nothing to flush
+        pass
+    return BROKEN_PIPE
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run one command; returns its exit status (0 ok, 1 not done, 2 bad input, 70 a bug, 130 Ctrl-C)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    as_json = _wants_json(argv)
+    try:
+        args = build_parser().parse_args(argv)
+        from robot.log import setup_logging
+
+        setup_logging(int(args.verbose) - int(args.quiet))
+        from robot.config import load_config
+
         config = load_config(args.config)
         module = importlib.import_module(f"assistant.commands.{args.command}")
         return int(module.run(args, config))
+    except BrokenPipeError:
+        return _stdout_gone()
     except RobotAssistantError as e:
-        print(f"error: {e}", file=sys.stderr)
+        try:
+            _report(e, as_json)
+        except BrokenPipeError:
+            return _stdout_gone()
         return e.exit_code
     except KeyboardInterrupt:
         return 130
+    except Exception as e:  # noqa: BLE001 - the user sees one sentence; -v shows the traceback
+        log.debug("internal error", exc_info=True)
+        try:
+            _report(InternalError(f"internal error ({type(e).__name__}: {e}); run with -v for the "
+                                        "traceback and please report it"), as_json)
+        except BrokenPipeError:
+            return _stdout_gone()
+        return INTERNAL_ERROR
 
 
 if __name__ == "__main__":

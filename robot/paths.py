@@ -83,3 +83,17 @@ def resolve(relative: str | Path) -> Path:
     if head in PACKAGE_PARTS:
         return PACKAGE_ROOT / p
     return data_dir() / p
+
+
+def scene_file(value: str | Path) -> Path:
+    """A scene argument: an existing file as given, else a shipped scene by name (``figure2``,
+    ``figure2.yaml`` or ``scenes/figure2.yaml``); otherwise the path as given (its loader names it)."""
+    p = Path(value).expanduser()
+    if p.exists():
+        return p
+    name = p.name if p.suffix else p.name + ".yaml"
+    if len(p.parts) == 1 or (len(p.parts) == 2 and p.parts[0] == "scenes"):
+        shipped = SCENES / name
+        if shipped.is_file():
+            return shipped
+    return p

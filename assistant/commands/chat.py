@@ -1,44 +1,103 @@
-"""`robot-assistant chat`: a typed (or spoken) conversation with the simulated robot."""
+"""`robot-assistant chat`: a typed (or spoken) conversation with the simulated robot.
+
+At a terminal it greets and prompts (``you>`` / ``robot>``). Reading a pipe or a file (stdin not
+a terminal) it prints only the replies, one line per input line, and exits 1 when a turn failed
+(a line that raised, or a turn the dialog marks as not ok), else 0. A line that raises never ends
+the conversation: the reply is one sentence and the next line is read.
+"""
 from __future__ import annotations
 
+import logging
 import sys
 from pathlib import Path
 
 from assistant.dialog.session import Session
-from robot.config import REPO_ROOT, Config
+from robot.config import Config
 from robot.errors import RobotAssistantError
+from robot.paths import SCENES, scene_file
 
-DEFAULT_SCENE = REPO_ROOT / "scenes" / "figure10b.yaml"
+log = logging.getLogger(__name__)
+
+DEFAULT_SCENE = SCENES / "figure10b.yaml"
 QUIT = {"quit", "exit", "bye", "goodbye"}
 
 
+def _interactive() -> bool:
+    try:
+        return sys.stdin.isatty()
+    except (AttributeError, ValueError):
+        return False
+
+
 def run(args, config: Config) -> int:
-    scene = Path(args.scene) if args.scene else DEFAULT_SCENE
+    scene = scene_file(args.scene) if args.scene else DEFAULT_SCENE
+    interactive = _interactive()
     with Session(config, scene=scene, tasks_path=args.tasks, gui=args.gui) as session:
         for warning in session.warnings:
-            print(f"warning: {warning}", file=sys.stderr)
-        print(f"robot> Hello. I see the scene {scene.name}. Tell me what to do (\"quit\" to stop).")
+            log.warning("warning: %s", warning)
+        greeting = f"robot> Hello. I see the scene {scene.name}. Tell me what to do (\"quit\" to stop)."
         if args.speech:
+            print(greeting)
             return _speech_loop(session, config, args.speech, args.profile)
-        while True:
+        if interactive:
+            print(greeting)
+        return converse(session, interactive)
+
+
+def converse(session, interactive: bool = True, stdin=None, stdout=None) -> int:
+    """Read lines until EOF or "quit"; 0 when every turn succeeded, 1 when one failed."""
+    src, out = stdin or sys.stdin, stdout or sys.stdout
+    prefix = "robot> " if interactive else ""
+    failed = False
+    while True:
+        if interactive:
             try:
-                text = input("you> ").strip()
+                text = input("you> ")
             except EOFError:
-                print()
-                return 0
-            if not text:
-                continue
-            if text.lower().strip(".!") in QUIT:
-                print("robot> Goodbye.")
-                return 0
-            _say(session, text)
+                print(file=out)
+                break
+        else:
+            line = src.readline()
+            if not line:
+                break
+            text = line
+        text = text.strip()
+        if not text:
+            continue
+        if text.lower().strip(".!") in QUIT:
+            print(f"{prefix}Goodbye.", file=out, flush=True)
+            break
+        reply, ok = say(session, text)
+        failed |= not ok
+        print(f"{prefix}{reply}", file=out, flush=True)
+    return 1 if failed else 0
+
+
+def say(session, text: str) -> tuple[str, bool]:
+    """The reply to one line and whether the turn succeeded; nothing it raises escapes."""
+    try:
+        outcome = session.handle(text)
+    except RobotAssistantError as e:             # a failed command never ends the conversation
+        return " ".join(str(e).split()), False
+    except Exception as e:  # noqa: BLE001 - one bad line must not end the session
+        log.debug("turn %r raised", text, exc_info=True)
+        return f"Sorry, something went wrong with that ({type(e).__name__}); please try again.", False
+    return outcome.reply, bool(getattr(outcome, "ok", True))
 
 
 def _say(session: Session, text: str) -> None:
+    reply, _ = say(session, text)
+    print(f"robot> {reply}", flush=True)
+
+
+def _ask_yes(question: str) -> bool:
+    """Ask at the terminal; a closed or empty stdin is "no"."""
+    print(f"robot> {question}", flush=True)
     try:
-        print(f"robot> {session.handle(text).reply}")
-    except RobotAssistantError as e:     # a failed command never ends the conversation
-        print(f"robot> {e}")
+        answer = input("you> ").strip().lower()
+    except EOFError:
+        return False
+    return answer.startswith("y")
 
 
 def _speech_loop(session: Session, config: Config, source: str, profile: str | None = None) -> int:
@@ -53,16 +112,14 @@ def _speech_loop(session: Session, config: Config, source: str, profile: str | N
         if source == "mic":
             from assistant.speech.audio import listen
 
-            print("robot> (listening...)")
+            print("robot> (listening...)", flush=True)
             hyp = recognizer.recognize(listen(rate=config.speech.sample_rate, min_level_db=config.speech.silence_db))
         else:
             hyp = recognizer.recognize_file(source)
         if not hyp.text:
             print("robot> I heard nothing.")
         elif hyp.needs_confirmation:
-            print(f"robot> I heard \"{hyp.text}\". Is that right? (yes/no)")
-            answer = input("you> ").strip().lower()
-            if answer.startswith("y"):
+            if _ask_yes(f"I heard \"{hyp.text}\". Is that right? (yes/no)"):
                 _say(session, hyp.text)
             else:
                 print("robot> OK, please say it again or type it.")

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import sys
 
+from assistant.commands.output import SCHEMA
 from assistant.dialog.script import format_report, load_script, report_json, run_script
 from assistant.dialog.session import Session
 from robot.config import Config
@@ -20,7 +21,7 @@ def run(args, config: Config) -> int:
             report = run_script(script, session, echo=echo)
             reports.append(report)
             if args.json:
-                print(json.dumps(report_json(report)))
+                print(json.dumps({"schema": SCHEMA, **report_json(report)}), flush=True)
             else:
                 print(format_report(report))
     return 0 if all(r.ok for r in reports) else 1

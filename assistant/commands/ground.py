@@ -2,31 +2,37 @@
 
 Builds the scene, perceives it once (simulated Kinect + perception pipeline, or the oracle that
 reads the simulator's truth), then for each instruction parses it and grounds its target
-reference. ``--json``: one JSON object per instruction (JSON Lines), DESIGN.md's contract.
-Exit status: 0 every instruction grounded, 1 some not grounded, 2 bad input (missing scene
-file, unknown word: reported by the CLI as one line, before anything is perceived).
+reference. A batch never aborts: every instruction gets one line (``--json``: one JSON object,
+JSON Lines, docs/CONTRACTS.md), and a refused one carries ``"target": null`` and
+``"error": {"kind", "message", "word"}`` (kind: unknown_word, not_understood, no_match,
+ambiguous, no_referent, ... as the exception names it). Exit status: 0 every instruction
+grounded, 1 some not, 2 bad input (missing or bad scene file: one line, nothing grounded).
 """
 from __future__ import annotations
 
 import json
+import logging
 import time
 from dataclasses import dataclass
 
 from assistant.grounding.ground import Grounding, ground_chain, ground_plural
 from perception.records import Percept
 from robot.config import Config
-from robot.errors import GroundingError
+from assistant.commands.output import SCHEMA, error_json
+from robot.errors import GroundingError, RobotAssistantError
 
+log = logging.getLogger(__name__)
 PERCEPTION_STAGES = ("capture", "segmentation", "attributes")
 
 
 @dataclass
 class Parsed:
-    """One instruction and its parse."""
+    """One instruction and its parse (``command`` None and ``error`` set when it could not be parsed)."""
 
     text: str
     command: object            # assistant.language.command.Command
     parse_ms: float
+    error: dict | None = None
 
     @property
     def reference(self):
@@ -39,7 +45,7 @@ class Parsed:
 
 
 def parse_all(instructions: list[str], lexicon, config: Config) -> list[Parsed]:
-    """Parse every instruction first, so an unknown word fails before the scene is built."""
+    """Parse every instruction; one that cannot be parsed keeps its error (the batch goes on)."""
     from assistant.language.parser import parse
     from assistant.language.tokens import spacy_model
 
@@ -47,8 +53,11 @@ def parse_all(instructions: list[str], lexicon, config: Config) -> list[Parsed]:
     out = []
     for text in instructions:
         t0 = time.perf_counter()
-        command = parse(text, lexicon, config)
-        out.append(Parsed(text, command, (time.perf_counter() - t0) * 1e3))
+        try:
+            out.append(Parsed(text, parse(text, lexicon, config), (time.perf_counter() - t0) * 1e3))
+        except Exception as e:                      # noqa: BLE001 - one bad line never ends the batch
+            log.debug("parse of %r failed", text, exc_info=not isinstance(e, RobotAssistantError))
+            out.append(Parsed(text, None, (time.perf_counter() - t0) * 1e3, error_json(e)))
     return out
 
 
@@ -76,42 +85,61 @@ def perceive_scene(scene: str, mode: str, config: Config) -> Percept:
 
 
 def ground_one(item: Parsed, percept: Percept, lexicon, config: Config) -> tuple[dict, bool]:
-    """The JSON record of one instruction and whether it was grounded."""
-    ref = item.reference
-    record: dict = {"instruction": item.text, "annotation": getattr(ref, "annotation", None)}
+    """The JSON record of one instruction (``"schema": 1`` first) and whether it was grounded."""
+    record: dict = {"schema": SCHEMA, "instruction": item.text}
     t0 = time.perf_counter()
-    grounded = False
-    if ref is None or ref.chain is None:
-        what = "it" if ref is None else ref.annotation
-        record.update({"target": None, "probability": 0.0, "ambiguous": False, "candidates": [],
-                       "references": [], "reason": f"'{what}' refers to nothing said before; name the object."})
-    elif ref.plural:
-        try:
-            objs = ground_plural(ref, percept, lexicon, config)
-            ids = [o.id for o in objs]
-            record.update({"target": ids[0], "targets": ids, "plural": True, "probability": 1.0,
-                           "ambiguous": False, "candidates": [{"id": i, "probability": 1.0} for i in ids],
-                           "references": []})
-            grounded = True
-        except GroundingError as e:
-            record.update({"target": None, "targets": [], "plural": True, "probability": 0.0, "ambiguous": False,
-                           "candidates": [], "references": [], "reason": str(e)})
+    if item.error is not None:
+        record.update({"annotation": None, "target": None, "error": item.error})
     else:
-        g: Grounding = ground_chain(ref.chain, percept, lexicon, config)
-        record.update(g.to_json())
-        grounded = g.target is not None
-    stages = percept.timing_ms
+        try:
+            record.update(_ground(item, percept, lexicon, config))
+        except Exception as e:                      # noqa: BLE001 - one bad line never ends the batch
+            log.debug("grounding of %r failed", item.text, exc_info=not isinstance(e, RobotAssistantError))
+            ref = item.reference
+            err = error_json(e)
+            record.update({"annotation": getattr(ref, "annotation", None), "target": None, "probability": 0.0,
+                           "ambiguous": False, "candidates": [], "references": [], "reason": err["message"],
+                           "error": err})
+    if record["target"] is None and "error" not in record:
+        record["error"] = {"kind": "no_match", "message": record.get("reason") or "Nothing fits.", "word": None}
+    stages = percept.timing_ms if percept is not None else {}
     record["timing_ms"] = {**{k: round(float(stages.get(k, 0.0)), 3) for k in PERCEPTION_STAGES},
                            "parse": round(item.parse_ms, 3),
                            "grounding": round((time.perf_counter() - t0) * 1e3, 3)}
-    return record, grounded
+    return record, record["target"] is not None
+
+
+def _ground(item: Parsed, percept: Percept, lexicon, config: Config) -> dict:
+    """The grounding fields of one parsed instruction (raises what the grounding raises)."""
+    ref = item.reference
+    out: dict = {"annotation": getattr(ref, "annotation", None)}
+    if ref is None or ref.chain is None:
+        what = "it" if ref is None else ref.annotation
+        reason = f"'{what}' refers to nothing said before; name the object."
+        out.update({"target": None, "probability": 0.0, "ambiguous": False, "candidates": [], "references": [],
+                    "reason": reason, "error": {"kind": "no_referent", "message": reason, "word": None}})
+    elif ref.plural:
+        try:
+            ids = [o.id for o in ground_plural(ref, percept, lexicon, config)]
+        except GroundingError as e:
+            err = error_json(e)
+            out.update({"target": None, "targets": [], "plural": True, "probability": 0.0, "ambiguous": False,
+                        "candidates": [], "references": [], "reason": err["message"], "error": err})
+        else:
+            out.update({"target": ids[0], "targets": ids, "plural": True, "probability": 1.0, "ambiguous": False,
+                        "candidates": [{"id": i, "probability": 1.0} for i in ids], "references": []})
+    else:
+        g: Grounding = ground_chain(ref.chain, percept, lexicon, config)
+        out.update(g.to_json())
+    return out
 
 
 def human_line(record: dict) -> str:
     """A short line for the terminal."""
-    head = f"{record['instruction']!r} [{record['annotation']}] -> "
+    head = f"{record['instruction']!r} [{record.get('annotation')}] -> "
     if record["target"] is None:
-        return head + f"nothing: {record.get('reason', '')}"
+        err = record.get("error") or {}
+        return head + f"nothing: {err.get('message') or record.get('reason', '')}"
     if record.get("plural"):
         return head + ", ".join(record["targets"])
     line = head + f"{record['target']} (p={record['probability']:.2f})"
@@ -121,16 +149,22 @@ def human_line(record: dict) -> str:
     return line
 
 
-def run(args, config: Config) -> int:
+def ground_batch(scene: str, instructions: list[str], config: Config, perception: str = "full"):
+    """Yield ``(record, grounded)`` per instruction; a bad scene file raises (SceneError) before any."""
     from assistant.language.lexicon import load_lexicon
 
+    percept = perceive_scene(scene, perception, config)       # a bad scene file: exit 2 before anything
     lexicon = load_lexicon(config)
-    parsed = parse_all(list(args.instructions), lexicon, config)
-    percept = perceive_scene(args.scene, args.perception, config)
-    all_grounded = True
+    parsed = parse_all(list(instructions), lexicon, config)
     for item in parsed:
-        record, ok = ground_one(item, percept, lexicon, config)
+        yield ground_one(item, percept, lexicon, config)
+
+
+def run(args, config: Config) -> int:
+    all_grounded = True
+    from robot.paths import scene_file
+
+    for record, ok in ground_batch(str(scene_file(args.scene)), args.instructions, config, args.perception):
         all_grounded &= ok
         print(json.dumps(record) if args.json else human_line(record), flush=True)
     return 0 if all_grounded else 1
-

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from assistant.commands.output import SCHEMA
 from perception.records import Percept
 from robot.config import Config
 from robot.errors import PerceptionError
@@ -73,7 +74,8 @@ def percept_json(percept: Percept) -> dict:
                      "height": round(float(o.height), 4), "width": round(float(o.width), 4),
                      "volume": float(f"{o.volume:.4g}"),
                      "labels": {k: {lab: round(p, 4) for lab, p in d.items()} for k, d in o.labels.items()}})
-    return {"objects": objs, "timing_ms": {k: round(float(v), 2) for k, v in percept.timing_ms.items()}}
+    return {"schema": SCHEMA, "objects": objs,
+            "timing_ms": {k: round(float(v), 2) for k, v in percept.timing_ms.items()}}
 
 
 def write_outputs(frame, percept: Percept, out: str) -> Path:
@@ -96,7 +98,9 @@ def run(args, config: Config) -> int:
         raise PerceptionError("give either --scene FILE or both --color C.png and --depth D.png")
     t0 = time.perf_counter()
     if args.scene:
-        frame = scene_frame(args.scene, config)
+        from robot.paths import scene_file
+
+        frame = scene_frame(str(scene_file(args.scene)), config)
         capture_ms = float(getattr(frame, "render_ms", 0.0))
     else:
         if not (args.color and args.depth):

@@ -33,7 +33,7 @@ def test_scene_json_matches_the_contract(quick_config, capsys, tmp_path):
     code = main(["--config", str(quick_config), "perceive", "--scene", str(scene), "--json", "--out", str(out)])
     assert code == 0
     doc = json.loads(capsys.readouterr().out)
-    assert set(doc) == {"objects", "timing_ms"}
+    assert set(doc) == {"schema", "objects", "timing_ms"} and doc["schema"] == 1
     assert set(doc["timing_ms"]) == {"capture", "segmentation", "attributes"}
     assert sorted(o["id"] for o in doc["objects"]) == sorted(f"o{i}" for i in range(1, 11))
     for i, o in enumerate(doc["objects"]):
