@@ -36,12 +36,23 @@ class Edge:
 
 
 @dataclass
+class Triple:
+    """A three-place relation: ``tensor[i, a, b]`` = p(relation | child = i, landmarks = a, b)."""
+
+    child: int
+    a: int
+    b: int
+    tensor: np.ndarray
+
+
+@dataclass
 class Factors:
     """Everything Eq. 3 needs, independent of language: N variables over M objects."""
 
     unary: np.ndarray                     # (N, M)
     edges: list[Edge] = field(default_factory=list)
     target: int = 0
+    triples: list[Triple] = field(default_factory=list)
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -69,6 +80,15 @@ def _distinct(matrix: np.ndarray) -> np.ndarray:
     return out
 
 
+def _distinct3(tensor: np.ndarray) -> np.ndarray:
+    out = np.array(tensor, dtype=float, copy=True)
+    idx = np.arange(out.shape[0])
+    out[idx, idx, :] = 0.0
+    out[idx, :, idx] = 0.0
+    out[:, idx, idx] = 0.0
+    return out
+
+
 def solve_exhaustive(f: Factors) -> SolverResult:
     """All M^N assignments (the paper's Eq. 2-3), as one joint table."""
     n, m = f.shape
@@ -88,6 +108,13 @@ def solve_exhaustive(f: Factors) -> SolverResult:
         shape[e.child] = m
         shape[e.parent] = m
         joint = joint * mat.reshape(shape)
+    for t in f.triples:
+        scope = (t.child, t.a, t.b)
+        ten = np.moveaxis(_distinct3(t.tensor), [0, 1, 2], list(np.argsort(np.argsort(scope))))
+        shape = [1] * n
+        for k in scope:
+            shape[k] = m
+        joint = joint * ten.reshape(shape)
     flat = np.moveaxis(joint, f.target, 0).reshape(m, -1)
     best = flat.argmax(axis=1)
     others = [k for k in range(n) if k != f.target]
@@ -101,31 +128,53 @@ def solve_exhaustive(f: Factors) -> SolverResult:
                         assignments=assign, solver="exhaustive")
 
 
+def _factor_list(f: Factors) -> list[tuple[tuple[int, ...], np.ndarray]]:
+    """Every pairwise and three-place factor as (scope, table with axes in scope order)."""
+    out: list[tuple[tuple[int, ...], np.ndarray]] = [((e.child, e.parent), _distinct(e.matrix)) for e in f.edges]
+    out += [((t.child, t.a, t.b), _distinct3(t.tensor)) for t in f.triples]
+    return out
+
+
 def solve_factorized(f: Factors) -> SolverResult:
-    """Exact max-product and sum-product over the forest of references (root: the target)."""
+    """Exact max-product and sum-product over the factor forest (root: the target).
+
+    Pairwise edges cost O(M^2), a three-place "between" O(M^3); the references form a tree
+    of factors (a variable is the landmark of at most one factor path), so both are exact.
+    """
     n, m = f.shape
-    adj: list[list[tuple[int, np.ndarray]]] = [[] for _ in range(n)]
-    for e in f.edges:
-        mat = _distinct(e.matrix)
-        adj[e.child].append((e.parent, mat))       # psi[child value, parent value]
-        adj[e.parent].append((e.child, mat.T))     # oriented [this-node value, neighbour value]
+    factors = _factor_list(f)
+    var_factors: list[list[int]] = [[] for _ in range(n)]
+    for fi, (scope, _) in enumerate(factors):
+        if len(set(scope)) != len(scope):
+            raise GroundingError("a relation names the same reference twice")
+        for v in scope:
+            var_factors[v].append(fi)
     assign = np.zeros((m, n), dtype=int)
-    seen = np.zeros(n, dtype=bool)
+    seen_v = np.zeros(n, dtype=bool)
+    seen_f = np.zeros(len(factors), dtype=bool)
     max_const, sum_const = 1.0, 1.0
     root_max = root_sum = None
     for root in [f.target] + [k for k in range(n) if k != f.target]:
-        if seen[root]:
+        if seen_v[root]:
             continue
-        order, parent, psi = _bfs(root, adj, seen)
-        bmax = {k: f.unary[k].astype(float).copy() for k in order}
-        bsum = {k: f.unary[k].astype(float).copy() for k in order}
-        argtab: dict[int, np.ndarray] = {}
-        for u in reversed(order[1:]):              # leaves first
-            v = parent[u]
-            scored = bmax[u][:, None] * psi[u]     # [u value, v value]
-            argtab[u] = scored.argmax(axis=0)
-            bmax[v] = bmax[v] * scored.max(axis=0)
-            bsum[v] = bsum[v] * (bsum[u] @ psi[u])
+        order = _tree_order(root, factors, var_factors, seen_v, seen_f)
+        bmax = {v: f.unary[v].astype(float).copy() for v in _variables(root, order)}
+        bsum = {v: bmax[v].copy() for v in bmax}
+        back: dict[int, tuple[tuple[int, ...], np.ndarray]] = {}
+        for fi, parent, children in reversed(order):      # leaves first
+            scope, table = factors[fi]
+            axes = [scope.index(parent)] + [scope.index(c) for c in children]
+            t = np.transpose(table, axes)                  # [parent, child1, (child2)]
+            tmax, tsum = t.copy(), t.copy()
+            for k, c in enumerate(children):
+                shape = [1] * t.ndim
+                shape[k + 1] = m
+                tmax = tmax * bmax[c].reshape(shape)
+                tsum = tsum * bsum[c].reshape(shape)
+            flat = tmax.reshape(m, -1)
+            back[fi] = (tuple(children), flat.argmax(axis=1))
+            bmax[parent] = bmax[parent] * flat.max(axis=1)
+            bsum[parent] = bsum[parent] * tsum.reshape(m, -1).sum(axis=1)
         if root == f.target:
             root_max, root_sum = bmax[root], bsum[root]
             assign[:, root] = np.arange(m)
@@ -134,29 +183,39 @@ def solve_factorized(f: Factors) -> SolverResult:
             max_const *= float(bmax[root][best])
             sum_const *= float(bsum[root].sum())
             assign[:, root] = best
-        for u in order[1:]:
-            assign[:, u] = argtab[u][assign[:, parent[u]]]
+        for fi, parent, children in order:                 # root first: fill in the best children
+            kids, arg = back[fi]
+            picked = arg[assign[:, parent]]
+            values = np.unravel_index(picked, (m,) * len(kids))
+            for c, val in zip(kids, values):
+                assign[:, c] = val
     return SolverResult(max_marginal=root_max * max_const, marginal=root_sum * sum_const,
                         assignments=assign, solver="factorized")
 
 
-def _bfs(root: int, adj: list[list[tuple[int, np.ndarray]]], seen: np.ndarray):
-    order, parent, psi = [root], {root: -1}, {}
-    seen[root] = True
+def _variables(root: int, order: list[tuple[int, int, list[int]]]) -> list[int]:
+    return [root] + [c for _, _, children in order for c in children]
+
+
+def _tree_order(root: int, factors, var_factors, seen_v: np.ndarray, seen_f: np.ndarray):
+    """Breadth-first (factor, parent variable, child variables) from ``root``; raises on a cycle."""
+    order: list[tuple[int, int, list[int]]] = []
+    seen_v[root] = True
     queue = deque([root])
     while queue:
         v = queue.popleft()
-        for u, mat in adj[v]:
-            if seen[u]:
-                if parent.get(v) != u:
-                    raise GroundingError("the reference chain has a cycle; each reference may name one landmark")
+        for fi in var_factors[v]:
+            if seen_f[fi]:
                 continue
-            seen[u] = True
-            parent[u] = v
-            psi[u] = mat.T                       # [u value, v value]
-            order.append(u)
-            queue.append(u)
-    return order, parent, psi
+            seen_f[fi] = True
+            children = [u for u in factors[fi][0] if u != v]
+            if any(seen_v[u] for u in children):
+                raise GroundingError("the reference chain has a cycle; each reference may name one landmark")
+            for u in children:
+                seen_v[u] = True
+                queue.append(u)
+            order.append((fi, v, children))
+    return order
 
 
 SOLVERS: dict[str, Callable[[Factors], SolverResult]] = {

@@ -15,7 +15,9 @@ from dataclasses import dataclass
 
 from robot.errors import LanguageError
 
-PART_KINDS = ("name", "color", "shape", "material", "group", "binary")
+PART_KINDS = ("name", "color", "shape", "material", "group", "binary",
+              # the wider language (modifiers.py): ranks, layout, viewpoint, support, negation
+              "ordinal", "middle", "speaker", "layout", "property", "support", "not", "other")
 
 
 @dataclass(frozen=True)
@@ -24,9 +26,17 @@ class Part:
 
     kind: str
     label: str | None
+    negated: bool = False                  # "not in the box": the relation's complement
+    args: tuple = ()                       # "between": (second landmark Annotation,); "not": (kind, label) pairs;
+                                           # "layout": (LayoutRef,)
 
     def text(self) -> str:
-        return "object" if self.label is None else self.label
+        if self.kind == "not":
+            return "not_" + "_".join(str(label).replace(" ", "_") for _, label in self.args)
+        if self.kind == "binary" and self.args:
+            return f"{'not_' if self.negated else ''}{self.label}[{self.args[0]}]"
+        base = "object" if self.label is None else self.label
+        return ("not_" + base) if self.negated else base
 
 
 @dataclass(frozen=True)

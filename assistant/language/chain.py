@@ -29,6 +29,17 @@ class ChainNode:
     colors: list[str] = field(default_factory=list)  # every colour said ("red and white"); color = first
     shapes: list[str] = field(default_factory=list)
     materials: list[str] = field(default_factory=list)
+    # the wider language (modifiers.py); all empty for the paper's constructions
+    ordinals: list[tuple[int, str | None]] = field(default_factory=list)   # (rank, superlative or None)
+    middle: bool = False
+    speaker_most: list[str] = field(default_factory=list)  # superlatives in the speaker's frame ("my left")
+    layouts: list = field(default_factory=list)            # perception.layout.LayoutRef
+    props: list[str] = field(default_factory=list)         # "flat"
+    support: list[str] = field(default_factory=list)       # on_surface | empty | stacked | full | not_...
+    negations: list[tuple[tuple[str, str], ...]] = field(default_factory=list)   # each: a negated conjunction
+    other: bool = False                                    # "the other block": not the one meant before
+    relation_negated: bool = False
+    landmark2: str | None = None                           # "between": the second landmark's variable
 
 
 @dataclass
@@ -60,7 +71,6 @@ def build_chain(annotation: str | Annotation, lexicon=None) -> ReferenceChain:
         annotation = parse_annotation(annotation, lexicon)
     nodes: list[ChainNode] = []
     written: dict[str, list[Part]] = {}       # parts of each node, inside-out order
-    node: ChainNode | None = None             # pNode of Alg. 3 (the current node)
 
     def new_node() -> ChainNode:
         n = ChainNode(variable=f"X{len(nodes) + 1}")
@@ -68,42 +78,72 @@ def build_chain(annotation: str | Annotation, lexicon=None) -> ReferenceChain:
         written[n.variable] = []
         return n
 
-    for part in annotation.inside_out():
-        if part.kind == "name":
-            if node is None:
+    def consume(parts: list[Part]) -> ChainNode | None:
+        node: ChainNode | None = None             # pNode of Alg. 3 (the current node)
+        for part in parts:
+            if part.kind == "name":
+                if node is None:
+                    node = new_node()
+                elif any(p.kind == "name" for p in written[node.variable]):
+                    raise LanguageError(f"Annotation '{annotation}' names one object twice "
+                                        f"('{node.name}' and '{part.text()}').")
+                node.name = part.label
+            elif part.kind == "binary":
+                if node is None:
+                    raise LanguageError(f"Annotation '{annotation}': relation '{part.label}' has no landmark.")
+                landmark = node
+                second = consume(part.args[0].inside_out()) if part.args else None
                 node = new_node()
-            elif any(p.kind == "name" for p in written[node.variable]):
-                raise LanguageError(f"Annotation '{annotation}' names one object twice "
-                                    f"('{node.name}' and '{part.text()}').")
-            node.name = part.label
-        elif part.kind == "binary":
-            if node is None:
-                raise LanguageError(f"Annotation '{annotation}': relation '{part.label}' has no landmark.")
-            landmark = node
-            node = new_node()
-            node.relation = part.label
-            node.landmark = landmark.variable
-        else:
-            if node is None:                  # an attribute with no head ("red" alone): nameless head
-                node = new_node()
-            if part.kind == "color":
-                node.colors.append(part.label)
-                node.color = node.color or part.label
-            elif part.kind == "shape":
-                node.shapes.append(part.label)
-                node.shape = node.shape or part.label
-            elif part.kind == "material":
-                node.materials.append(part.label)
-                node.material = node.material or part.label
-            elif part.kind == "group":
-                node.most.insert(0, part.label)   # keep annotation (outer-first) order
+                node.relation = part.label
+                node.landmark = landmark.variable
+                node.relation_negated = part.negated
+                node.landmark2 = second.variable if second is not None else None
             else:
-                raise LanguageError(f"Annotation '{annotation}': unknown part kind '{part.kind}'.")
-        written[node.variable].append(part)
+                if node is None:                  # an attribute with no head ("red" alone): nameless head
+                    node = new_node()
+                _attach(node, part, annotation)
+            written[node.variable].append(part)
+        return node
+
+    node = consume(annotation.inside_out())
     if node is None:
         raise LanguageError("Empty annotation: nothing refers to an object.")
     for n in nodes:
         parts = list(reversed(written[n.variable]))          # annotation (outer-first) order
         names = [p.label for p in parts if p.kind == "name" and p.label is not None]
-        n.labels = names + [p.label for p in parts if p.kind != "name"]
+        n.labels = names + [p.text() for p in parts if p.kind != "name"]
     return ReferenceChain(nodes=nodes, target=node.variable, annotation=str(annotation))
+
+
+def _attach(node: ChainNode, part: Part, annotation) -> None:
+    """Store an attribute, group relation or wider-language part on the current node."""
+    if part.kind == "color":
+        node.colors.append(part.label)
+        node.color = node.color or part.label
+    elif part.kind == "shape":
+        node.shapes.append(part.label)
+        node.shape = node.shape or part.label
+    elif part.kind == "material":
+        node.materials.append(part.label)
+        node.material = node.material or part.label
+    elif part.kind == "group":
+        node.most.insert(0, part.label)   # keep annotation (outer-first) order
+    elif part.kind == "ordinal":
+        rank, _, group = str(part.label).partition(":")
+        node.ordinals.insert(0, (int(rank), group or None))
+    elif part.kind == "middle":
+        node.middle = True
+    elif part.kind == "speaker":
+        node.speaker_most.insert(0, part.label)
+    elif part.kind == "layout":
+        node.layouts.insert(0, part.args[0])
+    elif part.kind == "property":
+        node.props.insert(0, part.label)
+    elif part.kind == "support":
+        node.support.insert(0, part.label)
+    elif part.kind == "not":
+        node.negations.insert(0, tuple(part.args))
+    elif part.kind == "other":
+        node.other = True
+    else:
+        raise LanguageError(f"Annotation '{annotation}': unknown part kind '{part.kind}'.")

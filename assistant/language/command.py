@@ -31,6 +31,9 @@ class Reference:
     plural: bool = False               # "the green blocks", "them"
     anaphora: bool = False             # "it", "that one", "them"
     quantifier: str | None = None      # "all" | "each" | "both" | None
+    count: int | None = None           # how many: "the two red blocks", "both cups", "three blocks"
+    definite: bool = True              # False: "a big red block" (any that fits, no question)
+    viewpoint: str | None = None       # "speaker": a direction was said in the speaker's frame ("my left")
 
 
 @dataclass

@@ -28,6 +28,10 @@ NAMELESS = "object"          # annotation word for a nameless head ("the red one
 _TOP_KEYS = {"labels", *ATTRIBUTE_KINDS, "group", "binary", "verbs", "task_particles", "nameless",
              "anaphora", "determiners", "quantifiers", "ground", "relative", "destination",
              "criterion", "fillers", "task_words", "receptacles", "cancel", "affirm", "deny", "teach_end", "query"}
+# The wider typed language (rules.py, modifiers.py); optional so an older lexicon still loads.
+_OPTIONAL_KEYS = {"ordinals", "ordinal_from", "middle", "negation", "other", "layout", "layout_side",
+                  "layout_post", "speaker", "robot_frame", "robot_groups", "properties", "relations",
+                  "support", "polite_verbs", "wants", "polite"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 
@@ -158,14 +162,14 @@ class Lexicon:
 
     def list(self, section: str) -> list[str]:
         """An expanded phrase list section (fillers, ground, relative, cancel, ...)."""
-        value = self.lists[section]
+        value = self.lists.get(section, []) if section in _OPTIONAL_KEYS else self.lists[section]
         if not isinstance(value, list):
             raise KeyError(section)
         return value
 
     def table(self, section: str) -> dict[str, list[str]]:
         """A mapping section (verbs, quantifiers, anaphora, destination, criterion)."""
-        value = self.lists[section]
+        value = self.lists.get(section, {}) if section in _OPTIONAL_KEYS else self.lists[section]
         if not isinstance(value, dict):
             raise KeyError(section)
         return value
@@ -215,9 +219,10 @@ def parse_lexicon(data: dict, source: str, catalogue: dict[str, tuple[str, ...]]
     if not isinstance(data, dict):
         raise _fail(source, "<top>", "expected a mapping")
     _check_strings(data, source, "")
-    unknown = set(data) - _TOP_KEYS
+    unknown = set(data) - _TOP_KEYS - _OPTIONAL_KEYS
     if unknown:
-        raise _fail(source, sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
+        known = ", ".join(sorted(_TOP_KEYS | _OPTIONAL_KEYS))
+        raise _fail(source, sorted(unknown)[0], f"unknown key (known: {known})")
     missing = _TOP_KEYS - set(data)
     if missing:
         raise _fail(source, sorted(missing)[0], "missing section")
@@ -256,7 +261,7 @@ def parse_lexicon(data: dict, source: str, catalogue: dict[str, tuple[str, ...]]
         raise _fail(source, "name.container", "the container hypernym is required")
 
     lists: dict[str, object] = {}
-    for key in _TOP_KEYS - {"labels", *KINDS}:
+    for key in sorted((_TOP_KEYS | (_OPTIONAL_KEYS & set(data))) - {"labels", *KINDS}):
         value = data[key]
         if isinstance(value, dict):
             lists[key] = {str(k): [p for w in (v or []) for p in expand(str(w))] for k, v in value.items()}

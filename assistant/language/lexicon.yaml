@@ -170,3 +170,95 @@ affirm: ["yes", yeah, yep, correct, exactly, sure, affirmative, that is right, t
 deny: ["no", nope, wrong, not that one, that is wrong, incorrect, negative]
 teach_end: ["now you {achieve|do|complete|perform|finish|accomplish} the {task} action", "that is how {you|to} {task}", "this is how {you|to} {task}", "that is how you do {task}", "now you know how to {task}", "now you can {task}", "done", "i am done", "finished", "that is it", "that is all", "all done", "we are done", "the end", "task complete", "end of teaching"]
 query: ["what does {task} mean", "what is {task}", "what do you mean by {task}", "how do you {task}", "what is the {task} task", "what does it mean to {task}", "tell me what {task} means", "do you know how to {task}", "explain {task}"]
+
+# ---- The wider referring language (improved grammar). The speech grammar reads none of the
+# sections below, so the recogniser's language is unchanged by them.
+ordinals:                    # rank along the next direction or measure word ("the second largest")
+  "1": [first, 1st]
+  "2": [second, 2nd]
+  "3": [third, 3rd]
+  "4": [fourth, 4th]
+  "5": [fifth, 5th]
+  "6": [sixth, 6th]
+  "-1": [last, final, very last]
+  "-2": ["second {to|from} last", second last, next to last, penultimate, last but one]
+  "-3": ["third {to|from} last", third last]
+# "from the left": the direction an ordinal counts along (after the head or after the ordinal).
+ordinal_from:
+  leftmost: ["from the {left|left side|left end|left hand side}", from left, "counting from the left", "starting from the left"]
+  rightmost: ["from the {right|right side|right end|right hand side}", from right, "counting from the right", "starting from the right"]
+  foremost: ["from the {front|front side|near side|near end|robot|camera}", "from {you|the robot}", "{nearest|closest} {to you|to the robot|}", from front]
+  backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back]
+middle: [middle, center, centre, central, midmost, centermost, centremost, "{in|at} the {middle|center|centre|very middle}", "in between the others", "between the others", "in the middle of {the row|the line|them|the others|the group|the table|the bunch}"]
+# Negation of a description: "the non-red block", "the block that is not red", exclusion phrases.
+negation:
+  prefix: [non, not]
+  predicate: [not, "is not", "are not", "that is not", "which is not", "that are not", "that is neither", isnt, "that does not have", "which does not have"]
+  except: [except, "except for", "but not", but, "other than", "apart from", "aside from", excluding, besides, "not including", "save for", "instead of", "rather than", "anything but"]
+other: [other, another, "the remaining", remaining, "the other one", "the other ones", else]
+# Rows, columns and groups found in the perceived layout.
+layout:
+  row: [row, line, rank]
+  column: [column, col, file, queue]
+  group: [group, cluster, bunch, set, collection, clump, lot, pile]
+layout_side:
+  back: [back, rear, far, farther, further, farthest, furthest, behind, top, last, second, upper, rearmost, backmost, "farthest from you"]
+  front: [front, near, nearer, nearest, closest, closer, first, bottom, lower, frontmost, foremost]
+  left: [left, leftmost, left hand]
+  right: [right, rightmost, right hand]
+  middle: [middle, center, centre, central]
+# After a layout word: which one ("the row of blocks in front of the robot" = the front row).
+layout_post:
+  front: ["in front of {the robot|you|me|the camera}", "{nearest|closest|nearer|closer} to {you|the robot|the camera}", "at the front", "in the front", "near you", "near the robot"]
+  back: ["{at|in} the back", "behind the others", "{farthest|furthest} from {you|the robot}", "at the rear", "in the rear", "further away", "farther away", "behind the first", "behind it"]
+  left: ["on the left", "to the left", "on the left side", "at the left"]
+  right: ["on the right", "to the right", "on the right side", "at the right"]
+# Directions in the speaker's frame ("my left"). Keys are the speaker's own directions; with
+# language.speaker: across (a speaker facing the robot) "my left" is the robot's right.
+speaker:
+  leftmost: ["{on|to|at} my left", "{on|to|at} my left {side|hand side}", "my left", "{on|to} the left {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "leftmost from my side", "farthest to my left"]
+  rightmost: ["{on|to|at} my right", "{on|to|at} my right {side|hand side}", "my right", "{on|to} the right {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "rightmost from my side", "farthest to my right"]
+  foremost: ["{nearest|closest|nearer|closer} {to me|me|to us|us}", "in front of me", "near me", "by me", "{on|at} my side", "on my end"]
+  backmost: ["{farthest|furthest} {from me|from us|away from me}", "far from me", "far away from me"]
+# Robot-frame markers that say nothing more ("on your left", "from where you are").
+robot_frame: ["from where you are", "from where you stand", "from your side", "from your point of view", "from your view", "as you see it", "from your perspective", "from the robot's side", "from the robot s view", "from the robot"]
+robot_groups:
+  leftmost: ["{on|to|at} your left", "your left", "{on|to|at} your left {side|hand side}", "on the robot left", "to the robot left"]
+  rightmost: ["{on|to|at} your right", "your right", "{on|to|at} your right {side|hand side}", "on the robot right", "to the robot right"]
+  foremost: ["{nearest|closest|nearer|closer} to {yourself|your arm|your hand|your base}", "{in|at} front of {you|the robot}", "near you", "near the robot", "{in|at} the front of the table", "by you"]
+  backmost: ["{farthest|furthest} away", "far from you", "{at|in|on} the {far|back} {side|end|edge} of the table", "far side", "{at|on} the far end"]
+# Size and form words that compare an object with its look-alikes (not shapes).
+properties:
+  flat: [flat, flatter, flattest, low, squat, "flat one"]
+# More binary relations: support, containment, distance, comparatives, closest/farthest.
+relations:
+  "on": ["on top of", "on", "sitting on", "resting on", "stacked on", "stacked on top of", "lying on", "standing on", "placed on", "atop", "upon", "onto", "over", "on the top of", "above"]
+  under: ["under", "underneath", "below", "beneath", "supporting", "holding up", "carrying", "under the top of", "at the bottom of"]
+  in: ["in", "inside", "inside of", "within", "into", "contained in", "held in", "sitting in", "lying in"]
+  contains: ["with", "containing", "that contains", "which contains", "that holds", "which holds", "that has", "which has", "holding", "with something in it", "that have", "having"]
+  near: ["next to", "beside", "by", "near", "close to", "near to", "nearby", "alongside", "adjacent to", "right next to", "right by", "next to the", "close by", "by the side of", "at the side of", "neighbouring", "neighboring", "touching"]
+  far: ["far from", "far away from", "away from", "distant from", "not near", "not close to", "not next to", "farther away from"]
+  closest: ["{closest|nearest} to", "{closest|nearest}", "most near to", "the closest to", "the nearest to"]
+  farthest: ["{farthest|furthest} from", "{farthest|furthest} away from", "most distant from", "the farthest from"]
+  bigger: ["{bigger|larger|greater} than", "as big as", "not smaller than"]
+  smaller: ["{smaller|littler|tinier} than", "less big than"]
+  taller: ["{taller|higher} than"]
+  shorter: ["{shorter|lower|flatter} than"]
+  wider: ["{wider|broader|fatter|thicker} than"]
+  narrower: ["{narrower|thinner|slimmer|skinnier} than"]
+  between: ["between", "in between", "in the middle of", "betwixt", "amid", "amidst", "sandwiched between", "halfway between", "right between"]
+# Surfaces a reference can stand on ("the block on the floor": on the support plane, not stacked).
+# Containers that hold nothing: "the empty box".
+support:
+  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}", "not stacked", "by itself", "on its own", "alone", "loose", "free"]
+  empty: [empty, "with nothing in it", "that is empty", "which is empty", "that has nothing in it", "with nothing inside", vacant, unused]
+  stacked: ["on top", "stacked", "on another block", "on another one", "on top of another", "on top of something"]
+  full: [full, filled, "not empty", "with something in it", "that has something in it", "occupied", "loaded"]
+# Verbs and polite frames of a request to pick something up (typed language; a first word is
+# also matched by its lemma, so "handing me" is "hand me").
+polite_verbs:
+  pick: [pass, "pass me", "hand over", "give me", "hand me", "bring me", "get me", "fetch me", "grab me", reach, retrieve, snag, nab, pluck, "scoop up", "lift up", "take out", "grab hold of", "get hold of", "pick"]
+# Wishes that name only the object: "I'd like the red cup" = pick it up.
+wants: ["i {would|d|will} {like|love|take}", "i {want|need|wish for}", "i am looking for", "{may|can|could} i {have|get|please have}", "let me have", "what i want is", "i would like to have", "i want to have", "i need to have"]
+# Polite and wordy frames that carry no meaning for the robot (skipped like fillers).
+polite: ["{could|can|would|will} you {please|kindly|maybe|perhaps|possibly|}", "{would|do} you mind", "{would|could} you be so kind {as to|and|}", "please {could|can|would} you", "i {would|d} like you to", "i {want|need} you to", "if you {could|would|can|do not mind|please}", "{thank you|thanks}", "for me", "for us", "if possible", "when you get a chance", "real quick", "would it be possible to", "is it possible to", "do me a favour and", "do me a favor and", "go and", "help me", "pretty please", "thx", "cheers", "you know", "actually", "basically", "i think", "i guess", "maybe", "perhaps", "over there", "for a second", "for a moment", "right away", "at once", "to me", "my friend", "buddy", "robot", "sir"]

@@ -183,9 +183,16 @@ class Parser:
             if (any_pos or t.pos in CONTENT_POS) and t.text not in self.vocab and t.lemma not in self.vocab:
                 raise LanguageError(f"I don't know the word '{t.text}'.", word=t.text)
 
-    def _split(self, w: list[str], start: int, prefer_destination: bool):
+    def _split(self, w: list[str], start: int, prefer_destination: bool, restrict_places: bool = True):
         """(target NP | None, Destination | None, particles) for w[start:], or None if nothing fits."""
         n = len(w)
+        self.g.place_free = start if restrict_places else None   # the target leaves "on/in/next to X" to the destination
+        try:
+            return self._split_at(w, start, prefer_destination, n)
+        finally:
+            self.g.place_free = None
+
+    def _split_at(self, w: list[str], start: int, prefer_destination: bool, n: int):
         with_dest = []
         for s in range(n - 1, start - 1, -1):
             got = self.g.destination(w, s, n)
@@ -216,7 +223,7 @@ class Parser:
                 raise LanguageError(f"I did not understand '{' '.join(w[start:])}' after '{verb}'.")
             ref = self.g.to_reference(w, np)
             return Command("locate", verb, target=ref, text=text, references=[ref])
-        got = self._split(w, start, prefer_destination=kind != "pick")
+        got = self._split(w, start, prefer_destination=kind != "pick", restrict_places=kind != "pick")
         if got is None:
             away = [i for i in range(start, len(w)) if w[i] in self.task_particles - {"up"}]
             if away:                                   # "put the fruit away": a phrasal task word

@@ -24,12 +24,15 @@ from assistant.language.annotation import Annotation, Part
 from assistant.language.chain import build_chain
 from assistant.language.command import Destination, Reference
 from assistant.language.lexicon import GROUP_ORDER, Lexicon, plural
+from assistant.language.modifiers import Modifiers
 from assistant.language.tokens import match
 from robot.errors import LanguageError
 
 _DEMONSTRATIVES = {"that", "this", "these", "those"}
 _PARTICLES = {"down", "back", "up"}
 _SIDE_GROUP = {"left": "leftmost", "right": "rightmost", "in_front_of": "foremost", "behind": "backmost"}
+_COUNTS = {"two": 2, "three": 3, "four": 4, "both": 2}
+_INDEFINITE = {"a", "an", "any", "some"}
 
 
 @dataclass
@@ -48,19 +51,50 @@ class NounPhrase:
     groups: list[str] = field(default_factory=list)
     relation: str | None = None
     landmark: "NounPhrase | None" = None
+    # the wider language (modifiers.py)
+    ordinal: int | None = None
+    ordinal_at: int = 0                  # index in ``groups`` of the superlative the ordinal ranks by
+    ordinal_from: str | None = None      # "from the left" -> leftmost
+    middle: bool = False
+    negations: list[tuple] = field(default_factory=list)
+    other: bool = False
+    props: list[str] = field(default_factory=list)
+    support: list[str] = field(default_factory=list)
+    layouts: list = field(default_factory=list)
+    speaker_groups: list[str] = field(default_factory=list)
+    landmark2: "NounPhrase | None" = None
+    relation_negated: bool = False
+    count: int | None = None             # "the two red blocks", "both cups", "three blocks"
+    definite: bool = True                # "a big red block": any that fits, no question
 
     def parts(self) -> list[Part]:
         """Annotation parts outermost first (order documented in annotation.py)."""
         if self.anaphora:
             raise LanguageError(f"I can't use '{self.anaphora}' as a landmark: please name the object.")
-        groups = sorted(dict.fromkeys(self.groups), key=GROUP_ORDER.index)
+        groups = list(self.groups)
+        ordinal = None
+        if self.ordinal is not None:
+            by = self.ordinal_from
+            if by is None and self.ordinal_at < len(groups):
+                by = groups.pop(self.ordinal_at)       # "the second largest": the ordinal ranks by it
+            ordinal = Part("ordinal", f"{self.ordinal}:{by or ''}")
+        groups = sorted(dict.fromkeys(groups), key=GROUP_ORDER.index)
         out = [Part("group", g) for g in groups]
+        out += [ordinal] if ordinal is not None else []
+        out += [Part("middle", "middle")] if self.middle else []
+        out += [Part("speaker", g) for g in dict.fromkeys(self.speaker_groups)]
+        out += [Part("layout", lay.label(), args=(lay,)) for lay in self.layouts]
+        out += [Part("property", p) for p in dict.fromkeys(self.props)]
+        out += [Part("support", s) for s in dict.fromkeys(self.support)]
+        out += [Part("not", "not", args=tuple(n)) for n in self.negations]
+        out += [Part("other", "other")] if self.other else []
         out += [Part("color", c) for c in dict.fromkeys(self.colors)]
         out += [Part("shape", s) for s in dict.fromkeys(self.shapes)]
         out += [Part("material", m) for m in dict.fromkeys(self.materials)]
         out.append(Part("name", self.head))
         if self.relation is not None and self.landmark is not None:
-            out.append(Part("binary", self.relation))
+            second = (Annotation(tuple(self.landmark2.parts())),) if self.landmark2 is not None else ()
+            out.append(Part("binary", self.relation, negated=self.relation_negated, args=second))
             out += self.landmark.parts()
         return out
 
@@ -88,12 +122,17 @@ class Grammar:
         self.ground = set(lexicon.list("ground"))
         dest = lexicon.table("destination")
         self.dest = {p: rel for rel, ps in dest.items() for p in ps}
+        self.ext = Modifiers(lexicon, self)
+        self.place_free: int | None = None   # set by the parser: the target starting here leaves places alone
+        for phrase, key in self.ext.properties.items():   # "flat" is a form, not the rectangle shape
+            self.modifiers.pop(phrase, None)
 
     # -- noun phrases ------------------------------------------------------------------------
     def starts_np_core(self, w: list[str], i: int) -> bool:
         """True when a modifier or a head starts at w[i]."""
         return i < len(w) and bool(match(w, i, self.modifiers) or match(w, i, self.names)
-                                   or match(w, i, self.nameless))
+                                   or match(w, i, self.nameless) or match(w, i, self.ext.ordinals)
+                                   or match(w, i, self.ext.properties) or w[i] in self.ext.middle)
 
     def _starts_post(self, w: list[str], i: int) -> bool:
         return i < len(w) and bool(match(w, i, self.relative) or match(w, i, self.binary)
@@ -106,6 +145,7 @@ class Grammar:
         hit = match(w, i, self.quantifiers)
         if hit:
             np.quantifier = hit[1]
+            np.count = _COUNTS.get(hit[1])
             i += hit[2]
         hit = match(w, i, self.anaphora)
         if hit:
@@ -121,7 +161,12 @@ class Grammar:
                 np.anaphora, np.plural, np.end = kind, kind == "them", j
                 return np
         if i < len(w) and w[i] in self.determiners:
+            np.definite = w[i] not in _INDEFINITE
             i += 1
+            hit = match(w, i, self.quantifiers)           # "the two red blocks"
+            if hit and hit[1] in _COUNTS and np.quantifier is None:
+                np.quantifier, np.count = hit[1], _COUNTS[hit[1]]
+                i += hit[2]
         if i < len(w) and w[i] == "one" and match(w, i + 1, self.names):
             i += 1                                              # "one block": a number
         i = self._core(w, i, np)
@@ -140,6 +185,13 @@ class Grammar:
         while i < len(w):
             if w[i] in ("and", "or") and seen and self.starts_np_core(w, i + 1):
                 i += 1
+                continue
+            ext = self.ext.premod(w, i, np)
+            if ext is not None:
+                seen = True
+                i = ext
+                if np.head is not None or (np.plural and np.layouts):
+                    return i                                # "the back row (of blocks)" is the head
                 continue
             mod = match(w, i, self.modifiers)
             name = match(w, i, self.names)
@@ -204,6 +256,15 @@ class Grammar:
             if group and not (i + 1 + group[2] < len(w) and w[i + 1 + group[2]] == "of"):
                 np.groups.append(group[1])
                 return i + 1 + group[2]
+        ext = self.ext.post(w, i, np, predicate)
+        if ext is not None:
+            return ext
+        return self.binary_post(w, i, np, predicate)
+
+    def binary_post(self, w: list[str], i: int, np: NounPhrase, predicate: bool = False) -> int | None:
+        """The paper's post-modifiers: binary relation + landmark, group phrase, attributes."""
+        if i >= len(w):
+            return None
         if w[i] == "right" and match(w, i + 1, self.binary) and not match(w, i, self.binary):
             i += 1                                      # "right behind the cup": an intensifier
         binary = match(w, i, self.binary)
@@ -222,10 +283,6 @@ class Grammar:
         if group and not (i + group[2] < len(w) and w[i + group[2]] == "of"):
             np.groups.append(group[1])
             return i + group[2]
-        if w[i] in ("on", "in", "at") and not np.anaphora:   # "the block on the table": says nothing
-            ground = self._ground(w, i, len(w))
-            if ground is not None:
-                return ground
         if predicate:                                   # "that is red", "which is the biggest one"
             j = i + 1 if w[i] in self.determiners else i
             sub = NounPhrase(start=j)
@@ -252,7 +309,9 @@ class Grammar:
         if np.anaphora:
             return Reference(text, np.anaphora, None, plural=np.plural, anaphora=True, quantifier=np.quantifier)
         ann = Annotation(tuple(np.parts()))
-        return Reference(text, str(ann), build_chain(ann), plural=np.plural, quantifier=np.quantifier)
+        return Reference(text, str(ann), build_chain(ann), plural=np.plural or bool(np.count and np.count > 1),
+                         quantifier=np.quantifier, count=np.count, definite=np.definite,
+                         viewpoint="speaker" if _has_speaker(np) else None)
 
     def full_reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
         """A noun phrase covering exactly w[i:end], or None."""
@@ -327,3 +386,14 @@ class Grammar:
             j += 1
         hit = match(w[:end], j, self.ground)
         return j + hit[2] if hit else None
+
+
+def _has_speaker(np: NounPhrase | None) -> bool:
+    """True when a direction of the phrase (or of a landmark's) is in the speaker's frame."""
+    while np is not None:
+        if np.speaker_groups:
+            return True
+        if np.landmark2 is not None and _has_speaker(np.landmark2):
+            return True
+        np = np.landmark
+    return False

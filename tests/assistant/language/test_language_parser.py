@@ -125,7 +125,7 @@ CASES = [
     ("stack the red block on the blue block", "task task=stack target=red(block) dest=on(blue(block))"),
     ("put the cube on the ground on the right", "put target=block dest=ground:rightmost"),
     ("uh, robot, pick up the block", "pick target=block"),
-    ("pick up the red block on the floor on the left", "pick target=leftmost(red(block))"),
+    ("pick up the red block on the floor on the left", "pick target=leftmost(on_surface(red(block)))"),
     ("the object which is located at the leftmost position", "answer target=leftmost(object)"),
     ("the object in the far back", "answer target=backmost(object)"),
     ("the object nearest the robot", "answer target=foremost(object)"),
@@ -197,9 +197,9 @@ def test_parse_reference_and_task_lemma(config):
     assert task_lemma("stacks") == "stack"
 
 
-def test_pick_next_to_is_explained(p):
-    with pytest.raises(LanguageError, match="not next to"):
-        p("pick up the blue block next to the cup")
+def test_pick_next_to_is_a_reference(p):
+    """"next to" is a distance relation of the reference now, not a destination of the pick."""
+    assert p("pick up the blue block next to the cup").summary() == "pick target=blue(block(near(cup)))"
 
 
 def test_module_entry_point(capsys):

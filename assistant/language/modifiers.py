@@ -1,0 +1,280 @@
+"""The wider referring language: ordinals, middle, negation, layout, viewpoint, support, more relations.
+
+``Modifiers`` holds the phrase tables of the lexicon's optional sections and parses, at one
+position of a word list, a pre-modifier (before the head: "second", "middle", "non red",
+"other", "flat", "empty", "back row") or a post-modifier (after it: "from the left", "third
+from the right", "in the middle", "in the back row", "on my left", "that is not red", "except
+the blue one", "on the floor", "between the cup and the bowl", "next to the mug", "bigger than
+the cup", "with the red block in it"). Each sets fields of the NounPhrase; the annotation
+(annotation.py) and Alg. 3's chain (chain.py) carry them to grounding as soft factors.
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from assistant.language.lexicon import Lexicon
+from assistant.language.tokens import match
+from perception.layout import LayoutRef
+
+if TYPE_CHECKING:
+    from assistant.language.rules import Grammar, NounPhrase
+
+LANDMARK_RELATIONS = ("on", "under", "in", "contains", "near", "far", "closest", "farthest", "bigger", "smaller",
+                      "taller", "shorter", "wider", "narrower", "between")
+_PREPS = {"in", "of", "from", "on", "at", "within", "along", "across", "inside"}
+PLACE_RELATIONS = ("on", "in", "near", "under")   # worded like destinations ("put it on / in / next to X")
+_IT = {"in it", "inside it", "inside", "in there", "on it", "on top", "on top of it", "in them", "on them"}
+
+
+def _table(lex: Lexicon, section: str) -> dict[str, str]:
+    return {p: key for key, phrases in lex.table(section).items() for p in phrases}
+
+
+class Modifiers:
+    """Phrase tables of the wider language and the parse steps that use them."""
+
+    def __init__(self, lexicon: Lexicon, grammar: "Grammar") -> None:
+        self.g = grammar
+        self.ordinals = {p: int(k) for p, k in _table(lexicon, "ordinals").items()}
+        self.ordinal_from = _table(lexicon, "ordinal_from")
+        self.middle = set(lexicon.list("middle"))
+        neg = lexicon.table("negation")
+        self.neg_prefix = set(neg.get("prefix", []))
+        self.neg_predicate = set(neg.get("predicate", []))
+        self.neg_except = set(neg.get("except", []))
+        self.other = set(lexicon.list("other"))
+        self.layout = _table(lexicon, "layout")
+        self.layout_side = _table(lexicon, "layout_side")
+        self.layout_post = _table(lexicon, "layout_post")
+        self.speaker = _table(lexicon, "speaker")
+        self.robot_frame = set(lexicon.list("robot_frame"))
+        self.robot_groups = _table(lexicon, "robot_groups")
+        self.properties = _table(lexicon, "properties")
+        self.relations = _table(lexicon, "relations")
+        self.support = _table(lexicon, "support")
+
+    # -- before the head ---------------------------------------------------------------------
+    def premod(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
+        """Parse one pre-modifier at w[i]; the index after it, or None."""
+        lay = self._layout(w, i, np, bare=True)
+        if lay is not None:
+            return lay
+        hit = match(w, i, self.ordinals)
+        if hit and np.ordinal is None:
+            np.ordinal, np.ordinal_at = hit[1], len(np.groups)
+            return i + hit[2]
+        hit = match(w, i, self.middle)
+        if hit and " " not in hit[0]:
+            np.middle = True
+            return i + hit[2]
+        if w[i] in self.neg_prefix and i + 1 < len(w):
+            mod = match(w, i + 1, self.g.modifiers)
+            if mod and mod[1][0] in ("color", "shape", "material"):
+                np.negations.append(((mod[1][0], mod[1][1]),))
+                return i + 1 + mod[2]
+        hit = match(w, i, self.other)
+        if hit and " " not in hit[0] and hit[0] != "else":
+            np.other = True
+            return i + hit[2]
+        hit = match(w, i, self.properties)
+        if hit:
+            np.props.append(hit[1])
+            return i + hit[2]
+        hit = match(w, i, self.support)
+        if hit and hit[1] in ("empty", "full") and " " not in hit[0]:
+            np.support.append(hit[1])
+            return i + hit[2]
+        return None
+
+    # -- after the head ----------------------------------------------------------------------
+    def post(self, w: list[str], i: int, np: "NounPhrase", predicate: bool) -> int | None:
+        """Parse one post-modifier at w[i]; the index after it, or None."""
+        for table, kind in ((self.speaker, "speaker"), (self.robot_groups, "robot")):
+            hit = match(w, i, table)
+            if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of"):
+                if kind == "speaker":
+                    np.speaker_groups.append(hit[1])
+                else:
+                    np.groups.append(hit[1])
+                return i + hit[2]
+        hit = match(w, i, self.robot_frame)
+        if hit:
+            return i + hit[2]
+        hit = match(w, i, self.ordinal_from)
+        if hit and np.ordinal is not None and np.ordinal_from is None:
+            np.ordinal_from = hit[1]
+            return i + hit[2]
+        hit = match(w, i, self.ordinals)
+        if hit and np.ordinal is None:
+            frm = match(w, i + hit[2], self.ordinal_from)
+            if frm:
+                np.ordinal, np.ordinal_from = hit[1], frm[1]
+                return i + hit[2] + frm[2]
+        got = self._middle_post(w, i, np)
+        if got is not None:
+            return got
+        got = self._layout(w, i, np, bare=False)
+        if got is not None:
+            return got
+        got = self._negation(w, i, np)
+        if got is not None:
+            return got
+        placing = self.g.place_free is not None and np.start == self.g.place_free and not predicate
+        hit = match(w, i, self.support)
+        if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of") and not (placing and hit[1] == "on_surface"):
+            np.support.append(hit[1])
+            return i + hit[2]
+        return self.relation(w, i, np, skip=PLACE_RELATIONS if placing else ())
+
+    def _middle_post(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
+        hit = match(w, i, self.middle)
+        if not hit or " " not in hit[0] and not (i > 0 and w[i - 1] in ("the", "is")):
+            return None
+        np.middle = True
+        j = i + hit[2]
+        if j < len(w) and w[j] == "of":                     # "in the middle of the back row"
+            lay = self._layout(w, j, np, bare=False)
+            if lay is not None:
+                return lay
+        return j
+
+    def _layout(self, w: list[str], i: int, np: "NounPhrase", bare: bool) -> int | None:
+        """"[in|of] [the] [side|ordinal] row|column|group [of <reference>] [in front of you]"."""
+        j = i
+        if not bare:
+            if j < len(w) and w[j] in _PREPS:
+                j += 1
+            else:
+                return None
+            if j < len(w) and w[j] in self.g.determiners:
+                j += 1
+        side: str | int | None = None
+        hit = match(w, j, self.layout_side)
+        if hit and match(w, j + hit[2], self.layout):
+            side, j = hit[1], j + hit[2]
+        else:
+            hit = match(w, j, self.ordinals)
+            if hit and match(w, j + hit[2], self.layout):
+                side, j = hit[1], j + hit[2]
+        kind = match(w, j, self.layout)
+        if not kind:
+            return None
+        j += kind[2]
+        if bare and side is None and not (j < len(w) and w[j] == "of"):
+            return None                                      # a lone "row" is no modifier
+        if j < len(w) and w[j] == "of":                      # "the row of blocks"
+            inner = self.g.reference(w, j + 1, len(w))
+            if inner is not None and not inner.anaphora and inner.head is not None:
+                if bare:
+                    np.head = inner.head
+                    np.colors += inner.colors
+                    np.shapes += inner.shapes
+                    np.plural = True
+                j = inner.end
+        post = match(w, j, self.layout_post)
+        if post and side is None:
+            side, j = post[1], j + post[2]
+        if kind[1] == "row" and side in ("left", "right"):
+            kind = (kind[0], "group", kind[2])
+        np.layouts.append(LayoutRef(kind[1], side))
+        if bare and np.head is None:
+            np.plural = True
+        return j
+
+    def _negation(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
+        hit = match(w, i, self.neg_except)
+        if hit:
+            sub = self.g.reference(w, i + hit[2], len(w))
+            if sub is None or sub.anaphora:
+                return None
+            return self._negate(sub, np)
+        hit = match(w, i, self.neg_predicate)
+        if not hit:
+            return None
+        j = i + hit[2]
+        if j < len(w) and w[j] in self.g.determiners and not match(w, j, self.g.modifiers):
+            j += 1
+        sup = match(w, j, self.support)
+        if sup:
+            np.support.append("not_" + sup[1])
+            return j + sup[2]
+        probe = type(np)(start=j)
+        got = self.relation(w, j, probe)
+        if got is None:
+            got = self.g.binary_post(w, j, probe)
+        if got is not None and probe.relation is not None and np.relation is None:
+            np.relation, np.landmark, np.landmark2 = probe.relation, probe.landmark, probe.landmark2
+            np.relation_negated = True
+            return got
+        sub = type(np)(start=j)
+        k = self.g._core(w, j, sub)
+        if k is None:
+            return None
+        return k if self._negate(sub, np) is not None else None
+
+    @staticmethod
+    def _negate(sub: "NounPhrase", np: "NounPhrase") -> int | None:
+        """np excludes what ``sub`` describes: its attributes (and groups) as one negated conjunction."""
+        parts = tuple([("color", c) for c in sub.colors] + [("shape", s) for s in sub.shapes]
+                      + [("material", m) for m in sub.materials] + [("group", g) for g in sub.groups])
+        if sub.head is not None and sub.head != np.head:
+            parts += (("name", sub.head),)
+        if sub.relation is not None and np.relation is None:
+            np.relation, np.landmark, np.landmark2 = sub.relation, sub.landmark, sub.landmark2
+            np.relation_negated = True
+        elif parts:
+            np.negations.append(parts)
+        else:
+            return None
+        return sub.end
+
+    def relation(self, w: list[str], i: int, np: "NounPhrase", skip: tuple[str, ...] = ()) -> int | None:
+        """A wider binary (or three-place) relation with its landmark(s) at w[i] (not those in ``skip``)."""
+        if np.relation is not None:
+            return None
+        paper = match(w, i, self.g.binary) or match(w, i, self.g.group_phrases)
+        for n in range(min(6, len(w) - i), 0, -1):
+            if paper and n <= paper[2]:
+                return None                              # "on the right", "in front of": the paper's phrases
+            phrase = " ".join(w[i:i + n])
+            rel = self.relations.get(phrase)
+            if rel is None or rel in skip:
+                continue
+            got = self._landmarks(w, i + n, rel, np)
+            if got is not None:
+                return got
+        return None
+
+    def _landmarks(self, w: list[str], j: int, rel: str, np: "NounPhrase") -> int | None:
+        if rel == "between":
+            first = self.g.reference(w, j, len(w))
+            if first is None or first.anaphora:
+                return None
+            if first.end < len(w) and w[first.end] == "and":
+                second = self.g.reference(w, first.end + 1, len(w))
+                if second is None or second.anaphora:
+                    return None
+                np.relation, np.landmark, np.landmark2 = rel, first, second
+                return second.end
+            if first.plural or first.count == 2:            # "between the two boxes"
+                one = type(np)(start=first.start, end=first.end, head=first.head, colors=list(first.colors),
+                               shapes=list(first.shapes), materials=list(first.materials))
+                two = type(np)(start=first.start, end=first.end, head=first.head, colors=list(first.colors),
+                               shapes=list(first.shapes), materials=list(first.materials))
+                np.relation, np.landmark, np.landmark2 = rel, one, two
+                return first.end
+            return None
+        land = self.g.reference(w, j, len(w))
+        if land is None or land.anaphora and rel != "contains":
+            return None
+        end = land.end
+        if rel == "contains":
+            it = match(w, end, _IT)
+            if it:
+                end += it[2]
+                if it[0].startswith("on"):
+                    rel = "under"
+        if rel == "on" and self.g.lex.is_container(land.head) and land.head not in ("cup", "mug", "jar"):
+            rel = "in"
+        np.relation, np.landmark = rel, land
+        return end

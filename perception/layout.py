@@ -1,0 +1,113 @@
+"""Rows, columns and groups found in the perceived layout ("the back row", "the left group").
+
+Look-alikes (objects whose weight — e.g. the head noun's likelihood — is at least one half)
+are clustered by single linkage: rows along y (objects of one row share their distance from
+the robot), columns along x, groups in the plane. A layout reference names one cluster by its
+side ("back", "front", "left", "right", "middle"), by its place counted from the front or the
+left (an int), or none (the largest cluster). Membership is a likelihood: IN inside the named
+cluster, OUT elsewhere, so a wrong clustering costs belief but never makes Eq. 3 impossible.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from perception.relations import ObjectMetrics
+
+LAYOUT_KINDS = ("row", "column", "group")
+ROW_GAP = 0.05          # m: objects farther apart than this along the row's normal are other rows
+GROUP_GAP = 0.13        # m: centre distance that still links two objects into one group
+IN, OUT = 0.97, 0.03
+
+
+@dataclass(frozen=True)
+class LayoutRef:
+    """Which cluster: kind (row | column | group) and side (back, front, left, right, middle,
+    an int counted from the front / the left, or None for the main one)."""
+
+    kind: str
+    side: str | int | None = None
+
+    def label(self) -> str:
+        return self.kind if self.side is None else f"{self.side}_{self.kind}"
+
+
+def _chain_clusters(values: np.ndarray, gap: float) -> list[np.ndarray]:
+    order = np.argsort(values, kind="stable")
+    clusters, cur = [], [order[0]]
+    for a, b in zip(order[:-1], order[1:]):
+        if values[b] - values[a] > gap:
+            clusters.append(np.array(cur))
+            cur = []
+        cur.append(b)
+    clusters.append(np.array(cur))
+    return clusters
+
+
+def _plane_clusters(xy: np.ndarray, gap: float) -> list[np.ndarray]:
+    n = len(xy)
+    label = -np.ones(n, int)
+    d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
+    k = 0
+    for s in range(n):
+        if label[s] >= 0:
+            continue
+        stack, label[s] = [s], k
+        while stack:
+            u = stack.pop()
+            for v in np.nonzero((d[u] <= gap) & (label < 0))[0]:
+                label[v] = k
+                stack.append(int(v))
+        k += 1
+    return [np.nonzero(label == c)[0] for c in range(k)]
+
+
+def clusters(kind: str, m: ObjectMetrics, members: np.ndarray) -> list[np.ndarray]:
+    """Clusters (indices into the objects) of the member objects, for one layout kind."""
+    idx = np.nonzero(members)[0]
+    if len(idx) == 0:
+        return []
+    if kind == "row":
+        parts = _chain_clusters(m.y[idx], ROW_GAP)
+    elif kind == "column":
+        parts = _chain_clusters(m.x[idx], ROW_GAP)
+    else:
+        parts = _plane_clusters(np.stack([m.x[idx], m.y[idx]], axis=1), GROUP_GAP)
+    return [idx[p] for p in parts]
+
+
+def _choose(ref: LayoutRef, m: ObjectMetrics, parts: list[np.ndarray]) -> list[np.ndarray]:
+    if not parts:
+        return []
+    multi = [p for p in parts if len(p) > 1] or parts
+    if ref.side is None:
+        size = max(len(p) for p in multi)
+        return [p for p in multi if len(p) == size]
+    axis = m.y if ref.kind == "row" or ref.side in ("back", "front") else m.x
+    if ref.kind == "column" and ref.side in ("back", "front"):
+        axis = m.y
+    if ref.kind == "row" and ref.side in ("left", "right"):
+        axis = m.x
+    centres = np.array([axis[p].mean() for p in multi])
+    order = np.argsort(centres, kind="stable")
+    if isinstance(ref.side, int):
+        k = ref.side - 1 if ref.side > 0 else len(order) + ref.side
+        return [multi[order[k]]] if 0 <= k < len(order) else []
+    if ref.side in ("back", "right"):
+        return [multi[order[-1]]]
+    if ref.side in ("front", "left"):
+        return [multi[order[0]]]
+    if ref.side == "middle" and len(order) % 2 == 1 and len(order) >= 3:
+        return [multi[order[len(order) // 2]]]
+    return []
+
+
+def membership(ref: LayoutRef, m: ObjectMetrics, weights: np.ndarray) -> np.ndarray:
+    """(M,) likelihood that each object belongs to the referenced row / column / group."""
+    members = np.asarray(weights, float) >= 0.5
+    chosen = _choose(ref, m, clusters(ref.kind, m, members))
+    out = np.full(m.count, OUT)
+    for part in chosen:
+        out[part] = IN
+    return out

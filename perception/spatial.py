@@ -1,0 +1,259 @@
+"""Relations beyond Alg. 1 and 2, for the wider referring language (all from perceived geometry).
+
+* support and containment: ``on[i, j]`` (i rests on top of j), ``inside[i, j]`` (i stands in the
+  open container j), and the unary ``on_surface`` / ``empty`` / ``stacked`` / ``full``;
+* distance: ``near`` (edge gap), ``far``; ``closest`` / ``farthest`` (a soft rank of the
+  distance to a landmark among look-alikes);
+* comparatives: ``bigger`` / ``smaller`` / ``taller`` / ``shorter`` / ``wider`` / ``narrower``;
+* ``between[i, a, b]``: i lies near the segment from a to b, inside it (a three-place relation);
+* ranks: ``ordinal_rank`` (the k-th along a superlative's axis, a Poisson-binomial of the soft
+  pairwise "beats"), ``middle`` (as many look-alikes on either side);
+* ``flatness``: low own height against the footprint, a form and not a catalogue shape.
+
+Every value is a likelihood in [0, 1], so perception's uncertainty (and the look-alike weights
+of the rest of the description) still counts in Eq. 3. Objects come as ObjectMetrics plus a
+``Geometry`` (tops, bottoms, footprints) built once per percept.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from perception.records import PerceivedObject
+from perception.relations import _GROUP_AXES, _SIZE_METRICS, ObjectMetrics, _sigmoid
+
+CONTAINER_LABELS = ("box", "bowl", "bucket")
+STACK_TOLERANCE = 0.025       # m: a bottom this close to a top rests on it
+NEAR_SCALE = 0.06             # m: edge gap at which "next to" has fallen to 1/e
+FAR_SCALE = 0.20              # m: centre distance at which "far from" reaches 1 - 1/e
+BETWEEN_WIDTH = 0.05          # m: lateral slack of "between" around the a-b segment
+OPPOSITE = {"leftmost": "rightmost", "rightmost": "leftmost", "foremost": "backmost", "backmost": "foremost",
+            "highest": "lowest", "lowest": "highest", "widest": "narrowest", "narrowest": "widest",
+            "largest": "smallest", "smallest": "largest"}
+COMPARATIVES = {"bigger": ("largest", 1.0), "smaller": ("largest", -1.0), "taller": ("own_height", 1.0),
+                "shorter": ("own_height", -1.0), "wider": ("width", 1.0), "narrower": ("width", -1.0)}
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """Per-object vertical extent and container-ness, (M,) arrays."""
+
+    top: np.ndarray           # z of the top (world)
+    bottom: np.ndarray        # z of the bottom
+    own_height: np.ndarray    # the object's own vertical extent
+    radius: np.ndarray        # half the largest horizontal extent
+    container: np.ndarray     # p(the object is an open container) from its name labels
+
+    @classmethod
+    def of(cls, objects: Sequence[PerceivedObject]) -> "Geometry":
+        tops, bottoms, owns, radii, cont = [], [], [], [], []
+        for o in objects:
+            c = np.asarray(o.centroid, float)
+            top = float(o.top[2]) if o.top is not None else float(c[2] + o.height / 2)
+            pts = np.asarray(o.points, float).reshape(-1, 3)
+            pts = pts[np.all(np.isfinite(pts), axis=1)] if len(pts) else pts
+            if len(pts) >= 5:
+                own = float(np.percentile(pts[:, 2], 99.5) - np.percentile(pts[:, 2], 0.5))
+                own = max(0.01, min(float(o.height), own))
+            else:                                   # oracle: the centroid is halfway up
+                own = max(0.005, 2.0 * (top - float(c[2])))
+            tops.append(top)
+            bottoms.append(top - own)
+            owns.append(own)
+            radii.append(float(o.width) / 2)
+            names = o.labels.get("name", {})
+            cont.append(min(1.0, sum(float(names.get(k, 0.0)) for k in CONTAINER_LABELS)))
+        return cls(*(np.array(v, float) for v in (tops, bottoms, owns, radii, cont)))
+
+
+def _xy_distance(m: ObjectMetrics) -> np.ndarray:
+    return np.hypot(m.x[:, None] - m.x[None, :], m.y[:, None] - m.y[None, :])
+
+
+def on_top(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, j]``: i rests on top of j (footprints overlap, i's bottom at j's top, j no container)."""
+    d = _xy_distance(m)
+    overlap = _sigmoid((np.minimum(g.radius[:, None], g.radius[None, :]) + 0.005 - d) / 0.006)
+    touch = _sigmoid((STACK_TOLERANCE - np.abs(g.bottom[:, None] - g.top[None, :])) / 0.005)
+    above = _sigmoid((g.top[:, None] - g.top[None, :] - 0.005) / 0.003)
+    out = overlap * touch * above * (1.0 - g.container[None, :])
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def inside(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, j]``: i stands in the open container j (centre within j's opening, bottom below its rim)."""
+    d = _xy_distance(m)
+    within = _sigmoid((g.radius[None, :] - d - 0.005) / 0.008)
+    below_rim = _sigmoid((g.top[None, :] - g.bottom[:, None] - 0.003) / 0.004)
+    smaller = _sigmoid((g.radius[None, :] - g.radius[:, None]) / 0.005)
+    out = within * below_rim * smaller * g.container[None, :]
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def support_unary(m: ObjectMetrics, g: Geometry) -> dict[str, np.ndarray]:
+    """on_surface (stands on the support plane), stacked, empty (a container holding nothing), full."""
+    on, ins = on_top(m, g), inside(m, g)
+    resting = np.maximum(on.max(axis=1, initial=0.0), ins.max(axis=1, initial=0.0))
+    holds = ins.max(axis=0, initial=0.0)
+    return {"on_surface": 1.0 - resting, "stacked": on.max(axis=1, initial=0.0),
+            "empty": g.container * (1.0 - holds), "full": g.container * holds}
+
+
+def near(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, j]``: i is next to j: exp(-edge gap / NEAR_SCALE) (touching = 1)."""
+    gap = np.maximum(0.0, _xy_distance(m) - g.radius[:, None] - g.radius[None, :])
+    out = np.exp(-gap / NEAR_SCALE)
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def far(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, j]``: i is far from j: 1 - exp(-distance / FAR_SCALE)."""
+    out = 1.0 - np.exp(-_xy_distance(m) / FAR_SCALE)
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def soft_rank_matrix(values: np.ndarray, tau: float, weights: np.ndarray) -> np.ndarray:
+    """``[i, j]``: p(i has the largest ``values[:, j]`` among the weighted rivals, for column j)."""
+    v = np.asarray(values, float)
+    out = np.empty_like(v)
+    w = np.clip(weights, 0.0, 1.0)
+    for j in range(v.shape[1]):
+        col = v[:, j]
+        lose = _sigmoid((col[None, :] - col[:, None]) / tau)       # [i, k]: p(k beats i)
+        factor = 1.0 - lose * w[None, :]
+        np.fill_diagonal(factor, 1.0)
+        factor[:, j] = 1.0                                        # the landmark is no rival
+        out[:, j] = np.prod(factor, axis=1)
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def closest(m: ObjectMetrics, weights: np.ndarray, farthest_: bool = False) -> np.ndarray:
+    """``[i, j]``: i is the closest (farthest) of the look-alikes to j."""
+    d = _xy_distance(m)
+    return soft_rank_matrix(d if farthest_ else -d, 0.01, weights)
+
+
+def _measure(name: str, m: ObjectMetrics, g: Geometry) -> tuple[np.ndarray, float]:
+    """(values, tau) compared by a comparative: log sizes with the size ratio, as people judge size."""
+    if name == "own_height":
+        return np.log(np.maximum(g.own_height, 1e-6)), 0.5 * np.log(1.2)
+    metric, _ = _GROUP_AXES[name]
+    values = m.bulk if metric == "volume" and m.bulk is not None else getattr(m, metric)
+    return np.log(np.maximum(values, 1e-9)), 0.5 * np.log(1.2)
+
+
+def comparative(word: str, m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, j]``: i is bigger / smaller / taller / ... than j."""
+    measure, sign = COMPARATIVES[word]
+    q, tau = _measure(measure, m, g)
+    out = _sigmoid(sign * (q[:, None] - q[None, :] - sign * np.log(1.1)) / tau)
+    np.fill_diagonal(out, 0.0)
+    return out
+
+
+def between(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, a, b]``: i lies between a and b (projection inside the a-b segment, close to its line)."""
+    px = np.stack([m.x, m.y], axis=1)
+    a, b = px[None, :, None, :], px[None, None, :, :]
+    p = px[:, None, None, :]
+    ab = b - a
+    length2 = np.maximum((ab ** 2).sum(-1), 1e-9)
+    t = ((p - a) * ab).sum(-1) / length2
+    foot = a + t[..., None] * ab
+    lateral = np.sqrt(((p - foot) ** 2).sum(-1))
+    span = np.sqrt(length2)
+    inner = _sigmoid((t - 0.05) / 0.03) * _sigmoid((0.95 - t) / 0.03)
+    slack = BETWEEN_WIDTH + 0.15 * span
+    out = inner * np.exp(-((lateral / slack) ** 2))
+    n = len(m.x)
+    idx = np.arange(n)
+    out[idx, idx, :] = 0.0
+    out[idx, :, idx] = 0.0
+    out[:, idx, idx] = 0.0
+    return out
+
+
+def _beats(name: str, m: ObjectMetrics, cfg, g: Geometry | None = None) -> np.ndarray:
+    """``[j, i]``: p(object i is more ``name`` than j) (the soft pairwise comparison of Alg. 2)."""
+    metric, sign = _GROUP_AXES[name]
+    values = m.bulk if metric == "volume" and m.bulk is not None else getattr(m, metric)
+    if metric in _SIZE_METRICS:
+        q, tau = sign * np.log(np.maximum(values, 1e-12)), 0.5 * np.log(cfg.size_ratio)
+    else:
+        delta = {"x": cfg.delta_x, "y": cfg.delta_y}[metric]
+        q, tau = sign * values, 0.5 * delta
+    return _sigmoid((q[None, :] - q[:, None]) / tau)
+
+
+def _count_distribution(p: np.ndarray, upto: int) -> np.ndarray:
+    """Poisson-binomial: (upto + 1,) p(exactly k of the independent events happen), k <= upto."""
+    dist = np.zeros(upto + 1)
+    dist[0] = 1.0
+    for q in p:
+        dist[1:] = dist[1:] * (1.0 - q) + dist[:-1] * q
+        dist[0] *= 1.0 - q
+    return dist
+
+
+def ordinal_rank(name: str, k: int, m: ObjectMetrics, cfg, weights: np.ndarray) -> np.ndarray:
+    """p(object j is the k-th most ``name`` among the weighted look-alikes); k < 0 counts from the end."""
+    if k < 0:
+        name, k = OPPOSITE[name], -k
+    beats = _beats(name, m, cfg)
+    w = np.clip(np.asarray(weights, float), 0.0, 1.0)
+    out = np.zeros(m.count)
+    for j in range(m.count):
+        p = np.delete(beats[j] * w, j)
+        out[j] = _count_distribution(p, k - 1)[k - 1]
+    return out
+
+
+def middle(m: ObjectMetrics, cfg, weights: np.ndarray) -> np.ndarray:
+    """p(as many weighted look-alikes lie on either side of j) along the set's long axis.
+
+    The axis is the principal direction of the look-alikes' positions; in a row of five the
+    third gets ~1, in a row of four the two inner ones share it (the dialog asks). A compact,
+    two-dimensional set takes the one nearest its centre instead.
+    """
+    w = np.clip(np.asarray(weights, float), 0.0, 1.0)
+    xy = np.stack([m.x, m.y], axis=1)
+    if w.sum() < 1e-9:
+        return np.zeros(m.count)
+    centre = (w[:, None] * xy).sum(0) / w.sum()
+    cov = np.cov((xy - centre).T, aweights=w + 1e-9) if m.count > 1 else np.eye(2)
+    vals, vecs = np.linalg.eigh(np.atleast_2d(cov))
+    if m.count < 3 or vals[-1] < 4.0 * max(vals[0], 1e-9):       # compact: nearest the centre
+        d = np.hypot(*(xy - centre).T)
+        return soft_rank_matrix(-d[:, None], 0.01, w)[:, 0] if m.count > 1 else np.ones(1)
+    q = xy @ vecs[:, -1]
+    tau = 0.5 * cfg.delta_x
+    out = np.zeros(m.count)
+    for j in range(m.count):
+        after = np.delete(_sigmoid((q - q[j]) / tau) * w, j)     # rivals beyond j along the axis
+        before = np.delete(_sigmoid((q[j] - q) / tau) * w, j)
+        present = np.delete(w, j)
+        n = len(present)
+        # distribution of (#before - #after) over the rivals present (each is on one side)
+        dist = np.zeros(2 * n + 1)
+        dist[n] = 1.0
+        for b_, a_, pr in zip(before, after, present):
+            pb, pa = b_ / max(b_ + a_, 1e-12) * pr, a_ / max(b_ + a_, 1e-12) * pr
+            new = dist * (1.0 - pb - pa)
+            new[1:] += dist[:-1] * pb
+            new[:-1] += dist[1:] * pa
+            dist = new
+        out[j] = dist[n] + 0.5 * (dist[n - 1] + dist[n + 1]) if n else 1.0
+    return out
+
+
+def flatness(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """p(flat): own height well below the footprint's width (a plate, a lid, a flat block)."""
+    ratio = g.own_height / np.maximum(m.width, 1e-6)
+    return _sigmoid((0.45 - ratio) / 0.06)
