@@ -17,10 +17,10 @@ profile needs pocketsphinx only.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import os
 import shutil
 import subprocess
-import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,6 +33,8 @@ from assistant.speech.pronounce import Pronouncer
 from assistant.speech.s3files import read_sendump, write_s3
 from robot.config import Config
 from robot.errors import SpeechError
+
+logger = logging.getLogger(__name__)
 
 Method = Literal["map", "mllr"]
 PROFILE = "profile.yaml"
@@ -157,7 +159,7 @@ def _features(recordings: list[Recording], config: Config, work: Path, model: Pa
     for r in recordings:
         speech = decodable(read_wav(r.wav), s.silence_db, s.pad_ms, s.noise_db, config.seed)
         if speech is None:
-            print(f"  skipping {r.wav}: silence", file=sys.stderr)
+            logger.info(f"  skipping {r.wav}: silence")
             continue
         uid = f"u{len(kept):05d}"
         write_wav(audio_dir / f"{uid}.wav", speech)
@@ -188,8 +190,8 @@ def _accumulate(work: Path, model: Path, total: int) -> tuple[Path, int]:
     if ignored >= total:
         raise SpeechError("no recording could be aligned to its text; check that each `text` is what its WAV says")
     if ignored:
-        print(f"  warning: {ignored} of {total} recordings could not be aligned to their text and were "
-              f"left out (see {log} with --keep)", file=sys.stderr)
+        logger.warning(f"  warning: {ignored} of {total} recordings could not be aligned to their text and were "
+                       f"left out (see {log} with --keep)")
     return acc, total - ignored
 
 
@@ -223,14 +225,14 @@ def adapt(recordings: list[Recording], out: str | Path, config: Config, method: 
     with tempfile.TemporaryDirectory(prefix="ps-adapt-") as tmp:
         work = keep or Path(tmp)
         work.mkdir(parents=True, exist_ok=True)
-        print(f"adapt: preparing the wheel model in {work}", file=sys.stderr, flush=True)
+        logger.info(f"adapt: preparing the wheel model in {work}")
         model = base_model(work)
-        print(f"adapt: features of {len(recordings)} recordings (sphinx_fe)", file=sys.stderr, flush=True)
+        logger.info(f"adapt: features of {len(recordings)} recordings (sphinx_fe)")
         kept = _features(recordings, config, work, model)
         _dictionary(kept, work / "adapt.dict")
-        print("adapt: Baum-Welch statistics (bw)", file=sys.stderr, flush=True)
+        logger.info("adapt: Baum-Welch statistics (bw)")
         acc, aligned = _accumulate(work, model, len(kept))
-        print(f"adapt: solving ({'map_adapt' if method == 'map' else 'mllr_solve'})", file=sys.stderr, flush=True)
+        logger.info(f"adapt: solving ({'map_adapt' if method == 'map' else 'mllr_solve'})")
         result = _solve(method, work, model, acc)
         out.mkdir(parents=True, exist_ok=True)
         partial = out / f".{OUTPUT[method]}.partial"

@@ -10,7 +10,7 @@ audio conditioning.
 from __future__ import annotations
 
 import hashlib
-import sys
+import logging
 from pathlib import Path
 
 from assistant.speech.adapt import PROFILE, Method, Recording, adapt
@@ -18,6 +18,8 @@ from assistant.speech.synth import VOICES, Voice, available, cached_wav
 from assistant.speech.tuneset import adaptation_sentences
 from robot.config import Config
 from robot.errors import SpeechError
+
+logger = logging.getLogger(__name__)
 
 
 def synthetic_recordings(config: Config, voices: list[Voice], sentences: list[str]) -> list[Recording]:
@@ -28,8 +30,7 @@ def synthetic_recordings(config: Config, voices: list[Voice], sentences: list[st
     cache = config.resolve(config.speech.cache_dir) / "wav"
     out: list[Recording] = []
     for k, voice in enumerate(voices):
-        print(f"enrol: {len(sentences)} sentences spoken by {voice.name} ({k + 1}/{len(voices)})",
-              file=sys.stderr, flush=True)
+        logger.info(f"enrol: {len(sentences)} sentences spoken by {voice.name} ({k + 1}/{len(voices)})")
         out += [Recording(cached_wav(text, voice, cache), text, voice.name) for text in sentences]
     return out
 
