@@ -1,14 +1,16 @@
-"""Scene files (DESIGN.md contract): parse, validate, save and build them in a World.
+"""Scene files (docs/CONTRACTS.md, schemas/scene.schema.json): parse, validate, save, build.
 
 Everything is validated before anything is spawned, so a bad file never leaves a half-loaded
 world: unknown keys or labels, duplicate ids, ``on:`` to a missing id, overlapping footprints
-and positions outside the workspace raise SceneError naming the file, the object id and the key.
-``on: X`` stacks on X, or puts the object inside X when X is an open container (box, bowl, bucket).
+and positions outside the workspace raise SceneError naming the file, the object id and the key
+(user values quoted in at most ~80 characters). The file itself is read by robot.yamlio (size,
+UTF-8, nesting and alias limits). Stacks that will fall are accepted with a sentence in
+``SceneSpec.warnings`` (robot.scene_checks). ``on: X`` stacks on X, or puts the object inside X
+when X is an open container (box, bowl, bucket).
 """
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -19,6 +21,9 @@ import yaml
 
 from robot.catalogue import NAMES, build_geometry, geometry_key, resolve, spawn_object
 from robot.errors import CatalogueError, RobotAssistantError, SceneError, SimulationError
+from robot.files import atomic_write
+from robot.scene_checks import overlapping_pair, tower_warnings
+from robot.yamlio import ContractLoader, clip, clip_text, parse_yaml, read_yaml_file  # noqa: F401 (re-exported)
 
 WORKSPACE_X = (-0.30, 0.30)     # object centres, world frame (m)
 WORKSPACE_Y = (0.50, 0.92)
@@ -26,22 +31,14 @@ SURFACES = ("ground", "table")
 SCENE_KEYS = ("surface", "table_height", "objects")
 OBJECT_KEYS = ("id", "name", "color", "material", "shape", "size", "at", "on", "yaw_deg")
 DROP_GAP = 0.0005               # m, spawn gap above the support so nothing starts interpenetrating
-
-
-class ContractLoader(yaml.SafeLoader):
-    """YAML 1.1 safe loader whose booleans are only true/false: ``on: o1`` keeps the key 'on'."""
-
-
-ContractLoader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
-    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
-ContractLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF"))
+MAX_LABEL = 40                  # characters of a label word (name, color, material, shape)
+MAX_ID = 64                     # characters of an object id
+MAX_OBJECTS = 5000
 
 
 def yaml_load(text: str) -> Any:
     """Parse contract YAML (scene files, dialog scripts): ``on``/``yes``/``no`` stay strings."""
-    return yaml.load(text, Loader=ContractLoader)
+    return parse_yaml(text)
 
 
 @dataclass
@@ -70,6 +67,7 @@ class SceneSpec:
     table_height: float = 0.4
     objects: list[ObjectSpec] = field(default_factory=list)
     source: str = "<scene>"
+    warnings: list[str] = field(default_factory=list)     # e.g. a tower that will fall
 
     @property
     def surface_z(self) -> float:
@@ -80,14 +78,15 @@ class SceneSpec:
 
 
 def _fail(src: str, msg: str, oid: str | None = None) -> SceneError:
-    return SceneError(f"{src}: object {oid}: {msg}" if oid is not None else f"{src}: {msg}")
+    text = f"{src}: object {clip_text(oid, 40)}: {msg}" if oid is not None else f"{src}: {msg}"
+    return SceneError(clip_text(text, 600))
 
 
 def _numbers(value: Any, n: int, src: str, oid: str, key: str) -> tuple[float, ...]:
     ok = isinstance(value, (list, tuple)) and len(value) == n and all(
         isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value)
     if not ok:
-        raise _fail(src, f"'{key}' must be a list of {n} numbers, got {value!r}", oid)
+        raise _fail(src, f"'{key}' must be a list of {n} numbers, got {clip(value)}", oid)
     return tuple(float(v) for v in value)
 
 
@@ -104,25 +103,30 @@ def _label(word: str | None) -> str | None:
 
 def _parse_object(item: Any, index: int, src: str) -> ObjectSpec:
     if not isinstance(item, dict):
-        raise _fail(src, f"objects[{index}] must be a mapping with id, name, color and at or on, got {item!r}")
+        raise _fail(src, f"objects[{index}] must be a mapping with id, name, color and at or on, got {clip(item)}")
     oid = item.get("id")
     if oid is None or isinstance(oid, (dict, list, bool)) or str(oid).strip() == "":
         raise _fail(src, f"objects[{index}] has no 'id'; give every object a unique id such as o{index + 1}")
     oid = str(oid)
+    if len(oid) > MAX_ID or any(c.isspace() for c in oid):
+        raise _fail(src, f"objects[{index}] id {clip(oid)} must be one word of at most {MAX_ID} characters")
     for key in item:
         if key not in OBJECT_KEYS:
-            raise _fail(src, f"unknown key '{key}' (known keys: {', '.join(OBJECT_KEYS)})", oid)
+            raise _fail(src, f"unknown key {clip(key, 40)} (known keys: {', '.join(OBJECT_KEYS)})", oid)
     for key in ("name", "color"):
         if key not in item:
             raise _fail(src, f"missing '{key}'", oid)
     for key in ("name", "color", "material", "shape", "on"):
         if key in item and item[key] is not None and not isinstance(item[key], str):
-            raise _fail(src, f"'{key}' must be a word, got {item[key]!r}", oid)
+            raise _fail(src, f"'{key}' must be a word, got {clip(item[key])}", oid)
+        if key in item and isinstance(item[key], str) and len(item[key]) > (MAX_ID if key == "on" else MAX_LABEL):
+            raise _fail(src, f"'{key}' is {len(item[key]):,} characters long ({clip(item[key], 40)}); "
+                             "use a catalogue word or an object id", oid)
     if ("at" in item) == ("on" in item):
         raise _fail(src, "give exactly one of 'at: [x, y]' or 'on: <object id>'", oid)
     yaw = item.get("yaw_deg", 0.0)
     if isinstance(yaw, bool) or not isinstance(yaw, (int, float)) or not math.isfinite(yaw):
-        raise _fail(src, f"'yaw_deg' must be a number of degrees, got {yaw!r}", oid)
+        raise _fail(src, f"'yaw_deg' must be a number of degrees, got {clip(yaw)}", oid)
     spec = ObjectSpec(
         id=oid, name=_label(item["name"]), color=_label(item["color"]), material=_label(item.get("material")), shape=_label(item.get("shape")),
         size=_numbers(item["size"], 3, src, oid, "size") if item.get("size") is not None else None,
@@ -142,19 +146,22 @@ def parse_scene(data: Any, source: str = "<scene>") -> SceneSpec:
         raise _fail(src, "a scene must be a mapping with 'surface' and 'objects'")
     for key in data:
         if key not in SCENE_KEYS:
-            raise _fail(src, f"unknown key '{key}' (known keys: {', '.join(SCENE_KEYS)})")
+            raise _fail(src, f"unknown key {clip(key, 40)} (known keys: {', '.join(SCENE_KEYS)})")
     surface = data.get("surface", "ground")
-    if surface not in SURFACES:
-        raise _fail(src, f"unknown surface {surface!r} (known: {', '.join(SURFACES)})")
+    if not isinstance(surface, str) or surface not in SURFACES:
+        raise _fail(src, f"unknown surface {clip(surface)} (known: {', '.join(SURFACES)})")
     th = data.get("table_height", 0.4)
     if isinstance(th, bool) or not isinstance(th, (int, float)) or not 0.05 <= th <= 1.0:
-        raise _fail(src, f"'table_height' must be a number of metres in [0.05, 1.0], got {th!r}")
+        raise _fail(src, f"'table_height' must be a number of metres in [0.05, 1.0], got {clip(th)}")
     items = data.get("objects")
     if not isinstance(items, list):
         raise _fail(src, "'objects' must be a list of objects")
+    if len(items) > MAX_OBJECTS:
+        raise _fail(src, f"{len(items):,} objects; a scene holds at most {MAX_OBJECTS:,}")
     objects = [_parse_object(it, i, src) for i, it in enumerate(items)]
     spec = SceneSpec(surface, float(th), objects, src)
     validate_layout(spec)
+    spec.warnings = tower_warnings(spec, geometry_key, lambda name: NAMES[name].container)
     return spec
 
 
@@ -197,9 +204,11 @@ def validate_layout(spec: SceneSpec) -> None:
             raise _fail(src, "duplicate id (every object needs its own id)", o.id)
         ids[o.id] = o
     for o in spec.objects:
+        if o.on is not None and o.on not in ids:
+            known = ", ".join(list(ids)[:10]) + (", ..." if len(ids) > 10 else "")
+            raise _fail(src, f"'on: {clip_text(o.on, 40)}' names no object in this scene (ids: {known})", o.id)
+    for o in spec.objects:          # every target exists (checked above), so chains never KeyError
         if o.on is not None:
-            if o.on not in ids:
-                raise _fail(src, f"'on: {o.on}' names no object in this scene (ids: {', '.join(ids)})", o.id)
             seen, cur = {o.id}, o
             while cur.on is not None:
                 if cur.on in seen:
@@ -219,11 +228,9 @@ def validate_layout(spec: SceneSpec) -> None:
         if not (WORKSPACE_X[0] - 1e-9 <= x <= WORKSPACE_X[1] + 1e-9 and WORKSPACE_Y[0] - 1e-9 <= y <= WORKSPACE_Y[1] + 1e-9):
             raise _fail(src, f"'at: [{x:g}, {y:g}]' is outside the workspace x in [{WORKSPACE_X[0]}, "
                              f"{WORKSPACE_X[1]}], y in [{WORKSPACE_Y[0]}, {WORKSPACE_Y[1]}]", o.id)
-    feet = {o.id: footprint(o) for o in ground}
-    for i, a in enumerate(ground):
-        for b in ground[i + 1:]:
-            if polygons_overlap(feet[a.id], feet[b.id]):
-                raise _fail(src, f"'at' footprint overlaps object {b.id}; move one of them apart", a.id)
+    pair = overlapping_pair([o.id for o in ground], [footprint(o) for o in ground], polygons_overlap)
+    if pair is not None:
+        raise _fail(src, f"'at' footprint overlaps object {clip_text(pair[1], 40)}; move one of them apart", pair[0])
     placements(spec)          # containers: contents must fit
 
 
@@ -292,20 +299,16 @@ def _slot(src: str, box: ObjectSpec, shape: str, size, items: list[ObjectSpec], 
             x = -row_w[r] / 2 + sum(f[0] for f in row[:j]) + 0.004 * j + row[j][0] / 2
             y = -(sum(row_d) + 0.004 * (rows - 1)) / 2 + sum(row_d[:r]) + 0.004 * r + row_d[r] / 2
             return x, y
+    others = [i.id for i in items if i is not item]
+    listed = ", ".join(others[:6]) + (f" and {len(others) - 6} more" if len(others) > 6 else "")
     raise SceneError(f"{src}: object {item.id}: does not fit in {box.name} {box.id} together with "
-                     f"{', '.join(i.id for i in items if i is not item)}; use a bigger {box.name} or fewer objects")
+                     f"{listed}; use a bigger {box.name} or fewer objects")
 
 
 def read_contract_file(path: str | Path, error: type[RobotAssistantError], what: str) -> Any:
-    """Parse a contract YAML file (scene, dialog script); a missing file or bad syntax raises
-    ``error`` naming the file."""
-    pth = Path(path)
-    if not pth.is_file():
-        raise error(f"{path}: no such {what}; give the path of a {what} (YAML)")
-    try:
-        return yaml_load(pth.read_text())
-    except yaml.YAMLError as e:
-        raise error(f"{path}: not valid YAML ({str(e).splitlines()[0]}); fix the syntax") from None
+    """Parse a contract YAML file (scene, dialog script) with robot.yamlio's limits; a missing,
+    oversized, non-UTF-8, too deep, aliased or malformed file raises ``error`` naming the file."""
+    return read_yaml_file(path, error, what)
 
 
 def load_scene(path: str | Path) -> SceneSpec:
@@ -336,7 +339,8 @@ def scene_to_dict(spec: SceneSpec) -> dict:
 
 
 def save_scene(spec: SceneSpec, path: str | Path) -> None:
-    Path(path).write_text(yaml.safe_dump(scene_to_dict(spec), sort_keys=False, default_flow_style=None))
+    """Write ``spec`` as a scene file (atomically)."""
+    atomic_write(path, yaml.safe_dump(scene_to_dict(spec), sort_keys=False, default_flow_style=None))
 
 
 def clear_scene(world) -> None:

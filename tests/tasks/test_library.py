@@ -30,7 +30,7 @@ def test_round_trip_is_exact(tmp_path):
     assert again.names() == ["put away", "sort", "sorting", "stack"]
     again.save()
     assert TaskLibrary.load(path, builtins={}) == again
-    assert [p.name for p in tmp_path.iterdir()] == ["tasks.yaml"]      # no temp files left
+    assert [p.name for p in tmp_path.iterdir() if not p.name.endswith(".lock")] == ["tasks.yaml"]   # no temps
 
 
 def test_missing_and_empty_files_are_empty_libraries(tmp_path):
