@@ -114,11 +114,10 @@ class AttributeModels:
             f"attributes-{tag}-{AttributeModels.cache_key(config, quick)}.pkl"
 
     def save(self, path: Path) -> None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(f".{os.getpid()}.tmp")
-        with open(tmp, "wb") as f:
-            pickle.dump(self, f)
-        os.replace(tmp, path)
+        """Write the models atomically (robot.files: a killed trainer leaves no half file)."""
+        from robot.files import atomic_write  # noqa: PLC0415
+
+        atomic_write(path, pickle.dumps(self))
 
     @classmethod
     def load(cls, path: Path) -> "AttributeModels":

@@ -25,7 +25,7 @@ from pathlib import Path
 import yaml
 
 from robot.errors import TaskLibraryError
-from robot.files import atomic_write, clean_stale_temps, keep_aside, locked
+from robot.files import atomic_write, clean_stale_temps, keep_aside, locked, temp_files
 from robot.schemas import check
 from robot.yamlio import clip_text, read_yaml_file
 from tasks.definition import TaskDefinition
@@ -65,7 +65,7 @@ def _read(path: Path) -> dict[str, TaskDefinition]:
 def _clean(path: Path) -> None:
     """Remove temps a killed writer left (best effort: a read-only place is not an error)."""
     with contextlib.suppress(OSError):
-        if path.parent.is_dir():
+        if temp_files(path):            # lock (and create the lock file) only when there is work
             clean_stale_temps(path)
 
 

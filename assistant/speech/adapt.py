@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-import os
 import shutil
 import subprocess
 import tempfile
@@ -32,6 +31,7 @@ from assistant.speech.audio import decodable, read_wav, write_wav
 from assistant.speech.pronounce import Pronouncer
 from assistant.speech.s3files import read_sendump, write_s3
 from robot.config import Config
+from robot.files import atomic_write
 from robot.errors import SpeechError
 
 logger = logging.getLogger(__name__)
@@ -235,16 +235,12 @@ def adapt(recordings: list[Recording], out: str | Path, config: Config, method: 
         logger.info(f"adapt: solving ({'map_adapt' if method == 'map' else 'mllr_solve'})")
         result = _solve(method, work, model, acc)
         out.mkdir(parents=True, exist_ok=True)
-        partial = out / f".{OUTPUT[method]}.partial"
-        shutil.copyfile(result, partial)
-        os.replace(partial, out / OUTPUT[method])     # an old profile is never left half overwritten
+        atomic_write(out / OUTPUT[method], Path(result).read_bytes())   # never left half overwritten
     speakers = sorted({r.speaker for r in kept})
     meta = {"method": method, "utterances": aligned, "speakers": speakers,
             "model": "pocketsphinx wheel en-us", "note": note}
-    partial = out / f".{PROFILE}.partial"
-    partial.write_text("# Written by `robot-assistant adapt` (assistant/speech/adapt.py).\n"
-                       + yaml.safe_dump(meta, sort_keys=False), encoding="utf-8")
-    os.replace(partial, out / PROFILE)          # written last: a profile.yaml means a finished profile
+    atomic_write(out / PROFILE, "# Written by `robot-assistant adapt` (assistant/speech/adapt.py).\n"
+                 + yaml.safe_dump(meta, sort_keys=False))   # written last: a profile.yaml means a finished profile
     return load_profile(out)
 
 

@@ -2,10 +2,20 @@
 
 Every recogniser consumes ``np.ndarray`` of int16 samples at 16 kHz mono; this module is the
 one place that converts to that form (scipy ``resample_poly``) and decides what is silence.
+
+What a WAV file may be (``read_wav``; checked on the header before the samples are read):
+- at most ``MAX_AUDIO_SECONDS`` (30 s) long: one command is a few seconds, and a long file
+  would block the decoder for minutes; longer files are refused (trim them);
+- sampled at ``MIN_RATE`` (16 kHz) or more, resampled down to 16 kHz; lower rates (8 kHz
+  telephone audio) are refused: the acoustic model needs the 4-8 kHz band that such a file
+  does not have, and recognising it anyway silently loses words;
+- 1 or 2 channels (stereo is averaged to mono); more are refused;
+- 8/16/24/32-bit integer PCM, or float in [-1, 1]; float with NaN/inf or beyond +-1 is refused.
 """
 from __future__ import annotations
 
 import math
+import struct
 import wave
 from dataclasses import dataclass
 from fractions import Fraction
@@ -19,6 +29,10 @@ from robot.errors import SpeechError
 
 SAMPLE_RATE = 16000
 FRAME = 160                      # 10 ms at 16 kHz: the VAD's frame
+MAX_AUDIO_SECONDS = 30.0
+MIN_RATE = 16000
+MAX_RATE = 192000
+MAX_CHANNELS = 2
 
 
 def to_int16_mono(samples: np.ndarray, rate: int, target_rate: int = SAMPLE_RATE) -> np.ndarray:
@@ -47,12 +61,43 @@ def read_wav(path: str | Path, target_rate: int = SAMPLE_RATE) -> np.ndarray:
     p = Path(path)
     if not p.is_file():
         raise SpeechError(f"{p}: no such audio file; give the path of a WAV file")
+    fix = f"convert it, e.g. `sox {p.name[:60]} -r 16000 -c 1 -b 16 out.wav`"
+    limit = int(MAX_AUDIO_SECONDS * MAX_RATE * MAX_CHANNELS * 8) + 4096
+    if p.stat().st_size > limit:
+        raise SpeechError(f"{p}: {p.stat().st_size:,} bytes is more than {MAX_AUDIO_SECONDS:g} s of any audio "
+                          "I read; trim the file to the command")
     try:
-        rate, data = wavfile.read(str(p))
-    except (ValueError, OSError, wave.Error) as e:
-        raise SpeechError(f"{p}: not a readable WAV file ({e}); convert it, e.g. "
-                          f"`sox {p.name} -r 16000 -c 1 -b 16 out.wav`") from None
-    return to_int16_mono(data, int(rate), target_rate)
+        try:
+            rate, data = wavfile.read(str(p), mmap=True)    # header parsed, samples not yet read
+        except ValueError as e:
+            if "mmap" not in str(e):                       # 24-bit PCM cannot be mapped: read it (size capped)
+                raise
+            rate, data = wavfile.read(str(p))
+    except (ValueError, OSError, wave.Error, EOFError, struct.error, MemoryError) as e:
+        raise SpeechError(f"{p}: not a readable WAV file ({str(e)[:80]}); {fix}") from None
+    check_wav(p, int(rate), data, fix)
+    samples = np.array(data)                                  # copy out of the mapping
+    if np.issubdtype(samples.dtype, np.floating):
+        if not np.isfinite(samples).all() or np.abs(samples).max(initial=0.0) > 1.0 + 1e-6:
+            raise SpeechError(f"{p}: float samples must be finite and within [-1, 1]; {fix}")
+    return to_int16_mono(samples, int(rate), target_rate)
+
+
+def check_wav(p: Path, rate: int, data: np.ndarray, fix: str) -> None:
+    """SpeechError unless rate, channels, sample type and length follow the module's rules."""
+    if not MIN_RATE <= rate <= MAX_RATE:
+        why = (" (8 kHz audio lacks the 4-8 kHz band the acoustic model needs; words would be lost)"
+               if rate < MIN_RATE else "")
+        raise SpeechError(f"{p}: sampled at {rate} Hz; I need {MIN_RATE}-{MAX_RATE} Hz{why}; record at 16 kHz")
+    channels = 1 if data.ndim == 1 else data.shape[1]
+    if data.ndim > 2 or channels < 1 or channels > MAX_CHANNELS:
+        raise SpeechError(f"{p}: {channels} channels; I read mono or stereo; {fix}")
+    if data.dtype.kind not in "iuf" or (data.dtype.kind == "u" and data.dtype.itemsize != 1):
+        raise SpeechError(f"{p}: samples of type {data.dtype} are not PCM I can read; {fix}")
+    seconds = data.shape[0] / rate
+    if seconds > MAX_AUDIO_SECONDS:
+        raise SpeechError(f"{p}: {seconds:.0f} s of audio; one command is at most {MAX_AUDIO_SECONDS:g} s, "
+                          "so trim the file to the command")
 
 
 def write_wav(path: str | Path, audio: np.ndarray, rate: int = SAMPLE_RATE) -> None:
@@ -165,8 +210,8 @@ def listen(seconds: float = 5.0, rate: int = SAMPLE_RATE, min_level_db: float = 
     Recording is a fixed-length blocking capture (bounded by ``seconds``); the energy VAD then
     trims it. An all-silent recording returns an empty array, which recognisers treat as silence.
     """
-    if not (0.0 < seconds <= 60.0):
-        raise SpeechError(f"listen: seconds must be in (0, 60], got {seconds}")
+    if not (0.0 < seconds <= MAX_AUDIO_SECONDS):
+        raise SpeechError(f"listen: seconds must be in (0, {MAX_AUDIO_SECONDS:g}], got {seconds}")
     sd = _sounddevice()
     device = input_device(sd)
     frames = int(math.ceil(seconds * rate))

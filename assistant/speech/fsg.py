@@ -9,13 +9,12 @@ so every state is a distinct "what may follow" and the decoder searches far fewe
 from __future__ import annotations
 
 import hashlib
-import os
-import tempfile
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
 
 from assistant.speech.jsgf import JsgfGrammar, Node
+from robot.files import atomic_write
 
 EPS = ""
 
@@ -189,13 +188,5 @@ def cached_fsg(grammar: JsgfGrammar, jsgf_text: str, cache_dir: Path) -> Path:
     key = hashlib.sha1(f"{FSG_VERSION}|".encode() + jsgf_text.encode()).hexdigest()[:16]
     path = cache_dir / f"commands-{key}.fsg"
     if not path.is_file():
-        cache_dir.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=cache_dir, prefix=path.name, suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(fsg_text(minimal_dfa(grammar)))
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        atomic_write(path, fsg_text(minimal_dfa(grammar)))
     return path

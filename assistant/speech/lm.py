@@ -9,12 +9,12 @@ ARPA file is cached under ``speech.cache_dir`` keyed by a hash of the grammar an
 from __future__ import annotations
 
 import hashlib
-import os
+import io
 import random
-import tempfile
 from pathlib import Path
 
 from assistant.speech.grammar import SAMPLING_ODDS, CommandGrammar
+from robot.files import atomic_write
 
 LM_VERSION = "2"
 
@@ -40,16 +40,9 @@ def build_lm(grammar: CommandGrammar, path: Path, n_sentences: int, seed: int, d
     for word in grammar.word_list():          # every grammar word gets a unigram
         lm.grams_1.setdefault(word, 1)
     lm.compute()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            lm.write(f)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    buf = io.StringIO()
+    lm.write(buf)
+    return atomic_write(path, buf.getvalue())
 
 
 def cached_lm(grammar: CommandGrammar, cache_dir: Path, n_sentences: int, seed: int,

@@ -6,7 +6,6 @@ to a WAV file, sox converts it to 16 kHz mono 16-bit, the recogniser reads it ba
 from __future__ import annotations
 
 import hashlib
-import os
 import shutil
 import subprocess
 import tempfile
@@ -14,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from robot.errors import SpeechError
+from robot.files import atomic_write
 
 
 @dataclass(frozen=True)
@@ -64,12 +64,12 @@ def synthesize(text: str, voice: Voice, out: Path, timeout: float = 30.0) -> Pat
         try:
             subprocess.run(cmd, input=text if voice.engine == "festival" else None, text=True,
                            check=True, capture_output=True, timeout=timeout)
-            done = out.with_name(f".{out.stem}.{os.getpid()}.wav")   # same directory: atomic rename
+            done = Path(tmp) / "done.wav"
             subprocess.run(["sox", str(raw), "-r", "16000", "-c", "1", "-b", "16", str(done)],
                            check=True, capture_output=True, timeout=timeout)
         except (subprocess.CalledProcessError, subprocess.TimeoutExpired) as e:
             raise SpeechError(f"synthesising '{text}' with {voice.name} failed: {e}") from None
-        os.replace(done, out)           # a reader never sees a half-written file
+        atomic_write(out, done.read_bytes())     # a reader never sees a half-written file
     return out
 
 
