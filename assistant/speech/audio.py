@@ -15,8 +15,7 @@ What a WAV file may be (``read_wav``; checked on the header before the samples a
 from __future__ import annotations
 
 import math
-import struct
-import wave
+import warnings
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
@@ -67,14 +66,16 @@ def read_wav(path: str | Path, target_rate: int = SAMPLE_RATE) -> np.ndarray:
         raise SpeechError(f"{p}: {p.stat().st_size:,} bytes is more than {MAX_AUDIO_SECONDS:g} s of any audio "
                           "I read; trim the file to the command")
     try:
-        try:
-            rate, data = wavfile.read(str(p), mmap=True)    # header parsed, samples not yet read
-        except ValueError as e:
-            if "mmap" not in str(e):                       # 24-bit PCM cannot be mapped: read it (size capped)
-                raise
-            rate, data = wavfile.read(str(p))
-    except (ValueError, OSError, wave.Error, EOFError, struct.error, MemoryError) as e:
-        raise SpeechError(f"{p}: not a readable WAV file ({str(e)[:80]}); {fix}") from None
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", wavfile.WavFileWarning)   # a short last chunk: keep what is there
+            try:
+                rate, data = wavfile.read(str(p), mmap=True)    # header parsed, samples not yet read
+            except ValueError as e:
+                if "mmap" not in str(e):                   # 24-bit PCM cannot be mapped: read it (size capped)
+                    raise
+                rate, data = wavfile.read(str(p))
+    except Exception as e:      # noqa: BLE001 - scipy's parser raises several types (even UnboundLocalError) on junk
+        raise SpeechError(f"{p}: not a readable WAV file ({type(e).__name__}: {str(e)[:80]}); {fix}") from None
     check_wav(p, int(rate), data, fix)
     samples = np.array(data)                                  # copy out of the mapping
     if np.issubdtype(samples.dtype, np.floating):
