@@ -46,9 +46,17 @@ def _chain_clusters(values: np.ndarray, gap: float) -> list[np.ndarray]:
 
 
 def _plane_clusters(xy: np.ndarray, gap: float) -> list[np.ndarray]:
+    """Single linkage, cut at ``gap`` or at 1.6 x the median link of the set, whichever is longer
+    (people space a group's members evenly and leave a clearly wider gap between groups)."""
     n = len(xy)
     label = -np.ones(n, int)
     d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
+    if n > 2:
+        from scipy.sparse.csgraph import minimum_spanning_tree
+
+        links = minimum_spanning_tree(d).data
+        if len(links):
+            gap = max(gap, 1.6 * float(np.median(links)))
     k = 0
     for s in range(n):
         if label[s] >= 0:

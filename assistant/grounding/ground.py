@@ -15,6 +15,7 @@ from typing import Sequence
 
 import numpy as np
 
+from assistant.grounding import wider
 from assistant.grounding.likelihood import ChainTables, LabelWeights, chain_tables, node_words
 from assistant.grounding.solver import Factors, solve
 from perception.records import PerceivedObject, Percept
@@ -25,6 +26,12 @@ from robot.errors import GroundingError
 RELATION_PHRASES = {"left": "to the left of", "right": "to the right of",
                     "in_front_of": "in front of", "behind": "behind"}
 CANDIDATE_FLOOR = 1e-3          # candidates below this posterior are not listed
+RELATION_FLOOR = 0.05           # a wider relation no pair of fitting objects reaches: nothing fits
+RANK_FLOOR = 0.2                # an ordinal no object reaches ("the fifth block" of four): nothing fits
+WIDER_PHRASES = {"on": "on", "under": "under", "in": "in", "contains": "with", "near": "next to",
+                 "far": "far from", "closest": "closest to", "farthest": "farthest from", "bigger": "bigger than",
+                 "smaller": "smaller than", "taller": "taller than", "shorter": "shorter than",
+                 "wider": "wider than", "narrower": "narrower than", "between": "between"}
 
 
 @dataclass
@@ -103,10 +110,12 @@ class Grounding:
 
 def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
                  relations: Relations | None = None, candidates: Sequence[PerceivedObject] | None = None,
-                 solver: str | None = None) -> Grounding:
+                 solver: str | None = None, previous: int | None = None, definite: bool = True) -> Grounding:
     """Solve Eq. 3 for a ReferenceChain over the percept's objects.
 
-    ``candidates`` restricts the target (and its superlatives) to those objects.
+    ``candidates`` restricts the target (and its superlatives) to those objects; ``previous``
+    is the segment the dialog meant before ("the other one"); an indefinite reference
+    (``definite`` False: "a big red block") is never ambiguous: any that fits will do.
     """
     t0 = time.perf_counter()
     g = config.grounding
@@ -119,7 +128,7 @@ def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
     if candidates is not None:
         keep = {o.segment for o in candidates}
         mask = np.array([1.0 if o.segment in keep else 0.0 for o in objects])
-    tables = chain_tables(chain, objects, relations, lexicon, mask)
+    tables = chain_tables(chain, objects, relations, lexicon, mask, _scene(objects, relations, config, previous))
     if mask is not None:            # cues are judged among the candidates only
         tables.attributes[tables.factors.target] *= mask
     result = solve(tables.factors, solver or g.solver)
@@ -135,13 +144,18 @@ def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
     if reason is not None:
         return _nothing(chain, reason, t0, result.solver, g.posterior, posterior, [], result.best_belief)
     best = int(order[0])
-    ambiguous = len(cands) > 1 and cands[1].probability > g.ambiguity_ratio * cands[0].probability
+    ambiguous = definite and len(cands) > 1 and cands[1].probability > g.ambiguity_ratio * cands[0].probability
     refs = [VariableGrounding(node.variable, objects[j].segment, objects[j].id, list(node.labels), node.landmark)
             for node, j in zip(chain.nodes, result.assignments[best])]
     return Grounding(target=objects[best], probability=float(posterior[best]), posterior=posterior,
                      candidates=cands, ambiguous=ambiguous, references=refs, best_belief=result.best_belief,
                      solver=result.solver, posterior_kind=g.posterior, reason=None,
                      timing_ms=(time.perf_counter() - t0) * 1e3, annotation=chain.annotation)
+
+
+def _scene(objects, relations: Relations, config: Config, previous: int | None) -> wider.Scene:
+    index = next((k for k, o in enumerate(objects) if o.segment == previous), None) if previous is not None else None
+    return wider.Scene(objects, relations, speaker=config.language.speaker, previous=index)
 
 
 def _nothing(chain, reason: str, t0: float, solver: str, kind: str, posterior=None, cands=None,
@@ -175,6 +189,18 @@ def failure_reason(chain, tables: ChainTables, best_belief: float, min_probabili
         if any(float(c.values.max(initial=0.0)) < min_cue[c.kind] for c in cues) or \
                 (cues and float(tables.attributes[k].max(initial=0.0)) < 0.5 * min(min_cue[c.kind] for c in cues)):
             return f"I see no {describe_node(node)}."
+    for c in tables.cues:                     # the wider language: ranks and relations that cannot hold
+        if c.kind == "ordinal" and float(c.values.max(initial=0.0)) < RANK_FLOOR:
+            return f"I don't see that many {describe_node(nodes[c.variable])}s."
+        if c.kind == "relation":
+            att = tables.attributes
+            pair = att[c.variable][:, None] * c.values.reshape(len(att[0]), len(att[0]), -1).max(axis=2) \
+                * att[c.landmark][None, :]
+            if c.values.ndim == 3 and c.landmark2 is not None:
+                pair = np.einsum("i,iab,a,b->ia", att[c.variable], c.values, att[c.landmark], att[c.landmark2])
+            if float(pair.max(initial=0.0)) < RELATION_FLOOR:
+                return (f"I see no {describe_node(nodes[c.variable])} {WIDER_PHRASES.get(c.word, c.word)} "
+                        f"the {describe_node(nodes[c.landmark], with_group=True)}.")
     if best_belief >= min_probability:
         return None
     for c in tables.cues:                     # relations: name the first that cannot hold
@@ -189,45 +215,77 @@ def failure_reason(chain, tables: ChainTables, best_belief: float, min_probabili
 
 
 def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Config,
-                  relations: Relations | None = None) -> list[PerceivedObject]:
+                  relations: Relations | None = None, previous: int | None = None) -> list[PerceivedObject]:
     """Every object a plural reference covers ("the green blocks", "the blocks left of the box").
 
-    An object is in when its attribute likelihood is at least half the best one (and above
-    ``grounding.min_cue_probability``); a superlative keeps the half of them on that side
-    (Alg. 2 restricted to them, >= 0.5); a binary relation keeps those in its direction cone from
-    the (singularly grounded) landmark. Raises GroundingError with a sentence when none is.
+    An object is in when its description (attributes and restrictive cues: "not blue", "in
+    the back row") is at least half the best one and above ``grounding.min_cue_probability``;
+    a superlative keeps the half of them on that side (Alg. 2 restricted to them, >= 0.5); a
+    relation keeps those it holds for from the (singularly grounded) landmark. A count ("the
+    two red blocks on the left", "both cups", "three blocks") takes exactly that many, the
+    best by the cues; too few is a GroundingError ("I see only one cup."), and so is "both"
+    over more than two. Raises GroundingError with a sentence when none is.
     """
     chain = reference.chain if hasattr(reference, "chain") else reference
     if chain is None:
         raise GroundingError("I don't know which objects you mean.")
+    count = getattr(reference, "count", None)
     objects = percept.objects
     if relations is None:
         relations = compute_relations(objects, config.perception.relations)
-    tables = chain_tables(chain, objects, relations, lexicon)
+    tables = chain_tables(chain, objects, relations, lexicon, scene=_scene(objects, relations, config, previous))
     t = tables.factors.target
     node = chain.nodes[t]
     attrs = tables.attributes[t]
     top = float(attrs.max(initial=0.0))
     keep = (attrs >= 0.5 * top) & (attrs >= config.grounding.min_cue_probability) if top > 0 else attrs > 1
+    score = tables.factors.unary[t].copy()
     from perception.relations import paper_group   # restricted Alg. 2 count among the kept set
-    for g in node.most or []:
-        frac = paper_group(g, relations.metrics, relations.config, keep.astype(float))
-        keep &= frac >= 0.5
+    cued = bool(node.most or node.ordinals or node.middle or node.speaker_most or node.relation)
+    if count is None or cued:
+        for g in node.most or []:
+            frac = paper_group(g, relations.metrics, relations.config, keep.astype(float))
+            keep &= frac >= 0.5
+        rank_cues = [c for c in tables.cues if c.variable == t and c.kind in ("ordinal", "middle")]
+        for c in rank_cues:
+            keep &= c.values >= 0.5 * float(c.values[keep].max(initial=0.0))
     if node.relation is not None:
         land = _ground_landmark(chain, tables, config)
         if land is None:
             keep[:] = False
         else:
-            pred = binary_predicate(relations.metrics, relations.config)[node.relation]
-            keep &= pred[:, land]
+            if node.relation in RELATION_PHRASES and not node.relation_negated:
+                holds = binary_predicate(relations.metrics, relations.config)[node.relation][:, land]
+                keep &= holds
+            else:
+                edge = [e for e in tables.factors.edges if e.child == t][0] if tables.factors.edges else None
+                if edge is not None:
+                    keep &= edge.matrix[:, land] >= 0.5
+                    score = score * edge.matrix[:, land]
             keep[land] = False
+    what = describe_node(node, with_group=True)
+    if count is not None:
+        n_keep = int(keep.sum())
+        if n_keep < count:
+            have = {0: "no", 1: "only one"}.get(n_keep, f"only {n_keep}")
+            raise GroundingError(f"I see {have} {what}{'s' if n_keep != 1 else ''}.")
+        definite = getattr(reference, "definite", True)
+        if n_keep > count and not cued and (definite or getattr(reference, "quantifier", None) == "both"):
+            raise GroundingError(f"I see {n_keep} {what}s, not {_NUMBER.get(count, count)}: which do you mean?")
+        order = [i for i in np.argsort(-score, kind="stable") if keep[i]]
+        keep[:] = False
+        keep[order[:count]] = True
     picked = [o for o, k in zip(objects, keep) if k]
     if not picked:
-        raise GroundingError(f"I see no {describe_node(node, with_group=True)}s"
+        raise GroundingError(f"I see no {what}s"
                              + (f" {RELATION_PHRASES[node.relation]} the "
-                                f"{describe_node(chain.node(node.landmark), with_group=True)}" if node.relation else "")
+                                f"{describe_node(chain.node(node.landmark), with_group=True)}"
+                                if node.relation in RELATION_PHRASES else "")
                              + ".")
     return picked
+
+
+_NUMBER = {2: "two", 3: "three", 4: "four"}
 
 
 def _ground_landmark(chain, tables: ChainTables, config: Config) -> int | None:

@@ -15,7 +15,8 @@ from typing import Protocol, Sequence
 
 import numpy as np
 
-from assistant.grounding.solver import Edge, Factors
+from assistant.grounding import wider
+from assistant.grounding.solver import Edge, Factors, Triple
 from perception.records import PerceivedObject
 from perception.relations import BINARY_RELATIONS, GROUP_RELATIONS, Relations
 from robot.errors import LanguageError
@@ -37,8 +38,9 @@ class Cue:
     variable: int
     kind: str                     # name | color | shape | material | group | binary
     word: str
-    values: np.ndarray            # (M,), or (M, M) reference x landmark for binary
+    values: np.ndarray            # (M,), or (M, M) reference x landmark for binary, (M, M, M) for between
     landmark: int | None = None
+    landmark2: int | None = None
 
 
 @dataclass
@@ -77,13 +79,16 @@ def attribute_likelihood(objects: Sequence[PerceivedObject], kind: str, words: S
 
 
 def chain_tables(chain, objects: Sequence[PerceivedObject], relations: Relations,
-                 lexicon: LabelWeights, candidates: np.ndarray | None = None) -> ChainTables:
+                 lexicon: LabelWeights, candidates: np.ndarray | None = None,
+                 scene: "wider.Scene | None" = None) -> ChainTables:
     """Build the N x M unary table and the relation edges of a ReferenceChain.
 
     ``candidates`` (optional (M,) 0/1 mask) restricts the target to a set of objects, and its
     superlatives are then taken among that set (a follow-up answer like "the left one").
+    ``scene`` carries the speaker's frame and the object meant before (wider.py).
     """
     m = len(objects)
+    scene = scene or wider.Scene(objects, relations)
     names = [node.variable for node in chain.nodes]
     index = {v: k for k, v in enumerate(names)}
     if chain.target not in index:
@@ -94,13 +99,21 @@ def chain_tables(chain, objects: Sequence[PerceivedObject], relations: Relations
     attrs = np.ones((n, m))
     cues: list[Cue] = []
     edges: list[Edge] = []
+    triples: list[Triple] = []
     for k, node in enumerate(chain.nodes):
+        head = np.ones(m)
         for kind in ATTRIBUTE_FIELDS:
             words = node_words(node, kind)
             if not words:
                 continue
             values = attribute_likelihood(objects, kind, words, lexicon)
             cues.append(Cue(k, kind, " and ".join(words), values))
+            attrs[k] *= values
+            if kind == "name":
+                head = values
+        attribute = lambda kind, word: attribute_likelihood(objects, kind, [word], lexicon)  # noqa: E731
+        for kind, word, values in wider.restrictive(node, scene, attribute, head):
+            cues.append(Cue(k, kind, word, values))
             attrs[k] *= values
         restrict = candidates is not None and k == target
         unary[k] = attrs[k] * (np.asarray(candidates, float) if restrict else 1.0)
@@ -111,16 +124,47 @@ def chain_tables(chain, objects: Sequence[PerceivedObject], relations: Relations
             values = _group_values(relations, g, attrs[k], candidates if restrict else None)
             cues.append(Cue(k, "group", g, values))
             unary[k] = unary[k] * values
+        weights = _weights(attrs[k], candidates if restrict else None)
+        for kind, word, values in wider.ranks(node, scene, weights):
+            cues.append(Cue(k, kind, word, values))
+            unary[k] = unary[k] * values
         if node.relation is not None:
-            if node.relation not in BINARY_RELATIONS:
-                raise LanguageError(f"I don't know the relation '{node.relation}' "
-                                    f"(use one of {', '.join(BINARY_RELATIONS)}).", word=node.relation)
             if node.landmark not in index:
                 raise LanguageError(f"'{node.relation}' on {node.variable} names no landmark in the chain")
-            mat = relations.binary[node.relation]
-            edges.append(Edge(child=k, parent=index[node.landmark], matrix=mat))
-            cues.append(Cue(k, "binary", node.relation, mat, landmark=index[node.landmark]))
-    return ChainTables(Factors(unary=unary, edges=edges, target=target), names, attrs, cues)
+            if node.relation_negated:     # "not in a box": in no box at all (a unary factor)
+                land = attrs[index[node.landmark]]
+                top = float(land.max(initial=0.0))
+                values = wider.negated_relation(node, scene, land / top if top > 0 else land, weights)
+                cues.append(Cue(k, "not", f"not {node.relation}", values))
+                attrs[k] *= values
+                unary[k] *= values
+                continue
+            if node.relation in BINARY_RELATIONS:
+                mat = relations.binary[node.relation]
+                edges.append(Edge(child=k, parent=index[node.landmark], matrix=mat))
+                cues.append(Cue(k, "binary", node.relation, mat, landmark=index[node.landmark]))
+                continue
+            try:
+                mat = wider.relation_matrix(node, scene, weights)
+            except KeyError:
+                raise LanguageError(f"I don't know the relation '{node.relation}'.", word=node.relation) from None
+            if node.relation == "between":
+                if node.landmark2 not in index:
+                    raise LanguageError(f"'between' on {node.variable} needs two landmarks")
+                triples.append(Triple(child=k, a=index[node.landmark], b=index[node.landmark2], tensor=mat))
+            else:
+                edges.append(Edge(child=k, parent=index[node.landmark], matrix=mat))
+            cues.append(Cue(k, "relation", node.relation, mat, landmark=index[node.landmark],
+                            landmark2=index.get(node.landmark2) if node.landmark2 else None))
+    return ChainTables(Factors(unary=unary, edges=edges, target=target, triples=triples), names, attrs, cues)
+
+
+def _weights(description: np.ndarray, candidates: np.ndarray | None) -> np.ndarray:
+    """Look-alike weights for ranks: the candidates if given, else the description scaled to 1."""
+    if candidates is not None:
+        return np.asarray(candidates, float)
+    top = float(description.max()) if description.size else 0.0
+    return description / top if top > 0 else np.ones_like(description)
 
 
 def _group_values(relations: Relations, name: str, description: np.ndarray,

@@ -36,6 +36,8 @@ class Part:
         if self.kind == "binary" and self.args:
             return f"{'not_' if self.negated else ''}{self.label}[{self.args[0]}]"
         base = "object" if self.label is None else self.label
+        if self.kind == "speaker":
+            base = "speaker_" + base
         return ("not_" + base) if self.negated else base
 
 

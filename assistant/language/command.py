@@ -58,6 +58,7 @@ class Command:
     criterion: str | None = None       # "by shape" -> "shape" (an attribute kind)
     text: str = ""                     # the utterance as given
     references: list[Reference] = field(default_factory=list)   # every reference, target first
+    corrections: list = field(default_factory=list)   # spelling.Correction: "blok" read as "block"
 
     def to_dict(self) -> dict:
         """Plain data (JSON-ready) of the whole frame, chains included."""

@@ -180,14 +180,20 @@ ordinals:                    # rank along the next direction or measure word ("t
   "4": [fourth, 4th]
   "5": [fifth, 5th]
   "6": [sixth, 6th]
+  "7": [seventh, 7th]
+  "8": [eighth, 8th]
+  "9": [ninth, 9th]
+  "10": [tenth, 10th]
   "-1": [last, final, very last]
   "-2": ["second {to|from} last", second last, next to last, penultimate, last but one]
   "-3": ["third {to|from} last", third last]
 # "from the left": the direction an ordinal counts along (after the head or after the ordinal).
 ordinal_from:
-  leftmost: ["from the {left|left side|left end|left hand side}", from left, "counting from the left", "starting from the left"]
+  highest: ["from the top", "from the top of {the stack|the tower|the pile|it}", "counting from the top", "down from the top"]
+  lowest: ["from the bottom", "from the bottom of {the stack|the tower|the pile|it}", "counting from the bottom", "up from the bottom"]
+  leftmost: ["from the {left|left side|left end|left hand side}", from left, "{counting|starting} from the left"]
   rightmost: ["from the {right|right side|right end|right hand side}", from right, "counting from the right", "starting from the right"]
-  foremost: ["from the {front|front side|near side|near end|robot|camera}", "from {you|the robot}", "{nearest|closest} {to you|to the robot|}", from front]
+  foremost: ["from the {front|front side|near side|near end|robot|camera}", "{counting|starting|} from {you|the robot|the front}", "{nearest|closest} {to you|to the robot|}", from front]
   backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back]
 middle: [middle, center, centre, central, midmost, centermost, centremost, "{in|at} the {middle|center|centre|very middle}", "in between the others", "between the others", "in the middle of {the row|the line|them|the others|the group|the table|the bunch}"]
 # Negation of a description: "the non-red block", "the block that is not red", exclusion phrases.
@@ -261,4 +267,4 @@ polite_verbs:
 # Wishes that name only the object: "I'd like the red cup" = pick it up.
 wants: ["i {would|d|will} {like|love|take}", "i {want|need|wish for}", "i am looking for", "{may|can|could} i {have|get|please have}", "let me have", "what i want is", "i would like to have", "i want to have", "i need to have"]
 # Polite and wordy frames that carry no meaning for the robot (skipped like fillers).
-polite: ["{could|can|would|will} you {please|kindly|maybe|perhaps|possibly|}", "{would|do} you mind", "{would|could} you be so kind {as to|and|}", "please {could|can|would} you", "i {would|d} like you to", "i {want|need} you to", "if you {could|would|can|do not mind|please}", "{thank you|thanks}", "for me", "for us", "if possible", "when you get a chance", "real quick", "would it be possible to", "is it possible to", "do me a favour and", "do me a favor and", "go and", "help me", "pretty please", "thx", "cheers", "you know", "actually", "basically", "i think", "i guess", "maybe", "perhaps", "over there", "for a second", "for a moment", "right away", "at once", "to me", "my friend", "buddy", "robot", "sir"]
+polite: ["{could|can|would|will} you {please|kindly|maybe|perhaps|possibly|}", "{would|do} you mind", "{would|could} you be so kind {as to|and|}", "please {could|can|would} you", "i {would|d} like you to", "i {want|need} you to", "if you {could|would|can|do not mind|please}", "{thank you|thanks}", "for me", "for us", "if possible", "when you get a chance", "real quick", "would it be possible to", "is it possible to", "do me a favour and", "do me a favor and", "be a dear and", "be a sweetheart and", "go and", "help me", "pretty please", "thx", "cheers", "you know", "actually", "basically", "i think", "i guess", "maybe", "perhaps", "over there", "for a second", "for a moment", "right away", "at once", "my friend", "buddy", "sir"]

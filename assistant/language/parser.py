@@ -15,6 +15,7 @@ import re
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.lexicon import Lexicon, load_lexicon
 from assistant.language.rules import Grammar
+from assistant.language.spelling import Correction, Speller
 from assistant.language.tokens import CONTENT_POS, Tok, match, normalise, spacy_model, strip_phrases, tokenize
 from robot.errors import LanguageError
 
@@ -65,8 +66,12 @@ class Parser:
         self.lex = lexicon
         self.model = model
         self.g = _grammar(lexicon)
-        self.fillers = set(lexicon.list("fillers"))
+        self.fillers = set(lexicon.list("fillers")) | set(lexicon.list("polite"))
         self.verbs = {p: kind for kind, ps in lexicon.table("verbs").items() for p in ps}
+        for kind, ps in lexicon.table("polite_verbs").items():     # "pass me", "hand over" (typed only)
+            for phrase in ps:
+                self.verbs.setdefault(phrase, kind)
+        self.wants = set(lexicon.list("wants"))
         self.task_particles = set(lexicon.list("task_particles"))
         self.criteria = {p: kind for kind, ps in lexicon.table("criterion").items() for p in ps}
         self.section = {s: set(lexicon.list(s)) for s in ("cancel", "affirm", "deny")}
@@ -74,10 +79,17 @@ class Parser:
         self.query = _patterns(lexicon, "query")
         self.vocab = lexicon.vocabulary()
         self.np_words = lexicon.reference_words()
+        self.speller = Speller(self.vocab)
 
     # -- entry point ---------------------------------------------------------------------------
     def parse(self, text: str) -> Command:
-        norm = normalise(text)
+        """The action frame of ``text``; typos read as lexicon words are in ``corrections``."""
+        words, fixes = self.speller.correct(normalise(text).split())
+        cmd = self._parse(" ".join(words), text)
+        cmd.corrections = fixes
+        return cmd
+
+    def _parse(self, norm: str, text: str) -> Command:
         words = norm.split()
         while words and words[0] in _VOCATIVES:          # "robot, pick up ..." / "hey robot ..."
             words = words[1:]
@@ -93,10 +105,16 @@ class Parser:
         kw = kept.split()
         while len(kw) > 1 and (kw[0] in self.section["affirm"] or kw[0] in self.section["deny"]):
             kw = kw[1:]                                  # "no, the red one" / "yes, the left one"
+        want = match(kw, 0, self.wants)                   # "I'd like the red cup": pick it up
+        if want and len(kw) > want[2]:
+            kw = kw[want[2]:]
         toks = tokenize(" ".join(kw), spacy_model(self.model))
         if not toks:
             return Command("unknown", "", text=text)
-        return self._command(toks, text)
+        cmd = self._command(toks, text)
+        if want and cmd.kind == "answer" and cmd.target is not None:
+            return Command("pick", "pick up", target=cmd.target, text=text, references=cmd.references)
+        return cmd
 
     def _utterance(self, s: str, text: str) -> Command | None:
         for kind in ("cancel", "affirm", "deny"):
@@ -127,6 +145,11 @@ class Parser:
         if not toks:                                   # "by colour" alone: an answer naming a criterion
             return Command("answer", "", criterion=criterion, text=text)
         verb_hit = match(w, 0, self.verbs)
+        if verb_hit is None and w[0].endswith("ing") and toks[0].lemma != w[0]:   # "handing me": the lemma
+            lemma = [toks[0].lemma] + w[1:]
+            hit = match(lemma, 0, self.verbs)
+            if hit is not None and hit[2] == 1 or hit is not None and match(w, 0, self.verbs) is None:
+                verb_hit = hit
         if verb_hit is None:
             np = self.g.full_reference(w, 0, len(w)) or self.g.bare_group(w)
             if np is not None:
@@ -143,9 +166,12 @@ class Parser:
             raise LanguageError(f"I did not understand '{' '.join(w)}'.")
         verb, kind, n = verb_hit
         hit = match(w, n, _RECIPIENTS)
+        recipient = bool(hit)
         if hit:                                        # "bring me the apple", "give us the cup"
             toks = toks[:n] + toks[n + hit[2]:]
             w = [t.text for t in toks]
+        if recipient and kind == "move" and match(w, n, _RECIPIENTS) is None:
+            kind = "pick"                              # "bring me X": hand it over, i.e. pick it up
         if n < len(w) and w[n] in self.task_particles - {"up"}:
             self._check_unknown(toks[n + 1:], text)
             return self._task(toks, f"{w[0]} {w[n]}", n + 1, criterion, text)

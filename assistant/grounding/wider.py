@@ -1,0 +1,146 @@
+"""Eq. 3 factors of the wider referring language (chain nodes filled by language/modifiers.py).
+
+Per reference, in the order chain_tables applies them:
+  1. restrictive factors that narrow the description: negations ``1 - p(cue)``, form
+     properties ("flat"), support ("on the floor", "empty"), layout membership ("in the back
+     row"), "other" (not the object meant before);
+  2. rank factors taken among the look-alikes of that description: ordinals ("the second from
+     the left"), "middle", superlatives said in the speaker's frame ("on my left");
+  3. a relation to landmark(s): support, containment, distance, comparatives, closest /
+     farthest (pairwise edges) and "between" (a three-place factor); "not ..." takes 1 - R.
+Everything stays a likelihood in [0, 1], so uncertain perception still counts.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from perception import layout, spatial
+from perception.records import PerceivedObject
+from perception.relations import BINARY_RELATIONS, Relations
+
+SPEAKER_ACROSS = {"leftmost": "rightmost", "rightmost": "leftmost", "foremost": "backmost", "backmost": "foremost"}
+NEGATION_FLOOR = 0.02          # 1 - p never reaches exactly 0 (the Eq. 3 product stays informative)
+
+
+@dataclass
+class Scene:
+    """What the wider factors need of the percept, computed on first use."""
+
+    objects: Sequence[PerceivedObject]
+    relations: Relations
+    speaker: str = "across"
+    previous: int | None = None                # index of the object the dialog meant before
+    _geometry: spatial.Geometry | None = field(default=None, repr=False)
+    _cache: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def metrics(self):
+        return self.relations.metrics
+
+    @property
+    def geometry(self) -> spatial.Geometry:
+        if self._geometry is None:
+            self._geometry = spatial.Geometry.of(self.objects)
+        return self._geometry
+
+    def cached(self, key: str, make):
+        if key not in self._cache:
+            self._cache[key] = make()
+        return self._cache[key]
+
+    def support(self, name: str) -> np.ndarray:
+        return self.cached("support", lambda: spatial.support_unary(self.metrics, self.geometry))[name]
+
+
+def robot_group(group: str, speaker: str) -> str:
+    """A superlative said in the speaker's frame, in the robot's ("my left" across the table = right)."""
+    return SPEAKER_ACROSS.get(group, group) if speaker == "across" else group
+
+
+def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
+    """(kind, word, values) factors that narrow the description of one reference.
+
+    ``attribute(kind, word)`` is the (M,) likelihood of an attribute word (likelihood.py).
+    """
+    out: list[tuple[str, str, np.ndarray]] = []
+    for conj in node.negations:
+        p = np.ones(len(scene.objects))
+        for kind, label in conj:
+            if kind == "group":
+                p = p * scene.relations.group[label]
+            else:
+                p = p * attribute(kind, label)
+        out.append(("not", "not " + " ".join(str(label) for _, label in conj),
+                    np.maximum(1.0 - p, NEGATION_FLOOR)))
+    for prop in node.props:
+        if prop == "flat":
+            out.append(("property", prop, spatial.flatness(scene.metrics, scene.geometry)))
+    for s in node.support:
+        negated = s.startswith("not_")
+        values = scene.support(s[4:] if negated else s)
+        out.append(("support", s, np.maximum(1.0 - values, NEGATION_FLOOR) if negated else values))
+    for lay in node.layouts:
+        out.append(("layout", lay.label(), layout.membership(lay, scene.metrics, head_weights)))
+    if node.other and scene.previous is not None:
+        values = np.ones(len(scene.objects))
+        values[scene.previous] = NEGATION_FLOOR
+        out.append(("other", "other", values))
+    return out
+
+
+def ranks(node, scene: Scene, weights: np.ndarray) -> list[tuple[str, str, np.ndarray]]:
+    """Ordinal, middle and speaker-frame superlative factors among the weighted look-alikes."""
+    cfg = scene.relations.config
+    out: list[tuple[str, str, np.ndarray]] = []
+    for group in node.speaker_most:
+        g = robot_group(group, scene.speaker)
+        out.append(("group", g, scene.relations.group_among(g, weights)))
+    for k, group in node.ordinals:
+        if group is None:
+            column = any(lay.kind == "column" for lay in node.layouts)
+            group = "foremost" if column else "leftmost"
+        out.append(("ordinal", f"{k}:{group}", spatial.ordinal_rank(group, k, scene.metrics, cfg, weights)))
+    if node.middle:
+        out.append(("middle", "middle", spatial.middle(scene.metrics, cfg, weights)))
+    return out
+
+
+def relation_matrix(node, scene: Scene, child_weights: np.ndarray) -> np.ndarray:
+    """``[i, j]`` (or ``[i, a, b]`` for between) likelihood of the node's relation."""
+    rel, m, g = node.relation, scene.metrics, scene.geometry if node.relation not in BINARY_RELATIONS else None
+    if rel in BINARY_RELATIONS:
+        mat = scene.relations.binary[rel]
+    elif rel == "on":
+        mat = scene.cached("on", lambda: spatial.on_top(m, g))
+    elif rel == "under":
+        mat = scene.cached("on", lambda: spatial.on_top(m, g)).T
+    elif rel == "in":
+        mat = scene.cached("in", lambda: spatial.inside(m, g))
+    elif rel == "contains":
+        mat = scene.cached("in", lambda: spatial.inside(m, g)).T
+    elif rel == "near":            # "next to X": the look-alike closest to X, and close by
+        mat = spatial.near(m, g) * spatial.closest(m, child_weights)
+    elif rel == "far":             # "far from X": the look-alike farthest from X
+        mat = spatial.far(m, g) * spatial.closest(m, child_weights, farthest_=True)
+    elif rel in ("closest", "farthest"):
+        mat = spatial.closest(m, child_weights, farthest_=rel == "farthest")
+    elif rel in spatial.COMPARATIVES:
+        mat = spatial.comparative(rel, m, g)
+    elif rel == "between":
+        mat = scene.cached("between", lambda: spatial.between(m, g))
+    else:
+        raise KeyError(rel)
+    return mat
+
+
+def negated_relation(node, scene: Scene, landmark_description: np.ndarray, child_weights: np.ndarray) -> np.ndarray:
+    """(M,) "not in the box": the relation holds for no object fitting the landmark's description."""
+    mat = relation_matrix(node, scene, child_weights)
+    if mat.ndim == 3:
+        mat = mat.max(axis=2)
+    land = np.clip(landmark_description, 0.0, 1.0)
+    holds = 1.0 - np.prod(1.0 - mat * land[None, :], axis=1)
+    return np.maximum(1.0 - holds, NEGATION_FLOOR)

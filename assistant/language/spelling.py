@@ -1,0 +1,107 @@
+"""Typos and near-misses: "blok" is read as "block", and the reply says so.
+
+A word the lexicon lacks is read as a lexicon word when (1) it is within a small edit distance
+of it (Damerau: insertions, deletions, substitutions and swaps; 1 for words up to 5 letters, 2
+for longer ones), and (2) it is not an ordinary English word itself: its frequency (wordfreq's
+Zipf scale) is below ``ENGLISH_ZIPF`` and at least ``MARGIN`` below the lexicon word's. So
+"fox" stays an unknown word rather than becoming "box". A short word without a vowel ("rd")
+is no English word whatever its frequency (abbreviations). When two different lexicon words fit
+equally well, the robot asks which one was meant.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+from robot.errors import LanguageError
+
+ENGLISH_ZIPF = 3.2      # a word this frequent is English in its own right ("sorting"), not a typo
+MARGIN = 1.0            # the lexicon word must be this much more frequent than the typo
+TIE_ZIPF = 0.5          # equally close candidates this close in frequency: ask
+
+
+@dataclass(frozen=True)
+class Correction:
+    """One word read as another ("blok" -> "block")."""
+
+    said: str
+    read_as: str
+
+    def sentence(self) -> str:
+        return f"I read '{self.said}' as '{self.read_as}'."
+
+
+@functools.lru_cache(maxsize=65536)
+def zipf(word: str) -> float:
+    """wordfreq's Zipf frequency of an English word (0 for a word it has never seen)."""
+    from wordfreq import zipf_frequency
+
+    return float(zipf_frequency(word, "en"))
+
+
+def distance(a: str, b: str, limit: int = 2) -> int:
+    """Optimal-string-alignment (Damerau) edit distance, cut off above ``limit``."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    prev2: list[int] | None = None
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i] + [0] * len(b)
+        for j, cb in enumerate(b, 1):
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb))
+            if prev2 is not None and i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        if min(cur) > limit:
+            return limit + 1
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+def _plural_pair(a: str, b: str) -> bool:
+    return a + "s" == b or b + "s" == a or a + "es" == b or b + "es" == a
+
+
+class Speller:
+    """Corrects words against one vocabulary (the lexicon's)."""
+
+    def __init__(self, vocabulary: set[str]) -> None:
+        self.vocab = vocabulary
+        self.targets = sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha())
+
+    def candidates(self, word: str) -> list[tuple[int, float, str]]:
+        """(distance, -zipf, lexicon word) of the words ``word`` may be a typo of, best first."""
+        if word in self.vocab or not word.isalpha() or len(word) < 2:
+            return []
+        own = zipf(word)
+        if len(word) <= 3 and not set(word) & set("aeiouy"):
+            own = 0.0                                    # "rd", "blk": an abbreviation, not a word
+        if own >= ENGLISH_ZIPF:
+            return []
+        limit = 1 if len(word) <= 5 else 2
+        out = []
+        for t in self.targets:
+            if abs(len(t) - len(word)) > limit or (len(word) <= 3 and t[0] != word[0]):
+                continue
+            d = distance(word, t, limit)
+            if d <= limit and zipf(t) - own >= MARGIN:
+                out.append((d, -zipf(t), t))
+        return sorted(out)
+
+    def correct(self, words: list[str]) -> tuple[list[str], list[Correction]]:
+        """The words with typos replaced, and what was replaced; LanguageError on a tie."""
+        out, fixes = [], []
+        for w in words:
+            cands = self.candidates(w)
+            if not cands:
+                out.append(w)
+                continue
+            best = cands[0]
+            rivals = [c for c in cands[1:] if c[0] == best[0] and c[1] - best[1] < TIE_ZIPF
+                      and not _plural_pair(c[2], best[2])]
+            if rivals:
+                options = " or ".join(f"'{c[2]}'" for c in [best] + rivals[:2])
+                raise LanguageError(f"I don't know the word '{w}': did you mean {options}?", word=w,
+                                    kind="unknown_word")
+            out.append(best[2])
+            fixes.append(Correction(w, best[2]))
+        return out, fixes
