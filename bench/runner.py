@@ -217,6 +217,7 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
                                                        2 if quick else 10, models))
     solver_rows = _guard(lambda: solver_timing(config, quick))
     results: dict[str, Any] = {
+        "schema": 1,                     # results.json format version (assistant/commands/output.py SCHEMA)
         "meta": {"date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), "machine": machine(),
                  "quick": quick, "workers": workers, "scenes": len(scenes),
                  "instructions": sum(len(s.instructions) for s in scenes), "writers": selection.writers,
