@@ -5,7 +5,6 @@
     with Session(scene="figure2") as robot:        # a shipped scene's name, or a path to a scene YAML
         print(robot.say("Pick up the cup that is to the right of the leftmost block."))
         print(robot.holding())                      # the scene id it holds now, e.g. "o2"
-        print(robot.say("Put it down to the ground that is in front of the bowl."))
 
     for r in ground("figure2", ["the leftmost block", "the purple bowl"], perception="oracle"):
         print(r["instruction"], r["target"], r.get("error"))
