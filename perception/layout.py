@@ -15,7 +15,8 @@ import numpy as np
 
 from perception.relations import ObjectMetrics
 
-LAYOUT_KINDS = ("row", "column", "group")
+LAYOUT_KINDS = ("row", "column", "group", "stack")
+STACK_GAP = 0.03        # m: centres this close in the plane are one stack (a tower of blocks)
 ROW_GAP = 0.05          # m: objects farther apart than this along the row's normal are other rows
 GROUP_GAP = 0.13        # m: centre distance that still links two objects into one group
 IN, OUT = 0.97, 0.03
@@ -45,13 +46,13 @@ def _chain_clusters(values: np.ndarray, gap: float) -> list[np.ndarray]:
     return clusters
 
 
-def _plane_clusters(xy: np.ndarray, gap: float) -> list[np.ndarray]:
+def _plane_clusters(xy: np.ndarray, gap: float, adaptive: bool = True) -> list[np.ndarray]:
     """Single linkage, cut at ``gap`` or at 1.6 x the median link of the set, whichever is longer
     (people space a group's members evenly and leave a clearly wider gap between groups)."""
     n = len(xy)
     label = -np.ones(n, int)
     d = np.hypot(*(xy[:, None, :] - xy[None, :, :]).transpose(2, 0, 1))
-    if n > 2:
+    if n > 2 and adaptive:
         from scipy.sparse.csgraph import minimum_spanning_tree
 
         links = minimum_spanning_tree(d).data
@@ -80,6 +81,8 @@ def clusters(kind: str, m: ObjectMetrics, members: np.ndarray) -> list[np.ndarra
         parts = _chain_clusters(m.y[idx], ROW_GAP)
     elif kind == "column":
         parts = _chain_clusters(m.x[idx], ROW_GAP)
+    elif kind == "stack":
+        parts = _plane_clusters(np.stack([m.x[idx], m.y[idx]], axis=1), STACK_GAP, adaptive=False)
     else:
         parts = _plane_clusters(np.stack([m.x[idx], m.y[idx]], axis=1), GROUP_GAP)
     return [idx[p] for p in parts]
@@ -89,9 +92,13 @@ def _choose(ref: LayoutRef, m: ObjectMetrics, parts: list[np.ndarray]) -> list[n
     if not parts:
         return []
     multi = [p for p in parts if len(p) > 1] or parts
-    if ref.side is None:
-        size = max(len(p) for p in multi)
-        return [p for p in multi if len(p) == size]
+    if ref.side is None or ref.side in ("tall", "short"):
+        size = (min if ref.side == "short" else max)(len(p) for p in multi)
+        chosen = [p for p in multi if len(p) == size]
+        if ref.side is not None and len(chosen) > 1:      # the tallest / shortest of equal counts
+            tops = [float(m.height[p].max()) for p in chosen]
+            chosen = [chosen[int(np.argmax(tops) if ref.side == "tall" else np.argmin(tops))]]
+        return chosen
     axis = m.y if ref.kind == "row" or ref.side in ("back", "front") else m.x
     if ref.kind == "column" and ref.side in ("back", "front"):
         axis = m.y

@@ -69,8 +69,9 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
     for conj in node.negations:
         p = np.ones(len(scene.objects))
         for kind, label in conj:
-            if kind == "group":
-                p = p * scene.relations.group[label]
+            if kind in ("group", "speaker"):
+                g = robot_group(label, scene.speaker) if kind == "speaker" else label
+                p = p * scene.relations.group[g]
             else:
                 p = p * attribute(kind, label)
         out.append(("not", "not " + " ".join(str(label) for _, label in conj),

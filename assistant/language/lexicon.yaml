@@ -206,13 +206,16 @@ other: [other, another, "the remaining", remaining, "the other one", "the other 
 layout:
   row: [row, line, rank]
   column: [column, col, file, queue]
-  group: [group, cluster, bunch, set, collection, clump, lot, pile]
+  group: [group, cluster, bunch, set, collection, clump, lot]
+  stack: [stack, tower, pile, heap]
 layout_side:
   back: [back, rear, far, farther, further, farthest, furthest, behind, top, last, second, upper, rearmost, backmost, "farthest from you"]
   front: [front, near, nearer, nearest, closest, closer, first, bottom, lower, frontmost, foremost]
   left: [left, leftmost, left hand]
   right: [right, rightmost, right hand]
   middle: [middle, center, centre, central]
+  tall: [tall, taller, tallest, high, higher, highest, big, bigger, biggest, large, larger, largest]
+  short: [short, shorter, shortest, low, lower, lowest, small, smaller, smallest, little]
 # After a layout word: which one ("the row of blocks in front of the robot" = the front row).
 layout_post:
   front: ["in front of {the robot|you|me|the camera}", "{nearest|closest|nearer|closer} to {you|the robot|the camera}", "at the front", "in the front", "near you", "near the robot"]
@@ -233,14 +236,31 @@ robot_groups:
   rightmost: ["{on|to|at} your right", "your right", "{on|to|at} your right {side|hand side}", "on the robot right", "to the robot right"]
   foremost: ["{nearest|closest|nearer|closer} to {yourself|your arm|your hand|your base}", "{in|at} front of {you|the robot}", "near you", "near the robot", "{in|at} the front of the table", "by you"]
   backmost: ["{farthest|furthest} away", "far from you", "{at|in|on} the {far|back} {side|end|edge} of the table", "far side", "{at|on} the far end"]
+# More superlative words (typed language): "the top block", "the block at the bottom".
+group_more:
+  highest: [top, upper, uppermost, "top most", "{at|on} the top", "on the very top", "at the very top"]
+  lowest: [bottom, bottommost, "bottom most", "{at|on} the bottom", "at the very bottom", "lowermost"]
+# More nameless heads and numbers.
+nameless_more: [whatever, anything, something, "any one", "the one"]
+numbers:
+  "1": [one]
+  "2": [two, "2"]
+  "3": [three, "3"]
+  "4": [four, "4"]
+  "5": [five, "5"]
+  "6": [six, "6"]
+  "7": [seven, "7"]
+  "8": [eight, "8"]
+  "9": [nine, "9"]
+  "10": [ten, "10"]
 # Size and form words that compare an object with its look-alikes (not shapes).
 properties:
   flat: [flat, flatter, flattest, low, squat, "flat one"]
 # More binary relations: support, containment, distance, comparatives, closest/farthest.
 relations:
-  "on": ["on top of", "on", "sitting on", "resting on", "stacked on", "stacked on top of", "lying on", "standing on", "placed on", "atop", "upon", "onto", "over", "on the top of", "above"]
-  under: ["under", "underneath", "below", "beneath", "supporting", "holding up", "carrying", "under the top of", "at the bottom of"]
-  in: ["in", "inside", "inside of", "within", "into", "contained in", "held in", "sitting in", "lying in"]
+  "on": ["on top of", "on", "off", "off the top of", "from the top of", "off of", "sitting on", "resting on", "stacked on", "stacked on top of", "lying on", "standing on", "placed on", "atop", "upon", "onto", "over", "on the top of", "above"]
+  under: ["under", "underneath", "below", "beneath", "supporting", "holding up", "carrying"]
+  in: ["in", "inside", "inside of", "within", "into", "contained in", "held in", "sitting in", "lying in", "out of", "from", "from inside", "out from", "taken from"]
   contains: ["with", "containing", "that contains", "which contains", "that holds", "which holds", "that has", "which has", "holding", "with something in it", "that have", "having"]
   near: ["next to", "beside", "by", "near", "close to", "near to", "nearby", "alongside", "adjacent to", "right next to", "right by", "next to the", "close by", "by the side of", "at the side of", "neighbouring", "neighboring", "touching"]
   far: ["far from", "far away from", "away from", "distant from", "not near", "not close to", "not next to", "farther away from"]
@@ -263,7 +283,7 @@ support:
 # Verbs and polite frames of a request to pick something up (typed language; a first word is
 # also matched by its lemma, so "handing me" is "hand me").
 polite_verbs:
-  pick: [pass, "pass me", "hand over", "give me", "hand me", "bring me", "get me", "fetch me", "grab me", reach, retrieve, snag, nab, pluck, "scoop up", "lift up", "take out", "grab hold of", "get hold of", "pick"]
+  pick: [pass, "pass me", "hand over", "give me", "hand me", "bring me", "get me", "fetch me", "grab me", reach, retrieve, snag, nab, pluck, "scoop up", "lift up", "grab hold of", "get hold of", "pick"]
 # Wishes that name only the object: "I'd like the red cup" = pick it up.
 wants: ["i {would|d|will} {like|love|take}", "i {want|need|wish for}", "i am looking for", "{may|can|could} i {have|get|please have}", "let me have", "what i want is", "i would like to have", "i want to have", "i need to have"]
 # Polite and wordy frames that carry no meaning for the robot (skipped like fillers).

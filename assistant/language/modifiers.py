@@ -89,6 +89,15 @@ class Modifiers:
     # -- after the head ----------------------------------------------------------------------
     def post(self, w: list[str], i: int, np: "NounPhrase", predicate: bool) -> int | None:
         """Parse one post-modifier at w[i]; the index after it, or None."""
+        if w[i] == "right" and i + 1 < len(w) and (match(w, i + 1, self.robot_groups) or match(w, i + 1, self.speaker)
+                                                   or match(w, i + 1, self.g.group_phrases)):
+            i += 1                                             # "right in front of the robot": an intensifier
+        lay_after = match(w, i, self.g.group_phrases)
+        if lay_after and i + lay_after[2] < len(w) and w[i + lay_after[2]] == "of":
+            probe = self._layout(w, i + lay_after[2], np, bare=False)   # "at the bottom of the tall stack"
+            if probe is not None:
+                np.groups.append(lay_after[1])
+                return probe
         for table, kind in ((self.speaker, "speaker"), (self.robot_groups, "robot")):
             hit = match(w, i, table)
             if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of"):
@@ -162,15 +171,21 @@ class Modifiers:
         j += kind[2]
         if bare and side is None and not (j < len(w) and w[j] == "of"):
             return None                                      # a lone "row" is no modifier
-        if j < len(w) and w[j] == "of":                      # "the row of blocks"
-            inner = self.g.reference(w, j + 1, len(w))
-            if inner is not None and not inner.anaphora and inner.head is not None:
+        if j < len(w) and w[j] == "of":                      # "the row of blocks", "the stack of three"
+            inner = type(np)(start=j + 1)
+            k = j + 1 + (1 if j + 1 < len(w) and w[j + 1] in self.g.determiners else 0)
+            if k < len(w) and w[k] in self.g.numbers:
+                k += 1
+            end = self.g._core(w, k, inner) if k < len(w) else None
+            if end is not None and (inner.head is not None or match(w, end - 1, self.g.nameless)):
                 if bare:
                     np.head = inner.head
                     np.colors += inner.colors
                     np.shapes += inner.shapes
                     np.plural = True
-                j = inner.end
+                j = end
+            elif k > j + 1 and k <= len(w) and w[k - 1] in self.g.numbers:
+                j = k
         post = match(w, j, self.layout_post)
         if post and side is None:
             side, j = post[1], j + post[2]
@@ -198,6 +213,15 @@ class Modifiers:
         if sup:
             np.support.append("not_" + sup[1])
             return j + sup[2]
+        grp = match(w, j, self.g.group_phrases) or match(w, j, self.robot_groups)
+        if grp and not (j + grp[2] < len(w) and w[j + grp[2]] == "of"):
+            np.negations.append((("group", grp[1]),))          # "not on the left", "not closest to you"
+            return j + grp[2]
+        spk = match(w, j, self.speaker)
+        if spk:
+            from perception.relations import GROUP_RELATIONS  # noqa: F401  (speaker frame mapped in grounding)
+            np.negations.append((("speaker", spk[1]),))
+            return j + spk[2]
         probe = type(np)(start=j)
         got = self.relation(w, j, probe)
         if got is None:

@@ -75,9 +75,14 @@ class NounPhrase:
         ordinal = None
         if self.ordinal is not None:
             by = self.ordinal_from
+            rank = self.ordinal
             if by is None and self.ordinal_at < len(groups):
                 by = groups.pop(self.ordinal_at)       # "the second largest": the ordinal ranks by it
-            ordinal = Part("ordinal", f"{self.ordinal}:{by or ''}")
+                rank = abs(rank)                       # "the last block on the right" is the rightmost
+            elif by is None and groups:
+                by = groups.pop(0)
+                rank = abs(rank)
+            ordinal = Part("ordinal", f"{rank}:{by or ''}")
         groups = sorted(dict.fromkeys(groups), key=GROUP_ORDER.index)
         out = [Part("group", g) for g in groups]
         out += [ordinal] if ordinal is not None else []
@@ -126,6 +131,12 @@ class Grammar:
         self.place_free: int | None = None   # set by the parser: the target starting here leaves places alone
         for phrase, key in self.ext.properties.items():   # "flat" is a form, not the rectangle shape
             self.modifiers.pop(phrase, None)
+        for group, phrases in lexicon.table("group_more").items():   # "the top block", "at the bottom"
+            for phrase in phrases:
+                (self.group_phrases if " " in phrase else self.modifiers).setdefault(
+                    phrase, group if " " in phrase else ("group", group))
+        self.nameless.update({w: False for w in lexicon.list("nameless_more")})
+        self.numbers = {p: int(k) for k, ps in lexicon.table("numbers").items() for p in ps}
 
     # -- noun phrases ------------------------------------------------------------------------
     def starts_np_core(self, w: list[str], i: int) -> bool:
@@ -146,7 +157,13 @@ class Grammar:
         if hit:
             np.quantifier = hit[1]
             np.count = _COUNTS.get(hit[1])
+            np.definite = hit[0].startswith(("the ", "both")) or np.count is None
             i += hit[2]
+        if i < len(w) and w[i] in self.numbers and self.numbers[w[i]] > 1 and self.starts_np_core(w, i + 1):
+            np.count = self.numbers[w[i]]                   # "all four blocks", "five blocks"
+            np.definite = np.quantifier is not None or (i > 0 and w[i - 1] == "the")
+            np.quantifier = np.quantifier or str(np.count)
+            i += 1
         hit = match(w, i, self.anaphora)
         if hit:
             phrase, kind, n = hit
@@ -183,7 +200,7 @@ class Grammar:
         """premod* [head]; None when neither a modifier nor a head is there."""
         seen = False
         while i < len(w):
-            if w[i] in ("and", "or") and seen and self.starts_np_core(w, i + 1):
+            if w[i] in ("and", "or", "nor") and seen and self.starts_np_core(w, i + 1):
                 i += 1
                 continue
             ext = self.ext.premod(w, i, np)
