@@ -11,6 +11,7 @@ import logging
 import sys
 from pathlib import Path
 
+from assistant.commands.output import note_model_training
 from assistant.dialog.session import Session
 from robot.config import Config
 from robot.errors import RobotAssistantError
@@ -32,6 +33,7 @@ def _interactive() -> bool:
 def run(args, config: Config) -> int:
     scene = scene_file(args.scene) if args.scene else DEFAULT_SCENE
     interactive = _interactive()
+    note_model_training(config)
     with Session(config, scene=scene, tasks_path=args.tasks, gui=args.gui) as session:
         for warning in session.warnings:
             log.warning("warning: %s", warning)

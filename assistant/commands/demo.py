@@ -11,6 +11,7 @@ from pathlib import Path
 
 from PIL import Image
 
+from assistant.commands.output import note_model_training
 from assistant.dialog.script import format_report, load_script, run_script
 from assistant.dialog.session import Session
 from robot.config import Config
@@ -23,6 +24,7 @@ def run(args, config: Config) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     lines = ["# robot-assistant demo", ""]
+    note_model_training(config)
     ok = True
     with tempfile.TemporaryDirectory() as tmp, \
             Session(config, tasks_path=Path(tmp) / "tasks.yaml", gui=args.gui) as session:

@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 import sys
 
-from assistant.commands.output import SCHEMA
+from assistant.commands.output import SCHEMA, note_model_training
 from assistant.dialog.script import format_report, load_script, report_json, run_script
 from assistant.dialog.session import Session
 from robot.config import Config
@@ -13,6 +13,7 @@ from robot.config import Config
 def run(args, config: Config) -> int:
     scripts = [load_script(p) for p in args.scripts]      # validate all before running any
     reports = []
+    note_model_training(config)
     with Session(config, tasks_path=args.tasks) as session:
         for warning in session.warnings:
             print(f"warning: {warning}", file=sys.stderr)

@@ -73,8 +73,11 @@ def perceive_scene(scene: str, mode: str, config: Config) -> Percept:
             from perception.oracle import oracle_percept
 
             return oracle_percept(world)
+        from assistant.commands.output import note_model_training
         from perception.pipeline import Perceiver
         from robot.kinect import Kinect
+
+        note_model_training(config)
 
         t0 = time.perf_counter()
         frame = Kinect(world, config.camera).capture(world.rng)

@@ -31,3 +31,16 @@ def _snake(name: str) -> str:
 def error_document(exc: BaseException) -> dict:
     """The ``--json`` answer of a command that failed as a whole: ``{"schema": 1, "error": {...}}``."""
     return {"schema": SCHEMA, "error": error_json(exc)}
+
+
+def note_model_training(config) -> None:
+    """Say so (INFO, stderr) before perception trains the attribute classifiers on first use."""
+    import logging
+
+    from perception.attributes import AttributeModels
+
+    path = AttributeModels.cache_path(config, config.perception.attributes.default_models == "quick")
+    if not path.exists():
+        logging.getLogger(__name__).info(
+            "first use of perception: training the attribute classifiers (about 3 minutes on 2 cores); "
+            "they are cached in %s", path.parent)

@@ -96,6 +96,9 @@ def run(args, config: Config) -> int:
 
     if bool(args.scene) == bool(args.color or args.depth):
         raise PerceptionError("give either --scene FILE or both --color C.png and --depth D.png")
+    from assistant.commands.output import note_model_training
+
+    note_model_training(config)
     t0 = time.perf_counter()
     if args.scene:
         from robot.paths import scene_file
