@@ -233,6 +233,11 @@ class DialogManager:
             r = self.resolver.resolve(ref, percept, self.last_place, exclude=exclude)
             if r.question:
                 return self._ask(cmd, "landmark", r, percept, chosen)
+            if not r.ok and exclude:                 # "put the box in the box": only itself fits
+                alone = self.resolver.resolve(ref, percept, self.last_place)
+                if alone.ok and alone.objects[0].segment in exclude:
+                    it = name_of(alone.objects[0], self.said)
+                    return TurnOutcome(reply=f"I can't put {it} {dest.relation if dest.relation != 'ground' else 'by'} itself.")
             if not r.ok:
                 return TurnOutcome(reply=r.refusal or "I can't find where to put it.")
             landmark = r.objects[0]
@@ -243,6 +248,7 @@ class DialogManager:
     def _put_held(self, place: Place, percept: Percept) -> TurnOutcome:
         held = self.body.held
         assert held is not None and place is not None
+        what = self._held_name()
         res = self.body.put(place, percept)
         if not res.ok:
             if self.body.held is not None and res.acted:       # failed on the way: still in the hand
@@ -255,7 +261,6 @@ class DialogManager:
         self._pick_before = None
         if self.on_step and before is not None:     # teaching: record with a fresh look
             self.on_step("put", before[0], place, before[1], self.body.perceive())
-        what = self._held_name()
         self.held_label = None
         return TurnOutcome(reply=f"OK, I put {what} {self._where(place)}.",
                            moved=[held.id] if held.id else [])
