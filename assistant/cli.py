@@ -61,7 +61,12 @@ def _verbosity(p: argparse.ArgumentParser, top: bool) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = _Parser(prog="robot-assistant", description=__doc__.splitlines()[0].split(": ", 1)[-1])
+    ap = _Parser(prog="robot-assistant",
+                 description="Talk to a simulated LWA3 mobile manipulator with a Kinect: it finds the objects "
+                             "your sentence means, picks and places them, and learns tasks from teaching.",
+                 epilog="State: caches and the task library live in the user's directories "
+                        "(ROBOT_ASSISTANT_HOME=DIR keeps them under DIR). Exit status: 0 done, 1 not done, "
+                        "2 bad input, 70 internal error, 130 interrupted.")
     ap.add_argument("--version", action="version", version=f"%(prog)s {version()}")
     ap.add_argument("--config", default=None, metavar="FILE",
                     help="config file (default: config.yaml in the user config directory if present, "
