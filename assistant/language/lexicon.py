@@ -12,7 +12,6 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
 
 from robot.errors import ConfigError, LanguageError
 
@@ -289,13 +288,12 @@ def parse_lexicon(data: dict, source: str, catalogue: dict[str, tuple[str, ...]]
 
 @functools.lru_cache(maxsize=8)
 def _load_path(path: str) -> Lexicon:
+    from robot.yamlio import read_yaml_file
+
     p = Path(path)
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except FileNotFoundError as err:
-        raise ConfigError(f"lexicon file {p} not found: set language.lexicon in config.yaml") from err
-    except yaml.YAMLError as err:
-        raise ConfigError(f"lexicon file {p} is not valid YAML: {err}") from err
+    if not p.is_file():
+        raise ConfigError(f"lexicon file {p} not found: set language.lexicon in config.yaml")
+    data = read_yaml_file(p, ConfigError, "lexicon file", strict_bools=False)   # size, UTF-8, depth, alias limits
     return parse_lexicon(data, str(p), catalogue_labels())
 
 

@@ -1,0 +1,76 @@
+"""The wider referring language: each construction parses to its chain parts (modifiers.py, spelling.py)."""
+from __future__ import annotations
+
+import pytest
+
+from assistant.language.parser import parse
+from assistant.language.spelling import Speller, distance
+from robot.errors import LanguageError
+
+
+@pytest.mark.parametrize("text,expect", [
+    ("pick up the second block from the left", "pick target=2:leftmost(block)"),
+    ("the third nearest block", "answer target=3:foremost(block)"),
+    ("the 2nd largest box", "answer target=2:largest(box)"),
+    ("the block third from the right", "answer target=3:rightmost(block)"),
+    ("the last block", "answer target=-1:(block)"),
+    ("the second block in the back row", "answer target=2:(back_row(block))"),
+    ("the middle block", "answer target=middle(block)"),
+    ("the block between the cup and the bowl", "answer target=block(between[bowl](cup))"),
+    ("the block that is not red", "answer target=not_red(block)"),
+    ("the non red block", "answer target=not_red(block)"),
+    ("the one that is not in the box", "answer target=object(not_in(box))"),
+    ("the other block", "answer target=other(block)"),
+    ("the leftmost block in the back row", "answer target=leftmost(back_row(block))"),
+    ("the block on my left", "answer target=speaker_leftmost(block)"),
+    ("the block next to the mug", "answer target=block(near(mug))"),
+    ("the block farthest from the cup", "answer target=block(farthest(cup))"),
+    ("the block on top of the green block", "answer target=block(on(green(block)))"),
+    ("the red block in the box", "answer target=red(block(in(box)))"),
+    ("the empty box", "answer target=empty(box)"),
+    ("the box with the red block in it", "answer target=box(contains(red(block)))"),
+    ("the green block that is on the floor", "answer target=on_surface(green(block))"),
+    ("the flat block", "answer target=flat(block)"),
+    ("the block taller than the blue block", "answer target=block(taller(blue(block)))"),
+    ("both cups", "answer target=cup[pl]"),
+    ("would you mind handing me the mug on the right", "pick target=rightmost(mug)"),
+    ("i'd like the yellow block", "pick target=yellow(block)"),
+    ("bring me the mug", "pick target=mug"),
+])
+def test_wider_constructions(config, text, expect):
+    assert parse(text, config=config).summary() == expect
+
+
+def test_counts_and_definiteness(config):
+    ref = parse("the two red blocks on the left", config=config).target
+    assert ref.count == 2 and ref.plural and ref.definite
+    ref = parse("three blocks", config=config).target
+    assert ref.count == 3 and not ref.definite
+    assert not parse("a big red block", config=config).target.definite
+
+
+def test_speaker_viewpoint_is_marked(config):
+    assert parse("the cup on my left", config=config).target.viewpoint == "speaker"
+    assert parse("the cup on your left", config=config).target.viewpoint is None
+
+
+def test_typos_are_read_and_reported(config):
+    cmd = parse("pick up the blok", config=config)
+    assert cmd.summary() == "pick target=block"
+    assert [c.sentence() for c in cmd.corrections] == ["I read 'blok' as 'block'."]
+    with pytest.raises(LanguageError, match="fox"):
+        parse("pick up the fox", config=config)            # an English word is not a typo
+    assert parse("what is sorting", config=config).kind == "query_task"
+
+
+def test_speller_rules():
+    assert distance("blcok", "block") == 1 and distance("blok", "block") == 1 and distance("abc", "xyz") == 3
+    sp = Speller({"block", "box", "red", "cup", "cups", "mug", "bug"})
+    assert sp.correct(["rd"])[0] == ["red"]
+    assert sp.correct(["cupp"])[0] == ["cup"]                # cup / cups: one word, no question
+    assert sp.correct(["the"])[0] == ["the"]
+
+
+def test_a_cue_that_cannot_attach_is_refused(config):
+    with pytest.raises(LanguageError):
+        parse("pick up the green block that is glorp", config=config)

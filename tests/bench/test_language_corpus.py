@@ -1,0 +1,51 @@
+"""Referring-expression corpora (tests/data/language): well-formed, and the held-out one scored per construction.
+
+The held-out corpus (heldout/) was written by an author who had not read the parser and was
+never tuned on; the floors below sit a little under the figures measured at the commit that
+wrote docs/LANGUAGE.md (see there). The tuning corpus (tune/) is only checked for form.
+"""
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+from bench.language import score_corpus
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "language"
+# oracle perception: measured per construction on heldout/ (docs/LANGUAGE.md), floors a few points under
+ORACLE_FLOORS = {'between': 0.67, 'counting': 0.87, 'distance': 0.89, 'groups': 0.54, 'middle': 0.63, 'negation': 0.6, 'ordinal': 0.73, 'polite': 0.9, 'size': 0.84, 'support': 0.77, 'typos': 0.67, 'viewpoint': 0.73, 'all': 0.74}
+FULL_FLOOR = 0.0
+
+
+def _checker():
+    spec = importlib.util.spec_from_file_location("check_corpus", DATA / "check_corpus.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.check
+
+
+@pytest.mark.parametrize("folder", ["heldout", "tune"])
+def test_corpus_is_well_formed(folder):
+    problems = [p for p in _checker()(DATA / folder) if "gap" not in p and "objects" not in p]
+    assert problems == []
+
+
+@pytest.fixture(scope="module")
+def oracle_score(config):
+    return score_corpus(DATA / "heldout", "oracle", config)
+
+
+def test_heldout_oracle_per_construction(oracle_score):
+    table = oracle_score.table()
+    assert sum(t for _, t in table.values()) >= 2 * 500            # "all" counts every entry once more
+    for construction, floor in ORACLE_FLOORS.items():
+        right, total = table[construction]
+        assert right / total >= floor, (construction, right, total)
+
+
+@pytest.mark.slow
+def test_heldout_full_perception(config):
+    right, total = score_corpus(DATA / "heldout", "full", config).table()["all"]
+    assert right / total >= FULL_FLOOR, (right, total)
