@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import io
 
+import pytest
+
 from assistant.commands import chat
 from assistant.dialog.expect import TurnOutcome
 from robot.errors import SkillError
@@ -47,3 +49,16 @@ def test_a_question_with_a_closed_stdin_is_no(monkeypatch, capsys):
 
     monkeypatch.setattr("builtins.input", closed)
     assert chat._ask_yes("Is that right?") is False
+
+
+@pytest.mark.slow
+def test_piped_chat_through_the_cli_prints_replies_only():
+    import subprocess
+    import sys
+
+    from robot.config import REPO_ROOT
+
+    r = subprocess.run([sys.executable, "-m", "assistant.cli", "chat", "--scene", "figure2"], cwd=REPO_ROOT,
+                       input="Pick up the glorpy block.\n\nquit\n", capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.splitlines() == ["I don't know the word 'glorpy'.", "Goodbye."]
