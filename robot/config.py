@@ -18,8 +18,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
-
 from robot import paths
 from robot.errors import ConfigError
 
@@ -337,12 +335,9 @@ def load_config(path: str | Path | None = None, overrides: dict | None = None) -
         what = "is a directory" if p.is_dir() else "not found"
         raise ConfigError(f"{p}: config file {what}; give an existing YAML file to --config "
                           f"(a copy of {DEFAULT_CONFIG} is a good start) or leave --config out")
-    try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{p}: not valid YAML ({' '.join(str(e).split())[:300]}); fix the syntax") from None
-    except UnicodeDecodeError as e:
-        raise ConfigError(f"{p}: not UTF-8 text ({e.reason} at byte {e.start}); save it as UTF-8") from None
+    from robot.yamlio import read_yaml_file       # size, UTF-8, depth and alias limits; one-line errors
+
+    data = read_yaml_file(p, ConfigError, "config file", strict_bools=False, allow_aliases=True)
     if data is None:
         data = {}
     if not isinstance(data, dict):

@@ -46,3 +46,12 @@ def test_a_speech_profile_needs_pocketsphinx(tmp_path):
     f.write_text("speech:\n  backend: vosk\n  vosk_model: /models/vosk\n  adaptation: profiles/me\n")
     with pytest.raises(ConfigError, match=r"c\.yaml: speech\.adaptation.*speech\.adaptation: null"):
         load_config(f)
+
+
+@pytest.mark.parametrize("raw", [b"\xff\xfeseed: 1\n", b"seed: " + b"[" * 2000 + b"\n", b"seed: [\n"])
+def test_unreadable_config_is_one_line_naming_the_file(tmp_path, raw):
+    f = tmp_path / "bad.yaml"
+    f.write_bytes(raw)
+    with pytest.raises(ConfigError, match=r"bad\.yaml: ") as err:
+        load_config(f)
+    assert "\n" not in str(err.value) and len(str(err.value)) < 400
