@@ -344,9 +344,9 @@ class PutDown(Skill):
         try:
             try:
                 reached = run_down(arm, plan, lambda: resting(arm, body), context.faults, self.stage)
-            except UnreachableError as e:             # a plan that failed on the way: still holding it
+            except UnreachableError:                  # a plan that failed on the way: still holding it
                 arm.home()
-                return SkillResult(Status.UNREACHABLE, f"I couldn't finish the move {spot.phrase} ({e}).", body=body)
+                return SkillResult(Status.UNREACHABLE, f"I found no way down to the place {spot.phrase}.", body=body)
             arm.open_gripper(self.release)          # releases the constraint first; as wide as the
             touch = arm.grasp_report()              # walls and contents allow, wider if a pad still
             if body in touch.left or body in touch.right:   # touches it (pinched against a wall by

@@ -313,7 +313,7 @@ class DialogManager:
         """A move that failed after the pick: put the object back where it came from, and say so."""
         back = self.body.put_back(percept)
         if back.ok:
-            tail = f"I picked up {name}, but {why}, so I put it back where it was."
+            tail = f"I picked up {name}, but {why}, so {_clause(back.sentence, lower=True)}."
         else:
             self.held_label = name
             tail = f"I picked up {name}, but {why}, and I couldn't put it back: {_clause(back.sentence, lower=True)}."

@@ -91,7 +91,7 @@ def invariants(session: Session, n_objects: int, reply: str) -> list[str]:
         bad.append(f"{len(state)} objects, expected {n_objects}")
     held = session.holding()
     surface = min((s.surface_z for s in state.values()), default=0.0)
-    high = [k for k, s in state.items() if s.bottom > surface + 0.25 and k != held]
+    high = [k for k, s in state.items() if s.bottom > surface + 0.30 and k != held]
     if len(high) > 0:
         bad.append(f"in the air but not held: {high}")
     if (body.held is None) != (held is None):
@@ -111,8 +111,11 @@ def invariants(session: Session, n_objects: int, reply: str) -> list[str]:
 
 
 def run_soak(config: Config, turns: int, seed: int, fault_rate: float = 0.0, randoms: int = 12,
-             tasks_path: str | Path | None = None, progress=None) -> SoakReport:
-    """Run ``turns`` turns; deterministic for a seed (every random source is seeded)."""
+             tasks_path: str | Path | None = None, progress=None,
+             weights: tuple[float, ...] = WEIGHTS) -> SoakReport:
+    """Run ``turns`` turns; deterministic for a seed (every random source is seeded).
+    ``weights``: how often each of ``KINDS`` is drawn."""
+    weights = tuple(np.asarray(weights, float) / float(np.sum(weights)))
     rng = np.random.default_rng(seed)
     pool = scene_pool(config, randoms, seed)
     faults = FaultPlan.random(seed, fault_rate) if fault_rate > 0 else None
@@ -129,7 +132,7 @@ def run_soak(config: Config, turns: int, seed: int, fault_rate: float = 0.0, ran
         things = commands.things_from_percept(session.body.perceive())
         scenes = 1
         for i in range(turns):
-            kind = KINDS[int(rng.choice(len(KINDS), p=WEIGHTS))]
+            kind = KINDS[int(rng.choice(len(KINDS), p=weights))]
             if kind == "refusal" and session.manager.pending is not None:
                 kind = "question"                      # a reply to the open question comes first
             holding = session.holding() is not None

@@ -69,6 +69,7 @@ def _run(session, specs, seed: int, pick_every: int) -> dict:
 @pytest.mark.slow
 def test_refusals_in_the_shipped_scenes_move_nothing(session):
     tally = _run(session, [load_scene(f) for f in SHIPPED], seed=20, pick_every=3)
+    print("shipped scenes:", tally)
     assert tally["tried"] >= 60, tally
 
 
@@ -76,6 +77,7 @@ def test_refusals_in_the_shipped_scenes_move_nothing(session):
 def test_refusals_in_random_scenes_move_nothing(session):
     specs = [random_scene(6, seed=s) for s in (3, 11, 19, 27, 35)]
     tally = _run(session, specs, seed=21, pick_every=2)
+    print("random scenes:", tally)
     assert tally["tried"] >= 45, tally
 
 
