@@ -93,13 +93,10 @@ def _say(session: Session, text: str) -> None:
 
 
 def _ask_yes(question: str) -> bool:
-    """Ask at the terminal; a closed or empty stdin is "no"."""
-    print(f"robot> {question}", flush=True)
-    try:
-        answer = input("you> ").strip().lower()
-    except EOFError:
-        return False
-    return answer.startswith("y")
+    """Ask at the terminal (assistant/speech/confirm.py); a closed or empty stdin is "no"."""
+    from assistant.speech.confirm import ask_yes_no
+
+    return ask_yes_no(f"robot> {question}", say=lambda text: print(text, flush=True))
 
 
 def _speech_loop(session: Session, config: Config, source: str, profile: str | None = None) -> int:
