@@ -14,43 +14,11 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 from assistant.commands.output import SCHEMA
 from perception.records import Percept
+from perception.rgbd_input import read_rgbd      # header and range checks before decoding
 from robot.config import Config
 from robot.errors import PerceptionError
-
-
-def read_rgbd(color: str, depth: str, depth_scale: float, fx: float, fy: float, cx: float, cy: float):
-    """A real RGB-D frame from two image files; bad files raise PerceptionError naming them."""
-    from PIL import Image, UnidentifiedImageError
-
-    from perception.cloud import RGBDFrame
-    from robot.kinect import Intrinsics
-
-    if depth_scale <= 0:
-        raise PerceptionError(f"--depth-scale must be positive (depth units per metre), got {depth_scale}")
-    images = {}
-    for flag, path in (("--color", color), ("--depth", depth)):
-        try:
-            images[flag] = Image.open(path)
-            images[flag].load()
-        except FileNotFoundError:
-            raise PerceptionError(f"{flag} {path}: file not found") from None
-        except (UnidentifiedImageError, OSError) as e:
-            raise PerceptionError(f"{flag} {path}: not a readable image ({e})") from None
-    rgb = np.asarray(images["--color"].convert("RGB"), np.uint8)
-    d = np.asarray(images["--depth"])
-    if d.ndim != 2:
-        raise PerceptionError(f"--depth {depth}: expected a single-channel depth image (e.g. 16-bit PNG in mm), "
-                              f"got shape {d.shape}")
-    if d.shape != rgb.shape[:2]:
-        raise PerceptionError(f"--color {color} is {rgb.shape[1]}x{rgb.shape[0]} but --depth {depth} is "
-                              f"{d.shape[1]}x{d.shape[0]}; give registered images of the same size")
-    metres = d.astype(np.float32) / np.float32(depth_scale)
-    intr = Intrinsics(int(d.shape[1]), int(d.shape[0]), fx, fy, cx, cy)
-    return RGBDFrame(rgb=rgb, depth=metres, intrinsics=intr)
 
 
 def scene_frame(scene: str, config: Config):
