@@ -29,6 +29,8 @@ def test_every_option_of_every_subcommand_has_help():
                for a in p._actions if not isinstance(a, argparse._SubParsersAction)
                and (not a.help or a.help == argparse.SUPPRESS)]
     assert missing == []
+    for p in _subparsers(ap).values():
+        assert "-v, --verbose" in p.format_help()      # every help page renders (no stray % in help texts)
     assert set(_subparsers(ap)) >= {"demo", "chat", "perceive", "ground", "dialog", "adapt", "train", "bench"}
 
 
