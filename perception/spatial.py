@@ -99,8 +99,9 @@ def support_unary(m: ObjectMetrics, g: Geometry) -> dict[str, np.ndarray]:
     on, ins = on_top(m, g), inside(m, g)
     resting = np.maximum(on.max(axis=1, initial=0.0), ins.max(axis=1, initial=0.0))
     holds = ins.max(axis=0, initial=0.0)
+    covered = on.max(axis=0, initial=0.0)
     return {"on_surface": 1.0 - resting, "stacked": on.max(axis=1, initial=0.0),
-            "empty": g.container * (1.0 - holds), "full": g.container * holds}
+            "empty": g.container * (1.0 - holds), "full": g.container * holds, "clear": 1.0 - covered}
 
 
 def near(m: ObjectMetrics, g: Geometry) -> np.ndarray:
@@ -215,14 +216,17 @@ def ordinal_rank(name: str, k: int, m: ObjectMetrics, cfg, weights: np.ndarray) 
     return out
 
 
-def middle(m: ObjectMetrics, cfg, weights: np.ndarray) -> np.ndarray:
+def middle(m: ObjectMetrics, cfg, weights: np.ndarray, axis: np.ndarray | None = None) -> np.ndarray:
     """p(as many weighted look-alikes lie on either side of j) along the set's long axis.
 
     The axis is the principal direction of the look-alikes' positions; in a row of five the
     third gets ~1, in a row of four the two inner ones share it (the dialog asks). A compact,
-    two-dimensional set takes the one nearest its centre instead.
+    two-dimensional set takes the one nearest its centre instead. ``axis`` (M,) gives the values
+    to balance along instead (the tops of a tower's blocks).
     """
     w = np.clip(np.asarray(weights, float), 0.0, 1.0)
+    if axis is not None:
+        return _balance(np.asarray(axis, float), 0.01, w)
     xy = np.stack([m.x, m.y], axis=1)
     if w.sum() < 1e-9:
         return np.zeros(m.count)
@@ -232,10 +236,13 @@ def middle(m: ObjectMetrics, cfg, weights: np.ndarray) -> np.ndarray:
     if m.count < 3 or vals[-1] < 4.0 * max(vals[0], 1e-9):       # compact: nearest the centre
         d = np.hypot(*(xy - centre).T)
         return soft_rank_matrix(-d[:, None], 0.01, w)[:, 0] if m.count > 1 else np.ones(1)
-    q = xy @ vecs[:, -1]
-    tau = 0.5 * cfg.delta_x
-    out = np.zeros(m.count)
-    for j in range(m.count):
+    return _balance(xy @ vecs[:, -1], 0.5 * cfg.delta_x, w)
+
+
+def _balance(q: np.ndarray, tau: float, w: np.ndarray) -> np.ndarray:
+    """p(as many weighted rivals on either side of j along ``q``) (distribution of the difference)."""
+    out = np.zeros(len(q))
+    for j in range(len(q)):
         after = np.delete(_sigmoid((q - q[j]) / tau) * w, j)     # rivals beyond j along the axis
         before = np.delete(_sigmoid((q[j] - q) / tau) * w, j)
         present = np.delete(w, j)

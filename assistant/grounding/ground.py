@@ -190,7 +190,8 @@ def failure_reason(chain, tables: ChainTables, best_belief: float, min_probabili
                 (cues and float(tables.attributes[k].max(initial=0.0)) < 0.5 * min(min_cue[c.kind] for c in cues)):
             return f"I see no {describe_node(node)}."
     for c in tables.cues:                     # the wider language: ranks and relations that cannot hold
-        if c.kind == "ordinal" and float(c.values.max(initial=0.0)) < RANK_FLOOR:
+        fit = tables.attributes[c.variable] / max(float(tables.attributes[c.variable].max(initial=0.0)), 1e-12)
+        if c.kind == "ordinal" and float((fit * c.values).max(initial=0.0)) < RANK_FLOOR:
             return f"I don't see that many {describe_node(nodes[c.variable])}s."
         if c.kind == "relation":
             att = tables.attributes

@@ -111,7 +111,7 @@ def chain_tables(chain, objects: Sequence[PerceivedObject], relations: Relations
             attrs[k] *= values
             if kind == "name":
                 head = values
-        attribute = lambda kind, word: attribute_likelihood(objects, kind, [word], lexicon)  # noqa: E731
+        attribute = lambda kind, words: attribute_likelihood(objects, kind, words, lexicon)  # noqa: E731
         for kind, word, values in wider.restrictive(node, scene, attribute, head):
             cues.append(Cue(k, kind, word, values))
             attrs[k] *= values

@@ -68,13 +68,18 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
     out: list[tuple[str, str, np.ndarray]] = []
     for conj in node.negations:
         p = np.ones(len(scene.objects))
+        words: dict[str, list[str]] = {}
         for kind, label in conj:
-            if kind in ("group", "speaker"):
+            if kind == "layout":
+                p = p * layout.membership(label, scene.metrics, head_weights)
+            elif kind in ("group", "speaker"):      # "not the big one": the largest of the look-alikes
                 g = robot_group(label, scene.speaker) if kind == "speaker" else label
-                p = p * scene.relations.group[g]
+                p = p * scene.relations.group_among(g, head_weights)
             else:
-                p = p * attribute(kind, label)
-        out.append(("not", "not " + " ".join(str(label) for _, label in conj),
+                words.setdefault(kind, []).append(label)
+        for kind, labels in words.items():           # "neither white nor brown": one pooled word per kind
+            p = p * attribute(kind, labels)
+        out.append(("not", "not " + " ".join(getattr(label, "label", lambda: str(label))() for _, label in conj),
                     np.maximum(1.0 - p, NEGATION_FLOOR)))
     for prop in node.props:
         if prop == "flat":
@@ -88,6 +93,12 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
     if node.other and scene.previous is not None:
         values = np.ones(len(scene.objects))
         values[scene.previous] = NEGATION_FLOOR
+        if node.name in (None, "object"):           # "the other one": another of the same kind
+            names = scene.objects[scene.previous].labels.get("name", {})
+            if names:
+                kind = max(names.items(), key=lambda kv: kv[1])[0]
+                values = values * np.array([max(NEGATION_FLOOR, float(o.labels.get("name", {}).get(kind, 0.0)))
+                                            for o in scene.objects])
         out.append(("other", "other", values))
     return out
 
@@ -105,7 +116,9 @@ def ranks(node, scene: Scene, weights: np.ndarray) -> list[tuple[str, str, np.nd
             group = "foremost" if column else "leftmost"
         out.append(("ordinal", f"{k}:{group}", spatial.ordinal_rank(group, k, scene.metrics, cfg, weights)))
     if node.middle:
-        out.append(("middle", "middle", spatial.middle(scene.metrics, cfg, weights)))
+        vertical = any(lay.kind == "stack" for lay in node.layouts)
+        axis = scene.geometry.top if vertical else None       # the middle block of a tower
+        out.append(("middle", "middle", spatial.middle(scene.metrics, cfg, weights, axis=axis)))
     return out
 
 

@@ -30,7 +30,8 @@ _TOP_KEYS = {"labels", *ATTRIBUTE_KINDS, "group", "binary", "verbs", "task_parti
 # The wider typed language (rules.py, modifiers.py); optional so an older lexicon still loads.
 _OPTIONAL_KEYS = {"ordinals", "ordinal_from", "middle", "negation", "other", "layout", "layout_side",
                   "layout_post", "speaker", "robot_frame", "robot_groups", "properties", "relations",
-                  "support", "polite_verbs", "wants", "polite", "group_more", "nameless_more", "numbers"}
+                  "support", "polite_verbs", "wants", "polite", "group_more", "nameless_more", "numbers",
+                  "relative_more"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 

@@ -195,11 +195,12 @@ ordinal_from:
   rightmost: ["from the {right|right side|right end|right hand side}", from right, "counting from the right", "starting from the right"]
   foremost: ["from the {front|front side|near side|near end|robot|camera}", "{counting|starting|} from {you|the robot|the front}", "{nearest|closest} {to you|to the robot|}", from front]
   backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back]
-middle: [middle, center, centre, central, midmost, centermost, centremost, "{in|at} the {middle|center|centre|very middle}", "in between the others", "between the others", "in the middle of {the row|the line|them|the others|the group|the table|the bunch}"]
+middle: [middle, center, centre, central, midmost, centermost, centremost, "{in|at} the {middle|center|centre|very middle}", "in between the others", "between the others", "{in|at} the {middle|center|centre} of {the row|the line|them|the others|the group|the table|the bunch|the floor|everything}"]
 # Negation of a description: "the non-red block", "the block that is not red", exclusion phrases.
 negation:
   prefix: [non, not]
-  predicate: [not, "is not", "are not", "that is not", "which is not", "that are not", "that is neither", isnt, "that does not have", "which does not have"]
+  conjunction: [nor]
+  predicate: [not, "is not", "are not", "that is not", "which is not", "that are not", "that is neither", "is neither", neither, isnt, "that does not have", "which does not have"]
   except: [except, "except for", "but not", but, "other than", "apart from", "aside from", excluding, besides, "not including", "save for", "instead of", "rather than", "anything but"]
 other: [other, another, "the remaining", remaining, "the other one", "the other ones", else]
 # Rows, columns and groups found in the perceived layout.
@@ -218,22 +219,22 @@ layout_side:
   short: [short, shorter, shortest, low, lower, lowest, small, smaller, smallest, little]
 # After a layout word: which one ("the row of blocks in front of the robot" = the front row).
 layout_post:
-  front: ["in front of {the robot|you|me|the camera}", "{nearest|closest|nearer|closer} to {you|the robot|the camera}", "at the front", "in the front", "near you", "near the robot"]
+  front: ["in front", "in front of {the robot|you|me|the camera}", "{nearest|closest|nearer|closer} to {you|the robot|the camera}", "at the front", "in the front", "near you", "near the robot"]
   back: ["{at|in} the back", "behind the others", "{farthest|furthest} from {you|the robot}", "at the rear", "in the rear", "further away", "farther away", "behind the first", "behind it"]
   left: ["on the left", "to the left", "on the left side", "at the left"]
   right: ["on the right", "to the right", "on the right side", "at the right"]
 # Directions in the speaker's frame ("my left"). Keys are the speaker's own directions; with
 # language.speaker: across (a speaker facing the robot) "my left" is the robot's right.
 speaker:
-  leftmost: ["{on|to|at} my left", "{on|to|at} my left {side|hand side}", "my left", "{on|to} the left {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "leftmost from my side", "farthest to my left"]
-  rightmost: ["{on|to|at} my right", "{on|to|at} my right {side|hand side}", "my right", "{on|to} the right {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "rightmost from my side", "farthest to my right"]
+  leftmost: ["{on|to|at} my {far|very|} left", "{on|to|at} my left {side|hand side}", "my left", "{on|to} the left {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "leftmost from my side", "farthest to my left"]
+  rightmost: ["{on|to|at} my {far|very|} right", "{on|to|at} my right {side|hand side}", "my right", "{on|to} the right {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "rightmost from my side", "farthest to my right"]
   foremost: ["{nearest|closest|nearer|closer} {to me|me|to us|us}", "in front of me", "near me", "by me", "{on|at} my side", "on my end"]
   backmost: ["{farthest|furthest} {from me|from us|away from me}", "far from me", "far away from me"]
 # Robot-frame markers that say nothing more ("on your left", "from where you are").
 robot_frame: ["from where you are", "from where you stand", "from your side", "from your point of view", "from your view", "as you see it", "from your perspective", "from the robot's side", "from the robot s view", "from the robot"]
 robot_groups:
-  leftmost: ["{on|to|at} your left", "your left", "{on|to|at} your left {side|hand side}", "on the robot left", "to the robot left"]
-  rightmost: ["{on|to|at} your right", "your right", "{on|to|at} your right {side|hand side}", "on the robot right", "to the robot right"]
+  leftmost: ["{on|to|at} your {far|very|} left", "your left", "{on|to|at} your left {side|hand side}", "on the robot left", "to the robot left"]
+  rightmost: ["{on|to|at} your {far|very|} right", "your right", "{on|to|at} your right {side|hand side}", "on the robot right", "to the robot right"]
   foremost: ["{nearest|closest|nearer|closer} to {yourself|your arm|your hand|your base}", "{in|at} front of {you|the robot}", "near you", "near the robot", "{in|at} the front of the table", "by you"]
   backmost: ["{farthest|furthest} away", "far from you", "{at|in|on} the {far|back} {side|end|edge} of the table", "far side", "{at|on} the far end"]
 # More superlative words (typed language): "the top block", "the block at the bottom".
@@ -242,6 +243,8 @@ group_more:
   lowest: [bottom, bottommost, "bottom most", "{at|on} the bottom", "at the very bottom", "lowermost"]
 # More nameless heads and numbers.
 nameless_more: [whatever, anything, something, "any one", "the one"]
+# A bare "is" after a nameless head starts a predicate too: "whatever is between the apple and the can".
+relative_more: ["is", "are", "is sitting", "is standing", "is lying", "is placed"]
 numbers:
   "1": [one]
   "2": [two, "2"]
@@ -278,7 +281,8 @@ relations:
 support:
   on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}", "not stacked", "by itself", "on its own", "alone", "loose", "free"]
   empty: [empty, "with nothing in it", "that is empty", "which is empty", "that has nothing in it", "with nothing inside", vacant, unused]
-  stacked: ["on top", "stacked", "on another block", "on another one", "on top of another", "on top of something"]
+  clear: ["with nothing on {it|top|top of it}", "that has nothing on {it|top}", "with nothing stacked on {it|top}", uncovered, "not covered", "free on top", "with its top free"]
+  stacked: ["on top", "stacked", "on a stack", "on top of a stack", "in a stack", "on a tower", "in a tower", "on another block", "on another one", "on top of another", "on top of something"]
   full: [full, filled, "not empty", "with something in it", "that has something in it", "occupied", "loaded"]
 # Verbs and polite frames of a request to pick something up (typed language; a first word is
 # also matched by its lemma, so "handing me" is "hand me").

@@ -90,7 +90,8 @@ class Modifiers:
     def post(self, w: list[str], i: int, np: "NounPhrase", predicate: bool) -> int | None:
         """Parse one post-modifier at w[i]; the index after it, or None."""
         if w[i] == "right" and i + 1 < len(w) and (match(w, i + 1, self.robot_groups) or match(w, i + 1, self.speaker)
-                                                   or match(w, i + 1, self.g.group_phrases)):
+                                                   or match(w, i + 1, self.g.group_phrases)
+                                                   or match(w, i + 1, self.middle)):
             i += 1                                             # "right in front of the robot": an intensifier
         lay_after = match(w, i, self.g.group_phrases)
         if lay_after and i + lay_after[2] < len(w) and w[i + lay_after[2]] == "of":
@@ -119,10 +120,10 @@ class Modifiers:
             if frm:
                 np.ordinal, np.ordinal_from = hit[1], frm[1]
                 return i + hit[2] + frm[2]
-        got = self._middle_post(w, i, np)
+        got = self._layout(w, i, np, bare=False)
         if got is not None:
             return got
-        got = self._layout(w, i, np, bare=False)
+        got = self._middle_post(w, i, np)
         if got is not None:
             return got
         got = self._negation(w, i, np)
@@ -169,7 +170,7 @@ class Modifiers:
         if not kind:
             return None
         j += kind[2]
-        if bare and side is None and not (j < len(w) and w[j] == "of"):
+        if bare and side is None and not (j < len(w) and (w[j] == "of" or match(w, j, self.layout_post))):
             return None                                      # a lone "row" is no modifier
         if j < len(w) and w[j] == "of":                      # "the row of blocks", "the stack of three"
             inner = type(np)(start=j + 1)
@@ -213,6 +214,11 @@ class Modifiers:
         if sup:
             np.support.append("not_" + sup[1])
             return j + sup[2]
+        probe = type(np)(start=j)
+        lay = self._layout(w, j, probe, bare=False)
+        if lay is not None and probe.layouts:
+            np.negations.append((("layout", probe.layouts[-1]),))   # "not in the left group"
+            return lay
         grp = match(w, j, self.g.group_phrases) or match(w, j, self.robot_groups)
         if grp and not (j + grp[2] < len(w) and w[j + grp[2]] == "of"):
             np.negations.append((("group", grp[1]),))          # "not on the left", "not closest to you"
@@ -291,6 +297,8 @@ class Modifiers:
         land = self.g.reference(w, j, len(w))
         if land is None or land.anaphora and rel != "contains":
             return None
+        if not land.anaphora and land.head is None and not (land.colors or land.shapes or land.materials):
+            return None                                      # "on your far left" is a place, not a landmark
         end = land.end
         if rel == "contains":
             it = match(w, end, _IT)

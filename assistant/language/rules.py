@@ -136,6 +136,7 @@ class Grammar:
                 (self.group_phrases if " " in phrase else self.modifiers).setdefault(
                     phrase, group if " " in phrase else ("group", group))
         self.nameless.update({w: False for w in lexicon.list("nameless_more")})
+        self.relative_more = set(lexicon.list("relative_more"))
         self.numbers = {p: int(k) for k, ps in lexicon.table("numbers").items() for p in ps}
 
     # -- noun phrases ------------------------------------------------------------------------
@@ -207,8 +208,10 @@ class Grammar:
             if ext is not None:
                 seen = True
                 i = ext
-                if np.head is not None or (np.plural and np.layouts):
+                if np.head is not None or (np.plural and np.layouts and not self.starts_np_core(w, i)):
                     return i                                # "the back row (of blocks)" is the head
+                if np.layouts and np.quantifier is None:
+                    np.plural = False                       # "the front row block": a modifier
                 continue
             mod = match(w, i, self.modifiers)
             name = match(w, i, self.names)
@@ -257,6 +260,8 @@ class Grammar:
         while i < len(w):
             j = i + 1 if w[i] == "and" and i + 1 < len(w) else i
             rel = match(w, j, self.relative)
+            if not rel and np.head is None and not np.colors:
+                rel = match(w, j, self.relative_more)      # "whatever is between ..."
             if rel:
                 j += rel[2]
             got = self._post(w, j, np, predicate=bool(rel))

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from robot.errors import LanguageError
 
+FUNCTION_ZIPF = 6.0     # "are", "the", "of": never the word a typo is read as
 ENGLISH_ZIPF = 3.2      # a word this frequent is English in its own right ("sorting"), not a typo
 MARGIN = 1.0            # the lexicon word must be this much more frequent than the typo
 TIE_ZIPF = 0.5          # equally close candidates this close in frequency: ask
@@ -66,7 +67,8 @@ class Speller:
 
     def __init__(self, vocabulary: set[str]) -> None:
         self.vocab = vocabulary
-        self.targets = sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha())
+        self.targets = sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha() and zipf(w) < FUNCTION_ZIPF)
+        self.function_words = sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha() and zipf(w) >= FUNCTION_ZIPF)
 
     def candidates(self, word: str) -> list[tuple[int, float, str]]:
         """(distance, -zipf, lexicon word) of the words ``word`` may be a typo of, best first."""
@@ -78,6 +80,9 @@ class Speller:
         if own >= ENGLISH_ZIPF:
             return []
         limit = 1 if len(word) <= 5 else 2
+        swapped = [f for f in self.function_words if sorted(f) == sorted(word) and distance(word, f, 1) == 1]
+        if swapped:                                      # "teh": two letters swapped in "the"
+            return [(1, -zipf(swapped[0]), swapped[0])]
         out = []
         for t in self.targets:
             if abs(len(t) - len(word)) > limit or (len(word) <= 3 and t[0] != word[0]):
@@ -95,9 +100,12 @@ class Speller:
             if not cands:
                 out.append(w)
                 continue
+            same_start = [c for c in cands if c[0] == cands[0][0] and c[2][0] == w[0]]
+            if same_start:                   # people rarely mistype the first letter: "yelow" is yellow
+                cands = same_start + [c for c in cands if c not in same_start]
             best = cands[0]
             rivals = [c for c in cands[1:] if c[0] == best[0] and c[1] - best[1] < TIE_ZIPF
-                      and not _plural_pair(c[2], best[2])]
+                      and not _plural_pair(c[2], best[2]) and (c[2][0] == w[0]) == (best[2][0] == w[0])]
             if rivals:
                 options = " or ".join(f"'{c[2]}'" for c in [best] + rivals[:2])
                 raise LanguageError(f"I don't know the word '{w}': did you mean {options}?", word=w,
