@@ -1,9 +1,10 @@
 """The verb registry and the destination registry, every entry walked."""
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
-from skills import DESTINATIONS, SKILLS, VERBS, InContainer, OnGround, OnObject, PickUp, PutDown, skill_for
+from skills import DESTINATIONS, SKILLS, VERBS, AtSpot, InContainer, OnGround, OnObject, PickUp, PutDown, skill_for
 from skills.base import Skill
 from skill_helpers import perceived_box
 
@@ -35,7 +36,8 @@ def test_every_destination_kind_yields_a_spot():
     block = perceived_box(0, (0.0, 0.7), (0.05, 0.05, 0.05), color="green")
     box = perceived_box(1, (0.15, 0.75), (0.20, 0.16, 0.08), name="box", color="brown", open_top=True)
     examples = {OnObject: OnObject(block), InContainer: InContainer(box),
-                OnGround: OnGround(landmark=block, relation="in_front_of", others=[block, box])}
+                OnGround: OnGround(landmark=block, relation="in_front_of", others=[block, box]),
+                AtSpot: AtSpot(np.array([0.1, 0.6, 0.0]))}
     assert set(examples) == set(DESTINATIONS)
     for kind, dest in examples.items():
         spots = DESTINATIONS[kind](dest, 0.035, _Ctx)
