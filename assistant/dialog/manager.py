@@ -285,18 +285,19 @@ class DialogManager:
                 self._pick_before = (obj, current)
                 self.held_label = name
                 return TurnOutcome(reply=f"OK, I picked up {self.held_label}.", grounded=obj.id)
+            seen = current                          # the look before the pick (teaching records it)
             if place.landmark is not None:          # look again: did the destination move meanwhile?
-                current = self.body.perceive()
-                found = _nearest(current, place.landmark) or _relocate(current, place.landmark)
+                seen = self.body.perceive()
+                found = _nearest(seen, place.landmark) or _relocate(seen, place.landmark)
                 if found is None:
                     why = f"I can't see {place.label or name_of(place.landmark)} any more"
-                    return self._give_back(done, name, why, targets, moved, current)
+                    return self._give_back(done, name, why, targets, moved, seen)
                 place = replace(place, landmark=found)
-            res = self.body.put(place, current)
+            res = self.body.put(place, seen)
             if not res.ok:
                 if self.body.held is None:          # let go of it there, but it did not settle
                     return TurnOutcome(reply=" ".join(done + [res.sentence]), grounded=targets[0].id, moved=moved)
-                return self._give_back(done, name, _clause(res.sentence, lower=True), targets, moved, current)
+                return self._give_back(done, name, _clause(res.sentence, lower=True), targets, moved, seen)
             self.last_place = res.place
             if obj.id:
                 moved.append(obj.id)
