@@ -153,7 +153,10 @@ def solver_timing(config: Config, quick: bool) -> list[dict]:
     from assistant.grounding.timing import benchmark_solvers
 
     rows = ((10, 3), (100, 5)) if quick else ((2, 2), (10, 3), (10, 4), (20, 4), (50, 5), (100, 3), (100, 5))
-    return [_plain(r) for r in benchmark_solvers(rows=rows, repeats=5 if quick else 21, config=config)]
+    repeats = 5 if quick else 21
+    rows3 = ((10, 3), (100, 5)) if quick else ((10, 3), (10, 4), (100, 3), (100, 5))
+    return [_plain(r) for r in benchmark_solvers(rows=rows, repeats=repeats, config=config)
+            + benchmark_solvers(rows=rows3, repeats=repeats, config=config, between=True)]
 
 
 def attribute_accuracy(models: Any) -> dict[str, Any]:

@@ -160,24 +160,30 @@ def comparative(word: str, m: ObjectMetrics, g: Geometry) -> np.ndarray:
 
 
 def between(m: ObjectMetrics, g: Geometry) -> np.ndarray:
-    """``[i, a, b]``: i lies between a and b (projection inside the a-b segment, close to its line)."""
-    px = np.stack([m.x, m.y], axis=1)
-    a, b = px[None, :, None, :], px[None, None, :, :]
-    p = px[:, None, None, :]
-    ab = b - a
-    length2 = np.maximum((ab ** 2).sum(-1), 1e-9)
-    t = ((p - a) * ab).sum(-1) / length2
-    foot = a + t[..., None] * ab
-    lateral = np.sqrt(((p - foot) ** 2).sum(-1))
-    span = np.sqrt(length2)
-    inner = _sigmoid((t - 0.05) / 0.03) * _sigmoid((0.95 - t) / 0.03)
-    slack = BETWEEN_WIDTH + 0.15 * span
-    out = inner * np.exp(-((lateral / slack) ** 2))
+    """``[i, a, b]``: i lies between a and b (projection inside the a-b segment, close to its line).
+
+    Symmetric in a and b, so it is computed once per unordered pair (a < b) as an (M, pairs)
+    float32 table and written to both halves: the (M, M, M) table is the solver's three-place
+    factor and must stay cheap at M = 100.
+    """
     n = len(m.x)
-    idx = np.arange(n)
-    out[idx, idx, :] = 0.0
-    out[idx, :, idx] = 0.0
-    out[:, idx, idx] = 0.0
+    x, y = m.x.astype(np.float32), m.y.astype(np.float32)
+    ia, ib = np.triu_indices(n, k=1)
+    abx, aby = x[ib] - x[ia], y[ib] - y[ia]                               # (pairs,)
+    length2 = np.maximum(abx * abx + aby * aby, np.float32(1e-9))
+    inv = 1.0 / length2
+    dx, dy = x[:, None] - x[ia][None, :], y[:, None] - y[ia][None, :]     # (M, pairs): p - a
+    t = (dx * abx + dy * aby) * inv
+    cross = dx * aby - dy * abx
+    slack = np.float32(BETWEEN_WIDTH) + np.float32(0.15) * np.sqrt(length2)
+    # inside the segment: a ramp from 0 at its ends to 1 at 10 % in; across: a Cauchy-like falloff
+    inner = np.clip(np.minimum(t, 1.0 - t) * np.float32(10.0), 0.0, 1.0)
+    vals = inner / (1.0 + cross * cross * (inv / (slack * slack))) ** 3
+    vals[ia, np.arange(len(ia))] = 0.0                                   # i is neither landmark
+    vals[ib, np.arange(len(ib))] = 0.0
+    out = np.zeros((n, n, n), np.float32)
+    out[:, ia, ib] = vals
+    out[:, ib, ia] = vals
     return out
 
 

@@ -81,7 +81,7 @@ def _distinct(matrix: np.ndarray) -> np.ndarray:
 
 
 def _distinct3(tensor: np.ndarray) -> np.ndarray:
-    out = np.array(tensor, dtype=float, copy=True)
+    out = np.array(tensor, copy=True)
     idx = np.arange(out.shape[0])
     out[idx, idx, :] = 0.0
     out[idx, :, idx] = 0.0
@@ -165,6 +165,13 @@ def solve_factorized(f: Factors) -> SolverResult:
             scope, table = factors[fi]
             axes = [scope.index(parent)] + [scope.index(c) for c in children]
             t = np.transpose(table, axes)                  # [parent, child1, (child2)]
+            if len(children) == 2:                         # three-place: max and sum one child at a time
+                flat, mmax, msum = _triple_message(t, bmax[children[0]], bmax[children[1]],
+                                                   bsum[children[0]], bsum[children[1]])
+                back[fi] = (tuple(children), flat)
+                bmax[parent] = bmax[parent] * mmax
+                bsum[parent] = bsum[parent] * msum
+                continue
             tmax, tsum = t.copy(), t.copy()
             for k, c in enumerate(children):
                 shape = [1] * t.ndim
@@ -191,6 +198,22 @@ def solve_factorized(f: Factors) -> SolverResult:
                 assign[:, c] = val
     return SolverResult(max_marginal=root_max * max_const, marginal=root_sum * sum_const,
                         assignments=assign, solver="factorized")
+
+
+def _triple_message(t: np.ndarray, max1: np.ndarray, max2: np.ndarray, sum1: np.ndarray, sum2: np.ndarray):
+    """Messages of a three-place factor ``t[p, a, b]`` to p: max_{a,b} t * max1[a] * max2[b] (with the
+    best (a, b) per p) and sum_{a,b} t * sum1[a] * sum2[b], in O(M^3) with one full-size temporary."""
+    m = t.shape[0]
+    tm = t * max2.astype(t.dtype)[None, None, :]
+    arg_b = tm.argmax(axis=2)                                     # (p, a): best b
+    best_b = np.take_along_axis(tm, arg_b[..., None], axis=2)[..., 0].astype(float)
+    scored = best_b * max1[None, :]
+    arg_a = scored.argmax(axis=1)
+    rows = np.arange(m)
+    flat = arg_a * m + arg_b[rows, arg_a]                         # index into (a, b) as unravel_index reads it
+    inner = np.ascontiguousarray(t).reshape(m * m, m) @ sum2.astype(t.dtype)
+    msum = inner.reshape(m, m).astype(float) @ sum1
+    return flat, scored[rows, arg_a], msum
 
 
 def _variables(root: int, order: list[tuple[int, int, list[int]]]) -> list[int]:

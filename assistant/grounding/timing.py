@@ -35,6 +35,7 @@ class SolverTiming:
     median_ms: float | None   # None when infeasible
     assignments: float        # M^N
     agree: bool | None        # same target as the other solver (rows where both ran)
+    chain: str = "binary"     # binary: pairwise relations only; between: one three-place relation in it
 
 
 class _Words:
@@ -59,8 +60,9 @@ def synthetic_scene(m: int, rng: np.random.Generator) -> Percept:
     return Percept(objects=objs)
 
 
-def synthetic_chain(n: int, rng: np.random.Generator):
-    """A chain "name(rel(name(rel(... leftmost(name)))))" of N references."""
+def synthetic_chain(n: int, rng: np.random.Generator, between: bool = False):
+    """A chain "name(rel(name(rel(... leftmost(name)))))" of N references; with ``between`` (N >= 3)
+    the third reference lies between the first two, which have no relation of their own."""
     from assistant.language.chain import ChainNode, ReferenceChain
 
     nodes = []
@@ -68,6 +70,10 @@ def synthetic_chain(n: int, rng: np.random.Generator):
         node = ChainNode(variable=f"X{k + 1}", name=str(rng.choice(_NAMES)), color=str(rng.choice(_COLORS)))
         if k == 0:
             node.most = ["leftmost"]
+        elif between and k == 1:
+            node.most = ["backmost"]
+        elif between and k == 2:
+            node.relation, node.landmark, node.landmark2 = "between", "X1", "X2"
         else:
             node.relation, node.landmark = _RELATIONS[k % 4], f"X{k}"
         node.labels = [node.name, node.color] + node.most + ([node.relation] if node.relation else [])
@@ -76,19 +82,22 @@ def synthetic_chain(n: int, rng: np.random.Generator):
 
 
 def benchmark_solvers(rows: Sequence[tuple[int, int]] = ((10, 3), (100, 5)), repeats: int = 21,
-                      config: Config | None = None, seed: int = 0) -> list[SolverTiming]:
-    """Median ms of ``ground_chain`` per (M, N) row and solver; see the module docstring."""
+                      config: Config | None = None, seed: int = 0, between: bool = False) -> list[SolverTiming]:
+    """Median ms of ``ground_chain`` per (M, N) row and solver; see the module docstring.
+
+    ``between``: the chains hold a three-place relation (the factorized solver's O(M^3) factor)."""
     config = config or load_config()
     words = _Words()
     out: list[SolverTiming] = []
     for m, n in rows:
         rng = np.random.default_rng([seed, m, n])
-        cases = [(synthetic_scene(m, rng), synthetic_chain(n, rng)) for _ in range(repeats)]
+        cases = [(synthetic_scene(m, rng), synthetic_chain(n, rng, between and n >= 3)) for _ in range(repeats)]
+        kind = "between" if between and n >= 3 else "binary"
         targets: dict[str, list] = {}
         for solver in SOLVERS:
             feasible = solver != "exhaustive" or float(m) ** n <= EXHAUSTIVE_LIMIT
             if not feasible:
-                out.append(SolverTiming(m, n, solver, False, None, float(m) ** n, None))
+                out.append(SolverTiming(m, n, solver, False, None, float(m) ** n, None, kind))
                 continue
             cfg = dataclasses.replace(config, grounding=dataclasses.replace(config.grounding, solver=solver))
             times, picked = [], []
@@ -98,7 +107,7 @@ def benchmark_solvers(rows: Sequence[tuple[int, int]] = ((10, 3), (100, 5)), rep
                 times.append((time.perf_counter() - t0) * 1e3)
                 picked.append(g.target_id)
             targets[solver] = picked
-            out.append(SolverTiming(m, n, solver, True, float(np.median(times)), float(m) ** n, None))
+            out.append(SolverTiming(m, n, solver, True, float(np.median(times)), float(m) ** n, None, kind))
         if len(targets) == 2:
             same = targets["exhaustive"] == targets["factorized"]
             for row in out[-2:]:
@@ -107,6 +116,8 @@ def benchmark_solvers(rows: Sequence[tuple[int, int]] = ((10, 3), (100, 5)), rep
 
 
 if __name__ == "__main__":      # python -m assistant.grounding.timing
-    for r in benchmark_solvers(rows=((10, 3), (10, 4), (6, 5), (100, 3), (100, 5))):
-        ms = "infeasible" if not r.feasible else f"{r.median_ms:8.3f} ms"
-        print(f"M={r.objects:4d} N={r.references} {r.solver:10s} {ms}  M^N={r.assignments:.0e}  agree={r.agree}")
+    for tri in (False, True):
+        for r in benchmark_solvers(rows=((10, 3), (10, 4), (6, 5), (100, 3), (100, 5)), between=tri):
+            ms = "infeasible" if not r.feasible else f"{r.median_ms:8.3f} ms"
+            print(f"M={r.objects:4d} N={r.references} {r.chain:8s} {r.solver:10s} {ms}  M^N={r.assignments:.0e}  "
+                  f"agree={r.agree}")

@@ -19,6 +19,8 @@ from assistant.language.spelling import Correction, Speller
 from assistant.language.tokens import CONTENT_POS, Tok, match, normalise, spacy_model, strip_phrases, tokenize
 from robot.errors import LanguageError
 
+MAX_CHARS = 400          # longer input is refused with a sentence (parsing time stays bounded)
+MAX_WORDS = 60
 _TASK_SLOT = r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
 _NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done"}
 _CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respect to", "per"}
@@ -84,6 +86,10 @@ class Parser:
     # -- entry point ---------------------------------------------------------------------------
     def parse(self, text: str) -> Command:
         """The action frame of ``text``; typos read as lexicon words are in ``corrections``."""
+        if len(text) > MAX_CHARS or len(text.split()) > MAX_WORDS:
+            raise LanguageError(f"That is too long for me ({len(text):,} characters, {len(text.split()):,} words; "
+                                f"I read at most {MAX_CHARS} characters and {MAX_WORDS} words): "
+                                "please say it in shorter steps.", kind="too_long")
         words, fixes = self.speller.correct(normalise(text).split())
         cmd = self._parse(" ".join(words), text)
         cmd.corrections = fixes

@@ -33,6 +33,7 @@ _PARTICLES = {"down", "back", "up"}
 _SIDE_GROUP = {"left": "leftmost", "right": "rightmost", "in_front_of": "foremost", "behind": "backmost"}
 _COUNTS = {"two": 2, "three": 3, "four": 4, "both": 2}
 _INDEFINITE = {"a", "an", "any", "some"}
+MAX_DEPTH = 8            # nested references ("the block left of the block left of ...") the grammar follows
 
 
 @dataclass
@@ -129,6 +130,7 @@ class Grammar:
         self.dest = {p: rel for rel, ps in dest.items() for p in ps}
         self.ext = Modifiers(lexicon, self)
         self.place_free: int | None = None   # set by the parser: the target starting here leaves places alone
+        self._depth = 0                      # nesting of reference() calls (MAX_DEPTH)
         for phrase, key in self.ext.properties.items():   # "flat" is a form, not the rectangle shape
             self.modifiers.pop(phrase, None)
         for group, phrases in lexicon.table("group_more").items():   # "the top block", "at the bottom"
@@ -151,7 +153,19 @@ class Grammar:
                                    or match(w, i, self.group_phrases))
 
     def reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
-        """The longest noun phrase starting at w[i] and ending by ``end`` (None: no reference)."""
+        """The longest noun phrase starting at w[i] and ending by ``end`` (None: no reference).
+
+        Landmarks nest at most MAX_DEPTH deep; deeper is a LanguageError (never a RecursionError)."""
+        if self._depth >= MAX_DEPTH:
+            raise LanguageError(f"That description nests more than {MAX_DEPTH} objects inside each other; "
+                                "please describe the object with fewer landmarks.", kind="too_deep")
+        self._depth += 1
+        try:
+            return self._reference(w, i, end)
+        finally:
+            self._depth -= 1
+
+    def _reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
         w = w[:end]
         np = NounPhrase(start=i)
         hit = match(w, i, self.quantifiers)

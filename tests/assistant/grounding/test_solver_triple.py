@@ -20,5 +20,18 @@ def test_triple_matches_exhaustive(seed):
     a, b = solve_exhaustive(f), solve_factorized(f)
     np.testing.assert_allclose(a.max_marginal, b.max_marginal, rtol=1e-9)
     np.testing.assert_allclose(a.marginal, b.marginal, rtol=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_float32_between_table_keeps_the_argmax(seed):
+    """perception.spatial.between is float32 (speed at M = 100): same answer, sums to 1e-5."""
+    rng = np.random.default_rng(100 + seed)
+    m = 8
+    f = Factors(unary=rng.random((3, m)), target=2,
+                triples=[Triple(child=2, a=0, b=1, tensor=rng.random((m, m, m)).astype(np.float32))])
+    a, b = solve_exhaustive(f), solve_factorized(f)
+    np.testing.assert_allclose(a.max_marginal, b.max_marginal, rtol=1e-5)
+    np.testing.assert_allclose(a.marginal, b.marginal, rtol=1e-5)
+    assert int(a.max_marginal.argmax()) == int(b.max_marginal.argmax())
     best = int(a.max_marginal.argmax())
     assert list(a.assignments[best]) == list(b.assignments[best])
