@@ -226,8 +226,8 @@ layout_post:
 # Directions in the speaker's frame ("my left"). Keys are the speaker's own directions; with
 # language.speaker: across (a speaker facing the robot) "my left" is the robot's right.
 speaker:
-  leftmost: ["{on|to|at} my {far|very|} left", "{on|to|at} my left {side|hand side}", "my left", "{on|to} the left {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "leftmost from my side", "farthest to my left"]
-  rightmost: ["{on|to|at} my {far|very|} right", "{on|to|at} my right {side|hand side}", "my right", "{on|to} the right {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it|for me}", "rightmost from my side", "farthest to my right"]
+  leftmost: ["{on|to|at} my {far|very|} left", "{on|to|at} my left {side|hand side}", "my left", "{on|to} the left {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it}", "leftmost from my side", "farthest to my left"]
+  rightmost: ["{on|to|at} my {far|very|} right", "{on|to|at} my right {side|hand side}", "my right", "{on|to} the right {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it}", "rightmost from my side", "farthest to my right"]
   foremost: ["{nearest|closest|nearer|closer} {to me|me|to us|us}", "in front of me", "near me", "by me", "{on|at} my side", "on my end"]
   backmost: ["{farthest|furthest} {from me|from us|away from me}", "far from me", "far away from me"]
 # Robot-frame markers that say nothing more ("on your left", "from where you are").
@@ -236,7 +236,7 @@ robot_groups:
   leftmost: ["{on|to|at} your {far|very|} left", "your left", "{on|to|at} your left {side|hand side}", "on the robot left", "to the robot left"]
   rightmost: ["{on|to|at} your {far|very|} right", "your right", "{on|to|at} your right {side|hand side}", "on the robot right", "to the robot right"]
   foremost: ["{nearest|closest|nearer|closer} to {yourself|your arm|your hand|your base}", "{in|at} front of {you|the robot}", "near you", "near the robot", "{in|at} the front of the table", "by you"]
-  backmost: ["{farthest|furthest} away", "far from you", "{at|in|on} the {far|back} {side|end|edge} of the table", "far side", "{at|on} the far end"]
+  backmost: ["far from you", "{at|in|on} the {far|back} {side|end|edge} of the table", "far side", "{at|on} the far end"]
 # More superlative words (typed language): "the top block", "the block at the bottom".
 group_more:
   highest: [top, upper, uppermost, "top most", "{at|on} the top", "on the very top", "at the very top"]
@@ -264,26 +264,26 @@ relations:
   "on": ["on top of", "on", "off", "off the top of", "from the top of", "off of", "sitting on", "resting on", "stacked on", "stacked on top of", "lying on", "standing on", "placed on", "atop", "upon", "onto", "over", "on the top of", "above"]
   under: ["under", "underneath", "below", "beneath", "supporting", "holding up", "carrying"]
   in: ["in", "inside", "inside of", "within", "into", "contained in", "held in", "sitting in", "lying in", "out of", "from", "from inside", "out from", "taken from"]
-  contains: ["with", "containing", "that contains", "which contains", "that holds", "which holds", "that has", "which has", "holding", "with something in it", "that have", "having"]
+  contains: ["with", "containing", "that contains", "which contains", "that holds", "which holds", "that has", "which has", "holding", "that have", "having"]
   near: ["next to", "beside", "by", "near", "close to", "near to", "nearby", "alongside", "adjacent to", "right next to", "right by", "next to the", "close by", "by the side of", "at the side of", "neighbouring", "neighboring", "touching"]
-  far: ["far from", "far away from", "away from", "distant from", "not near", "not close to", "not next to", "farther away from"]
+  far: ["far from", "far away from", "away from", "distant from", "farther away from"]
   closest: ["{closest|nearest} to", "{closest|nearest}", "most near to", "the closest to", "the nearest to"]
   farthest: ["{farthest|furthest} from", "{farthest|furthest} away from", "most distant from", "the farthest from"]
-  bigger: ["{bigger|larger|greater} than", "as big as", "not smaller than"]
+  bigger: ["{bigger|larger|greater} than", "as big as"]
   smaller: ["{smaller|littler|tinier} than", "less big than"]
   taller: ["{taller|higher} than"]
   shorter: ["{shorter|lower|flatter} than"]
   wider: ["{wider|broader|fatter|thicker} than"]
   narrower: ["{narrower|thinner|slimmer|skinnier} than"]
-  between: ["between", "in between", "in the middle of", "betwixt", "amid", "amidst", "sandwiched between", "halfway between", "right between"]
+  between: ["between", "in between", "betwixt", "amid", "amidst", "sandwiched between", "halfway between", "right between"]
 # Surfaces a reference can stand on ("the block on the floor": on the support plane, not stacked).
 # Containers that hold nothing: "the empty box".
 support:
-  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}", "not stacked", "by itself", "on its own", "alone", "loose", "free"]
+  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}", "by itself", "on its own", "alone", "loose", "free"]
   empty: [empty, "with nothing in it", "that is empty", "which is empty", "that has nothing in it", "with nothing inside", vacant, unused]
   clear: ["with nothing on {it|top|top of it}", "that has nothing on {it|top}", "with nothing stacked on {it|top}", uncovered, "not covered", "free on top", "with its top free"]
   stacked: ["on top", "stacked", "on a stack", "on top of a stack", "in a stack", "on a tower", "in a tower", "on another block", "on another one", "on top of another", "on top of something"]
-  full: [full, filled, "not empty", "with something in it", "that has something in it", "occupied", "loaded"]
+  full: [full, filled, "with something in it", "that has something in it", "occupied", "loaded"]
 # Verbs and polite frames of a request to pick something up (typed language; a first word is
 # also matched by its lemma, so "handing me" is "hand me").
 polite_verbs:

@@ -100,14 +100,14 @@ class Modifiers:
                 np.groups.append(lay_after[1])
                 return probe
         for table, kind in ((self.speaker, "speaker"), (self.robot_groups, "robot")):
-            hit = match(w, i, table)
+            hit = match(w, i, table, max_len=9)
             if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of"):
                 if kind == "speaker":
                     np.speaker_groups.append(hit[1])
                 else:
                     np.groups.append(hit[1])
                 return i + hit[2]
-        hit = match(w, i, self.robot_frame)
+        hit = match(w, i, self.robot_frame, max_len=9)
         if hit:
             return i + hit[2]
         hit = match(w, i, self.ordinal_from)
@@ -120,6 +120,11 @@ class Modifiers:
             if frm:
                 np.ordinal, np.ordinal_from = hit[1], frm[1]
                 return i + hit[2] + frm[2]
+        placing = self.g.place_free is not None and np.start == self.g.place_free and not predicate
+        hit = match(w, i, self.support, max_len=8)
+        if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of") and not (placing and hit[1] == "on_surface"):
+            np.support.append(hit[1])
+            return i + hit[2]
         got = self._layout(w, i, np, bare=False)
         if got is not None:
             return got
@@ -129,11 +134,6 @@ class Modifiers:
         got = self._negation(w, i, np)
         if got is not None:
             return got
-        placing = self.g.place_free is not None and np.start == self.g.place_free and not predicate
-        hit = match(w, i, self.support)
-        if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of") and not (placing and hit[1] == "on_surface"):
-            np.support.append(hit[1])
-            return i + hit[2]
         return self.relation(w, i, np, skip=PLACE_RELATIONS if placing else ())
 
     def _middle_post(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
