@@ -2,9 +2,10 @@
 
 The rule, judged on what perception reports (top name and shape labels, footprints):
 
-* **on** needs a flat, closed top: a block whose shape reads cuboid, rectangle, cylinder or
-  circular, or a can or a jar (closed lids). Nothing is stacked on fruit, bags, bottles, cups,
-  mugs, tape, arches or triangular blocks, though physics might balance it there.
+* **on** needs a flat, closed top: a block whose shape reads cuboid, rectangle, cylinder,
+  circular or arch (an arch's top is flat; cubes are often read as arches), or a can or a jar
+  (closed lids). Nothing is stacked on fruit, bags, bottles, cups, mugs, tape or triangular
+  blocks (a ridge), though physics might balance it there.
 * The top must be free (nothing resting on it) and big enough: the object's footprint radius
   at most ``MAX_OVERHANG`` times the supporter's.
 * **on** an open container (box, bowl, bucket) means **in** it.
@@ -18,7 +19,7 @@ from __future__ import annotations
 from perception.records import PerceivedObject
 from skills.geometry import describe, footprint, stacked_on
 
-FLAT_BLOCK_SHAPES = ("cuboid", "rectangle", "cylinder", "circular")
+FLAT_BLOCK_SHAPES = ("cuboid", "rectangle", "cylinder", "circular", "arch")
 CLOSED_TOPS = ("can", "jar")
 CONTAINERS = ("box", "bowl", "bucket")
 MAX_OVERHANG = 1.5        # held footprint radius / supporter footprint radius
@@ -49,8 +50,8 @@ def refuse_on(target: PerceivedObject, held_radius: float, others: list[Perceive
     """Why nothing (of ``held_radius``) should be put on ``target``, or None if it may."""
     name = label or describe(target)
     if not flat_topped(target):
-        return (f"I won't put anything on {name}: only a flat closed top (a cuboid, rectangular or "
-                f"cylindrical block, a can or a jar) holds an object steadily.")
+        return (f"I won't put anything on {name}: only a flat closed top (a block that is not "
+                f"triangular, a can or a jar) holds an object steadily.")
     if any(o.segment != target.segment and stacked_on(o, target) for o in others):
         return f"Something is already on {name}; its top is not free."
     if held_radius > MAX_OVERHANG * footprint(target).radius:

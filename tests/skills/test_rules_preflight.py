@@ -21,7 +21,7 @@ def _labelled(name, shape=None, segment=1, xy=(0.1, 0.7), size=CUBE, color="red"
 
 
 @pytest.mark.parametrize("name, shape, flat", [("block", "cuboid", True), ("block", "cylinder", True),
-                                               ("block", "triangular", False), ("block", "arch", False),
+                                               ("block", "triangular", False), ("block", "arch", True),
                                                ("apple", None, False), ("banana", None, False),
                                                ("can", None, True), ("cup", None, False)])
 def test_only_flat_closed_tops_hold_an_object(name, shape, flat):
