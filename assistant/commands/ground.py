@@ -132,8 +132,15 @@ def _ground(item: Parsed, percept: Percept, lexicon, config: Config) -> dict:
             out.update({"target": ids[0], "targets": ids, "plural": True, "probability": 1.0, "ambiguous": False,
                         "candidates": [{"id": i, "probability": 1.0} for i in ids], "references": []})
     else:
-        g: Grounding = ground_chain(ref.chain, percept, lexicon, config)
+        g: Grounding = ground_chain(ref.chain, percept, lexicon, config, definite=ref.definite)
         out.update(g.to_json())
+    fixes = getattr(item.command, "corrections", None) or []
+    if fixes:                                      # "I read 'blok' as 'block'."
+        out["corrections"] = [{"said": c.said, "read_as": c.read_as, "message": c.sentence()} for c in fixes]
+    if getattr(ref, "viewpoint", None):
+        out["viewpoint"] = ref.viewpoint           # "speaker": a direction was taken from the speaker's side
+    if getattr(ref, "count", None):
+        out["count"] = ref.count
     return out
 
 
@@ -146,6 +153,8 @@ def human_line(record: dict) -> str:
     if record.get("plural"):
         return head + ", ".join(record["targets"])
     line = head + f"{record['target']} (p={record['probability']:.2f})"
+    for fix in record.get("corrections", []):
+        line = fix["message"] + " " + line
     if record["ambiguous"] and len(record["candidates"]) > 1:
         second = record["candidates"][1]
         line += f", ambiguous with {second['id']} (p={second['probability']:.2f})"

@@ -52,11 +52,14 @@ class VariableGrounding:
     id: str | None
     labels: list[str]
     landmark: str | None = None
+    landmark2: str | None = None             # "between": the second landmark's variable
 
     def to_json(self) -> dict:
         out = {"variable": self.variable, "id": self.id, "labels": list(self.labels)}
         if self.landmark is not None:
             out["landmark"] = self.landmark
+        if self.landmark2 is not None:
+            out["landmark2"] = self.landmark2
         return out
 
 
@@ -145,7 +148,8 @@ def ground_chain(chain, percept: Percept, lexicon: LabelWeights, config: Config,
         return _nothing(chain, reason, t0, result.solver, g.posterior, posterior, [], result.best_belief)
     best = int(order[0])
     ambiguous = definite and len(cands) > 1 and cands[1].probability > g.ambiguity_ratio * cands[0].probability
-    refs = [VariableGrounding(node.variable, objects[j].segment, objects[j].id, list(node.labels), node.landmark)
+    refs = [VariableGrounding(node.variable, objects[j].segment, objects[j].id, list(node.labels), node.landmark,
+                              node.landmark2)
             for node, j in zip(chain.nodes, result.assignments[best])]
     return Grounding(target=objects[best], probability=float(posterior[best]), posterior=posterior,
                      candidates=cands, ambiguous=ambiguous, references=refs, best_belief=result.best_belief,

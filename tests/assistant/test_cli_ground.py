@@ -90,3 +90,18 @@ def test_a_closed_stdout_ends_quietly():
     code = proc.wait(timeout=120)
     assert json.loads(first)["target"] == "o1"
     assert code == 141 and "Traceback" not in err and "BrokenPipe" not in err and "Exception ignored" not in err
+
+
+def test_ground_json_reports_corrections_viewpoint_and_counts():
+    """`ground --json` says which words it read as others, a speaker-frame direction, and a count."""
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "assistant.cli", "ground", "--scene", "scenes/figure2.yaml",
+                          "--perception", "oracle", "--json", "pick up the blok on my left", "the two cups"],
+                         capture_output=True, text=True, cwd=str(__import__("pathlib").Path(__file__).resolve().parents[2]))
+    first, second = [json.loads(line) for line in out.stdout.splitlines()]
+    assert first["corrections"] == [{"said": "blok", "read_as": "block", "message": "I read 'blok' as 'block'."}]
+    assert first["viewpoint"] == "speaker" and first["target"] == "o3"     # my left = the robot's right
+    assert second["count"] == 2 and sorted(second["targets"]) == ["o2", "o4"]

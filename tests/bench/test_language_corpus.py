@@ -14,7 +14,7 @@ import pytest
 from bench.language import score_corpus
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "language"
-# oracle perception: measured per construction on heldout/ at 2d846e9 (docs/LANGUAGE.md), floors 3 points under
+# oracle perception: measured per construction on heldout/ at a589023 (docs/LANGUAGE.md), floors 3 points under
 ORACLE_FLOORS = {'between': 0.72, 'counting': 0.87, 'distance': 0.87, 'groups': 0.6, 'middle': 0.69, 'negation': 0.75, 'ordinal': 0.85, 'polite': 0.89, 'size': 0.84, 'support': 0.73, 'typos': 0.76, 'viewpoint': 0.75, 'all': 0.78}
 FULL_FLOOR = 0.79             # measured 573/706 = 81.2 % (docs/LANGUAGE.md)
 
