@@ -35,7 +35,12 @@ class LayoutRef:
 
 
 def _chain_clusters(values: np.ndarray, gap: float) -> list[np.ndarray]:
+    """1-D single linkage, cut at gaps over ``gap`` and over half the widest gap (rows that people
+    set out apart are split where the layout is clearly split, not at every jitter)."""
     order = np.argsort(values, kind="stable")
+    steps = np.diff(values[order])
+    if len(steps):
+        gap = max(gap, 0.5 * float(steps.max()))
     clusters, cur = [], [order[0]]
     for a, b in zip(order[:-1], order[1:]):
         if values[b] - values[a] > gap:
