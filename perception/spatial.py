@@ -159,32 +159,38 @@ def comparative(word: str, m: ObjectMetrics, g: Geometry) -> np.ndarray:
     return out
 
 
+BETWEEN_CHUNK = 256       # landmark pairs per block: small temporaries stay in the cache, no page faults
+
+
 def between(m: ObjectMetrics, g: Geometry) -> np.ndarray:
     """``[i, a, b]``: i lies between a and b (projection inside the a-b segment, close to its line).
 
-    Symmetric in a and b, so it is computed once per unordered pair (a < b) as an (M, pairs)
-    float32 table and written to both halves: the (M, M, M) table is the solver's three-place
+    Symmetric in a and b, so it is computed once per unordered pair (a < b), in blocks of pairs
+    as float32, and written to both halves: the (M, M, M) table is the solver's three-place
     factor and must stay cheap at M = 100.
     """
     n = len(m.x)
     x, y = m.x.astype(np.float32), m.y.astype(np.float32)
     ia, ib = np.triu_indices(n, k=1)
-    abx, aby = x[ib] - x[ia], y[ib] - y[ia]                               # (pairs,)
-    length2 = np.maximum(abx * abx + aby * aby, np.float32(1e-9))
-    inv = 1.0 / length2
-    dx, dy = x[:, None] - x[ia][None, :], y[:, None] - y[ia][None, :]     # (M, pairs): p - a
-    t = (dx * abx + dy * aby) * inv
-    cross = dx * aby - dy * abx
-    slack = np.float32(BETWEEN_WIDTH) + np.float32(0.15) * np.sqrt(length2)
-    # inside the segment: a ramp from 0 at its ends to 1 at 10 % in; across: a Cauchy-like falloff
-    inner = np.clip(np.minimum(t, 1.0 - t) * np.float32(10.0), 0.0, 1.0)
-    vals = inner / (1.0 + cross * cross * (inv / (slack * slack))) ** 3
-    vals[ia, np.arange(len(ia))] = 0.0                                   # i is neither landmark
-    vals[ib, np.arange(len(ib))] = 0.0
-    out = np.zeros((n, n, n), np.float32)
-    out[:, ia, ib] = vals
-    out[:, ib, ia] = vals
-    return out
+    out = np.empty((n, n * n), np.float32)                               # flat (a, b) columns
+    out[:, np.arange(n) * (n + 1)] = 0.0                                  # (a, a): one object twice
+    rows = np.arange(n)
+    for s0 in range(0, len(ia), BETWEEN_CHUNK):
+        a, b = ia[s0:s0 + BETWEEN_CHUNK], ib[s0:s0 + BETWEEN_CHUNK]
+        abx, aby = x[b] - x[a], y[b] - y[a]
+        length2 = np.maximum(abx * abx + aby * aby, np.float32(1e-9))
+        inv = 1.0 / length2
+        dx, dy = x[:, None] - x[a][None, :], y[:, None] - y[a][None, :]   # (M, pairs): p - a
+        t = (dx * abx + dy * aby) * inv
+        cross = dx * aby - dy * abx
+        slack = np.float32(BETWEEN_WIDTH) + np.float32(0.15) * np.sqrt(length2)
+        # inside the segment: a ramp from 0 at its ends to 1 at 10 % in; across: a Cauchy-like falloff
+        vals = np.clip(np.minimum(t, 1.0 - t) * np.float32(10.0), 0.0, 1.0)
+        vals /= (1.0 + cross * cross * (inv / (slack * slack))) ** 3
+        vals[(rows[:, None] == a[None, :]) | (rows[:, None] == b[None, :])] = 0.0   # i is neither landmark
+        out[:, a * n + b] = vals
+        out[:, b * n + a] = vals
+    return out.reshape(n, n, n)
 
 
 def _beats(name: str, m: ObjectMetrics, cfg, g: Geometry | None = None) -> np.ndarray:

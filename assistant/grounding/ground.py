@@ -199,10 +199,15 @@ def failure_reason(chain, tables: ChainTables, best_belief: float, min_probabili
             return f"I don't see that many {describe_node(nodes[c.variable])}s."
         if c.kind == "relation":
             att = tables.attributes
-            pair = att[c.variable][:, None] * c.values.reshape(len(att[0]), len(att[0]), -1).max(axis=2) \
-                * att[c.landmark][None, :]
-            if c.values.ndim == 3 and c.landmark2 is not None:
-                pair = np.einsum("i,iab,a,b->ia", att[c.variable], c.values, att[c.landmark], att[c.landmark2])
+            rows = np.nonzero(att[c.variable] >= RELATION_FLOOR)[0]      # only these can reach the floor
+            cols = np.nonzero(att[c.landmark] >= RELATION_FLOOR)[0]
+            values = c.values[np.ix_(rows, cols)] if c.values.ndim == 2 else c.values[rows][:, cols]
+            if values.ndim == 3:                # between: the best second landmark for each pair
+                second = att[c.landmark2] if c.landmark2 is not None else np.ones(values.shape[2])
+                keep = np.nonzero(second >= RELATION_FLOOR)[0]
+                values = (values[:, :, keep] * second[keep].astype(values.dtype)[None, None, :]).max(
+                    axis=2, initial=0.0)
+            pair = att[c.variable][rows, None] * values * att[c.landmark][None, cols]
             if float(pair.max(initial=0.0)) < RELATION_FLOOR:
                 return (f"I see no {describe_node(nodes[c.variable])} {WIDER_PHRASES.get(c.word, c.word)} "
                         f"the {describe_node(nodes[c.landmark], with_group=True)}.")

@@ -81,8 +81,11 @@ def _distinct(matrix: np.ndarray) -> np.ndarray:
 
 
 def _distinct3(tensor: np.ndarray) -> np.ndarray:
+    """The three-place table with every entry naming one object twice zeroed (a copy unless already so)."""
+    idx = np.arange(tensor.shape[0])
+    if not (tensor[idx, idx, :].any() or tensor[idx, :, idx].any() or tensor[:, idx, idx].any()):
+        return tensor
     out = np.array(tensor, copy=True)
-    idx = np.arange(out.shape[0])
     out[idx, idx, :] = 0.0
     out[idx, :, idx] = 0.0
     out[:, idx, idx] = 0.0
@@ -211,8 +214,9 @@ def _triple_message(t: np.ndarray, max1: np.ndarray, max2: np.ndarray, sum1: np.
     arg_a = scored.argmax(axis=1)
     rows = np.arange(m)
     flat = arg_a * m + arg_b[rows, arg_a]                         # index into (a, b) as unravel_index reads it
-    inner = np.ascontiguousarray(t).reshape(m * m, m) @ sum2.astype(t.dtype)
-    msum = inner.reshape(m, m).astype(float) @ sum1
+    # einsum's own loops, not BLAS: a BLAS call leaves its threads spinning on this 2-core machine
+    inner = np.einsum("pab,b->pa", t, sum2.astype(t.dtype), optimize=False)
+    msum = np.einsum("pa,a->p", inner.astype(float), sum1, optimize=False)
     return flat, scored[rows, arg_a], msum
 
 
