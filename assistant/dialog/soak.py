@@ -33,6 +33,7 @@ WEIGHTS = (0.50, 0.17, 0.25, 0.08)
 MOVED_TOL = 0.001           # m a refusal may leave an object displaced (numerical noise)
 WORLD_XY = 1.5              # m from the robot's origin: beyond this an object has left the world
 FLOOR_TOL = 0.01            # m below the support surface still counted as on it
+PENETRATION_TOL = 0.005     # m an object may sink into the floor (contact solver slack)
 MAX_REPLY = 400             # characters: a reply longer than this is a violation
 
 
@@ -96,9 +97,14 @@ def invariants(session: Session, n_objects: int, reply: str) -> list[str]:
         bad.append(f"in the air but not held: {high}")
     if (body.held is None) != (held is None):
         bad.append(f"the dialog's hand ({'empty' if body.held is None else 'full'}) differs from the arm's ({held})")
+    client = body.world.client if body.world is not None else -1
     for k, s in state.items():
-        if s.bottom < surface - FLOOR_TOL:
-            bad.append(f"{k} below the floor (bottom {s.bottom:.3f} m)")
+        # a tilted body's axis-aligned box reaches below the floor it lies on (robot/state.py):
+        # judge by its centre and by how deep it really penetrates the floor
+        depth = min((c[8] for c in p.getContactPoints(bodyA=s.uid, bodyB=body.world.floor, physicsClientId=client)),
+                    default=0.0) if client >= 0 else 0.0
+        if s.position[2] < surface - FLOOR_TOL or depth < -PENETRATION_TOL:
+            bad.append(f"{k} below the floor (centre z {s.position[2]:.3f} m, penetration {-depth * 1000:.1f} mm)")
         if float(np.hypot(s.position[0], s.position[1])) > WORLD_XY:
             bad.append(f"{k} outside the world at {s.position[:2].round(2).tolist()}")
     if body.world is not None and p.getNumBodies(physicsClientId=body.world.client) < n_objects:
