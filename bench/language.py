@@ -14,6 +14,7 @@ import sys
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Sequence
 
 import yaml
 
@@ -108,30 +109,40 @@ def judge(e: dict, command, percept, lexicon, config: Config) -> tuple[bool, str
     return False, got, ref.annotation
 
 
-def score_corpus(folder: str | Path, perception: str, config: Config, progress=None) -> CorpusScore:
-    """Build, perceive and score every scene of a corpus."""
-    from assistant.commands.ground import perceive_scene
+def score_corpus(folder: str | Path, perception: str | Sequence[str], config: Config,
+                 progress=None) -> "CorpusScore | dict[str, CorpusScore]":
+    """Build, perceive and score every scene of a corpus (one mode, or several from one world each)."""
+    from assistant.commands.ground import perceive_scene_modes
     from assistant.language.lexicon import load_lexicon
     from assistant.language.parser import parse
 
+    modes = (perception,) if isinstance(perception, str) else tuple(perception)
     lexicon = load_lexicon(config)
     entries = load_corpus(folder)
     by_scene: dict[str, list[dict]] = defaultdict(list)
     for e in entries:
         by_scene[e["scene"]].append(e)
-    result = CorpusScore(perception)
+    results = {m: CorpusScore(m) for m in modes}
     for n, (scene, items) in enumerate(sorted(by_scene.items())):
         if progress:
             progress(f"[{n + 1}/{len(by_scene)}] {scene}: {len(items)} sentences")
-        percept = perceive_scene(str(Path(folder) / "scenes" / scene), perception, config)
+        percepts = perceive_scene_modes(str(Path(folder) / "scenes" / scene), modes, config)
         for e in items:
             try:
                 command = parse(e["say"], lexicon, config)
-                ok, got, ann = judge(e, command, percept, lexicon, config)
             except RobotAssistantError as err:
-                ok, got, ann = "refuse" in e and isinstance(err, GroundingError), f"error: {err}", ""
-            result.outcomes.append(Outcome(str(e["id"]), str(e["construction"]), e["say"], ok, _expected(e), got, ann))
-    return result
+                command, failed = None, err
+            for mode in modes:
+                if command is None:
+                    ok, got, ann = "refuse" in e and isinstance(failed, GroundingError), f"error: {failed}", ""
+                else:
+                    try:
+                        ok, got, ann = judge(e, command, percepts[mode], lexicon, config)
+                    except RobotAssistantError as err:
+                        ok, got, ann = "refuse" in e and isinstance(err, GroundingError), f"error: {err}", ""
+                results[mode].outcomes.append(Outcome(str(e["id"]), str(e["construction"]), e["say"], ok,
+                                                      _expected(e), got, ann))
+    return results[modes[0]] if isinstance(perception, str) else results
 
 
 def markdown(scores: dict[str, CorpusScore], title: str) -> str:
@@ -161,7 +172,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     config = load_config()
     modes = ["oracle", "full"] if args.perception == "both" else [args.perception]
-    scores = {m: score_corpus(args.corpus, m, config, progress=lambda s: print(s, file=sys.stderr)) for m in modes}
+    scores = score_corpus(args.corpus, modes, config, progress=lambda s: print(s, file=sys.stderr))
     text = markdown(scores, f"{args.corpus}")
     if args.out:
         Path(args.out).parent.mkdir(parents=True, exist_ok=True)

@@ -63,28 +63,35 @@ def parse_all(instructions: list[str], lexicon, config: Config) -> list[Parsed]:
 
 def perceive_scene(scene: str, mode: str, config: Config) -> Percept:
     """Build the scene in a headless world and perceive it once (``full`` or ``oracle``)."""
+    return perceive_scene_modes(scene, (mode,), config)[mode]
+
+
+def perceive_scene_modes(scene: str, modes, config: Config) -> dict[str, Percept]:
+    """Build the scene once and perceive it in each of ``modes`` ("oracle", "full")."""
     from robot.scene import build_scene, load_scene
     from robot.world import World
 
     spec = load_scene(scene)                      # names the file if it is missing or bad
+    out: dict[str, Percept] = {}
     with World(config, gui=False) as world:
         build_scene(world, spec)
-        if mode == "oracle":
+        if "oracle" in modes:
             from perception.oracle import oracle_percept
 
-            return oracle_percept(world)
-        from assistant.commands.output import note_model_training
-        from perception.pipeline import Perceiver
-        from robot.kinect import Kinect
+            out["oracle"] = oracle_percept(world)
+        if "full" in modes:
+            from assistant.commands.output import note_model_training
+            from perception.pipeline import Perceiver
+            from robot.kinect import Kinect
 
-        note_model_training(config)
-
-        t0 = time.perf_counter()
-        frame = Kinect(world, config.camera).capture(world.rng)
-        capture_ms = (time.perf_counter() - t0) * 1e3
-        percept = Perceiver(config).perceive(frame)
-        percept.timing_ms.setdefault("capture", capture_ms)
-        return percept
+            note_model_training(config)
+            t0 = time.perf_counter()
+            frame = Kinect(world, config.camera).capture(world.rng)
+            capture_ms = (time.perf_counter() - t0) * 1e3
+            percept = Perceiver(config).perceive(frame)
+            percept.timing_ms.setdefault("capture", capture_ms)
+            out["full"] = percept
+    return out
 
 
 def ground_one(item: Parsed, percept: Percept, lexicon, config: Config) -> tuple[dict, bool]:

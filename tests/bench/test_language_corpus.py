@@ -33,19 +33,21 @@ def test_corpus_is_well_formed(folder):
 
 
 @pytest.fixture(scope="module")
-def oracle_score(config):
-    return score_corpus(DATA / "heldout", "oracle", config)
-
-
-def test_heldout_oracle_per_construction(oracle_score):
-    table = oracle_score.table()
-    assert sum(t for _, t in table.values()) >= 2 * 500            # "all" counts every entry once more
-    for construction, floor in ORACLE_FLOORS.items():
-        right, total = table[construction]
-        assert right / total >= floor, (construction, right, total)
+def heldout(config):
+    """Both perception modes from one world per scene (builds 17 scenes once)."""
+    return score_corpus(DATA / "heldout", ("oracle", "full"), config)
 
 
 @pytest.mark.slow
-def test_heldout_full_perception(config):
-    right, total = score_corpus(DATA / "heldout", "full", config).table()["all"]
+def test_heldout_oracle_per_construction(heldout):
+    table = heldout["oracle"].table()
+    assert table["all"][1] >= 500
+    for construction, floor in ORACLE_FLOORS.items():
+        right, total = table[construction]
+        assert total >= 25 and right / total >= floor, (construction, right, total)
+
+
+@pytest.mark.slow
+def test_heldout_full_perception(heldout):
+    right, total = heldout["full"].table()["all"]
     assert right / total >= FULL_FLOOR, (right, total)
