@@ -85,6 +85,7 @@ class DialogManager:
         self.held_label: str | None = None          # the user's words for what we hold
         self.said: dict[int, str] = {}             # segment -> the user's words, this turn's percept
         self._pick_before: tuple[PerceivedObject, Percept] | None = None
+        self.last_referent: np.ndarray | None = None  # where the object meant last stands (perceived)
 
     def reset(self) -> None:
         """Forget everything about the previous scene (a reload: new objects, empty hand)."""
@@ -93,6 +94,7 @@ class DialogManager:
         self.held_label = None
         self.said = {}
         self._pick_before = None
+        self.last_referent = None
 
     # ------------------------------------------------------------------ entry point
     def handle(self, text: str) -> TurnOutcome:
@@ -100,6 +102,25 @@ class DialogManager:
             cmd = parse(text, self.lexicon)
         except LanguageError as e:
             return TurnOutcome(reply=str(e))
+        out = self._handle(cmd, text)
+        notes = [c.sentence() for c in cmd.corrections]             # "I read 'blok' as 'block'."
+        if any(getattr(r, "viewpoint", None) == "speaker" for r in cmd.references):
+            out.reply += " (I took the direction from your side of the table, facing me.)"
+        if notes:
+            out.reply = " ".join(notes) + " " + out.reply
+        return out
+
+    def _previous(self, percept: Percept) -> int | None:
+        """The segment standing where the object meant last turn is now ("the other block" is not it)."""
+        if self.last_referent is None:
+            return None
+        near = min(percept.objects, default=None,
+                   key=lambda o: float(np.linalg.norm(o.centroid[:2] - self.last_referent[:2])))
+        if near is None or float(np.linalg.norm(near.centroid[:2] - self.last_referent[:2])) > 0.06:
+            return None
+        return near.segment
+
+    def _handle(self, cmd: Command, text: str) -> TurnOutcome:
         if self.pending is not None:
             if cmd.kind == "answer" or (cmd.kind in ("pick", "move", "put") and cmd.target is not None
                                         and cmd.destination is None and self.pending.role == "target"
@@ -124,12 +145,13 @@ class DialogManager:
     def _locate(self, cmd: Command) -> TurnOutcome:
         """"Where is the red block?": ground it and say which one, moving nothing."""
         percept = self.body.perceive()
-        r = self.resolver.resolve(cmd.target, percept, self.last_place)
+        r = self.resolver.resolve(cmd.target, percept, self.last_place, previous=self._previous(percept))
         if r.question:
             return TurnOutcome(reply=f"I see more than one. {r.question}")
         if not r.ok:
             return TurnOutcome(reply=r.refusal or "I can't find it.")
         obj = r.objects[0]
+        self.last_referent = np.asarray(obj.centroid, float)
         x, y = (float(v) for v in obj.centroid[:2])
         side = "left" if x < -0.05 else "right" if x > 0.05 else "middle"
         return TurnOutcome(reply=f"That is {name_of(obj, {obj.segment: r.label} if r.label else None)} (object {obj.segment + 1}): on the {side}, "
@@ -184,12 +206,14 @@ class DialogManager:
             if "target" in chosen:
                 targets = chosen["target"]
             else:
-                r = self.resolver.resolve(target, percept, self.last_place, graspable=True)
+                r = self.resolver.resolve(target, percept, self.last_place, graspable=True,
+                                          previous=self._previous(percept))
                 if r.question:
                     return self._ask(cmd, "target", r, percept, chosen)
                 if not r.ok:
                     return TurnOutcome(reply=r.refusal or "I can't find that.")
                 targets = r.objects
+                self.last_referent = np.asarray(targets[0].centroid, float)
                 if r.label and len(targets) == 1:
                     self.said[targets[0].segment] = r.label
         place = None
@@ -257,6 +281,7 @@ class DialogManager:
                 self.held_label = None
             return TurnOutcome(reply=res.sentence)
         self.last_place = res.place
+        self.last_referent = None if res.place is None else np.asarray(res.place, float)
         before = self._pick_before
         self._pick_before = None
         if self.on_step and before is not None:     # teaching: record with a fresh look
@@ -299,6 +324,7 @@ class DialogManager:
                     return TurnOutcome(reply=" ".join(done + [res.sentence]), grounded=targets[0].id, moved=moved)
                 return self._give_back(done, name, _clause(res.sentence, lower=True), targets, moved, seen)
             self.last_place = res.place
+            self.last_referent = None if res.place is None else np.asarray(res.place, float)
             if obj.id:
                 moved.append(obj.id)
             if self.on_step:

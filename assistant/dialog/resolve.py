@@ -59,24 +59,26 @@ class Resolver:
         self.lexicon = lexicon
 
     def resolve(self, ref: Reference | None, percept: Percept, last_place: np.ndarray | None,
-                exclude: set[int] = frozenset(), graspable: bool = False) -> Resolved:
+                exclude: set[int] = frozenset(), graspable: bool = False, previous: int | None = None) -> Resolved:
         """``graspable``: the reference is to be picked up, so of equally likely candidates only
         those with nothing resting on them count ("the red object" on a tower of two red blocks
-        is its top one). No reference at all (a bare verb) is a refusal asking for the object."""
+        is its top one). ``previous``: the segment meant before ("the other block" is not it).
+        No reference at all (a bare verb) is a refusal asking for the object."""
         if ref is None:
             return Resolved(refusal="Which object do you mean? Please name it.")
         if ref.anaphora or ref.chain is None:
             return self._anaphora(percept, last_place)
         if ref.plural:
             try:
-                objs = ground_plural(ref, percept, self.lexicon, self.config)
+                objs = ground_plural(ref, percept, self.lexicon, self.config, previous=previous)
             except GroundingError as e:
                 return Resolved(refusal=str(e))
             objs = [o for o in objs if o.segment not in exclude]
             return (Resolved(objects=objs, label=said_label(ref)) if objs
                     else Resolved(refusal=f"I see no {head_words(ref)}s."))
         candidates = [o for o in percept.objects if o.segment not in exclude] if exclude else None
-        g = ground_chain(ref.chain, percept, self.lexicon, self.config, candidates=candidates)
+        g = ground_chain(ref.chain, percept, self.lexicon, self.config, candidates=candidates,
+                         previous=previous, definite=ref.definite)
         if g.target is None:
             return Resolved(refusal=g.reason or f"I can't tell which {head_words(ref)} you mean.", grounding=g)
         if g.ambiguous:

@@ -277,7 +277,7 @@ def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Co
     if count is not None:
         n_keep = int(keep.sum())
         if n_keep < count:
-            have = {0: "no", 1: "only one"}.get(n_keep, f"only {n_keep}")
+            have = "no" if n_keep == 0 else "only " + _NUMBER.get(n_keep, str(n_keep))
             raise GroundingError(f"I see {have} {what}{'s' if n_keep != 1 else ''}.")
         definite = getattr(reference, "definite", True)
         if n_keep > count and not cued and (definite or getattr(reference, "quantifier", None) == "both"):
@@ -295,7 +295,7 @@ def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Co
     return picked
 
 
-_NUMBER = {2: "two", 3: "three", 4: "four"}
+_NUMBER = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight", 9: "nine"}
 
 
 def _ground_landmark(chain, tables: ChainTables, config: Config) -> int | None:
