@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-# Catalogue labels (DESIGN.md "Object catalogue", paper Table 3).
+# Catalogue labels (robot/catalogue.py, paper Table 3).
 NAMES = ("apple", "bag", "banana", "block", "bottle", "bowl", "box", "bucket", "can", "cup", "jar",
          "mug", "orange", "pear", "tape")
 COLORS = ("red", "orange", "yellow", "green", "dark green", "blue", "light blue", "purple", "pink",

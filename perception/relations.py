@@ -5,7 +5,7 @@ means nearer the robot (smaller y), "behind" farther, as seen from the robot's c
 
 Two modes, chosen by ``perception.relations.mode`` (both live in ``RELATION_MODES``):
 
-``paper`` -- exactly the published algorithms as DESIGN.md reads them:
+``paper`` -- exactly the published algorithms as we read them (paper §4.2):
   * Alg. 1: ``h = exp(-10|x_i-x_j|)``, ``v = exp(-10|y_i-y_j|)``; ``left[i,j] = sqrt(h*v)`` if
     ``x_i < x_j`` else 0 (object i is to the left of object j); right, in_front_of (y_i < y_j)
     and behind likewise.

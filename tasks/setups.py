@@ -1,4 +1,4 @@
-"""Seeded random setups for the generalisation test, as DESIGN.md scene dicts.
+"""Seeded random setups for the generalisation test, as scene dicts (docs/CONTRACTS.md).
 
 Every setup is a new world for a learned task: other colours, counts, shapes, containers and
 positions than the teaching, sometimes with a block already in a container or stacked, plus

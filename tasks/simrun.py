@@ -64,7 +64,7 @@ class SimTaskWorld:
         return StepOutcome(placed.ok, placed.sentence)
 
     def truth_check(self, task_type: str) -> tuple[bool, str]:
-        """The goal on the simulator's truth (DESIGN.md ``sorted_by`` / ``all_in`` semantics, towers)."""
+        """The goal on the simulator's truth (docs/CONTRACTS.md ``sorted_by`` / ``all_in`` semantics, towers)."""
         state = true_state(self.world)
         blocks = [s for s in state.values() if s.name == "block"]
         home = {b.id: container_of(b, state) for b in blocks}

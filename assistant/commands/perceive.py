@@ -34,7 +34,7 @@ def scene_frame(scene: str, config: Config):
 
 
 def percept_json(percept: Percept) -> dict:
-    """The `perceive --json` contract (DESIGN.md)."""
+    """The `perceive --json` contract (docs/CONTRACTS.md)."""
     objs = []
     for o in percept.objects:
         objs.append({"segment": o.segment, "id": o.id,

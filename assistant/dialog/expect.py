@@ -1,6 +1,6 @@
 """`expect` conditions of the dialog-script contract, checked on the simulator's true state.
 
-Each key of DESIGN.md's contract is one small condition class in the ``EXPECTS`` registry
+Each key of the dialog-script contract (docs/CONTRACTS.md) is one small condition class in the ``EXPECTS`` registry
 (RLBench-style success conditions). A condition gets the turn's outcome and the true world
 state after the turn, and returns a ``CheckResult`` saying what was expected and found.
 """

@@ -1,4 +1,4 @@
-"""Dialog scripts (DESIGN.md contract): load, validate, run against a Session, report."""
+"""Dialog scripts (the contract in docs/CONTRACTS.md): load, validate, run against a Session, report."""
 from __future__ import annotations
 
 import dataclasses

@@ -9,7 +9,7 @@
 #           (gray/silver, brown/orange) cover each other with a lower weight.
 # Phrases may use alternations: "{nearest|closest} to {you|me}" expands to 4 phrases.
 
-labels:                      # the catalogue (DESIGN.md, paper Table 3); checked against robot.catalogue
+labels:                      # the catalogue (docs/CONTRACTS.md, paper Table 3); checked against robot.catalogue
   name: [apple, bag, banana, block, bottle, bowl, box, bucket, can, cup, jar, mug, orange, pear, tape]
   color: [red, orange, yellow, green, dark green, blue, light blue, purple, pink, brown, black, white, gray, silver, transparent]
   shape: [arch, bag, bowl, circular, cuboid, cylinder, ellipsoid, rectangle, triangular]

@@ -1,7 +1,7 @@
 """Format check for a referring-expression corpus folder (tests/data/language/<name>/).
 
 A corpus folder holds ``expressions.yaml`` (a list of entries) and ``scenes/*.yaml`` (scene files
-in the DESIGN.md contract). ``check(folder)`` returns a list of human-readable problems; an empty
+in the scene contract, docs/CONTRACTS.md). ``check(folder)`` returns a list of human-readable problems; an empty
 list means the corpus is well formed. It checks:
 
 - every scene file in ``scenes/`` loads and validates (robot.scene.load_scene / validate_layout),
