@@ -225,7 +225,6 @@ class Modifiers:
             return j + grp[2]
         spk = match(w, j, self.speaker)
         if spk:
-            from perception.relations import GROUP_RELATIONS  # noqa: F401  (speaker frame mapped in grounding)
             np.negations.append((("speaker", spk[1]),))
             return j + spk[2]
         probe = type(np)(start=j)
