@@ -243,7 +243,8 @@ def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Co
     objects = percept.objects
     if relations is None:
         relations = compute_relations(objects, config.perception.relations)
-    tables = chain_tables(chain, objects, relations, lexicon, scene=_scene(objects, relations, config, previous))
+    scene = _scene(objects, relations, config, previous)
+    tables = chain_tables(chain, objects, relations, lexicon, scene=scene)
     t = tables.factors.target
     node = chain.nodes[t]
     attrs = tables.attributes[t]
@@ -259,20 +260,19 @@ def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Co
         rank_cues = [c for c in tables.cues if c.variable == t and c.kind in ("ordinal", "middle")]
         for c in rank_cues:
             keep &= c.values >= 0.5 * float(c.values[keep].max(initial=0.0))
-    if node.relation is not None:
-        land = _ground_landmark(chain, tables, config)
-        if land is None:
+    if node.relation is not None and not node.relation_negated:   # a negated one is in the description
+        lands = _ground_landmarks(tables, config)
+        if lands is None:
             keep[:] = False
         else:
-            if node.relation in RELATION_PHRASES and not node.relation_negated:
-                holds = binary_predicate(relations.metrics, relations.config)[node.relation][:, land]
-                keep &= holds
+            if node.relation in RELATION_PHRASES:
+                keep &= binary_predicate(relations.metrics, relations.config)[node.relation][:, lands[0]]
             else:
-                edge = [e for e in tables.factors.edges if e.child == t][0] if tables.factors.edges else None
-                if edge is not None:
-                    keep &= edge.matrix[:, land] >= 0.5
-                    score = score * edge.matrix[:, land]
-            keep[land] = False
+                mat = wider.relation_matrix(node, scene, np.ones(len(objects)), plural=True)
+                holds = mat[:, lands[0]] if mat.ndim == 2 else mat[:, lands[0], lands[1]]
+                keep &= holds >= 0.5
+                score = score * holds
+            keep[lands] = False
     what = describe_node(node, with_group=True)
     if count is not None:
         n_keep = int(keep.sum())
@@ -298,15 +298,22 @@ def ground_plural(reference, percept: Percept, lexicon: LabelWeights, config: Co
 _NUMBER = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight", 9: "nine"}
 
 
-def _ground_landmark(chain, tables: ChainTables, config: Config) -> int | None:
-    """Index of the object the target's landmark is grounded to (the target left out)."""
+def _ground_landmarks(tables: ChainTables, config: Config) -> list[int] | None:
+    """Indices of the objects the target's landmark(s) are grounded to (the target left out);
+    the second landmark of "between" is another object than the first. None: nothing fits."""
     f = tables.factors
     t = f.target
-    land = [e for e in f.edges if e.child == t][0].parent
+    links = [(e.parent,) for e in f.edges if e.child == t] + [(tr.a, tr.b) for tr in f.triples if tr.child == t]
     edges = [e for e in f.edges if t not in (e.child, e.parent)]
+    triples = [tr for tr in f.triples if t not in (tr.child, tr.a, tr.b)]
     unary = f.unary.copy()
     unary[t] = 1.0
-    result = solve(Factors(unary=unary, edges=edges, target=land), config.grounding.solver)
-    if result.best_belief < config.grounding.min_probability:
-        return None
-    return int(result.marginal.argmax())
+    out: list[int] = []
+    for land in links[0]:
+        masked = unary.copy()
+        masked[land, out] = 0.0
+        result = solve(Factors(unary=masked, edges=edges, target=land, triples=triples), config.grounding.solver)
+        if result.best_belief < config.grounding.min_probability:
+            return None
+        out.append(int(result.marginal.argmax()))
+    return out

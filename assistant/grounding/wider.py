@@ -122,8 +122,11 @@ def ranks(node, scene: Scene, weights: np.ndarray) -> list[tuple[str, str, np.nd
     return out
 
 
-def relation_matrix(node, scene: Scene, child_weights: np.ndarray) -> np.ndarray:
-    """``[i, j]`` (or ``[i, a, b]`` for between) likelihood of the node's relation."""
+def relation_matrix(node, scene: Scene, child_weights: np.ndarray, plural: bool = False) -> np.ndarray:
+    """``[i, j]`` (or ``[i, a, b]`` for between) likelihood of the node's relation.
+
+    ``plural``: for a set ("all the blocks next to the cup") near and far hold for every object
+    close (far) enough, not only for the closest (farthest) look-alike."""
     rel, m, g = node.relation, scene.metrics, scene.geometry if node.relation not in BINARY_RELATIONS else None
     if rel in BINARY_RELATIONS:
         mat = scene.relations.binary[rel]
@@ -136,9 +139,9 @@ def relation_matrix(node, scene: Scene, child_weights: np.ndarray) -> np.ndarray
     elif rel == "contains":
         mat = scene.cached("in", lambda: spatial.inside(m, g)).T
     elif rel == "near":            # "next to X": the look-alike closest to X, and close by
-        mat = spatial.near(m, g) * spatial.closest(m, child_weights)
+        mat = spatial.near(m, g) * (1.0 if plural else spatial.closest(m, child_weights))
     elif rel == "far":             # "far from X": the look-alike farthest from X
-        mat = spatial.far(m, g) * spatial.closest(m, child_weights, farthest_=True)
+        mat = spatial.far(m, g) * (1.0 if plural else spatial.closest(m, child_weights, farthest_=True))
     elif rel in ("closest", "farthest"):
         mat = spatial.closest(m, child_weights, farthest_=rel == "farthest")
     elif rel in spatial.COMPARATIVES:

@@ -104,6 +104,8 @@ def test_truncations_and_swaps(config, lex, text, i, j):
     "!" * 5000, "a" * (MAX_CHARS + 1), "the " * 1000 + "block", "grab", "pick up", "move", "put",
     "not not not not the red block", "the second second block", "the non non block",
     "between", "the block between", "the block between the cup and", "all both every two three blocks",
+    "all the blocks that are not in the box", "the two blocks between the cup and the box",
+    "all the things next to the cup", "every block that is not on the floor",
 ])
 def test_hostile_inputs_are_refused_in_one_sentence(config, lex, text):
     _answer(text, config, lex)
