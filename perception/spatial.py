@@ -36,6 +36,18 @@ COMPARATIVES = {"bigger": ("largest", 1.0), "smaller": ("largest", -1.0), "talle
                 "shorter": ("own_height", -1.0), "wider": ("width", 1.0), "narrower": ("width", -1.0)}
 
 
+def points_extent(obj: PerceivedObject) -> float | None:
+    """The object's own vertical extent from its points (0.5-99.5 % of z, within [1 cm, height]);
+    None with fewer than five finite points. ``height`` is the top above the support plane, which
+    for the top of a stack includes what is below it; the spread of its own points does not."""
+    pts = np.asarray(obj.points, float).reshape(-1, 3)
+    pts = pts[np.all(np.isfinite(pts), axis=1)]
+    if len(pts) < 5:
+        return None
+    z = pts[:, 2]
+    return float(max(0.01, min(obj.height, np.percentile(z, 99.5) - np.percentile(z, 0.5))))
+
+
 @dataclass(frozen=True)
 class Geometry:
     """Per-object vertical extent and container-ness, (M,) arrays."""
@@ -52,12 +64,8 @@ class Geometry:
         for o in objects:
             c = np.asarray(o.centroid, float)
             top = float(o.top[2]) if o.top is not None else float(c[2] + o.height / 2)
-            pts = np.asarray(o.points, float).reshape(-1, 3)
-            pts = pts[np.all(np.isfinite(pts), axis=1)] if len(pts) else pts
-            if len(pts) >= 5:
-                own = float(np.percentile(pts[:, 2], 99.5) - np.percentile(pts[:, 2], 0.5))
-                own = max(0.01, min(float(o.height), own))
-            else:                                   # oracle: the centroid is halfway up
+            own = points_extent(o)
+            if own is None:                         # oracle: the centroid is halfway up
                 own = max(0.005, 2.0 * (top - float(c[2])))
             tops.append(top)
             bottoms.append(top - own)

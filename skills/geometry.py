@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from perception.records import PerceivedObject
+from perception.spatial import points_extent
 
 ANGLES = np.radians(np.arange(0.0, 180.0, 2.0))
 
@@ -72,11 +73,9 @@ def own_height(obj: PerceivedObject) -> float:
     """The object's own vertical extent. ``obj.height`` is its top above the support plane, which
     for the top object of a stack includes the objects below it; the spread of its own points
     (or, without points, volume over footprint area) is not."""
-    pts = np.asarray(obj.points, float).reshape(-1, 3)
-    pts = pts[np.all(np.isfinite(pts), axis=1)]
-    if len(pts) >= 5:
-        z = pts[:, 2]
-        return float(max(0.01, min(obj.height, np.percentile(z, 99.5) - np.percentile(z, 0.5))))
+    own = points_extent(obj)
+    if own is not None:
+        return own
     if obj.width > 0 and obj.volume > 0:
         return float(min(obj.height, obj.volume / (obj.width * obj.width)))
     return float(obj.height)
