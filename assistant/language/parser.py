@@ -152,10 +152,7 @@ class Parser:
             return Command("answer", "", criterion=criterion, text=text)
         verb_hit = match(w, 0, self.verbs)
         if verb_hit is None and w[0].endswith("ing") and toks[0].lemma != w[0]:   # "handing me": the lemma
-            lemma = [toks[0].lemma] + w[1:]
-            hit = match(lemma, 0, self.verbs)
-            if hit is not None and hit[2] == 1 or hit is not None and match(w, 0, self.verbs) is None:
-                verb_hit = hit
+            verb_hit = match([toks[0].lemma] + w[1:], 0, self.verbs)
         if verb_hit is None:
             np = self.g.full_reference(w, 0, len(w)) or self.g.bare_group(w)
             if np is not None:

@@ -31,7 +31,6 @@ from robot.errors import LanguageError
 _DEMONSTRATIVES = {"that", "this", "these", "those"}
 _PARTICLES = {"down", "back", "up"}
 _SIDE_GROUP = {"left": "leftmost", "right": "rightmost", "in_front_of": "foremost", "behind": "backmost"}
-_COUNTS = {"two": 2, "three": 3, "four": 4, "both": 2}
 _INDEFINITE = {"a", "an", "any", "some"}
 MAX_DEPTH = 8            # nested references ("the block left of the block left of ...") the grammar follows
 
@@ -165,13 +164,17 @@ class Grammar:
         finally:
             self._depth -= 1
 
+    def _count(self, quantifier: str) -> int | None:
+        """How many a quantifier asks for: "both" 2, "two" 2 (the numbers section), "all" None."""
+        return 2 if quantifier == "both" else self.numbers.get(quantifier)
+
     def _reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
         w = w[:end]
         np = NounPhrase(start=i)
         hit = match(w, i, self.quantifiers)
         if hit:
             np.quantifier = hit[1]
-            np.count = _COUNTS.get(hit[1])
+            np.count = self._count(hit[1])
             np.definite = hit[0].startswith(("the ", "both")) or np.count is None
             i += hit[2]
         if i < len(w) and w[i] in self.numbers and self.numbers[w[i]] > 1 and self.starts_np_core(w, i + 1):
@@ -196,8 +199,8 @@ class Grammar:
             np.definite = w[i] not in _INDEFINITE
             i += 1
             hit = match(w, i, self.quantifiers)           # "the two red blocks"
-            if hit and hit[1] in _COUNTS and np.quantifier is None:
-                np.quantifier, np.count = hit[1], _COUNTS[hit[1]]
+            if hit and self._count(hit[1]) and np.quantifier is None:
+                np.quantifier, np.count = hit[1], self._count(hit[1])
                 i += hit[2]
         if i < len(w) and w[i] == "one" and match(w, i + 1, self.names):
             i += 1                                              # "one block": a number
