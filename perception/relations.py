@@ -182,9 +182,9 @@ def improved_binary(m: ObjectMetrics, cfg: RelationsConfig) -> dict[str, np.ndar
     return out
 
 
-def improved_group(name: str, m: ObjectMetrics, cfg: RelationsConfig,
-                   weights: np.ndarray | None = None) -> np.ndarray:
-    """Soft rank: probability that j beats every (weighted) competitor; M = 1 gives 1.0."""
+def soft_beats(name: str, m: ObjectMetrics, cfg: RelationsConfig) -> np.ndarray:
+    """``[j, i]``: p(object i is more ``name`` than j), the soft pairwise comparison of the
+    improved superlatives (positions with ``tau = delta / 2``, sizes on a log scale)."""
     metric, sign = _GROUP_AXES[name]
     values = getattr(m, metric)
     if metric == "volume" and m.bulk is not None:
@@ -195,8 +195,14 @@ def improved_group(name: str, m: ObjectMetrics, cfg: RelationsConfig,
     else:
         q = sign * values
         tau = 0.5 * _delta(name, cfg)
+    return _sigmoid((q[None, :] - q[:, None]) / tau)
+
+
+def improved_group(name: str, m: ObjectMetrics, cfg: RelationsConfig,
+                   weights: np.ndarray | None = None) -> np.ndarray:
+    """Soft rank: probability that j beats every (weighted) competitor; M = 1 gives 1.0."""
     w = np.ones(m.count) if weights is None else np.clip(weights, 0.0, 1.0)
-    lose = _sigmoid((q[None, :] - q[:, None]) / tau)       # [j, i]: p(i beats j)
+    lose = soft_beats(name, m, cfg)                        # [j, i]: p(i beats j)
     factor = 1.0 - lose * w[None, :]
     np.fill_diagonal(factor, 1.0)
     return np.prod(factor, axis=1)

@@ -22,7 +22,7 @@ from typing import Sequence
 import numpy as np
 
 from perception.records import PerceivedObject
-from perception.relations import _GROUP_AXES, _SIZE_METRICS, ObjectMetrics, _sigmoid
+from perception.relations import _GROUP_AXES, ObjectMetrics, _sigmoid, soft_beats
 
 CONTAINER_LABELS = ("box", "bowl", "bucket")
 STACK_TOLERANCE = 0.025       # m: a bottom this close to a top rests on it
@@ -201,18 +201,6 @@ def between(m: ObjectMetrics, g: Geometry) -> np.ndarray:
     return out.reshape(n, n, n)
 
 
-def _beats(name: str, m: ObjectMetrics, cfg, g: Geometry | None = None) -> np.ndarray:
-    """``[j, i]``: p(object i is more ``name`` than j) (the soft pairwise comparison of Alg. 2)."""
-    metric, sign = _GROUP_AXES[name]
-    values = m.bulk if metric == "volume" and m.bulk is not None else getattr(m, metric)
-    if metric in _SIZE_METRICS:
-        q, tau = sign * np.log(np.maximum(values, 1e-12)), 0.5 * np.log(cfg.size_ratio)
-    else:
-        delta = {"x": cfg.delta_x, "y": cfg.delta_y}[metric]
-        q, tau = sign * values, 0.5 * delta
-    return _sigmoid((q[None, :] - q[:, None]) / tau)
-
-
 def _count_distribution(p: np.ndarray, upto: int) -> np.ndarray:
     """Poisson-binomial: (upto + 1,) p(exactly k of the independent events happen), k <= upto."""
     dist = np.zeros(upto + 1)
@@ -227,7 +215,7 @@ def ordinal_rank(name: str, k: int, m: ObjectMetrics, cfg, weights: np.ndarray) 
     """p(object j is the k-th most ``name`` among the weighted look-alikes); k < 0 counts from the end."""
     if k < 0:
         name, k = OPPOSITE[name], -k
-    beats = _beats(name, m, cfg)
+    beats = soft_beats(name, m, cfg)
     w = np.clip(np.asarray(weights, float), 0.0, 1.0)
     out = np.zeros(m.count)
     for j in range(m.count):
