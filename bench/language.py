@@ -129,17 +129,16 @@ def score_corpus(folder: str | Path, perception: str | Sequence[str], config: Co
         percepts = perceive_scene_modes(str(Path(folder) / "scenes" / scene), modes, config)
         for e in items:
             try:
-                command = parse(e["say"], lexicon, config)
+                command, failed = parse(e["say"], lexicon, config), None
             except RobotAssistantError as err:
                 command, failed = None, err
             for mode in modes:
-                if command is None:
-                    ok, got, ann = "refuse" in e and isinstance(failed, GroundingError), f"error: {failed}", ""
-                else:
-                    try:
-                        ok, got, ann = judge(e, command, percepts[mode], lexicon, config)
-                    except RobotAssistantError as err:
-                        ok, got, ann = "refuse" in e and isinstance(err, GroundingError), f"error: {err}", ""
+                try:
+                    if failed is not None:
+                        raise failed
+                    ok, got, ann = judge(e, command, percepts[mode], lexicon, config)
+                except RobotAssistantError as err:       # a parse or grounding refusal
+                    ok, got, ann = "refuse" in e and isinstance(err, GroundingError), f"error: {err}", ""
                 results[mode].outcomes.append(Outcome(str(e["id"]), str(e["construction"]), e["say"], ok,
                                                       _expected(e), got, ann))
     return results[modes[0]] if isinstance(perception, str) else results
