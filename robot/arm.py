@@ -101,6 +101,7 @@ class Arm:
         self.held_body: int | None = None
         self.held_info: HoldInfo | None = None
         self._finger_target = self.geometry.finger_stroke
+        self.on_step: Callable[[], None] | None = None     # optional: called after every motion step (a viewer)
         self._reset(JointTarget(np.zeros(2), self.park_q), self.geometry.finger_stroke)
 
     # -- set-up ------------------------------------------------------------------------------
@@ -123,6 +124,12 @@ class Arm:
     def close(self) -> None:
         """Close the private kinematics client (the robot body lives and dies with the world)."""
         self.model.close()
+
+    def _step(self) -> None:
+        """One simulation step of a motion, then the optional ``on_step`` hook."""
+        self.world.step()
+        if self.on_step is not None:
+            self.on_step()
 
     # -- state -------------------------------------------------------------------------------
     def current(self) -> JointTarget:
@@ -209,7 +216,7 @@ class Arm:
             for k in range(1, n + 1):
                 a = k / n
                 self._command(JointTarget(cur.base + (wp.base - cur.base) * a, cur.q + (wp.q - cur.q) * a))
-                self.world.step()
+                self._step()
                 yield i + (k == n)
             cur = wp
 
@@ -221,7 +228,7 @@ class Arm:
             if err < self.cfg.motion_tolerance or (stop is not None and stop()):
                 return i
             self._command(goal)
-            self.world.step()
+            self._step()
         raise SimulationError(f"{what} did not reach its target within {self.cfg.settle_steps} steps "
                               f"(still {err:.3f} rad/m off); something blocks it, or raise arm.settle_steps")
 
@@ -278,7 +285,7 @@ class Arm:
         cap += self.cfg.settle_steps
         history: list[np.ndarray] = []
         for _ in range(cap):
-            self.world.step()
+            self._step()
             st = p.getJointStates(self.uid, self.finger_joints, physicsClientId=self.client)
             if done(st):
                 return

@@ -7,6 +7,7 @@ its camera sees; the simulator's true state is read for scoring (``true_state``,
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import pybullet as p
@@ -58,6 +59,8 @@ class RobotBody:
         self.last_percept: Percept | None = None
         self.used = Usage()                  # running totals, see assistant.dialog.usage
         self.puts: list[PutRecord] = []      # what the robot put into containers in this scene
+        self.on_perceive: Callable[[Percept], None] | None = None   # optional: sees every percept (a viewer)
+        self.on_step: Callable[[], None] | None = None              # optional: after every arm motion step
 
     @property
     def held(self) -> PerceivedObject | None:
@@ -73,12 +76,17 @@ class RobotBody:
         self.close()
         self.world = World(self.config, gui=self.gui)
         self.arm = Arm(self.world, self.config)
+        self.arm.on_step = self._stepped
         build_scene(self.world, spec)
         self.arm.home()
         self.kinect = Kinect(self.world, self.config.camera)
         self._held = None
         self.origin = None
         self.puts = []
+
+    def _stepped(self) -> None:
+        if self.on_step is not None:
+            self.on_step()
 
     def _require(self) -> World:
         if self.world is None:
@@ -98,6 +106,8 @@ class RobotBody:
             if gone is not None:
                 percept = Percept([o for o in percept.objects if o.id != gone], percept.timing_ms, percept.plane)
         self.last_percept = percept
+        if self.on_perceive is not None:
+            self.on_perceive(percept)
         t = percept.timing_ms
         self.used = self.used.add(perception_ms=t.get("segmentation", 0.0) + t.get("attributes", 0.0), frames=1)
         return percept
