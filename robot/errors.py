@@ -88,3 +88,9 @@ class DialogScriptError(RobotAssistantError):
 
 class SpeechError(RobotAssistantError):
     """A speech back end is unavailable or an audio file cannot be read."""
+
+
+class EngineError(RobotAssistantError):
+    """The job engine (Dask distributed) cannot start, reach its scheduler or find workers."""
+
+    exit_code = 1
