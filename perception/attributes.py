@@ -211,8 +211,10 @@ def evaluate(models: AttributeModels, X: np.ndarray, labels: dict[str, np.ndarra
     return out
 
 
-def train(config: Config, quick: bool = False, progress: bool = True, workers: int | None = None) -> AttributeModels:
-    """Render, segment and featurise the training and held-out sets, fit and evaluate."""
+def train(config: Config, quick: bool = False, progress: bool = True, workers: int | None = None,
+          engine=None) -> AttributeModels:
+    """Render, segment and featurise the training and held-out sets, fit and evaluate; the views
+    are rendered on ``engine`` (robot.jobs.EngineOptions; default ``workers`` local processes)."""
     from perception.training import LabelledSet, ProgressBar, generate_splits
 
     cfg = config.perception.attributes
@@ -220,7 +222,7 @@ def train(config: Config, quick: bool = False, progress: bool = True, workers: i
     n_test = max(4, int(round(n_train * TEST_FRACTION)))
     t0 = time.perf_counter()
     tr, te = generate_splits(config, [(n_train, "train"), (n_test, "test")], workers=workers,
-                             progress=ProgressBar("train + held-out views", progress))
+                             progress=ProgressBar("train + held-out views", progress), engine=engine)
     t_render = time.perf_counter() - t0
     if len(tr.X) == 0:
         raise ModelError("no training objects were segmented; check the camera and segmentation config")

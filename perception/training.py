@@ -14,11 +14,10 @@ is used for labelling only). Train and test differ like the paper's 30°/60° tr
 from __future__ import annotations
 
 import dataclasses
-import multiprocessing as mp
 import os
 import zlib
 from dataclasses import dataclass
-from typing import Callable, Iterable
+from typing import Callable
 
 import numpy as np
 
@@ -27,6 +26,7 @@ from perception.objects import build_objects
 from perception.records import ATTRIBUTE_KINDS
 from perception.segmentation import segment
 from robot.config import Config
+from robot.jobs import EngineOptions, WorkerSetup, run_jobs
 from robot.log import ProgressBar  # noqa: F401  (re-exported: a tqdm bar, drawn only on a terminal)
 
 OBJECTS_PER_FRAME = 12
@@ -191,6 +191,9 @@ class FrameRenderer:
             glass.difference_update(uids)
         return frame, uids
 
+    def close(self) -> None:
+        self.world.close()
+
 
 def label_frame(frame, uids: dict, config: Config, rng: np.random.Generator) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
     """Segment a rendered frame and pair each clean segment's features with its object."""
@@ -216,56 +219,42 @@ def without_truth(frame):
     return dataclasses.replace(frame, segmentation=None, body_ids={})
 
 
-_WORKER: dict = {}
+@dataclass(frozen=True)
+class ViewJob:
+    """One training or held-out view: its split and the seed parts of its random stream."""
+
+    split: str
+    seed: int
+    index: int
 
 
-def _work(job: tuple[Config, str, int, int]) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
-    config, split, seed, index = job
-    if _WORKER.get("config") != config:
-        _WORKER.clear()
-        _WORKER["config"] = config
-        _WORKER["renderer"] = FrameRenderer(config)
-    rng = np.random.default_rng([seed, zlib.crc32(split.encode()), index])
-    specs = sample_specs(rng, split)
-    frame, uids = _WORKER["renderer"].render(specs, sample_camera(config, rng, split), rng)
-    return label_frame(frame, uids, config, rng)
+def render_view(renderer: FrameRenderer, job: ViewJob) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
+    """Sample, render and label one view (its own random stream: the same whatever worker runs it)."""
+    rng = np.random.default_rng([job.seed, zlib.crc32(job.split.encode()), job.index])
+    specs = sample_specs(rng, job.split)
+    frame, uids = renderer.render(specs, sample_camera(renderer.config, rng, job.split), rng)
+    return label_frame(frame, uids, renderer.config, rng)
 
 
 def generate(config: Config, frames: int, split: str, seed: int | None = None, workers: int | None = None,
-             progress: Callable[[int, int], None] | None = None) -> LabelledSet:
+             progress: Callable[[int, int], None] | None = None, engine: EngineOptions | None = None) -> LabelledSet:
     """Render and label ``frames`` frames of ``split`` ("train" or "test"); deterministic per seed
     whatever the number of worker processes."""
-    return generate_splits(config, [(frames, split)], seed, workers, progress)[0]
+    return generate_splits(config, [(frames, split)], seed, workers, progress, engine)[0]
 
 
 def generate_splits(config: Config, requests: list[tuple[int, str]], seed: int | None = None,
-                    workers: int | None = None, progress: Callable[[int, int], None] | None = None
-                    ) -> list[LabelledSet]:
-    """``generate`` for several (frames, split) requests through one pool of workers (one
-    renderer each, no idle core between the splits); one LabelledSet per request."""
+                    workers: int | None = None, progress: Callable[[int, int], None] | None = None,
+                    engine: EngineOptions | None = None) -> list[LabelledSet]:
+    """``generate`` for several (frames, split) requests as one run of jobs (robot.jobs: one
+    renderer per worker, no idle core between the splits); one LabelledSet per request.
+    ``engine`` says where the views are rendered (default: ``workers`` local processes, one per core)."""
     seed = config.seed if seed is None else seed
-    jobs = [(config, split, seed, i) for frames, split in requests for i in range(frames)]
-    frames = len(jobs)
-    workers = max(1, min(workers or os.cpu_count() or 1, max(frames, 1)))
-    results = []
-    if workers == 1:
-        it: Iterable = map(_work, jobs)
-        pool = None
-    else:
-        pool = mp.get_context("fork").Pool(workers)
-        it = pool.imap(_work, jobs, chunksize=1)
-    try:
-        for i, r in enumerate(it):
-            results.append(r)
-            if progress:
-                progress(i + 1, frames)
-    finally:
-        if pool is not None:
-            pool.close()
-            pool.join()
-        if workers == 1 and "renderer" in _WORKER:
-            _WORKER["renderer"].world.close()
-            _WORKER.clear()
+    jobs = [ViewJob(split, seed, i) for frames, split in requests for i in range(frames)]
+    if engine is None:
+        engine = EngineOptions(workers=max(1, min(workers or os.cpu_count() or 1, max(len(jobs), 1))))
+    engine = dataclasses.replace(engine, progress=False)          # ``progress`` draws, if given
+    results = run_jobs(render_view, jobs, WorkerSetup(FrameRenderer, (config,)), engine, progress).results
     out, start = [], 0
     for n, _ in requests:
         part = results[start:start + n]
