@@ -134,11 +134,22 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = command("train", "train the attribute classifiers")
     s.add_argument("--quick", action="store_true", help="the small quick models the tests use (fewer rendered views)")
+    s.add_argument("--workers", type=int, default=None, help="local processes rendering the views (default: one per core)")
+    s.add_argument("--scheduler", default=None, metavar="ADDRESS", help="render the views on the Dask cluster at ADDRESS")
 
     s = command("bench", "accuracy and timing tables and plots")
     s.add_argument("--quick", action="store_true", help="a few scenes and writers only (a smoke run)")
     s.add_argument("--out", default="out/bench", metavar="DIR", help="where results.json, results.md and plots go")
-    s.add_argument("--workers", type=int, default=None, help="processes (default: bench.workers, 0 = one per core)")
+    s.add_argument("--workers", type=int, default=None,
+                   help="local worker processes (default: bench.workers, 0 = one per core; 1: this process)")
+    s.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the scenes on the running Dask cluster at ADDRESS (e.g. tcp://host:8786)")
+    s.add_argument("--scale", choices=["S", "L"], default="S",
+                   help="S: the 100 stored scenes (default); L: 1,000 generated scenes of 2-20 objects")
+    s.add_argument("--per-subset", type=int, default=None, metavar="N",
+                   help="only the first N scenes of every subset (a sample of a scale)")
+    s.add_argument("--no-extra-timing", action="store_true",
+                   help="skip the timing-only sections (sequential re-timing, perception modes, solvers)")
     return ap
 
 

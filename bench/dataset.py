@@ -33,6 +33,13 @@ SCENES_PER_SUBSET = 20
 LEVELS = (1, 2, 3)
 MAX_SEED_BUMPS = 50
 MAX_PHRASINGS = 6            # retries for a writer whose phrase another writer already used
+DENSE_GAPS = ((10, 0.06), (14, 0.04), (20, 0.025))   # (up to n objects, m between footprints): 20 need less room
+
+
+def scene_gap(subset: int) -> float:
+    """Footprint gap of a generated scene: random_scene's default 0.06 m up to 10 objects (the
+    stored set), less for the denser scenes of ``bench --scale L`` (the workspace holds no more)."""
+    return next((gap for n, gap in DENSE_GAPS if subset <= n), DENSE_GAPS[-1][1])
 
 
 @dataclass(frozen=True)
@@ -130,44 +137,44 @@ def write_for(target: TrueObject, objects: list[TrueObject], scene_id: str, subs
     return out
 
 
+def generate_scene(config: Config, subset: int, k: int) -> tuple[SceneEntry, Any, list[Instruction]]:
+    """Scene ``k`` of ``subset`` objects (entry, SceneSpec) and its instructions by every writer at
+    every level, from its own seeds only: the same whichever process makes it, whatever else is made."""
+    from robot.scene_gen import random_scene
+
+    m = margins_from_config(config)
+    writers = list(WRITERS.values())
+    scene_id = f"rbt{subset:02d}_{k:02d}"
+    for bump in range(MAX_SEED_BUMPS):
+        seed = scene_seed(config.bench.seed, subset, k, bump)
+        try:
+            spec = random_scene(subset, seed, min_gap=scene_gap(subset))
+        except SceneError:
+            continue                  # no room for that many objects with this seed
+        objects = objects_from_spec(spec)
+        order = sorted(objects, key=lambda o: o.id)
+        _rng(seed, "target").shuffle(order)
+        for target in order:
+            found = write_for(target, objects, scene_id, subset, seed, writers, m)
+            if found is not None:
+                return SceneEntry(scene_id, subset, seed, found[0].target, f"scenes/{scene_id}.yaml"), spec, found
+    raise RuntimeError(f"{scene_id}: no describable target in {MAX_SEED_BUMPS} seeds")
+
+
 def generate(config: Config, only: Iterable[str] | None = None) -> tuple[list[tuple[SceneEntry, Any]], list[Instruction]]:
     """All 100 scenes (entry, SceneSpec) and their 3,600 instructions, deterministically.
 
     ``only`` restricts the run to some scene ids (each scene depends on its own seeds only).
     """
     wanted = set(only) if only is not None else None
-    from robot.scene_gen import random_scene
-
-    m = margins_from_config(config)
-    base = config.bench.seed
     scenes: list[tuple[SceneEntry, Any]] = []
     instructions: list[Instruction] = []
-    writers = list(WRITERS.values())
     for subset in SUBSETS:
         for k in range(1, SCENES_PER_SUBSET + 1):
-            scene_id = f"rbt{subset:02d}_{k:02d}"
-            if wanted is not None and scene_id not in wanted:
+            if wanted is not None and f"rbt{subset:02d}_{k:02d}" not in wanted:
                 continue
-            for bump in range(MAX_SEED_BUMPS):
-                seed = scene_seed(base, subset, k, bump)
-                try:
-                    spec = random_scene(subset, seed)
-                except SceneError:
-                    continue                  # no room for that many objects with this seed
-
-                objects = objects_from_spec(spec)
-                order = sorted(objects, key=lambda o: o.id)
-                _rng(seed, "target").shuffle(order)
-                found = None
-                for target in order:
-                    found = write_for(target, objects, scene_id, subset, seed, writers, m)
-                    if found is not None:
-                        break
-                if found is not None:
-                    break
-            else:
-                raise RuntimeError(f"{scene_id}: no describable target in {MAX_SEED_BUMPS} seeds")
-            scenes.append((SceneEntry(scene_id, subset, seed, found[0].target, f"scenes/{scene_id}.yaml"), spec))
+            entry, spec, found = generate_scene(config, subset, k)
+            scenes.append((entry, spec))
             instructions.extend(found)
     return scenes, instructions
 

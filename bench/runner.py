@@ -1,17 +1,19 @@
-"""The benchmark run: scenes in parallel worker processes, then the timing rows and the report.
+"""The benchmark run: scenes as jobs on the engine (robot.jobs), then the timing rows and the report.
 
-``run_bench(config, out, quick, workers)`` evaluates every stored instruction (bench.dataset)
-in the four conditions (bench.evaluate), one process per worker with its own World and models,
-shows a progress bar on stderr, re-times the per-frame work one frame at a time in this process
-once the workers are done (bench.timing, reported beside the in-run times), adds the
+``run_bench(config, out, quick, engine, scale)`` evaluates every stored instruction (bench.dataset)
+in the four conditions (bench.evaluate), one job per scene on ``engine`` (local worker processes,
+or a running Dask cluster; each worker gets the config and the trained models with its setup and
+builds its own evaluator), re-times the per-frame work one frame at a time in this process
+once the jobs are done (bench.timing, reported beside the in-run times), adds the
 perception-mode timing (paper vs fast), the solver scaling rows and the attribute models'
 held-out accuracy, and writes ``results.json``, ``results.md`` and the PNG plots to ``out``.
+``scale="L"``: 1,000 generated scenes (100 each of 2, 4, ..., 20 objects; the first 20 of each
+subset up to 10 objects are the stored scenes), generated inside the jobs from their seeds.
 """
 from __future__ import annotations
 
 import dataclasses
 import json
-import multiprocessing as mp
 import os
 import platform
 import time
@@ -20,13 +22,15 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from bench.dataset import Dataset, Instruction, SceneEntry, load_dataset
+from bench.dataset import Dataset, Instruction, SceneEntry, generate_scene, load_dataset
 from bench.evaluate import SceneEvaluator, SceneResult
 from bench.writers import WRITERS
 from robot.config import Config
+from robot.jobs import EngineOptions, RunStats, WorkerSetup, run_jobs
 
-_EVALUATOR: SceneEvaluator | None = None
-_DATASET: Dataset | None = None
+SCALES = ("S", "L")
+L_SUBSETS = tuple(range(2, 21, 2))      # objects per scene at --scale L
+L_PER_SUBSET = 100                      # scenes per subset: 1,000 scenes, 36,000 instructions
 
 
 @dataclass
@@ -51,65 +55,58 @@ def select(dataset: Dataset, config: Config, quick: bool) -> BenchSelection:
     return BenchSelection(scenes, [keys[i * step] for i in range(k)])
 
 
-class Progress:
-    """A bench progress bar (tqdm on stderr; drawn only on a terminal, robot/log.py)."""
+@dataclass(frozen=True)
+class SceneJob:
+    """One scene to evaluate: stored (``entry``, ``spec``, its instructions), or, without an entry,
+    scene ``k`` of ``subset`` objects generated in the worker (bench.dataset.generate_scene)."""
 
-    def __init__(self, total: int, label: str, stream=None) -> None:
-        from robot.log import progress_bar
-
-        self._bar = progress_bar(total, label, stream=stream)
-
-    def update(self, n: int = 1, note: str = "") -> None:
-        self._bar.set_postfix_str(note[:30], refresh=False)
-        self._bar.update(n)
-
-    def close(self) -> None:
-        self._bar.close()
+    subset: int
+    k: int
+    writers: tuple[str, ...]
+    entry: SceneEntry | None = None
+    spec: Any = None
+    instructions: tuple[Instruction, ...] = ()
 
 
-def _init_worker(config: Config, root: str, models_path: str) -> None:
-    global _EVALUATOR, _DATASET
-    from perception.attributes import AttributeModels
+def stored_jobs(dataset: Dataset, selection: BenchSelection) -> list[SceneJob]:
+    """Jobs for the selected stored scenes; the specs travel with them (workers read no files)."""
+    return [SceneJob(e.subset, 0, tuple(selection.writers), e, dataset.load_spec(e),
+                     tuple(i for i in dataset.for_scene(e.id) if i.writer in selection.writers))
+            for e in selection.scenes]
 
+
+def generated_jobs(per_subset: int | None = None, subsets: tuple[int, ...] = L_SUBSETS) -> list[SceneJob]:
+    """Jobs for the ``--scale L`` scenes (``per_subset``: the first scenes of every subset only)."""
+    n = L_PER_SUBSET if per_subset is None else min(per_subset, L_PER_SUBSET)
+    return [SceneJob(subset, k, tuple(WRITERS)) for subset in subsets for k in range(1, n + 1)]
+
+
+def build_evaluator(config: Config, models: Any) -> SceneEvaluator:
+    """A worker's state: its evaluator (lexicon, perceiver) with the shipped models."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
-    _DATASET = load_dataset(config, Path(root))
-    _EVALUATOR = SceneEvaluator(config, AttributeModels.load(Path(models_path)))
+    return SceneEvaluator(config, models)
 
 
-def _run_scene(job: tuple[SceneEntry, list[Instruction]]) -> SceneResult:
-    entry, instructions = job
-    assert _EVALUATOR is not None and _DATASET is not None
-    return _EVALUATOR.run(entry, _DATASET.load_spec(entry), instructions)
+def run_scene(evaluator: SceneEvaluator, job: SceneJob) -> SceneResult:
+    """Evaluate one scene job (generating the scene first when it is not stored)."""
+    entry, spec, instructions = job.entry, job.spec, list(job.instructions)
+    if entry is None:
+        entry, spec, made = generate_scene(evaluator.config, job.subset, job.k)
+        instructions = [i for i in made if i.writer in job.writers]
+    return evaluator.run(entry, spec, instructions)
 
 
-def evaluate_scenes(config: Config, dataset: Dataset, selection: BenchSelection, models_path: Path,
-                    workers: int, progress: bool = True) -> list[SceneResult]:
-    """Evaluate the selected scenes, in ``workers`` processes (1: in this process)."""
-    jobs = [(e, [i for i in dataset.for_scene(e.id) if i.writer in selection.writers]) for e in selection.scenes]
-    bar = Progress(len(jobs), "bench scenes") if progress else None
-    results: list[SceneResult] = []
-    if workers <= 1:
-        _init_worker(config, str(dataset.root), str(models_path))
-        for job in jobs:
-            results.append(_run_scene(job))
-            if bar:
-                bar.update(note=job[0].id)
-    else:
-        ctx = mp.get_context("spawn")
-        with ctx.Pool(workers, initializer=_init_worker, initargs=(config, str(dataset.root), str(models_path))) as pool:
-            for res in pool.imap_unordered(_run_scene, jobs):
-                results.append(res)
-                if bar:
-                    bar.update(note=res.id)
-    if bar:
-        bar.close()
-    order = {e.id: i for i, e in enumerate(selection.scenes)}
-    return sorted(results, key=lambda r: order[r.id])
+def evaluate_scenes(config: Config, jobs: list[SceneJob], models: Any,
+                    engine: EngineOptions) -> tuple[list[SceneResult], RunStats]:
+    """Evaluate the scene jobs on ``engine``; results in job order, with what the run cost."""
+    engine = dataclasses.replace(engine, label="bench scenes")
+    run = run_jobs(run_scene, jobs, WorkerSetup(build_evaluator, (config, models)), engine)
+    return run.results, run.stats
 
 
 def ensure_models(config: Config, quick: bool) -> tuple[Any, Path]:
-    """Train (or load) the attribute models once, before the workers start; the workers load
-    exactly this file (so code edited during a run cannot make them retrain)."""
+    """Train (or load) the attribute models once, before the jobs start; the workers get exactly
+    these models with their setup (so code edited during a run cannot make them retrain)."""
     from perception.attributes import AttributeModels
 
     path = AttributeModels.cache_path(config, quick)
@@ -197,32 +194,60 @@ def machine() -> dict[str, Any]:
             "platform": platform.platform()}
 
 
+def engine_for(config: Config, workers: int | None, scheduler: str | None, jobs: int,
+               progress: bool = True) -> EngineOptions:
+    """``--workers`` (default ``bench.workers``, 0: one per core) local processes, at most one per
+    job, or the cluster at ``--scheduler``."""
+    n = workers if workers is not None else (config.bench.workers or os.cpu_count() or 1)
+    n = max(1, min(n or os.cpu_count() or 1, max(jobs, 1)))
+    return EngineOptions(workers=n, scheduler=scheduler, progress=progress)
+
+
 def run_bench(config: Config, out: Path, quick: bool = False, workers: int | None = None,
-              progress: bool = True) -> dict[str, Any]:
-    """The whole benchmark; returns the results dictionary also written to ``out/results.json``."""
+              progress: bool = True, scheduler: str | None = None, scale: str = "S",
+              per_subset: int | None = None, extra_timing: bool = True) -> dict[str, Any]:
+    """The whole benchmark; returns the results dictionary also written to ``out/results.json``.
+    ``per_subset``: only the first scenes of every subset; ``extra_timing=False`` skips the
+    timing-only sections (sequential re-timing, perception modes, solvers)."""
     from bench.plots import write_plots
     from bench.report import summarise, write_markdown
 
+    if scale not in SCALES:
+        from robot.errors import ConfigError
+
+        raise ConfigError(f"bench --scale {scale}: unknown scale; use one of {', '.join(SCALES)}")
+    if quick and scale != "S":
+        from robot.errors import ConfigError
+
+        raise ConfigError("bench --quick runs the stored scenes only; drop --quick or --scale")
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     dataset = load_dataset(config)
     selection = select(dataset, config, quick)
-    workers = workers if workers is not None else (config.bench.workers or os.cpu_count() or 1)
-    workers = max(1, min(workers, len(selection.scenes)))
+    if scale == "L":
+        jobs = generated_jobs(per_subset)
+    else:
+        if per_subset is not None:
+            selection = BenchSelection(timing_scenes_of(selection.scenes, per_subset), selection.writers)
+        jobs = stored_jobs(dataset, selection)
+    engine = engine_for(config, workers, scheduler, len(jobs), progress)
     models, models_path = ensure_models(config, quick)
     models_s = time.perf_counter() - t0
-    scenes = evaluate_scenes(config, dataset, selection, models_path, workers, progress)
+    scenes, stats = evaluate_scenes(config, jobs, models, engine)
     eval_s = time.perf_counter() - t0 - models_s
     extra_t0 = time.perf_counter()
-    sequential = _guard(lambda: sequential_pass(config, dataset, selection, models, quick))
-    perception_rows = _guard(lambda: perception_timing(config, dataset, selection.scenes[-3:] if quick else
-                                                       [e for e in selection.scenes if e.subset == 10][:10],
-                                                       2 if quick else 10, models))
-    solver_rows = _guard(lambda: solver_timing(config, quick))
+    sequential = perception_rows = solver_rows = None
+    if extra_timing:
+        sequential = _guard(lambda: sequential_pass(config, dataset, selection, models, quick))
+        perception_rows = _guard(lambda: perception_timing(config, dataset, selection.scenes[-3:] if quick else
+                                                           [e for e in selection.scenes if e.subset == 10][:10],
+                                                           2 if quick else 10, models))
+        solver_rows = _guard(lambda: solver_timing(config, quick))
     results: dict[str, Any] = {
         "schema": 1,                     # results.json format version (assistant/commands/output.py SCHEMA)
         "meta": {"date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), "machine": machine(),
-                 "quick": quick, "workers": workers, "scenes": len(scenes),
+                 "quick": quick, "scale": scale, "workers": stats.workers, "engine": _plain(stats),
+                 "scenes": len(scenes),
                  "instructions": sum(len(s.instructions) for s in scenes), "writers": selection.writers,
                  "models_s": round(models_s, 1), "evaluation_s": round(eval_s, 1), "extra_timing_s": None, "wall_s": None,
                  "segmentation_mode": config.perception.segmentation.mode, "solver": config.grounding.solver},
@@ -241,9 +266,33 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
     return results
 
 
+def timing_scenes_of(scenes: list[SceneEntry], per_subset: int) -> list[SceneEntry]:
+    """The first ``per_subset`` scenes of every subset."""
+    from bench.timing import timing_scenes
+
+    return timing_scenes(scenes, per_subset)
+
+
 def _guard(fn):
     """Run an optional timing/accuracy section; a failure there is reported, not fatal."""
     try:
         return fn()
     except Exception as exc:  # noqa: BLE001
         return {"error": f"{type(exc).__name__}: {exc}"}
+
+
+TIMING_SECTIONS = ("meta", "timing_sequential", "perception_modes", "solvers")
+TIMING_KEYS = ("timing_ms", "parse_ms", "ground_ms", "timing")
+
+
+def reproducible(results: dict[str, Any]) -> dict[str, Any]:
+    """The results without what depends on the machine's speed (meta, timing sections and
+    fields): what must be equal bit for bit whatever the number of workers."""
+    def strip(obj: Any) -> Any:
+        if isinstance(obj, dict):
+            return {k: strip(v) for k, v in obj.items() if k not in TIMING_KEYS}
+        if isinstance(obj, list):
+            return [strip(v) for v in obj]
+        return obj
+
+    return strip({k: v for k, v in results.items() if k not in TIMING_SECTIONS})

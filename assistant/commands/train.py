@@ -23,7 +23,12 @@ def format_report(models: AttributeModels) -> str:
 def run(args, config: Config) -> int:
     t0 = time.perf_counter()
     path = AttributeModels.cache_path(config, args.quick)
-    models = train(config, quick=args.quick, progress=True)
+    from robot.jobs import EngineOptions
+
+    engine = None
+    if getattr(args, "workers", None) is not None or getattr(args, "scheduler", None):
+        engine = EngineOptions(workers=max(1, args.workers or 1), scheduler=args.scheduler)
+    models = train(config, quick=args.quick, progress=True, engine=engine)
     models.save(path)
     print(format_report(models))
     s = models.stats
