@@ -22,6 +22,8 @@ class TurnOutcome:
     reply: str
     grounded: str | None = None
     moved: list[str] = field(default_factory=list)
+    done: bool = False                  # the command was carried out (a pick held, a put settled)
+    answer: Any = None                  # assistant.dialog.answers.Answer for a question
 
 
 @dataclass

@@ -65,6 +65,7 @@ class Pending:
     candidates: list[PerceivedObject]
     percept: Percept
     chosen: dict[str, list[PerceivedObject]] = field(default_factory=dict)
+    names: list[str] = field(default_factory=list)   # the words for each candidate, when not the command's
 
 
 StepHook = Callable[[str, PerceivedObject, Place | None, Percept, Percept], None]
@@ -86,6 +87,9 @@ class DialogManager:
         self.said: dict[int, str] = {}             # segment -> the user's words, this turn's percept
         self._pick_before: tuple[PerceivedObject, Percept] | None = None
         self.last_referent: np.ndarray | None = None  # where the object meant last stands (perceived)
+        self.last_target: PerceivedObject | None = None  # the last command's target as chosen
+        from assistant.dialog.conversation import Conversation
+        self.talk = Conversation(self)
 
     def reset(self) -> None:
         """Forget everything about the previous scene (a reload: new objects, empty hand)."""
@@ -95,14 +99,19 @@ class DialogManager:
         self.said = {}
         self._pick_before = None
         self.last_referent = None
+        self.last_target = None
+        self.talk.reset()
 
     # ------------------------------------------------------------------ entry point
     def handle(self, text: str) -> TurnOutcome:
         try:
+            talk = self.talk.handle(text)            # greetings, questions, undo, compounds
+            if talk is not None:
+                return talk
             cmd = parse(text, self.lexicon)
         except LanguageError as e:
             return TurnOutcome(reply=str(e))
-        out = self._handle(cmd, text)
+        out = self.talk.command(cmd, text, lambda c: self._handle(c, text))
         notes = [c.sentence() for c in cmd.corrections]             # "I read 'blok' as 'block'."
         if any(getattr(r, "viewpoint", None) == "speaker" for r in cmd.references):
             out.reply += " (I took the direction from your side of the table, facing me.)"
@@ -167,7 +176,9 @@ class DialogManager:
         if r.refusal:
             return TurnOutcome(reply=r.refusal)
         self.pending = None
-        if p.role == "target" and p.command.target is not None:
+        if p.names:
+            self.said[r.objects[0].segment] = p.names[[c.segment for c in p.candidates].index(r.objects[0].segment)]
+        elif p.role == "target" and p.command.target is not None:
             self.said[r.objects[0].segment] = "the " + head_words(p.command.target)
         chosen = dict(p.chosen)
         chosen[p.role] = r.objects
@@ -288,13 +299,14 @@ class DialogManager:
             self.on_step("put", before[0], place, before[1], self.body.perceive())
         self.held_label = None
         return TurnOutcome(reply=f"OK, I put {what} {self._where(place)}.",
-                           moved=[held.id] if held.id else [])
+                           moved=[held.id] if held.id else [], done=True)
 
     def _pick_and_place(self, targets: list[PerceivedObject], place: Place | None, percept: Percept,
                         cmd: Command) -> TurnOutcome:
         done: list[str] = []
         moved: list[str] = []
         current = percept
+        self.last_target = targets[0] if targets else None
         for i, obj in enumerate(targets):
             if i > 0:   # re-perceive between objects; follow the object by position
                 current = self.body.perceive()
@@ -309,7 +321,7 @@ class DialogManager:
             if place is None:
                 self._pick_before = (obj, current)
                 self.held_label = name
-                return TurnOutcome(reply=f"OK, I picked up {self.held_label}.", grounded=obj.id)
+                return TurnOutcome(reply=f"OK, I picked up {self.held_label}.", grounded=obj.id, done=True)
             seen = current                          # the look before the pick (teaching records it)
             if place.landmark is not None:          # look again: did the destination move meanwhile?
                 seen = self.body.perceive()
@@ -334,7 +346,7 @@ class DialogManager:
             reply = f"OK, I put {len(done)} objects {self._where(place)}."
         else:
             reply = f"OK, {done[0]}" if done else "Done."
-        return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved)
+        return TurnOutcome(reply=reply, grounded=targets[0].id if targets else None, moved=moved, done=bool(done))
 
     def _give_back(self, done: list[str], name: str, why: str, targets, moved, percept: Percept) -> TurnOutcome:
         """A move that failed after the pick: put the object back where it came from, and say so."""

@@ -13,6 +13,7 @@ import numpy as np
 import pybullet as p
 
 from assistant.dialog.expect import TurnOutcome
+from assistant.dialog.history import History
 from assistant.dialog.manager import ActResult, DialogManager, Place
 from assistant.dialog.teaching import TaskDesk
 from assistant.dialog.usage import Usage
@@ -44,8 +45,12 @@ class RobotBody:
     """
 
     def __init__(self, config: Config, gui: bool = False, perceiver: Perceiver | None = None,
-                 faults: FaultPlan | None = None) -> None:
+                 faults: FaultPlan | None = None, perception: str = "full") -> None:
+        if perception not in ("full", "oracle"):
+            raise ValueError(f"perception must be 'full' or 'oracle', not {perception!r}")
         self.config = config
+        self.perception = perception             # "oracle": read the simulator (evaluation only)
+        self.history = History()                 # every move of this scene (undo, "what did you do?")
         self.gui = gui
         self.perceiver = perceiver or Perceiver(config)
         self.faults = faults
@@ -82,6 +87,7 @@ class RobotBody:
         self.kinect = Kinect(self.world, self.config.camera)
         self._held = None
         self.origin = None
+        self.history.clear()
         self.puts = []
 
     def _stepped(self) -> None:
@@ -100,7 +106,13 @@ class RobotBody:
     def perceive(self) -> Percept:
         world = self._require()
         self.last_frame = self.kinect.capture(world.rng)
-        percept = self.perceiver.perceive(self.last_frame)
+        if self.perception == "oracle":          # evaluation only: the simulator's truth
+            from perception.oracle import oracle_percept
+            percept = oracle_percept(world)
+            held = self.holding()
+            percept = Percept([o for o in percept.objects if o.id != held], percept.timing_ms, percept.plane)
+        else:
+            percept = self.perceiver.perceive(self.last_frame)
         if self.faults is not None:                  # injected: this frame misses an object
             gone = self.faults.lost([o.id for o in percept.objects if o.id])
             if gone is not None:
@@ -118,6 +130,7 @@ class RobotBody:
         if result.status is Status.SUCCESS:
             self._held = obj
             self.origin = None if result.position is None else np.asarray(result.position, float)
+            self.history.picked(label or describe(obj), obj, self.origin)
             self._push_after_pick()
             return ActResult(True, result.sentence)
         return ActResult(False, result.sentence)
@@ -174,7 +187,11 @@ class RobotBody:
         dest = self.destination(place, others, info.radius if info else 0.04, info.label if info else "it")
         if isinstance(dest, str):
             return ActResult(False, dest)
-        return self._put(dest)
+        return self._put(dest, phrase=_phrase(place, describe))
+
+    def put_at(self, xyz: np.ndarray, percept: Percept | None = None) -> ActResult:
+        """Set the held object down with its bottom centre at ``xyz`` (undo: its old spot)."""
+        return self._put(AtSpot(np.asarray(xyz, float)), stage="return")
 
     def put_back(self, percept: Percept | None = None) -> ActResult:
         """Put the held object back where it was picked from (or, failing that, on free ground)."""
@@ -186,13 +203,17 @@ class RobotBody:
         others = [o for o in (percept or self.perceive()).objects]
         return self._put(OnGround(others=others, region=None), stage="return")
 
-    def _put(self, dest: Destination, stage: str = "put") -> ActResult:
+    def _put(self, dest: Destination, stage: str = "put", phrase: str = "") -> ActResult:
         result = PutDown(dest, stage=stage).run(self.context())
         self.used = self.used.add(puts=1, puts_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
             self._held = None
             self.origin = None
             spot = getattr(result, "position", None)
+            if stage == "return":
+                self.history.returned()
+            else:
+                self.history.put(None if spot is None else np.asarray(spot, float), phrase)
             return ActResult(True, result.sentence, None if spot is None else np.asarray(spot, float))
         if self.arm is not None and self.arm.held_body is None:      # let go, but it didn't settle
             self._held = None
@@ -212,18 +233,29 @@ class RobotBody:
         self.world = self.arm = self.kinect = None
 
 
+def _phrase(place: Place, name) -> str:
+    """"in the brown box" / "on the green block" / "on the ground": for the history."""
+    land = place.label or (name(place.landmark) if place.landmark is not None else "")
+    if place.landmark is not None and place.relation in ("on", "in"):
+        return f"{'in' if place.relation == 'in' or is_container(place.landmark) else 'on'} {land}"
+    if place.landmark is not None and place.spatial:
+        return f"on the ground {place.spatial.replace('_', ' ')} {land}"
+    return "on the ground"
+
+
 class Session:
     """Dialog manager + robot body + task library; implements the dialog-script protocol."""
 
     def __init__(self, config: Config, scene: str | Path | None = None, tasks_path: str | Path | None = None,
-                 gui: bool = False, faults: FaultPlan | None = None, perceiver: Perceiver | None = None) -> None:
+                 gui: bool = False, faults: FaultPlan | None = None, perceiver: Perceiver | None = None,
+                 perception: str = "full") -> None:
         self.config = config
         self.warnings: list[str] = []
         path = Path(tasks_path) if tasks_path else config.resolve(config.tasks.library)
         library, warning = TaskLibrary.load_or_empty(path)
         if warning:
             self.warnings.append(warning)
-        self.body = RobotBody(config, gui=gui, perceiver=perceiver, faults=faults)
+        self.body = RobotBody(config, gui=gui, perceiver=perceiver, faults=faults, perception=perception)
         self.desk = TaskDesk(config, library)
         self.manager = DialogManager(config, self.body, load_lexicon(config), self.desk)
         if scene is not None:

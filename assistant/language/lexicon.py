@@ -31,7 +31,8 @@ _TOP_KEYS = {"labels", *ATTRIBUTE_KINDS, "group", "binary", "verbs", "task_parti
 _OPTIONAL_KEYS = {"ordinals", "ordinal_from", "middle", "negation", "other", "layout", "layout_side",
                   "layout_post", "speaker", "robot_frame", "robot_groups", "properties", "relations",
                   "support", "polite_verbs", "wants", "polite", "group_more", "nameless_more", "numbers",
-                  "relative_more"}
+                  "relative_more", "conversation", "questions", "question_prefixes",
+                  "question_relations", "question_comparatives"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 

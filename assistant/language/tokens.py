@@ -13,7 +13,7 @@ from robot.errors import ModelError
 
 _NLP_CACHE: dict[str, object] = {}
 _CONTRACTIONS = [
-    (r"\bthat's\b", "that is"), (r"\bit's\b", "it is"), (r"\bwhat's\b", "what is"), (r"\bi'm\b", "i am"),
+    (r"\bthat's\b", "that is"), (r"\bit's\b", "it is"), (r"\bwhat's\b", "what is"), (r"\bwhere's\b", "where is"), (r"\bhow's\b", "how is"), (r"\bi'm\b", "i am"),
     (r"\bwe're\b", "we are"), (r"\byou're\b", "you are"), (r"\bthey're\b", "they are"),
     (r"\bthere's\b", "there is"), (r"\bhere's\b", "here is"), (r"\blet's\b", "let us"),
     (r"\bdon't\b", "do not"), (r"\bdoesn't\b", "does not"), (r"\bisn't\b", "is not"),

@@ -1,0 +1,398 @@
+"""Answers to questions about the world, from the current perception only (nothing moves).
+
+One answerer per question form (the ``ANSWERERS`` registry, keyed like the lexicon's
+``questions`` section). Each returns an ``Answer``: the sentence to say plus what it claims in
+typed form (the objects it names, yes/no, a count, an attribute value, the object it is
+about), so a benchmark can score it without reading the sentence.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Callable
+
+import numpy as np
+
+from assistant.dialog.naming import Layout, hedge, listing, short_name, top
+from assistant.dialog.resolve import Resolver, head_words
+from assistant.grounding.ground import ground_plural
+from assistant.language.command import Reference
+from assistant.language.questions import Question
+from perception.records import PerceivedObject, Percept
+from perception.relations import bounding_volume
+from robot.errors import GroundingError
+
+ATTRIBUTE_WORDS = {"colour": "color", "color": "color", "shape": "shape", "made": "material", "material": "material",
+                   "size": "size", "big": "size", "kind": "name", "type": "name", "sort": "name", "called": "name"}
+_BINARY = ("left", "right", "in_front_of", "behind")
+NEXT_TO = 0.10         # m: an edge gap up to this is "next to" (else the nearest object is)
+
+
+@dataclass
+class Answer:
+    """What the robot says to a question, and what it claims (for scoring and the browser view)."""
+
+    form: str
+    sentence: str
+    objects: list[PerceivedObject] = field(default_factory=list)   # the objects the answer names
+    about: PerceivedObject | None = None    # where / which box / the winner of a comparison
+    yes: bool | None = None
+    count: int | None = None
+    value: str | None = None                # an attribute word ("red", "block", "big")
+    refused: bool = False                   # the question is about something not seen
+    question: str | None = None             # asked back (which one?)
+    candidates: list[PerceivedObject] = field(default_factory=list)
+
+
+@dataclass
+class AnswerContext:
+    percept: Percept
+    resolver: Resolver
+    held: PerceivedObject | None = None
+    held_name: str | None = None
+    last_place: np.ndarray | None = None
+    previous: int | None = None
+    fixed: dict[str, PerceivedObject] = field(default_factory=dict)   # a which-one already answered
+    abilities: Callable[[], str] | None = None
+    _layout: Layout | None = None
+
+    @property
+    def layout(self) -> Layout:
+        if self._layout is None:
+            self._layout = Layout(self.percept, self.resolver.config.perception.relations)
+        return self._layout
+
+    def one(self, slot: str, ref: Reference | None) -> PerceivedObject | Answer:
+        """The single object ``ref`` means, or an Answer asking which / saying it is not there."""
+        if slot in self.fixed:
+            return self.fixed[slot]
+        r = self.resolver.resolve(ref, self.percept, self.last_place, previous=self.previous)
+        if r.question:
+            return Answer("", r.question, question=r.question, candidates=r.candidates)
+        if not r.ok:
+            return Answer("", r.refusal or f"I don't see {_a(head_words(ref))}.", refused=True)
+        return r.objects[0]
+
+    def many(self, ref: Reference | None, exclude: set[int] = frozenset()) -> list[PerceivedObject]:
+        """Every object ``ref`` fits ("red blocks", "anything", "a cup on the box"); [] if none."""
+        if ref is None:
+            return [o for o in self.percept.objects if o.segment not in exclude]
+        as_set = replace(ref, plural=True, count=ref.count if (ref.count or 0) > 1 else None, definite=False)
+        try:
+            objs = ground_plural(as_set, self.percept, self.resolver.lexicon, self.resolver.config,
+                                 previous=self.previous)
+        except GroundingError:
+            return []
+        return [o for o in objs if o.segment not in exclude]
+
+    def name(self, obj: PerceivedObject, known_box: PerceivedObject | None = None) -> str:
+        return self.layout.refer(obj, known_box=known_box)
+
+
+def _a(words: str) -> str:
+    return ("an " if words[:1] in "aeiou" else "a ") + words
+
+
+def _names(ctx: AnswerContext, objs: list[PerceivedObject], known_box: PerceivedObject | None = None) -> str:
+    return listing([ctx.name(o, known_box) for o in objs])
+
+
+def _cap(s: str) -> str:
+    return s[:1].upper() + s[1:]
+
+
+def _related(ctx: AnswerContext, relation: str, land: PerceivedObject, pool: list[PerceivedObject]) -> list[PerceivedObject]:
+    """The objects of ``pool`` that stand ``relation`` of ``land`` (nearest first)."""
+    lay, j = ctx.layout, ctx.layout.index[land.segment]
+    if relation == "in":
+        values = lay.inside[:, j]
+    elif relation == "on":
+        values = lay.on[:, j]
+    elif relation == "under":
+        values = lay.on[j, :]
+    elif relation == "near":                 # within NEXT_TO, else the nearest one
+        objs = lay.objects
+        free = np.array([lay.loose(o) for o in objs], float)
+        gap = np.maximum(0.0, np.linalg.norm(lay.xy - lay.xy[j], axis=1) - _radius(objs) - _radius([land])[0])
+        gap = np.where((free > 0) & (np.arange(len(objs)) != j), gap, np.inf)
+        values = (gap <= max(NEXT_TO, float(gap.min(initial=np.inf)) + 0.005)).astype(float)
+    elif relation in _BINARY:
+        from perception.relations import binary_predicate, ObjectMetrics
+        crisp = binary_predicate(ObjectMetrics.of(lay.objects), ctx.resolver.config.perception.relations)[relation]
+        values = crisp[:, j].astype(float) * np.array([lay.loose(o) for o in lay.objects])
+    else:
+        values = np.zeros(len(lay.objects))
+    keep = {o.segment for o in pool}
+    d = np.linalg.norm(lay.xy - lay.xy[j], axis=1)
+    order = np.argsort(d)
+    return [lay.objects[i] for i in order if values[i] > 0.5 and i != j and lay.objects[i].segment in keep]
+
+
+def _radius(objs) -> np.ndarray:
+    return np.array([float(o.width) / 2 for o in objs])
+
+
+# ------------------------------------------------------------------ the answerers, one per form
+def holding(q: Question, ctx: AnswerContext) -> Answer:
+    if ctx.held is None:
+        return Answer(q.form, "Nothing; my hand is empty.", yes=False)
+    name = ctx.held_name or f"the {short_name(ctx.held)}"
+    return Answer(q.form, f"I'm holding {name}.", objects=[ctx.held], yes=True, about=ctx.held)
+
+
+def holding_check(q: Question, ctx: AnswerContext) -> Answer:
+    if ctx.held is None:
+        return Answer(q.form, "No, my hand is empty.", yes=False)
+    ghost = replace(ctx.held, segment=1 + max((o.segment for o in ctx.percept.objects), default=0))
+    with_held = Percept([ghost] + list(ctx.percept.objects), ctx.percept.timing_ms, ctx.percept.plane)
+    r = ctx.resolver.resolve(q.x, with_held, None)
+    yes = any(o is ghost for o in r.objects + r.candidates)
+    name = ctx.held_name or f"the {short_name(ctx.held)}"
+    return Answer(q.form, f"Yes, I'm holding {name}." if yes else f"No, I'm holding {name}.", yes=yes,
+                  objects=[ctx.held])
+
+
+def see(q: Question, ctx: AnswerContext) -> Answer:
+    objs = list(ctx.percept.objects)
+    if not objs:
+        return Answer(q.form, "I don't see anything on the table.", objects=[], count=0)
+    return Answer(q.form, f"I see {len(objs)} object{'s' if len(objs) != 1 else ''}: {_names(ctx, objs)}.",
+                  objects=objs, count=len(objs))
+
+
+def count(q: Question, ctx: AnswerContext) -> Answer:
+    pool = ctx.many(q.x)
+    where = ""
+    if q.y is not None:
+        land = ctx.one("y", q.y)
+        if isinstance(land, Answer):
+            return replace(land, form=q.form)
+        pool = _related(ctx, q.relation or "in", land, [o for o in pool if o.segment != land.segment])
+        where = f" {_phrase(q.relation or 'in')} {ctx.name(land)}"
+    what = head_words(q.x) if q.x is not None else "object"
+    n = len(pool)
+    plural = what if n == 1 else _plural(what)
+    return Answer(q.form, f"I see {n} {plural}{where}." if n else f"I see no {_plural(what)}{where}.",
+                  objects=pool, count=n)
+
+
+def contents(q: Question, ctx: AnswerContext) -> Answer:
+    box = ctx.one("y", q.y)
+    if isinstance(box, Answer):
+        return replace(box, form=q.form)
+    inside = ctx.layout.contents(box)
+    on = ctx.layout.on_it(box)
+    name = ctx.name(box)
+    if inside:
+        return Answer(q.form, f"In {name} I see {_names(ctx, inside, box)}.", objects=inside, about=box,
+                      count=len(inside))
+    if on:
+        return Answer(q.form, f"Nothing is in {name}; on it is {_names(ctx, on)}.", objects=[], about=box, count=0)
+    return Answer(q.form, f"{_cap(name)} is empty." if _container(box) else
+                  f"Nothing; {name} is not a container.", objects=[], about=box, count=0)
+
+
+def exists_in(q: Question, ctx: AnswerContext) -> Answer:
+    box = ctx.one("y", q.y)
+    if isinstance(box, Answer):
+        return replace(box, form=q.form)
+    on_words = {"on", "top", "clear", "free"} & q.words
+    found = ctx.layout.on_it(box) if on_words else ctx.layout.contents(box)
+    negate = bool({"empty", "clear", "free"} & q.words)
+    rel = "on" if on_words else "in"
+    yes = bool(found) != negate
+    name = ctx.name(box)
+    said = (f"there is {_names(ctx, found, box)} {rel} {name}" if found else f"there is nothing {rel} {name}")
+    return Answer(q.form, f"{'Yes' if yes else 'No'}, {said}.", objects=found, yes=yes, about=box, count=len(found))
+
+
+def exists(q: Question, ctx: AnswerContext) -> Answer:
+    found = ctx.many(q.x)
+    what = head_words(q.x) if q.x is not None else "object"
+    if not found:
+        return Answer(q.form, f"No, I don't see {_a(what)}.", yes=False, count=0)
+    return Answer(q.form, f"Yes: {_names(ctx, found)}.", objects=found, yes=True, count=len(found))
+
+
+def on_top(q: Question, ctx: AnswerContext) -> Answer:
+    base = ctx.one("y", q.y)
+    if isinstance(base, Answer):
+        return replace(base, form=q.form)
+    found = ctx.layout.on_it(base) or ctx.layout.contents(base)
+    name = ctx.name(base)
+    if not found:
+        return Answer(q.form, f"Nothing is on {name}.", objects=[], about=base, count=0)
+    return Answer(q.form, f"On {name} is {_names(ctx, found)}.", objects=found, about=base, count=len(found))
+
+
+def under(q: Question, ctx: AnswerContext) -> Answer:
+    obj = ctx.one("y", q.y)
+    if isinstance(obj, Answer):
+        return replace(obj, form=q.form)
+    below = ctx.layout.support_of(obj) or ctx.layout.container_of(obj)
+    name = ctx.name(obj)
+    if below is None:
+        return Answer(q.form, f"Nothing; {name} stands on the table.", objects=[], about=obj)
+    return Answer(q.form, f"{_cap(name)} is on {ctx.name(below)}.", objects=[below], about=below)
+
+
+def relation(q: Question, ctx: AnswerContext) -> Answer:
+    land = ctx.one("y", q.y)
+    if isinstance(land, Answer):
+        return replace(land, form=q.form)
+    found = _related(ctx, q.relation or "near", land, list(ctx.percept.objects))
+    phrase = f"{_phrase(q.relation or 'near')} {ctx.name(land)}"
+    if not found:
+        return Answer(q.form, f"I see nothing {phrase}.", objects=[], about=land, count=0)
+    return Answer(q.form, f"{_cap(phrase)} I see {_names(ctx, found)}.", objects=found, about=land, count=len(found))
+
+
+def which_container(q: Question, ctx: AnswerContext) -> Answer:
+    obj = ctx.one("x", q.x)
+    if isinstance(obj, Answer):
+        return replace(obj, form=q.form)
+    box = ctx.layout.container_of(obj)
+    name = ctx.name(obj, box)
+    if box is None:
+        spot, _ = ctx.layout.where(obj)
+        return Answer(q.form, f"{_cap(name)} is not in anything; it is {spot}.", objects=[], about=None)
+    return Answer(q.form, f"{_cap(ctx.name(obj, box))} is in {ctx.name(box)}.", objects=[box], about=box)
+
+
+def where(q: Question, ctx: AnswerContext) -> Answer:
+    if q.x is not None and q.x.plural:
+        objs = ctx.many(q.x)
+        if not objs:
+            return Answer(q.form, f"I don't see any {_plural(head_words(q.x))}.", refused=True)
+        parts = [f"{ctx.name(o)} is {ctx.layout.where(o)[0]}" for o in objs]
+        return Answer(q.form, _cap("; ".join(parts)) + ".", objects=objs, about=objs[0])
+    obj = ctx.one("x", q.x)
+    if isinstance(obj, Answer):
+        return replace(obj, form=q.form)
+    spot, land = ctx.layout.where(obj)
+    return Answer(q.form, f"{_cap(ctx.name(obj))} is {spot}.", objects=[obj], about=obj)
+
+
+def attribute(q: Question, ctx: AnswerContext) -> Answer:
+    kind = next((ATTRIBUTE_WORDS[w] for w in q.wording.split() if w in ATTRIBUTE_WORDS), "name")
+    obj = ctx.one("x", q.x)
+    if isinstance(obj, Answer):
+        return replace(obj, form=q.form)
+    name = ctx.name(obj)
+    if kind == "size":
+        value = _size_word(obj, ctx.percept)
+        return Answer(q.form, f"{_cap(name)} is {value} (about {obj.width * 100:.0f} cm across, "
+                              f"{obj.height * 100:.0f} cm high).", value=value, about=obj)
+    label, p = top(obj, kind)
+    if label is None:
+        return Answer(q.form, f"I can't tell the {kind} of {name}.", about=obj)
+    sure = "" if p >= 0.6 else "probably "
+    if kind == "name":
+        return Answer(q.form, f"It is {sure}{_a(label)}{'' if sure else hedge(obj)}.", value=label, about=obj)
+    word = {"color": "", "shape": "", "material": "made of "}[kind]
+    return Answer(q.form, f"{_cap(name)} is {sure}{word}{label}.", value=label, about=obj)
+
+
+_MEASURES = {"bigger": ("bulk", 1), "smaller": ("bulk", -1), "taller": ("height", 1), "shorter": ("height", -1),
+             "wider": ("width", 1), "narrower": ("width", -1), "closer_speaker": ("y", 1),
+             "farther_speaker": ("y", -1), "closer_robot": ("reach", -1), "farther_robot": ("reach", 1),
+             "leftward": ("x", -1), "rightward": ("x", 1)}
+_SAID = {"bigger": "bigger", "smaller": "smaller", "taller": "taller", "shorter": "shorter", "wider": "wider",
+         "narrower": "narrower", "closer_speaker": "closer to you", "farther_speaker": "farther from you",
+         "closer_robot": "closer to me", "farther_robot": "farther from me", "leftward": "more to the left",
+         "rightward": "more to the right"}
+
+
+def compare(q: Question, ctx: AnswerContext) -> Answer:
+    a, b = ctx.one("x", q.x), ctx.one("y", q.y)
+    for side in (a, b):
+        if isinstance(side, Answer):
+            return replace(side, form=q.form)
+    cmp = q.comparative or "bigger"
+    metric, sign = _MEASURES[cmp]
+    va, vb = (sign * _measure(o, metric) for o in (a, b))
+    yes = va > vb
+    winner = a if yes else b
+    na, nb = ctx.name(a), ctx.name(b)
+    if q.wording.startswith(("which", "what")):
+        return Answer(q.form, f"{_cap(ctx.name(winner))} is {_SAID[cmp]}.", about=winner, objects=[winner])
+    return Answer(q.form, f"{'Yes' if yes else 'No'}, {na} is {'' if yes else 'not '}{_SAID[cmp]} than {nb}.",
+                  yes=yes, about=winner)
+
+
+def check(q: Question, ctx: AnswerContext) -> Answer:
+    """"Is the cup in the box?" / "does the bowl have a mug in it?" (an indefinite: any of them)."""
+    b = ctx.one("y", q.y)
+    if isinstance(b, Answer):
+        return replace(b, form=q.form)
+    rel = q.relation or ("in" if "contain" in q.wording or "in it" in q.wording else "near")
+    if q.x is not None and not q.x.definite:
+        found = _related(ctx, rel, b, ctx.many(q.x))
+        said = (f"Yes, {_names(ctx, found)} {'is' if len(found) == 1 else 'are'} {_phrase(rel)} {ctx.name(b)}."
+                if found else f"No, I see no {head_words(q.x)} {_phrase(rel)} {ctx.name(b)}.")
+        return Answer(q.form, said, yes=bool(found), objects=found, about=b)
+    a = ctx.one("x", q.x)
+    if isinstance(a, Answer):
+        return replace(a, form=q.form)
+    yes = any(o.segment == a.segment for o in _related(ctx, rel, b, [a]))
+    phrase = _phrase(rel)
+    return Answer(q.form, f"{'Yes' if yes else 'No'}, {ctx.name(a)} is {'' if yes else 'not '}{phrase} "
+                          f"{ctx.name(b)}.", yes=yes, about=a)
+
+
+def abilities(q: Question, ctx: AnswerContext) -> Answer:
+    return Answer("abilities", ctx.abilities() if ctx.abilities else "I can pick things up and put them down.",
+                  value="abilities")
+
+
+ANSWERERS: dict[str, Callable[[Question, AnswerContext], Answer]] = {
+    "holding": holding, "holding_check": holding_check, "see": see, "count": count, "contents": contents,
+    "exists_in": exists_in, "exists": exists, "on_top": on_top, "under": under, "relation": relation,
+    "which_container": which_container, "where": where, "attribute": attribute, "compare": compare,
+    "check": check, "abilities": abilities}
+
+
+def answer_question(q: Question, ctx: AnswerContext) -> Answer:
+    """The answer to ``q`` in ``ctx`` (a form without an answerer is a LookupError: a lexicon bug)."""
+    try:
+        fn = ANSWERERS[q.form]
+    except KeyError:
+        raise LookupError(f"question form '{q.form}' in the lexicon has no answerer in ANSWERERS") from None
+    out = fn(q, ctx)
+    out.form = q.form
+    return out
+
+
+# ------------------------------------------------------------------ helpers
+def _container(obj: PerceivedObject) -> bool:
+    from skills.rules import is_container
+    return is_container(obj)
+
+
+def _phrase(relation: str) -> str:
+    return {"left": "to the left of", "right": "to the right of", "in_front_of": "in front of", "behind": "behind",
+            "near": "next to", "between": "between", "on": "on", "in": "in", "under": "under"}.get(relation, relation)
+
+
+def _plural(words: str) -> str:
+    from assistant.language.lexicon import plural
+    head, _, last = words.rpartition(" ")
+    return (head + " " + plural(last)).strip() if last and not last.endswith("s") else words
+
+
+def _measure(obj: PerceivedObject, metric: str) -> float:
+    if metric == "bulk":
+        return bounding_volume(obj)
+    if metric == "reach":
+        return float(np.linalg.norm(np.asarray(obj.centroid, float)[:2]))
+    if metric in ("x", "y"):
+        return float(np.asarray(obj.centroid, float)[0 if metric == "x" else 1])
+    return float(getattr(obj, metric))
+
+
+def _size_word(obj: PerceivedObject, percept: Percept) -> str:
+    """"big" / "small" against the others of its name (else all objects): above or below their median."""
+    name = short_name(obj).split()[-1]
+    alike = [o for o in percept.objects if short_name(o).split()[-1] == name] if name != "object" else []
+    pool = alike if len(alike) >= 2 else list(percept.objects)
+    vols = [bounding_volume(o) for o in pool]
+    return "big" if bounding_volume(obj) >= float(np.median(vols)) else "small"

@@ -1,0 +1,96 @@
+"""Questions about the world: "what is in the brown box?" -> Question(form="contents", y=<the brown box>).
+
+The forms and their wordings are the lexicon's ``questions`` section (one registry: adding a
+wording is one line there). A wording is a sequence of literal words and slots: ``<x>`` and
+``<y>`` are descriptions parsed by the command grammar (so "the red block on the left" works
+wherever a description does), ``<rel>`` a relation word (``question_relations``), ``<cmp>`` a
+comparative (``question_comparatives``). Every match of every wording is tried, most literal
+words first, and the first whose descriptions all parse wins; a sentence no wording reads is
+not a question (``parse_question`` returns None) and goes on to the command grammar.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+from assistant.language.command import Reference
+from assistant.language.lexicon import Lexicon
+from assistant.language.tokens import normalise
+from assistant.language.wordings import FREE_SLOTS, DescriptionSlots, bindings, compile_wordings, strip_prefixes
+
+CONSTRAINED = {"<rel>": "question_relations", "<cmp>": "question_comparatives"}
+QUESTION_STARTS = {"what", "which", "where", "who", "how", "is", "are", "does", "do", "did", "can", "could",
+                   "whats", "wheres", "has", "have", "will", "would", "am", "tell", "describe", "list", "count"}
+
+
+@dataclass
+class Question:
+    """One parsed question: its form (a ``questions`` key) and the descriptions it is about."""
+
+    form: str
+    text: str
+    x: Reference | None = None          # the object asked about
+    y: Reference | None = None          # the landmark or container
+    relation: str | None = None         # a question_relations key ("left", "in", ...)
+    comparative: str | None = None      # a question_comparatives key ("bigger", "closer_speaker")
+    wording: str = ""                   # the lexicon wording that matched
+    corrections: list = field(default_factory=list)
+
+    @property
+    def words(self) -> set[str]:
+        """The wording's literal words (e.g. to tell "is the box empty" from "is the box full")."""
+        return {w for w in self.wording.split() if not w.startswith("<")}
+
+
+class QuestionReader:
+    """The compiled question wordings of one lexicon, and the command parser for their slots."""
+
+    def __init__(self, lexicon: Lexicon, parser) -> None:
+        self.parser = parser
+        self.tables = {slot: {p: k for k, ps in lexicon.table(sec).items() for p in ps}
+                       for slot, sec in CONSTRAINED.items()}
+        self.prefixes = lexicon.list("question_prefixes")
+        self.wordings = compile_wordings(lexicon.table("questions"), set(CONSTRAINED))
+
+    def read(self, text: str) -> Question | None:
+        """The question ``text`` asks, or None if it is not one of the question wordings."""
+        words, fixes = self.parser.speller.correct(normalise(text).split())
+        words = strip_prefixes(words, self.prefixes, ("please", "robot", "now", "then", "thanks"))
+        if not words:
+            return None
+        slots = DescriptionSlots(self.parser)
+        for w in self.wordings:
+            for binding in bindings(w.parts, words, self.tables):
+                refs = {s: slots.reference(binding[s]) for s in FREE_SLOTS if s in binding}
+                if any(r is None for r in refs.values()):
+                    continue
+                return Question(w.key, text, x=refs.get("<x>"), y=refs.get("<y>"),
+                                relation=self.tables["<rel>"].get(binding.get("<rel>", "")),
+                                comparative=self.tables["<cmp>"].get(binding.get("<cmp>", "")),
+                                wording=w.text, corrections=fixes)
+        return None
+
+
+def looks_like_question(text: str) -> bool:
+    """A question mark, or a first word that starts a question ("what", "is", "can", ...)."""
+    t = text.strip()
+    if t.endswith("?"):
+        return True
+    words = normalise(t).split()
+    return bool(words) and words[0] in QUESTION_STARTS
+
+
+@functools.lru_cache(maxsize=8)
+def _reader(lexicon: Lexicon, model: str) -> QuestionReader:
+    from assistant.language.parser import _parser
+
+    return QuestionReader(lexicon, _parser(lexicon, model))
+
+
+def parse_question(text: str, lexicon: Lexicon | None = None, config=None) -> Question | None:
+    """The question ``text`` asks (see module docstring), or None when it is not a question."""
+    from assistant.language.lexicon import load_lexicon
+    from assistant.language.parser import _default_config
+
+    config = config or _default_config()
+    lexicon = lexicon or load_lexicon(config)
+    return _reader(lexicon, config.language.spacy_model).read(text)
