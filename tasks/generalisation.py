@@ -1,24 +1,31 @@
 """Generalisation test: teach each task once, replay it on 50 seeded random new setups per type.
 
     python -m tasks.generalisation [--level plan|sim] [--n 50] [--types sort_color,...] [--out docs/TASKS.md]
+                                   [--workers N] [--scheduler ADDRESS] [--json FILE]
 
 Tasks are learned by teaching (never hard-coded): sort on the paper's Fig. 12a setup, put away
 with one box, stack on three blocks; "sort by shape" replays the learned sort with the grouping
 attribute replaced. ``--level plan`` runs on the symbolic tabletop (known labels, geometric
 moves); ``--level sim`` runs pybullet with the real skills and perception (``tasks.simrun``).
 Success is judged on the world's truth after the replay; the report lists every failure's
-cause and the mean number of moves against a lower bound.
+cause and the mean number of moves against a lower bound. The sim setups are robot.jobs jobs
+(``--workers`` local processes or the Dask cluster at ``--scheduler``): each worker gets the
+config and the learned tasks with its setup; every setup has its own seed.
 """
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Iterator, Protocol
+from typing import Callable, Protocol
 
 from perception.records import Percept
-from robot.config import REPO_ROOT, TasksConfig, load_config
+from robot.config import REPO_ROOT, Config, TasksConfig, load_config
+from robot.jobs import EngineOptions, WorkerSetup, run_jobs
+from robot.log import progress_enabled
 from tasks.definition import ObjectFilter, TaskDefinition
 from tasks.episode import TeachingEpisode
 from tasks.facts import WorldFacts, facts_from_percept
@@ -135,33 +142,45 @@ def symbolic_world(scene: dict, seed: int) -> SymbolicTaskWorld:
     return SymbolicTaskWorld(to_items(scene), seed=seed)
 
 
-def _replay_jobs(jobs: list[tuple[str, int]], tasks: dict[str, TaskDefinition],
-                 make_world: Callable[[dict, int], TaskWorld], settings: TasksConfig) -> Iterator[Outcome]:
-    for task_type, seed in jobs:
-        setup = random_setup(task_type, seed)
-        yield run_setup(make_world(setup.scene(), seed), tasks[REPLAY[task_type][0]], task_type, setup, settings)
+@dataclass(frozen=True)
+class SetupJob:
+    """One replay: a task type on its seeded random setup."""
+
+    task_type: str
+    seed: int
 
 
-_WORKER: dict[str, object] = {}     # per worker process: its world factory and the learned tasks
+@dataclass
+class Replayer:
+    """A worker's state: how to make a world, the learned tasks and the task settings."""
+
+    make_world: Callable[[dict, int], TaskWorld]
+    tasks: dict[str, TaskDefinition]
+    settings: TasksConfig
+    owned: bool = False            # the world factory is this state's to close
+
+    def close(self) -> None:
+        if self.owned:
+            self.make_world.close()
 
 
-def _init_worker(perception: str, tasks: dict[str, TaskDefinition]) -> None:
+def sim_replayer(config: Config, perception: str, tasks: dict[str, TaskDefinition]) -> Replayer:
+    """A worker's pybullet replayer (its own world factory, closed with it)."""
     from tasks.simrun import sim_world_factory
 
-    config = load_config()
-    _WORKER.update(factory=sim_world_factory(config, perception), tasks=tasks, settings=config.tasks)
+    return Replayer(sim_world_factory(config, perception), tasks, config.tasks, owned=True)
 
 
-def _worker_job(job: tuple[str, int]) -> Outcome:
-    return next(_replay_jobs([job], _WORKER["tasks"], _WORKER["factory"], _WORKER["settings"]))
+def replay_setup(replayer: Replayer, job: SetupJob) -> Outcome:
+    """Replay the task of ``job.task_type`` on its setup, judged on the world's truth."""
+    setup = random_setup(job.task_type, job.seed)
+    world = replayer.make_world(setup.scene(), job.seed)
+    return run_setup(world, replayer.tasks[REPLAY[job.task_type][0]], job.task_type, setup, replayer.settings)
 
 
-def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld],
-        settings: TasksConfig, log: Callable[[str], None] = print, workers: int = 1,
-        perception: str = "oracle") -> Report:
-    """Teach each task needed by ``types`` in ``make_world``, then replay it on seeds 0..n-1 per
-    type; ``workers`` > 1 replays sim setups in that many processes (each its own pybullet)."""
-    report = Report(level)
+def learn(types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld], settings: TasksConfig,
+          report: Report, log: Callable[[str], None] = print) -> dict[str, TaskDefinition]:
+    """Teach, in ``make_world``, each task the replays of ``types`` need; the read-backs go to ``report``."""
     tasks: dict[str, TaskDefinition] = {}
     for word, (scene, _, steps, criterion) in TEACHING.items():
         if not any(REPLAY[t][0] == word for t in types):
@@ -173,32 +192,51 @@ def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, 
         report.learned[word] = describe(result.task)
         report.teach_notes[word] = result.sentence
         log(f"learned {word}: {report.learned[word]}")
-    jobs = [(t, seed) for seed in range(n) for t in types]     # interleaved: early results cover every type
-    t0 = time.perf_counter()
-    if workers > 1:
-        import multiprocessing as mp
+    return tasks
 
-        pool = mp.get_context("spawn").Pool(workers, _init_worker, (perception, tasks))
-        outcomes: Iterable[Outcome] = pool.imap_unordered(_worker_job, jobs)
+
+def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld],
+        settings: TasksConfig, log: Callable[[str], None] = print, engine: EngineOptions | None = None,
+        perception: str = "oracle", config: Config | None = None) -> Report:
+    """Teach each task needed by ``types`` in ``make_world``, then replay it on seeds 0..n-1 per
+    type as jobs on ``engine`` (default: here, in ``make_world``). On a distributed engine each
+    worker builds its own pybullet worlds from ``config`` (and ``perception``), or, without a
+    config, gets ``make_world`` itself (a picklable function such as ``symbolic_world``)."""
+    report = Report(level)
+    tasks = learn(types, make_world, settings, report, log)
+    jobs = [SetupJob(t, seed) for seed in range(n) for t in types]   # interleaved: early results cover every type
+    engine = engine or EngineOptions(progress=False)
+    if engine.distributed and config is not None:
+        setup = WorkerSetup(sim_replayer, (config, perception, tasks))
     else:
-        pool, outcomes = None, _replay_jobs(jobs, tasks, make_world, settings)
-    try:
-        for i, out in enumerate(outcomes, 1):
-            report.outcomes.append(out)
-            mark = "ok" if out.ok else f"FAIL: {out.cause}"
-            log(f"  [{i}/{len(jobs)} {time.perf_counter() - t0:.0f} s] {out.task_type} seed {out.seed}: {mark}")
-    except BaseException:
-        if pool is not None:
-            pool.terminate()            # an interrupt or a failed setup stops the workers too
-        raise
-    if pool is not None:
-        pool.close()
-        pool.join()
+        setup = WorkerSetup(Replayer, (make_world, tasks, settings))
+    t0 = time.perf_counter()
+
+    def progress(i: int, total: int) -> None:        # a log line per setup where no bar is drawn
+        log(f"  [{i}/{total} {time.perf_counter() - t0:.0f} s]")
+
+    bar = engine.progress and progress_enabled()
+    report.outcomes = run_jobs(replay_setup, jobs, setup, dataclasses.replace(engine, label="setups"),
+                               None if bar else progress).results
+    for out in report.outcomes:
+        if not out.ok:
+            log(f"  {out.task_type} seed {out.seed}: FAIL: {out.cause}")
     report.outcomes.sort(key=lambda o: (types.index(o.task_type), o.seed))
     for task_type in types:
-        done = [o for o in report.outcomes if o.task_type == task_type]
-        log(f"{task_type}: {sum(o.ok for o in done)}/{len(done)} reached the goal")
+        rows = [o for o in report.outcomes if o.task_type == task_type]
+        log(f"{task_type}: {sum(o.ok for o in rows)}/{len(rows)} reached the goal")
     return report
+
+
+def reproducible(reports: list[Report]) -> list[dict]:
+    """The reports without the timings: what must be equal whatever the number of workers."""
+    out = []
+    for r in reports:
+        d = dataclasses.asdict(r)
+        for o in d["outcomes"]:
+            o.pop("seconds")
+        out.append(d)
+    return out
 
 
 def markdown(reports: list[Report]) -> str:
@@ -246,7 +284,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sim-n", type=int, default=None, help="setups per task type at the sim level (default --n)")
     ap.add_argument("--types", default=",".join(TASK_TYPES))
     ap.add_argument("--perception", choices=("full", "oracle"), default="full", help="sim level only")
-    ap.add_argument("--workers", type=int, default=1, help="sim level: replay setups in this many processes")
+    ap.add_argument("--workers", type=int, default=1,
+                    help="sim level: replay setups in this many local worker processes (1: this process)")
+    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="sim level: replay setups on the running Dask cluster at ADDRESS (tcp://host:8786)")
+    ap.add_argument("--json", default=None, metavar="FILE", help="also write the reports as JSON")
     ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"),
                     help="markdown report (a directory, or a new path without a suffix: TASKS.md in it)")
     args = ap.parse_args(argv)
@@ -262,13 +304,16 @@ def main(argv: list[str] | None = None) -> int:
         factory = sim_world_factory(config, args.perception)
         try:
             n_sim = args.n if args.sim_n is None else args.sim_n
+            engine = EngineOptions(workers=max(1, args.workers), scheduler=args.scheduler)
             reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", n_sim, types,
-                               factory, config.tasks, workers=args.workers, perception=args.perception))
+                               factory, config.tasks, engine=engine, perception=args.perception, config=config))
         finally:
             factory.close()
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(markdown(reports))
     print(f"wrote {out}")
+    if args.json:
+        Path(args.json).write_text(json.dumps([dataclasses.asdict(r) for r in reports], indent=1))
     return 0 if all(o.ok for r in reports for o in r.outcomes) else 1
 
 
