@@ -197,13 +197,15 @@ def learn(types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld], 
 
 def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld],
         settings: TasksConfig, log: Callable[[str], None] = print, engine: EngineOptions | None = None,
-        perception: str = "oracle", config: Config | None = None) -> Report:
+        perception: str = "oracle", config: Config | None = None,
+        tasks: dict[str, TaskDefinition] | None = None) -> Report:
     """Teach each task needed by ``types`` in ``make_world``, then replay it on seeds 0..n-1 per
     type as jobs on ``engine`` (default: here, in ``make_world``). On a distributed engine each
     worker builds its own pybullet worlds from ``config`` (and ``perception``), or, without a
-    config, gets ``make_world`` itself (a picklable function such as ``symbolic_world``)."""
+    config, gets ``make_world`` itself (a picklable function such as ``symbolic_world``).
+    ``tasks``: tasks learned already (no teaching)."""
     report = Report(level)
-    tasks = learn(types, make_world, settings, report, log)
+    tasks = tasks if tasks is not None else learn(types, make_world, settings, report, log)
     jobs = [SetupJob(t, seed) for seed in range(n) for t in types]   # interleaved: early results cover every type
     engine = engine or EngineOptions(progress=False)
     if engine.distributed and config is not None:

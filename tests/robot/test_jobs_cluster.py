@@ -46,3 +46,23 @@ def test_a_four_setup_generalisation_on_a_two_worker_cluster_equals_one_worker(s
     two = once(EngineOptions(scheduler=scheduler, progress=False))
     assert len(one.outcomes) == 4 and all(o.ok for o in one.outcomes)
     assert json.dumps(reproducible([one])) == json.dumps(reproducible([two]))
+
+
+@pytest.mark.slow
+def test_a_pybullet_replay_on_the_cluster_equals_the_one_in_this_process(scheduler, config):
+    """The sim level's workers build their own worlds from the shipped config (oracle perception
+    and one stack setup, taught on the symbolic tabletop, to stay short)."""
+    from robot.jobs import EngineOptions
+    from tasks.generalisation import Report, learn, reproducible, run, symbolic_world
+    from tasks.simrun import sim_world_factory
+
+    tasks = learn(("stack",), symbolic_world, config.tasks, Report("teach"), log=lambda s: None)
+    factory = sim_world_factory(config, "oracle")
+    try:
+        reports = [run("sim", 1, ("stack",), factory, config.tasks, log=lambda s: None, engine=engine,
+                       perception="oracle", config=config, tasks=tasks)
+                   for engine in (EngineOptions(workers=1, progress=False), EngineOptions(scheduler=scheduler, progress=False))]
+    finally:
+        factory.close()
+    assert len(reports[0].outcomes) == 1 and reports[0].outcomes[0].moves > 0
+    assert json.dumps(reproducible(reports[:1])) == json.dumps(reproducible(reports[1:]))
