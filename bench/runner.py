@@ -100,7 +100,8 @@ def evaluate_scenes(config: Config, jobs: list[SceneJob], models: Any,
                     engine: EngineOptions) -> tuple[list[SceneResult], RunStats]:
     """Evaluate the scene jobs on ``engine``; results in job order, with what the run cost."""
     engine = dataclasses.replace(engine, label="bench scenes")
-    run = run_jobs(run_scene, jobs, WorkerSetup(build_evaluator, (config, models)), engine)
+    run = run_jobs(run_scene, jobs, WorkerSetup(build_evaluator, (config, models)), engine,
+                   cost=lambda job: job.subset)            # the most objects first (no long tail)
     return run.results, run.stats
 
 

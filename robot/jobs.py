@@ -137,14 +137,17 @@ def _bar(options: EngineOptions, progress: ProgressFn | None) -> tuple[ProgressF
 
 
 def run_jobs(fn: Callable[[S, J], R], jobs: Sequence[J], setup: WorkerSetup[S],
-             options: EngineOptions = EngineOptions(), progress: ProgressFn | None = None) -> JobRun[R]:
+             options: EngineOptions = EngineOptions(), progress: ProgressFn | None = None,
+             cost: Callable[[J], float] | None = None) -> JobRun[R]:
     """``[fn(state, job) for job in jobs]`` on the engine ``options`` names, in job order.
-    ``progress(done, total)`` is called as results arrive (default: a terminal progress bar)."""
+    ``progress(done, total)`` is called as results arrive (default: a terminal progress bar);
+    ``cost(job)``, an estimate of a job's cost: the dearest are sent first, so that no worker is
+    left with a long job at the end (the results do not depend on it)."""
     update, close_bar = _bar(options, progress)
     try:
         if not options.distributed:
             return _in_process(fn, list(jobs), setup, update)
-        return _on_cluster(fn, list(jobs), setup, options, update)
+        return _on_cluster(fn, list(jobs), setup, options, update, cost)
     finally:
         close_bar()
 
@@ -207,9 +210,10 @@ def close_client(client) -> None:
         cluster.close()
 
 
-def _on_cluster(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: ProgressFn | None) -> JobRun:
+def _on_cluster(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: ProgressFn | None,
+                cost: Callable[[Any], float] | None = None) -> JobRun:
     with _quiet_dask():
-        return _submit(fn, jobs, setup, options, update)
+        return _submit(fn, jobs, setup, options, update, cost)
 
 
 @contextmanager
@@ -226,7 +230,8 @@ def _quiet_dask():
         logger.setLevel(level)
 
 
-def _submit(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: ProgressFn | None) -> JobRun:
+def _submit(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: ProgressFn | None,
+            cost: Callable[[Any], float] | None) -> JobRun:
     from distributed import as_completed
 
     t0 = time.perf_counter()
@@ -236,9 +241,10 @@ def _submit(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: 
         plugin = globals().get("_StatePlugin") or _plugin_class()
         client.register_plugin(plugin(setup), name=name)
         started = time.perf_counter()
-        futures = client.map(_call, [fn] * len(jobs), [name] * len(jobs), jobs,
-                             key=[f"{name}-{i}" for i in range(len(jobs))], pure=False)
-        index = {f.key: i for i, f in enumerate(futures)}
+        order = sorted(range(len(jobs)), key=lambda i: -cost(jobs[i])) if cost else list(range(len(jobs)))
+        futures = client.map(_call, [fn] * len(jobs), [name] * len(jobs), [jobs[i] for i in order],
+                             key=[f"{name}-{i}" for i in order], pure=False)
+        index = {f.key: i for i, f in zip(order, futures)}
         results: list = [None] * len(jobs)
         try:
             for done, fut in enumerate(as_completed(futures), 1):

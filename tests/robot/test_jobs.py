@@ -46,7 +46,8 @@ def test_an_unreachable_scheduler_says_how_to_fix_it():
 
 @pytest.mark.slow
 def test_a_local_cluster_gives_the_same_results_in_job_order_from_two_processes():
-    run = run_jobs(times_k, list(range(40)), WorkerSetup(Counter, (5,)), EngineOptions(workers=2, progress=False))
+    run = run_jobs(times_k, list(range(40)), WorkerSetup(Counter, (5,)), EngineOptions(workers=2, progress=False),
+                   cost=lambda job: job % 7)                   # sent in another order, returned in job order
     assert [r for r, _ in run.results] == [5 * i for i in range(40)]
     assert os.getpid() not in {pid for _, pid in run.results}
     assert run.stats.workers == 2 and len(run.stats.worker_rss_mb) == 2 and run.stats.engine == "local cluster"
