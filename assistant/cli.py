@@ -60,6 +60,12 @@ def _verbosity(p: argparse.ArgumentParser, top: bool) -> None:
                    help="only warnings and errors on stderr (also hides progress bars)")
 
 
+def _record(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--record", default=None, metavar="FILE",
+                   help="record the session to FILE (JSON Lines: turns, replies, perception, grounding, true poses); "
+                        "replay it with `robot-assistant dialog --from-record FILE`")
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = _Parser(prog="robot-assistant",
                  description="Talk to a simulated LWA3 mobile manipulator with a Kinect: it finds the objects "
@@ -95,6 +101,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="speech profile from `robot-assistant adapt` (overrides speech.adaptation)")
     s.add_argument("--tasks", default=None, metavar="FILE",
                    help="task library file (default: tasks.library in the config, in the user data directory)")
+    _record(s)
+
 
     s = command("perceive", "segment a frame and label its objects")
     s.add_argument("--scene", default=None, metavar="FILE", help="scene YAML to build and capture with the Kinect")
@@ -116,10 +124,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="full: simulated Kinect + perception (default); oracle: the simulator's truth")
 
     s = command("dialog", "run scripted dialogs (YAML) and check their expectations")
-    s.add_argument("scripts", nargs="+", metavar="SCRIPT", help="dialog-script YAML files")
+    s.add_argument("scripts", nargs="*", metavar="SCRIPT", help="dialog-script YAML files")
+    s.add_argument("--from-record", action="append", default=[], metavar="FILE",
+                   help="replay a --record file as a script, its recorded outcomes the expectations (repeatable)")
     s.add_argument("--json", action="store_true", help="one JSON report per script (errors as JSON too)")
     s.add_argument("--tasks", default=None, metavar="FILE",
                    help="task library file (default: tasks.library in the config, in the user data directory)")
+    _record(s)
 
     s = command("adapt", "adapt the speech model to its speakers (a speech profile)")
     s.add_argument("--out", default=None, metavar="DIR", help="profile directory to write")

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 from assistant.commands.output import note_model_training
+from assistant.dialog.record import RecordingSession, recorder_for
 from assistant.dialog.session import Session
 from robot.config import Config
 from robot.errors import RobotAssistantError
@@ -34,7 +35,10 @@ def run(args, config: Config) -> int:
     scene = scene_file(args.scene) if args.scene else DEFAULT_SCENE
     interactive = _interactive()
     note_model_training(config)
-    with Session(config, scene=scene, tasks_path=args.tasks, gui=args.gui) as session:
+    recorder = recorder_for(args)
+    with Session(config, tasks_path=args.tasks, gui=args.gui) as base:
+        session = base if recorder is None else RecordingSession(base, recorder)
+        session.load_scene(scene)
         for warning in session.warnings:
             log.warning("warning: %s", warning)
         greeting = f"robot> Hello. I see the scene {scene.name}. Tell me what to do (\"quit\" to stop)."
@@ -43,7 +47,11 @@ def run(args, config: Config) -> int:
             return _speech_loop(session, config, args.speech, args.profile)
         if interactive:
             print(greeting)
-        return converse(session, interactive)
+        try:
+            return converse(session, interactive)
+        finally:
+            if recorder is not None:
+                recorder.close()
 
 
 def converse(session, interactive: bool = True, stdin=None, stdout=None) -> int:
