@@ -69,6 +69,10 @@ class Conversation:
             out = self._asked_back(text)
             if out is not None:
                 return out
+        if dm.words is not None:
+            out = dm.words.handle(text, dm)
+            if out is not None:
+                return out
         intent = parse_intent(text, dm.lexicon, dm.config)
         if intent is not None and not (intent.act == "other" and (dm.pending is not None or self.last is None)):
             return self._intent(intent)

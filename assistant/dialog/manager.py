@@ -88,8 +88,14 @@ class DialogManager:
         self._pick_before: tuple[PerceivedObject, Percept] | None = None
         self.last_referent: np.ndarray | None = None  # where the object meant last stands (perceived)
         self.last_target: PerceivedObject | None = None  # the last command's target as chosen
+        self.words = None                      # teach_words.WordDesk when words can be taught
         from assistant.dialog.conversation import Conversation
         self.talk = Conversation(self)
+
+    def set_lexicon(self, lexicon) -> None:
+        """A lexicon with newly taught (or forgotten) words, from the next word on."""
+        self.lexicon = lexicon
+        self.resolver = Resolver(self.config, lexicon)
 
     def reset(self) -> None:
         """Forget everything about the previous scene (a reload: new objects, empty hand)."""

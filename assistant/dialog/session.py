@@ -14,10 +14,11 @@ import pybullet as p
 
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.history import History
+from assistant.dialog.teach_words import WordDesk
+from assistant.language.user_words import UserWords
 from assistant.dialog.manager import ActResult, DialogManager, Place
 from assistant.dialog.teaching import TaskDesk
 from assistant.dialog.usage import Usage
-from assistant.language.lexicon import load_lexicon
 from perception.pipeline import Perceiver
 from perception.records import PerceivedObject, Percept
 from robot.arm import Arm
@@ -51,6 +52,7 @@ class RobotBody:
         self.config = config
         self.perception = perception             # "oracle": read the simulator (evaluation only)
         self.history = History()                 # every move of this scene (undo, "what did you do?")
+        self.annotators: list = []               # called on every percept's objects (taught words)
         self.gui = gui
         self.perceiver = perceiver or Perceiver(config)
         self.faults = faults
@@ -117,6 +119,8 @@ class RobotBody:
             gone = self.faults.lost([o.id for o in percept.objects if o.id])
             if gone is not None:
                 percept = Percept([o for o in percept.objects if o.id != gone], percept.timing_ms, percept.plane)
+        for annotate in self.annotators:
+            annotate(percept.objects)
         self.last_percept = percept
         if self.on_perceive is not None:
             self.on_perceive(percept)
@@ -248,16 +252,26 @@ class Session:
 
     def __init__(self, config: Config, scene: str | Path | None = None, tasks_path: str | Path | None = None,
                  gui: bool = False, faults: FaultPlan | None = None, perceiver: Perceiver | None = None,
-                 perception: str = "full") -> None:
+                 perception: str = "full", words_path: str | Path | None = None) -> None:
+        """``words_path``: the user lexicon (default: next to ``tasks_path`` when that is given, so
+        a session's state files stay together; else ``language.user_words``)."""
         self.config = config
         self.warnings: list[str] = []
         path = Path(tasks_path) if tasks_path else config.resolve(config.tasks.library)
         library, warning = TaskLibrary.load_or_empty(path)
         if warning:
             self.warnings.append(warning)
+        words_file = Path(words_path) if words_path else (path.with_name("words.yaml") if tasks_path
+                                                          else config.resolve(config.language.user_words))
+        words, warning = UserWords.load_or_empty(words_file)
+        if warning:
+            self.warnings.append(warning)
+        self.words = WordDesk(words)
         self.body = RobotBody(config, gui=gui, perceiver=perceiver, faults=faults, perception=perception)
+        self.body.annotators.append(self.words.annotate)
         self.desk = TaskDesk(config, library)
-        self.manager = DialogManager(config, self.body, load_lexicon(config), self.desk)
+        self.manager = DialogManager(config, self.body, self.words.lexicon_for(config), self.desk)
+        self.manager.words = self.words
         if scene is not None:
             self.load_scene(Path(scene))
 

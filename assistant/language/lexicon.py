@@ -32,7 +32,7 @@ _OPTIONAL_KEYS = {"ordinals", "ordinal_from", "middle", "negation", "other", "la
                   "layout_post", "speaker", "robot_frame", "robot_groups", "properties", "relations",
                   "support", "polite_verbs", "wants", "polite", "group_more", "nameless_more", "numbers",
                   "relative_more", "conversation", "questions", "question_prefixes",
-                  "question_relations", "question_comparatives"}
+                  "question_relations", "question_comparatives", "teach_words"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 
@@ -306,3 +306,20 @@ def load_lexicon(config=None) -> Lexicon:
 
         config = load_config()
     return _load_path(str(config.resolve(config.language.lexicon)))
+
+
+@functools.lru_cache(maxsize=8)
+def _raw_data(path: str) -> dict:
+    from robot.yamlio import read_yaml_file
+
+    return read_yaml_file(Path(path), ConfigError, "lexicon file", strict_bools=False)
+
+
+def extended_lexicon(config, words) -> Lexicon:
+    """The configured lexicon with a user's taught words (assistant.language.user_words) added."""
+    if not words.labels and not words.synonyms:
+        return load_lexicon(config)
+    path = str(config.resolve(config.language.lexicon))
+    catalogue = {k: tuple(v) + tuple(w for w, t in words.labels.items() if t.kind == k)
+                 for k, v in catalogue_labels().items()}
+    return parse_lexicon(words.extend(_raw_data(path)), f"{path} + {words.path}", catalogue)

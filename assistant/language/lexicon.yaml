@@ -352,3 +352,16 @@ question_comparatives:
   farther_robot: ["{further|farther} from you", "{further|farther} away from you", "{further|farther} away", "{further|farther}"]
   leftward: ["more to the left", "further left", "{farther|further} to the left", "more left"]
   rightward: ["more to the right", "further right", "{farther|further} to the right", "more right"]
+# Teaching words (read on the words as typed, before spelling correction): "<w>" is one new word,
+# "<k>" a word the lexicon knows, "<x>" a description. "this" is the held object (or the one
+# named last).
+teach_words:
+  name_held: ["this is {a|an} <w>", "this is called {a|an} <w>", "this {thing|object|one} is {a|an} <w>", "this {thing|object|one} is called {a|an} <w>", "that is {a|an} <w>", "that is called {a|an} <w>", "{i|we} call this {a|an} <w>", "call this {a|an} <w>", "this is what {i|we} call {a|an} <w>", "what you are holding is {a|an} <w>", "you are holding {a|an} <w>"]
+  name_ref: ["<x> is called {a|an} <w>", "call <x> {a|an} <w>", "<x> is {a|an} <w>", "<x> is named {a|an} <w>", "{i|we} call <x> {a|an} <w>", "<x> {are|is} what {i|we} call {a|an} <w>"]
+  synonym: ["{a|an} <w> is {a|an} <k>", "<w> means <k>", "<w> is another word for <k>", "say <w> for <k>", "<w> is the same as <k>", "{a|an} <w> is the same as {a|an} <k>", "when i say <w> i mean <k>"]
+  color_held: ["call this {colour|color} <w>", "this {colour|color} is {called|} <w>", "this is the {colour|color} <w>", "the {colour|color} of this is {called|} <w>"]
+  color_ref: ["call the {colour|color} of <x> <w>", "the {colour|color} of <x> is {called|} <w>"]
+  forget: ["forget the word <w>", "forget the name <w>", "forget the {colour|color} <w>", "unlearn <w>", "forget what <w> means", "forget <w>"]
+  query: ["what is {a|an} <w>", "what does <w> mean", "what is <w>", "what are <w>", "tell me what {a|an} <w> is", "what do you know about <w>"]
+  check_held: ["is this {also|too|} {a|an} <w> {too|}", "is that {also|} {a|an} <w>", "is this one {also|} {a|an} <w>"]
+  check_ref: ["is <x> {also|} {a|an} <w>", "is <x> {a|an} <w> too"]

@@ -22,7 +22,9 @@ from robot.errors import LanguageError
 MAX_CHARS = 400          # longer input is refused with a sentence (parsing time stays bounded)
 MAX_WORDS = 60
 _TASK_SLOT = r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
-_NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done"}
+_NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done",
+              "in", "on", "inside", "under", "behind", "between", "near", "at", "to", "of", "there", "here",
+              "where", "your", "my", "there", "left", "right", "next"}   # "what is in the box" asks no task
 _CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respect to", "per"}
 _NOT_VERB_POS = {"PRON", "DET", "ADP", "SCONJ", "CCONJ", "AUX", "PART", "INTJ", "NUM", "PUNCT", "SYM"}
 _WH_WORDS = {"which", "what", "where", "who", "whom", "whose", "why", "when", "how"}

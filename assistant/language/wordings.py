@@ -1,7 +1,7 @@
 """Whole-utterance wordings with slots: the matcher behind questions and conversation turns.
 
 A wording ("what is in <y>", "undo the last <n> moves") is literal words and slots. ``<x>`` /
-``<y>`` take any words (the caller checks they parse as descriptions); a constrained slot
+``<y>`` take any words (the caller checks they parse as descriptions), ``<w>`` one word; a constrained slot
 (``<rel>``, ``<cmp>``, ``<n>``) takes only a phrase of its table. Wordings are tried most
 literal words first (a constrained slot counts half), ties in section order.
 """
@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Iterator
 
 FREE_SLOTS = ("<x>", "<y>")
+WORD_SLOTS = ("<w>",)        # exactly one word, any (a word being taught)
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,12 @@ def bindings(parts: tuple[str, ...], words: list[str], tables: dict[str, dict[st
             yield dict(bound)
         return
     head, rest = parts[0], parts[1:]
+    if head in WORD_SLOTS:
+        if i < len(words):
+            bound[head] = words[i]
+            yield from bindings(rest, words, tables, i + 1, bound)
+            del bound[head]
+        return
     if head in FREE_SLOTS:
         for end in range(len(words) - len(rest), i, -1):
             bound[head] = " ".join(words[i:end])
