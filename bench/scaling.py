@@ -75,12 +75,12 @@ def _perceive_ms(config: Config, frames: list, models) -> dict[str, float]:
             "max_ms": float(np.max(wall)), "segments": float(np.mean(objects))}
 
 
-def perception_rows(config: Config, models, scenes: int = 3) -> list[dict]:
+def perception_rows(config: Config, models, scenes: int = 5) -> list[dict]:
     """Per-frame perception against the number of objects (640x480)."""
     return [{"objects": n, **_perceive_ms(config, _frames(config, n, scenes), models)} for n in OBJECT_COUNTS]
 
 
-def image_rows(config: Config, models, scenes: int = 3, objects: int = 10) -> list[dict]:
+def image_rows(config: Config, models, scenes: int = 5, objects: int = 10) -> list[dict]:
     """Per-frame perception of the same scenes at three image sizes."""
     rows = []
     for w, h in IMAGE_SIZES:
@@ -150,9 +150,11 @@ def dialog_rows(config: Config, seeds: tuple[int, ...] = (9000, 9100)) -> list[d
                 t1 = time.perf_counter()
                 reply = robot.say(text)
                 turn_s = time.perf_counter() - t1
+                used = robot.usage()
             if i:                                           # the first session only warms up
                 rows.append({"objects": n, "seed": seed + n, "said": text, "turn_s": turn_s, "load_s": load_s,
-                             "reply": reply, "executed": reply.startswith("OK")})
+                             "reply": reply, "executed": reply.startswith("OK"), "sim_s": used.sim_s,
+                             "perception_ms": used.perception_ms, "frames": used.frames})
     return rows
 
 

@@ -115,9 +115,11 @@ def tables(data: dict[str, Any]) -> str:
                 lines.append(f"| {m} | " + " | ".join(_fmt(cells.get(n), 2) for n in ns) + " |")
             lines.append("")
     if "dialog" in data:
-        lines += ["| objects | said | turn s (wall) | session start s | reply |", "|---|---|---|---|---|"]
-        lines += [f"| {r['objects']} | {r.get('said', '')} | {_fmt(r['turn_s'], 2)} | {_fmt(r['load_s'], 2)} | {r['reply']} |"
-                  for r in data["dialog"]["rows"]]
+        lines += ["| objects | said | turn s (wall) | perception ms (frames) | simulated s | session start s | reply |",
+                  "|---|---|---|---|---|---|---|"]
+        lines += [f"| {r['objects']} | {r.get('said', '')} | {_fmt(r['turn_s'], 2)} | "
+                  f"{_fmt(r.get('perception_ms'), 0)} ({r.get('frames', '–')}) | {_fmt(r.get('sim_s'), 1)} | "
+                  f"{_fmt(r['load_s'], 2)} | {r['reply']} |" for r in data["dialog"]["rows"]]
         lines.append("")
     if "engine" in data:
         lines += ["| engine | no-op jobs | start-up s | jobs wall s | per job ms | worker RSS MB |", "|---|---|---|---|---|---|"]
