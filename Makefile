@@ -3,7 +3,7 @@ PY      ?= python3.11
 VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
-SYSPKGS := libusb-1.0-0 espeak-ng sox festival festvox-kallpc16k sphinxtrain sphinxbase-utils pocketsphinx
+SYSPKGS := libusb-1.0-0 espeak-ng sox festival festvox-kallpc16k sphinxtrain sphinxbase-utils pocketsphinx chromium chromium-driver
 PYTEST_ARGS ?=
 # State of `make` runs stays in the checkout (config.yaml, .cache/, tasks.yaml), as the tests' does;
 # an installed robot-assistant uses the user's directories instead (robot/paths.py).
@@ -40,7 +40,7 @@ syspkgs:
 	    echo "installing system packages:$$missing"; \
 	    apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q $$missing >/dev/null || { echo "error: apt-get could not install$$missing"; exit 2; }; \
 	  else \
-	    echo "error: missing system packages:$$missing (Open3D needs libusb-1.0-0; speech tests need espeak-ng and sox; speech profiles need sphinxtrain, sphinxbase-utils and pocketsphinx)."; \
+	    echo "error: missing system packages:$$missing (Open3D needs libusb-1.0-0; speech tests need espeak-ng and sox; speech profiles need sphinxtrain, sphinxbase-utils and pocketsphinx; the browser test needs chromium and chromium-driver)."; \
 	    echo "       install them as root: sudo apt-get install$$missing"; exit 2; \
 	  fi; \
 	fi

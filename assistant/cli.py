@@ -103,6 +103,15 @@ def build_parser() -> argparse.ArgumentParser:
                    help="task library file (default: tasks.library in the config, in the user data directory)")
     _record(s)
 
+    s = command("serve", "a local web page: the robot's view, its map, grounding, questions as buttons, the chat")
+    s.add_argument("--scene", default=None, metavar="FILE",
+                   help="scene YAML (default: the shipped scenes/figure10b.yaml; a bare name means a shipped scene)")
+    s.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default 127.0.0.1; any other needs the printed token)")
+    s.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
+    s.add_argument("--tasks", default=None, metavar="FILE",
+                   help="task library file (default: tasks.library in the config, in the user data directory)")
+    _record(s)
 
     s = command("perceive", "segment a frame and label its objects")
     s.add_argument("--scene", default=None, metavar="FILE", help="scene YAML to build and capture with the Kinect")

@@ -1,0 +1,96 @@
+"""Frames while the robot acts: a small colour render from the Kinect's pose, at most ``fps`` a second.
+
+``FrameStreamer.tick`` is the robot body's per-motion-step hook (``RobotBody.on_step``): it
+renders only when ``1 / fps`` seconds of wall time have passed since the last frame, so the
+simulation is slowed by the renders alone. Rendering never touches the world's random
+generator, so a session streamed to a page plays out as the same session unviewed.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+import pybullet as p
+
+from assistant.web.views import base_position, jpeg_data_url
+from robot.kinect import Intrinsics, projection_matrix, view_matrix
+
+DEFAULT_FPS = 8.0
+SCALE = 0.5                     # of the Kinect's 640 x 480
+
+
+@dataclass
+class FrameStats:
+    """How many frames were sent and over how long (for the page's fps and the tests)."""
+
+    frames: int = 0
+    first: float | None = None
+    last: float | None = None
+
+    def rate(self) -> float:
+        if self.first is None or self.last is None or self.last <= self.first or self.frames < 2:
+            return 0.0
+        return (self.frames - 1) / (self.last - self.first)
+
+
+class FrameStreamer:
+    """Renders the live camera view for ``publish`` (a function taking one server message)."""
+
+    def __init__(self, publish: Callable[[dict], None], fps: float = DEFAULT_FPS, scale: float = SCALE) -> None:
+        self.publish = publish
+        self.period = 1.0 / fps
+        self.scale = scale
+        self.body = None
+        self.region: tuple[int, int, int, int] | None = None
+        self._next = 0.0
+        self.stats = FrameStats()
+
+    def attach(self, body, region: tuple[int, int, int, int] | None = None) -> None:
+        """Stream from ``body`` (a RobotBody), the part ``region`` of the full image; after every scene load."""
+        self.body = body
+        self.region = region
+        body.on_step = self.tick
+
+    def start(self) -> None:
+        """A new action: the next step renders at once, and the rate is counted afresh."""
+        self._next = 0.0
+        self.stats = FrameStats()
+
+    def tick(self) -> None:
+        now = time.perf_counter()
+        if now < self._next:
+            return
+        self._next = now + self.period
+        self.send()
+
+    def render(self) -> np.ndarray | None:
+        """The current colour image at ``scale`` (None without a scene)."""
+        body = self.body
+        if body is None or body.kinect is None or body.world is None:
+            return None
+        k = body.kinect.intrinsics
+        s = self.scale
+        small = Intrinsics(int(k.width * s), int(k.height * s), k.fx * s, k.fy * s, k.cx * s, k.cy * s)
+        cam = body.kinect.cam
+        _, _, rgba, _, _ = p.getCameraImage(small.width, small.height, view_matrix(body.kinect.camera_to_base),
+                                            projection_matrix(small, cam.render_near, cam.render_far),
+                                            renderer=p.ER_TINY_RENDERER, flags=p.ER_NO_SEGMENTATION_MASK,
+                                            physicsClientId=body.world.client)
+        return np.asarray(rgba, dtype=np.uint8).reshape(small.height, small.width, 4)[:, :, :3]
+
+    def send(self) -> None:
+        rgb = self.render()
+        if rgb is None:
+            return
+        if self.region is not None:
+            x0, y0, x1, y1 = (int(v * self.scale) for v in self.region)
+            rgb = rgb[y0:y1, x0:x1]
+        now = time.perf_counter()
+        st = self.stats
+        st.frames += 1
+        st.first = now if st.first is None else st.first
+        st.last = now
+        self.publish({"type": "frame", "image": jpeg_data_url(rgb, quality=70), "base": base_position(self.body),
+                      "n": st.frames, "fps": round(st.rate(), 1)})
