@@ -9,7 +9,6 @@ from assistant.dialog.record import expectations, read_record, script_from_recor
 from robot.config import REPO_ROOT
 from robot.errors import DialogScriptError
 
-FIGURE11 = REPO_ROOT / "assistant/dialog/demos/figure11.yaml"
 
 
 def write(path, *lines) -> None:
@@ -57,22 +56,19 @@ def test_bad_records_are_refused_naming_the_file(tmp_path, lines, words):
 
 
 @pytest.mark.slow
-def test_a_recorded_figure11_session_replays_as_a_passing_dialog(tmp_path, capsys):
+def test_chat_records_and_the_record_replays(tmp_path, capsys, monkeypatch):
+    """`chat --record` from a pipe; the record replays (the served Fig. 11 session: tests/assistant/web)."""
+    import io
+
     from assistant.cli import main
 
-    rec = tmp_path / "figure11.jsonl"
-    assert main(["dialog", str(FIGURE11), "--record", str(rec), "--tasks", str(tmp_path / "tasks.yaml")]) == 0
-    lines = [json.loads(x) for x in rec.read_text().splitlines()]
-    turns = [x for x in lines if x["kind"] == "turn"]
-    assert [x["kind"] for x in lines[:2]] == ["record", "scene"] and len(turns) == 6
-    first = turns[0]
-    assert first["grounded"] == "o1" and first["holding"] == "o1" and first["perceived"]
-    assert first["grounding"]["target"] == "o1" and first["grounding"]["candidates"]
-    assert first["truth"]["o2"]["rests"] == "ground" and len(first["truth"]["o2"]["position"]) == 3
-    assert turns[1]["truth"]["o1"]["rests"] == "on:o2"
+    rec = tmp_path / "chat.jsonl"
+    monkeypatch.setattr("sys.stdin", io.StringIO("where is the blue block\nwhat is glorp\n"))
+    assert main(["chat", "--scene", str(REPO_ROOT / "assistant/dialog/demos/scene_figure11.yaml"),
+                 "--record", str(rec), "--tasks", str(tmp_path / "tasks.yaml")]) == 0
+    turns = [json.loads(x) for x in rec.read_text().splitlines()][2:]
+    assert [t["say"] for t in turns] == ["where is the blue block", "what is glorp"]
+    assert turns[0]["grounded"] == "o5" and turns[0]["grounding"]["target"] == "o5" and turns[0]["perceived"]
     capsys.readouterr()
     assert main(["dialog", "--from-record", str(rec), "--tasks", str(tmp_path / "tasks.yaml")]) == 0
     assert "PASS" in capsys.readouterr().out
-    script = script_from_record(rec)                       # what the replay held the session to
-    assert script.turns[0].expect["reply"] == "^" + __import__("re").escape(first["reply"]) + "$"
-    assert script.turns[1].expect["on"] == [["o1", "o2"]]
