@@ -26,7 +26,7 @@ from bench.dataset import Dataset, Instruction, SceneEntry, generate_scene, load
 from bench.evaluate import SceneEvaluator, SceneResult
 from bench.writers import WRITERS
 from robot.config import Config
-from robot.jobs import EngineOptions, RunStats, WorkerSetup, run_jobs
+from robot.jobs import EngineOptions, RunStats, WorkerSetup, check_scheduler, run_jobs
 
 SCALES = ("S", "L")
 L_SUBSETS = tuple(range(2, 21, 2))      # objects per scene at --scale L
@@ -232,6 +232,7 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
             selection = BenchSelection(timing_scenes_of(selection.scenes, per_subset), selection.writers)
         jobs = stored_jobs(dataset, selection)
     engine = engine_for(config, workers, scheduler, len(jobs), progress)
+    check_scheduler(engine)                 # before the models are trained or loaded
     models, models_path = ensure_models(config, quick)
     models_s = time.perf_counter() - t0
     scenes, stats = evaluate_scenes(config, jobs, models, engine)

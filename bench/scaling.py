@@ -250,6 +250,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--per-subset", type=int, default=2, help="throughput: --scale L scenes per subset")
     ap.add_argument("--rounds", type=int, default=2, help="throughput: runs of each engine, in alternating order")
     ap.add_argument("--plots", action="store_true", help="only redraw the plots from scaling.json")
+    ap.add_argument("--as", dest="as_name", default=None, metavar="KEY",
+                    help="store a single --only section under KEY (e.g. throughput_loaded: a second run kept beside the first)")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -269,11 +271,11 @@ def main(argv: list[str] | None = None) -> int:
         for name in [s for s in args.only.split(",") if s]:
             t0 = time.perf_counter()
             rows = steps[name]()
-            data[name] = {"rows": rows, "commit": commit, "seconds": round(time.perf_counter() - t0, 1),
+            data[args.as_name or name] = {"rows": rows, "commit": commit, "seconds": round(time.perf_counter() - t0, 1),
                           "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "machine": machine(),
                           "load_before": os.getloadavg()[0]}
             path.write_text(json.dumps(data, indent=1))
-            print(f"{name}: {len(rows)} rows in {data[name]['seconds']} s", flush=True)
+            print(f"{name}: {len(rows)} rows in {data[args.as_name or name]['seconds']} s", flush=True)
     from bench.scaling_plots import write_plots
 
     for p in write_plots(data, out):

@@ -194,6 +194,13 @@ def connect(options: EngineOptions):
     return Client(cluster)
 
 
+def check_scheduler(options: EngineOptions) -> None:
+    """Fail early (EngineError) when ``options.scheduler`` cannot be reached or has no workers."""
+    if options.scheduler:
+        with _quiet_dask():
+            connect(options).close()
+
+
 def _worker_env() -> dict[str, str]:
     """Environment of local worker processes: one BLAS thread, quiet Dask, this home directory."""
     env = {"OMP_NUM_THREADS": "1", "DASK_LOGGING__DISTRIBUTED": "error", "PYTHONWARNINGS": "ignore"}

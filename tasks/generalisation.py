@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,7 +25,8 @@ from typing import Callable, Protocol
 
 from perception.records import Percept
 from robot.config import REPO_ROOT, Config, TasksConfig, load_config
-from robot.jobs import EngineOptions, WorkerSetup, run_jobs
+from robot.errors import RobotAssistantError
+from robot.jobs import EngineOptions, WorkerSetup, check_scheduler, run_jobs
 from robot.log import progress_enabled
 from tasks.definition import ObjectFilter, TaskDefinition
 from tasks.episode import TeachingEpisode
@@ -294,7 +296,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=str(REPO_ROOT / "docs" / "TASKS.md"),
                     help="markdown report (a directory, or a new path without a suffix: TASKS.md in it)")
     args = ap.parse_args(argv)
+    try:
+        return _main(args)
+    except RobotAssistantError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return exc.exit_code
+
+
+def _main(args: argparse.Namespace) -> int:
     out = report_path(Path(args.out))    # decided before the (long) runs, not after them
+    engine = EngineOptions(workers=max(1, args.workers), scheduler=args.scheduler)
+    check_scheduler(engine)               # before the teaching, not after it
     config = load_config()
     types = tuple(t for t in args.types.split(",") if t)
     reports = []
@@ -306,7 +318,6 @@ def main(argv: list[str] | None = None) -> int:
         factory = sim_world_factory(config, args.perception)
         try:
             n_sim = args.n if args.sim_n is None else args.sim_n
-            engine = EngineOptions(workers=max(1, args.workers), scheduler=args.scheduler)
             reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", n_sim, types,
                                factory, config.tasks, engine=engine, perception=args.perception, config=config))
         finally:
