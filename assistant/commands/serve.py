@@ -40,7 +40,7 @@ def run(args, config: Config) -> int:
     load_scene(scene)                              # a bad scene file: one line, exit 2, nothing started
     note_model_training(config)
     guard = Guard.for_host(args.host)
-    service = RobotService(config, scene, tasks_path=args.tasks, record=args.record)
+    service = RobotService(config, scene, tasks_path=args.tasks, record=args.record, warm_speech=True)
     app = create_app(service, guard)
     server = uvicorn.Server(uvicorn.Config(app, host=args.host, port=args.port, log_level="warning",
                                            ws_max_size=2 * MAX_MESSAGE_BYTES, lifespan="on"))

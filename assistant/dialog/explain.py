@@ -145,13 +145,13 @@ def question(session, reply: str) -> QuestionView | None:
     from assistant.grounding.describe import describe_candidates
 
     pending = getattr(session.manager, "pending", None)
-    if pending is None or not pending.candidates:
+    candidates = getattr(pending, "candidates", None)
+    if not candidates:
         return None
     try:
-        phrases = describe_candidates(pending.candidates, pending.percept, session.config)
+        phrases = describe_candidates(candidates, pending.percept, session.config)
     except Exception:  # noqa: BLE001 - without phrases the question stays typed-only
         log.debug("describing candidates failed", exc_info=True)
         return None
-    options = [{"segment": int(o.segment), "id": o.id, "answer": phrase}
-               for o, phrase in zip(pending.candidates, phrases)]
+    options = [{"segment": int(o.segment), "id": o.id, "answer": phrase} for o, phrase in zip(candidates, phrases)]
     return QuestionView(question=reply, options=options)

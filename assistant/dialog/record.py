@@ -106,7 +106,8 @@ def run_turn(session, text: str, catch: bool = True) -> tuple[TurnOutcome, TurnR
         body.on_perceive = hook
     ms = (time.perf_counter() - t0) * 1e3
     first = seen[0] if seen else None
-    view = explain(text, first, session.manager.lexicon, session.config, pending)
+    view = (None if first is None and pending is None     # nothing perceived, nothing asked: no grounding
+            else explain(text, first, session.manager.lexicon, session.config, pending))
     asked = question(session, outcome.reply)
     truth = truth_json(session.true_state()) if body.world is not None else {}
     rec = TurnRecord(say=text, reply=outcome.reply, ok=ok, grounded=outcome.grounded, moved=list(outcome.moved),

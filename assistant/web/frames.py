@@ -17,8 +17,8 @@ import pybullet as p
 from assistant.web.views import base_position, jpeg_data_url
 from robot.kinect import Intrinsics, projection_matrix, view_matrix
 
-DEFAULT_FPS = 8.0
-SCALE = 0.5                     # of the Kinect's 640 x 480
+DEFAULT_FPS = 6.0
+SCALE = 0.6                     # of the Kinect's pixels (of the region the page shows)
 
 
 @dataclass
@@ -66,13 +66,16 @@ class FrameStreamer:
         self.send()
 
     def render(self) -> np.ndarray | None:
-        """The current colour image at ``scale`` (None without a scene)."""
+        """The current colour image of ``region`` at ``scale`` (None without a scene); an off-centre
+        frustum renders only those pixels."""
         body = self.body
         if body is None or body.kinect is None or body.world is None:
             return None
         k = body.kinect.intrinsics
         s = self.scale
-        small = Intrinsics(int(k.width * s), int(k.height * s), k.fx * s, k.fy * s, k.cx * s, k.cy * s)
+        x0, y0, x1, y1 = self.region or (0, 0, k.width, k.height)      # render only the part shown
+        small = Intrinsics(int((x1 - x0) * s), int((y1 - y0) * s), k.fx * s, k.fy * s,
+                           (k.cx - x0 + 0.5) * s - 0.5, (k.cy - y0 + 0.5) * s - 0.5)
         cam = body.kinect.cam
         _, _, rgba, _, _ = p.getCameraImage(small.width, small.height, view_matrix(body.kinect.camera_to_base),
                                             projection_matrix(small, cam.render_near, cam.render_far),
@@ -84,9 +87,6 @@ class FrameStreamer:
         rgb = self.render()
         if rgb is None:
             return
-        if self.region is not None:
-            x0, y0, x1, y1 = (int(v * self.scale) for v in self.region)
-            rgb = rgb[y0:y1, x0:x1]
         now = time.perf_counter()
         st = self.stats
         st.frames += 1

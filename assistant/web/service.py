@@ -54,8 +54,9 @@ class RobotService:
     """The session, its worker thread and the shared view state."""
 
     def __init__(self, config: Config, scene: Path, tasks_path: str | Path | None = None,
-                 record: str | Path | None = None, scenes_dir: Path = SCENES) -> None:
+                 record: str | Path | None = None, scenes_dir: Path = SCENES, warm_speech: bool = False) -> None:
         self.config = config
+        self.warm_speech = warm_speech          # build the recogniser (about 10 s) while the page is idle
         self.scene = Path(scene)
         self.tasks_path = tasks_path
         self.choices = scene_choices(scenes_dir, self.scene)
@@ -65,6 +66,7 @@ class RobotService:
         self.streamer = FrameStreamer(lambda msg: self.publish(msg, None))
         self.session = None
         self.recognizer = None
+        self._speech_lock = threading.Lock()
         self._jobs: queue.Queue[Job | None] = queue.Queue()
         self._thread: threading.Thread | None = None
         self._seq = 0
@@ -132,6 +134,23 @@ class RobotService:
         self._load(self.scene)
         self.state.update(ready=True, tasks=self._tasks())
         self.publish(server("state", state=self.state.snapshot()), None)
+        if self.warm_speech:
+            threading.Thread(target=self._speech, kwargs={"quiet": True}, name="speech-warm-up", daemon=True).start()
+
+    def _speech(self, quiet: bool = False):
+        """The recogniser of `chat --speech`, built once (by the warm-up thread or the first recording);
+        ``quiet``: the warm-up's failure is only logged (the recording that needs it will say why)."""
+        from assistant.speech.base import make_recognizer
+
+        with self._speech_lock:
+            if self.recognizer is None:
+                try:
+                    self.recognizer = make_recognizer(self.config)
+                except Exception:
+                    if not quiet:
+                        raise
+                    log.debug("speech warm-up failed", exc_info=True)
+            return self.recognizer
 
     # ------------------------------------------------------------------ jobs
     def _do(self, job: Job) -> None:
@@ -166,7 +185,8 @@ class RobotService:
         self.publish(server("said", text=said or text, client=job.client), None)
         self.streamer.start()
         outcome, rec, first = run_turn(self.session, text)
-        self.streamer.send()                     # the scene as the action left it
+        if self.streamer.stats.frames:           # the arm moved: the scene as the action left it
+            self.streamer.send()
         if self.recorder is not None:
             self.recorder.turn(rec)
         self.state.add_line("robot", rec.reply)
@@ -192,8 +212,6 @@ class RobotService:
         self._turn(option["answer"], job)
 
     def _audio(self, msg: Audio, job: Job) -> None:
-        from assistant.speech.base import make_recognizer
-
         try:
             wav = base64.b64decode(msg.wav, validate=True)
         except (binascii.Error, ValueError):
@@ -203,12 +221,11 @@ class RobotService:
             self.publish(error("audio: not a WAV file (RIFF/WAVE header missing); record 16 kHz mono PCM",
                                msg.ref), job.client)
             return
-        if self.recognizer is None:
-            self.recognizer = make_recognizer(self.config)
+        recognizer = self._speech()
         with tempfile.NamedTemporaryFile(suffix=".wav") as f:
             f.write(wav)
             f.flush()
-            hyp = self.recognizer.recognize_file(f.name)        # SpeechError: a bad file, as in `chat --speech`
+            hyp = recognizer.recognize_file(f.name)        # SpeechError: a bad file, as in `chat --speech`
         if not hyp.text:
             self.publish(server("heard", ref=msg.ref, text="", confirm=False, reply="I heard nothing."), job.client)
             return

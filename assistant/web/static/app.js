@@ -64,7 +64,7 @@ function applyState(s) {
   if (s.perception) showPerception(s.perception);
   showTasks(s.tasks || []);
   view.turn = s.turn;
-  view.chosen = s.turn && s.turn.grounding ? s.turn.grounding.target_segment : null;
+  view.chosen = s.turn && s.turn.grounding && !s.question ? s.turn.grounding.target_segment : null;
   showGrounding(s.turn);
   showQuestion(s.question);
   if (s.ready) setBusy(s.busy, s.current, s.queued);
@@ -171,7 +171,7 @@ function hover(seg) { view.hover = seg; mark(); }
 
 function showTurn(m) {
   view.turn = m;
-  view.chosen = m.grounding ? m.grounding.target_segment : null;
+  view.chosen = m.grounding && !m.question ? m.grounding.target_segment : null;   // asked: nothing chosen yet
   addLine("robot", m.reply);
   showGrounding(m);
   showQuestion(m.question);
@@ -186,10 +186,11 @@ function showGrounding(m) {
   box.append(el("p", {}, `“${m.say}”`));
   if (!g) { box.append(el("p", { class: "note" }, "This sentence names no object.")); return; }
   if (g.reason) box.append(el("p", { class: "note" }, g.reason));
+  if (m.question) box.append(el("p", { class: "note" }, "Too close to call: the robot asks which one."));
   const list = el("ul", { class: "candidates" });
   for (const c of g.candidates) {
     const o = objectBySegment(c.segment);
-    const li = el("li", { "data-segment": c.segment, class: c.segment === g.target_segment ? "best" : "" });
+    const li = el("li", { "data-segment": c.segment, class: c.segment === g.target_segment && !m.question ? "best" : "" });
     li.append(el("span", { class: "cname" }, `${c.segment + 1} ${o ? nameOf(o) : c.id || ""}`));
     const bar = el("span", { class: "bar" });
     bar.append(el("span", { class: "fill", style: `width:${(100 * c.probability).toFixed(1)}%` }));

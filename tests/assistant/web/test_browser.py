@@ -2,7 +2,8 @@
 
 On the Fig. 11 scene it types "pick up the red object" and sees the reply and the chosen object
 marked in the Kinect view and the map; on the two-red-blocks scene it hovers a clarification
-button (its candidate is marked) and clicks it. Screenshots go to docs/screenshots/ (committed,
+button (its candidate is marked) and clicks it; then it records chromium's fake microphone (a test
+tone) with the mic button and sees the recogniser's answer to the page's WAV. Screenshots go to docs/screenshots/ (committed,
 linked from the README); the page's first-paint time is written to out/web/browser.json.
 """
 from __future__ import annotations
@@ -36,7 +37,8 @@ def browser():
     options = webdriver.ChromeOptions()
     options.binary_location = CHROMIUM
     for arg in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--disable-gpu",
-                "--window-size=1400,1150", "--disable-extensions"):
+                "--window-size=1400,1150", "--disable-extensions",
+                "--use-fake-device-for-media-stream", "--use-fake-ui-for-media-stream"):   # a test tone as the mic
         options.add_argument(arg)
     driver = webdriver.Chrome(service=Service(DRIVER), options=options)
     yield driver
@@ -67,7 +69,9 @@ def test_the_page_in_a_real_browser(browser, tmp_path):
     SHOTS.mkdir(parents=True, exist_ok=True)
     OUT.mkdir(parents=True, exist_ok=True)
     d = browser
-    with LiveServer(FIGURE11, tmp_path, scenes_dir=TWO_RED.parent) as live:
+    t0 = time.perf_counter()
+    with LiveServer(FIGURE11, tmp_path, scenes_dir=TWO_RED.parent, warm_speech=True) as live:
+        started_s = time.perf_counter() - t0
         t0 = time.perf_counter()
         d.get(live.url)
         wait_for(d, "document.body.dataset.ready === 'true' && window.robotView.firstView !== null"
@@ -77,6 +81,8 @@ def test_the_page_in_a_real_browser(browser, tmp_path):
             "const p = performance.getEntriesByName('first-contentful-paint')[0];"
             "return {fcp: p ? p.startTime : null, view: window.robotView.firstView};")
 
+        phases = {"server_start": round(started_s, 2), "page_ready": round(loaded_s, 2)}
+        t = time.perf_counter()
         box = d.find_element(By.ID, "say")
         box.send_keys("pick up the red object", Keys.ENTER)
         wait_for(d, "[...document.querySelectorAll('#transcript li.robot')].some("
@@ -93,6 +99,7 @@ def test_the_page_in_a_real_browser(browser, tmp_path):
         assert d.find_element(By.CSS_SELECTOR, "#annotation code").text
         assert d.execute_script("return document.getElementById('live-img').src.startsWith('data:image/jpeg');")
         d.save_screenshot(str(SHOTS / "figure11_pick.png"))
+        phases["figure11_pick"], t = round(time.perf_counter() - t, 2), time.perf_counter()
 
         picker = d.find_element(By.ID, "scene-picker")
         picker.find_element(By.CSS_SELECTOR, f"option[value='{TWO_RED.name}']").click()
@@ -114,8 +121,18 @@ def test_the_page_in_a_real_browser(browser, tmp_path):
         assert live.service.session.holding() == "r2"
         assert d.find_element(By.ID, "question").get_attribute("hidden") is not None
         d.save_screenshot(str(SHOTS / "two_red_answered.png"))
-    figures = {"first_contentful_paint_ms": paint["fcp"], "first_view_ms": paint["view"],
-               "page_ready_s": round(loaded_s, 2)}
+        phases["two_red_question_and_click"], t = round(time.perf_counter() - t, 2), time.perf_counter()
+
+        mic = d.find_element(By.ID, "mic")                 # record ~1.5 s of the fake microphone
+        mic.click()
+        wait_for(d, "document.getElementById('mic').classList.contains('recording')", 10)
+        time.sleep(1.5)
+        mic.click()
+        wait_for(d, "!document.getElementById('heard').hidden")      # the recogniser answered the WAV
+        errors = d.execute_script("return [...document.querySelectorAll('#transcript li.error')].map(l => l.textContent);")
+        assert not errors, errors
+        phases["microphone"] = round(time.perf_counter() - t, 2)
+    figures = {"first_contentful_paint_ms": paint["fcp"], "first_view_ms": paint["view"], "phases_s": phases}
     (OUT / "browser.json").write_text(json.dumps(figures, indent=1))
     print("browser figures:", figures)
     assert paint["fcp"] is not None and paint["fcp"] < 5000

@@ -27,11 +27,11 @@ LOOK = "where is the blue block"
 
 
 def command(client: int, k: int) -> str:
-    return LOOK if (client * 10 + k) % 20 == 0 else CHEAP[(client + k) % 2]
+    return LOOK if client % 2 == 0 and k == client // 2 else CHEAP[(client + k) % 2]   # spread over the run
 
 
 async def tab(url: str, client: int, count: int, latencies: list[float], turns: list[list[str]],
-              joined: list[int], start: asyncio.Event) -> None:
+              joined: list[int], start: asyncio.Event, service_ms: list[float]) -> None:
     import websockets
 
     async with websockets.connect(url, max_size=8 * 2**20, open_timeout=WAIT) as ws:
@@ -64,6 +64,7 @@ async def tab(url: str, client: int, count: int, latencies: list[float], turns: 
             await ws.send(json.dumps({"type": "say", "text": command(client, k), "ref": ref}))
             turn = await next_own(ref)
             latencies.append((time.perf_counter() - t0) * 1e3)
+            service_ms.append(float(turn["ms"]))
             assert turn["reply"]
         # drain the turns of the others still running, so this tab's view of the order is whole
         deadline = time.monotonic() + WAIT
@@ -76,15 +77,16 @@ async def tab(url: str, client: int, count: int, latencies: list[float], turns: 
                 seen.append(json.loads(raw)["ref"])
 
 
-async def run_load(url: str) -> tuple[list[float], list[list[str]], float]:
+async def run_load(url: str) -> tuple[list[float], list[list[str]], float, list[float]]:
     latencies: list[float] = []
+    service_ms: list[float] = []
     turns: list[list[str]] = [[] for _ in range(CLIENTS)]
     joined: list[int] = []
     start = asyncio.Event()
     t0 = time.perf_counter()
-    await asyncio.gather(*(tab(url, c, COMMANDS // CLIENTS, latencies, turns, joined, start)
+    await asyncio.gather(*(tab(url, c, COMMANDS // CLIENTS, latencies, turns, joined, start, service_ms)
                            for c in range(CLIENTS)))
-    return latencies, turns, time.perf_counter() - t0
+    return latencies, turns, time.perf_counter() - t0, service_ms
 
 
 def test_twenty_tabs_two_hundred_commands(tmp_path):
@@ -92,7 +94,7 @@ def test_twenty_tabs_two_hundred_commands(tmp_path):
 
     with LiveServer(FIGURE11, tmp_path) as live:
         ws_url = live.url.replace("http://", "ws://") + "ws"
-        latencies, turns, wall = asyncio.run(run_load(ws_url))
+        latencies, turns, wall, service_ms = asyncio.run(run_load(ws_url))
         assert len(latencies) == COMMANDS
         for c, seen in enumerate(turns):
             assert len(seen) == COMMANDS and len(set(seen)) == COMMANDS, f"tab {c} saw {len(seen)} turns"
@@ -114,7 +116,9 @@ def test_twenty_tabs_two_hundred_commands(tmp_path):
     figures = {"clients": CLIENTS, "commands": COMMANDS, "wall_s": round(wall, 2),
                "latency_ms_median": round(statistics.median(lat), 1),
                "latency_ms_p90": round(lat[int(0.9 * (len(lat) - 1))], 1), "latency_ms_max": round(lat[-1], 1),
-               "commands_per_s": round(COMMANDS / wall, 1)}
+               "commands_per_s": round(COMMANDS / wall, 1),
+               "turn_ms_median": round(statistics.median(service_ms), 1),     # the session's own time per turn
+               "turn_ms_p90": round(sorted(service_ms)[int(0.9 * (len(service_ms) - 1))], 1)}
     out = REPO_ROOT / "out" / "web"
     out.mkdir(parents=True, exist_ok=True)
     (out / "load.json").write_text(json.dumps(figures, indent=1))
