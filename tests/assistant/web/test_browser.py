@@ -3,12 +3,14 @@
 On the Fig. 11 scene it types "pick up the red object" and sees the reply and the chosen object
 marked in the Kinect view and the map; on the two-red-blocks scene it hovers a clarification
 button (its candidate is marked) and clicks it; then it records chromium's fake microphone (a test
-tone) with the mic button and sees the recogniser's answer to the page's WAV. Screenshots go to docs/screenshots/ (committed,
-linked from the README); the page's first-paint time is written to out/web/browser.json.
+tone) with the mic button and sees the recogniser's answer to the page's WAV. Screenshots go to
+out/web/screenshots/ (``SCREENSHOTS=docs/screenshots`` refreshes the committed ones the README
+links); the first-paint time and the phases' durations go to out/web/browser.json.
 """
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import time
 from pathlib import Path
@@ -21,8 +23,10 @@ from robot.config import REPO_ROOT
 pytestmark = pytest.mark.slow
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 DRIVER = shutil.which("chromedriver")
-SHOTS = REPO_ROOT / "docs" / "screenshots"
 OUT = REPO_ROOT / "out" / "web"
+# the committed copies in docs/screenshots are refreshed with SCREENSHOTS=docs/screenshots (a test
+# run leaves tracked files alone otherwise)
+SHOTS = REPO_ROOT / os.environ.get("SCREENSHOTS", "out/web/screenshots")
 WAIT = 90.0
 
 
