@@ -16,7 +16,7 @@ import tempfile
 import threading
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
@@ -28,6 +28,9 @@ from assistant.web.views import map_view, perception_view, workspace_region
 from robot.config import Config
 from robot.errors import RobotAssistantError
 from robot.paths import SCENES
+
+if TYPE_CHECKING:
+    from assistant.speech.base import Recognizer
 
 log = logging.getLogger(__name__)
 Publish = Callable[[dict, "str | None"], None]      # (message, to client id or None for all)
@@ -137,7 +140,7 @@ class RobotService:
         if self.warm_speech:
             threading.Thread(target=self._speech, kwargs={"quiet": True}, name="speech-warm-up", daemon=True).start()
 
-    def _speech(self, quiet: bool = False):
+    def _speech(self, quiet: bool = False) -> Recognizer | None:
         """The recogniser of `chat --speech`, built once (by the warm-up thread or the first recording);
         ``quiet``: the warm-up's failure is only logged (the recording that needs it will say why)."""
         from assistant.speech.base import make_recognizer
