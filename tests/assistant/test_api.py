@@ -9,6 +9,7 @@ import pytest
 from robot.config import REPO_ROOT
 
 
+@pytest.mark.slow
 def test_import_assistant_is_cheap_and_names_resolve():
     code = ("import sys, assistant; assert 'pybullet' not in sys.modules; "
             "from assistant import Session, ground, load_config; "

@@ -20,7 +20,8 @@ def test_min_area_rectangle_of_a_rotated_rectangle():
     assert np.cos(2 * (ang - a)) == pytest.approx(1.0, abs=1e-6)
 
 
-@pytest.mark.parametrize("mode", sorted(SEGMENTERS))
+@pytest.mark.parametrize("mode", [pytest.param(m, marks=pytest.mark.slow) if m == "paper" else m
+                                  for m in sorted(SEGMENTERS)])   # paper (Open3D): slow
 def test_box_metrics_within_5mm(config, mode):
     frame = render_boxes(config, SCENE, seed=3)
     res = segment(frame, config.perception.segmentation, np.random.default_rng(0), mode=mode)

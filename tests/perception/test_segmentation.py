@@ -83,7 +83,8 @@ SCENE = [Box(-0.15, 0.62, (0.05, 0.05, 0.05), RED, 0.3), Box(0.0, 0.75, (0.08, 0
          Box(0.18, 0.60, (0.06, 0.06, 0.03), GREEN, 0.7), Box(0.10, 0.85, (0.12, 0.10, 0.06), YELLOW)]
 
 
-@pytest.mark.parametrize("mode", sorted(SEGMENTERS))
+@pytest.mark.parametrize("mode", [pytest.param(m, marks=pytest.mark.slow) if m == "paper" else m
+                                  for m in sorted(SEGMENTERS)])   # paper (Open3D): slow
 def test_plane_plus_boxes_one_segment_per_box(config, mode):
     frame = render_boxes(config, SCENE)
     res = segment(frame, config.perception.segmentation, np.random.default_rng(0), mode=mode)
@@ -94,7 +95,8 @@ def test_plane_plus_boxes_one_segment_per_box(config, mode):
     assert res.plane[3] == pytest.approx(config.camera.mount_xyz[2], abs=0.005)
 
 
-@pytest.mark.parametrize("mode", sorted(SEGMENTERS))
+@pytest.mark.parametrize("mode", [pytest.param(m, marks=pytest.mark.slow) if m == "paper" else m
+                                  for m in sorted(SEGMENTERS)])   # paper (Open3D): slow
 def test_stacked_different_colours_come_apart(config, mode):
     boxes = [Box(0.0, 0.70, (0.06, 0.06, 0.05), RED), Box(0.0, 0.70, (0.05, 0.05, 0.05), BLUE, 0.2, z0=0.05),
              Box(0.2, 0.70, (0.05, 0.05, 0.05), GREEN)]

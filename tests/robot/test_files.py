@@ -76,6 +76,7 @@ def test_the_task_library_keeps_its_mode(tmp_path):
     assert path.stat().st_mode & 0o777 == 0o644
 
 
+@pytest.mark.slow
 def test_kill_9_mid_save_leaves_old_or_new_content_and_next_load_cleans_temps(tmp_path):
     """A child saves two alternating large libraries; it is SIGKILLed at seeded random moments."""
     path = tmp_path / "tasks.yaml"
@@ -106,6 +107,7 @@ def test_kill_9_mid_save_leaves_old_or_new_content_and_next_load_cleans_temps(tm
     assert outcomes["old"] + outcomes["new"] == KILL_TRIALS
 
 
+@pytest.mark.slow
 def test_two_processes_saving_at_once_lose_nothing(tmp_path):
     """Two sessions each hold a library loaded at start and save after every task they learn."""
     path = tmp_path / "tasks.yaml"

@@ -12,6 +12,7 @@ from skill_helpers import pose_of
 from skills import OnGround, OnObject, PickUp, PutDown
 
 
+@pytest.mark.slow
 def test_figure_11_sequence_on_perceived_objects(world, context, config):
     build_scene(world, load_scene(config.resolve("scenes/figure10b.yaml")))
     context.arm.home()

@@ -89,6 +89,7 @@ def test_cmn_config_and_calibration_files():
         load_config(overrides={"speech": {"cmn": "window"}})
 
 
+@pytest.mark.slow
 def test_a_session_recogniser_keeps_one_mean_per_decoded_warp(config):
     cfg = dataclasses.replace(config, speech=dataclasses.replace(config.speech, cmn="session"))
     rec = make_recognizer(cfg, "pocketsphinx")
