@@ -82,11 +82,11 @@ def write_plots(data: dict[str, Any], out: Path) -> list[Path]:
             ys = [r["instructions_per_s"] for r in rows if r["engine"] == name]
             ax.bar(i, float(np.median(ys)), color=["#888", "#47a", "#a74"][i % 3], alpha=0.7)
             ax.plot([i] * len(ys), ys, "k.", label="one run" if i == 0 else None)
-            loaded = [r["instructions_per_s"] for r in data.get("throughput_loaded", {}).get("rows", [])
-                      if r.get("engine") == name and "instructions_per_s" in r]
+            loaded = [r["instructions_per_s"] for key in data if key.startswith("throughput_loaded")
+                      for r in data[key]["rows"] if r.get("engine") == name and "instructions_per_s" in r]
             if loaded:
                 ax.plot([i + 0.15] * len(loaded), loaded, "x", color="#c33",
-                        label="one run, machine loaded (load > 2.4)" if i == 0 else None)
+                        label="one run, machine loaded (load 2.2-6.9)" if i == 0 else None)
         ax.set_xticks(range(len(names)), [n.replace(" (", "\n(") for n in names], fontsize=7)
         ax.legend()
         ax.set(ylabel="instructions / s", title="Benchmark throughput (--scale L sample)")
@@ -131,9 +131,7 @@ def tables(data: dict[str, Any]) -> str:
         lines += [f"| {r['engine']} | {r['jobs']} | {_fmt(r['startup_s'], 2)} | {_fmt(r['wall_s'], 2)} | "
                   f"{_fmt(r['per_job_ms'], 2)} | {', '.join(map(str, r['worker_rss_mb']))} |" for r in data["engine"]["rows"]]
         lines.append("")
-    for key in ("throughput", "throughput_loaded"):
-        if key not in data:
-            continue
+    for key in sorted((k for k in data if k.startswith("throughput")), key=lambda k: (k != "throughput", k)):
         rows = data[key]["rows"]
         lines += ["| engine | round | load before | workers | scenes | instructions | start-up s | jobs wall s | "
                   "instructions / s | worker RSS MB | JSON equal to 1 worker |", "|---|---|---|---|---|---|---|---|---|---|---|"]
