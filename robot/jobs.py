@@ -147,7 +147,8 @@ def run_jobs(fn: Callable[[S, J], R], jobs: Sequence[J], setup: WorkerSetup[S],
     try:
         if not options.distributed:
             return _in_process(fn, list(jobs), setup, update)
-        return _on_cluster(fn, list(jobs), setup, options, update, cost)
+        with _quiet_dask():
+            return _submit(fn, list(jobs), setup, options, update, cost)
     finally:
         close_bar()
 
@@ -203,7 +204,7 @@ def check_scheduler(options: EngineOptions) -> None:
 
 def _worker_env() -> dict[str, str]:
     """Environment of local worker processes: one BLAS thread, quiet Dask, this home directory."""
-    env = {"OMP_NUM_THREADS": "1", "DASK_LOGGING__DISTRIBUTED": "error", "PYTHONWARNINGS": "ignore"}
+    env = {"OMP_NUM_THREADS": "1", "DASK_LOGGING__DISTRIBUTED": "error"}
     if os.environ.get("ROBOT_ASSISTANT_HOME"):
         env["ROBOT_ASSISTANT_HOME"] = os.environ["ROBOT_ASSISTANT_HOME"]
     return env
@@ -215,12 +216,6 @@ def close_client(client) -> None:
     client.close()
     if cluster is not None:
         cluster.close()
-
-
-def _on_cluster(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: ProgressFn | None,
-                cost: Callable[[Any], float] | None = None) -> JobRun:
-    with _quiet_dask():
-        return _submit(fn, jobs, setup, options, update, cost)
 
 
 @contextmanager
@@ -241,12 +236,15 @@ def _submit(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: 
             cost: Callable[[Any], float] | None) -> JobRun:
     from distributed import as_completed
 
+    """Run the jobs on the cluster ``options`` names; the workers' state is closed however it ends."""
     t0 = time.perf_counter()
     client = connect(options)
     name = f"robot-jobs-{uuid.uuid4().hex[:12]}"
+    registered = False
     try:
         plugin = globals().get("_StatePlugin") or _plugin_class()
         client.register_plugin(plugin(setup), name=name)
+        registered = True
         started = time.perf_counter()
         order = sorted(range(len(jobs)), key=lambda i: -cost(jobs[i])) if cost else list(range(len(jobs)))
         futures = client.map(_call, [fn] * len(jobs), [name] * len(jobs), [jobs[i] for i in order],
@@ -265,10 +263,11 @@ def _submit(fn, jobs: list, setup: WorkerSetup, options: EngineOptions, update: 
         rss = client.run(rss_mb)
         engine = options.scheduler or "local cluster"
         stats = RunStats(len(jobs), len(rss), engine, started - t0, wall, [round(v, 1) for v in rss.values()])
-        try:
-            client.unregister_worker_plugin(name)      # closes every worker's state
-        except Exception as exc:  # noqa: BLE001  (a worker gone already: nothing left to close)
-            log.debug("unregister %s: %s", name, exc)
         return JobRun(results, stats)
     finally:
+        if registered:
+            try:
+                client.unregister_worker_plugin(name)      # closes every worker's state (a running cluster stays clean)
+            except Exception as exc:  # noqa: BLE001  (a worker gone already: nothing left to close)
+                log.debug("unregister %s: %s", name, exc)
         close_client(client)

@@ -51,3 +51,16 @@ def test_a_local_cluster_gives_the_same_results_in_job_order_from_two_processes(
     assert [r for r, _ in run.results] == [5 * i for i in range(40)]
     assert os.getpid() not in {pid for _, pid in run.results}
     assert run.stats.workers == 2 and len(run.stats.worker_rss_mb) == 2 and run.stats.engine == "local cluster"
+
+
+def fails_on_three(state: Counter, job: int) -> int:
+    if job == 3:
+        raise ValueError("job 3 fails")
+    return job
+
+
+def test_a_failing_job_raises_its_error_and_the_state_is_still_closed():
+    Counter.closed.clear()
+    with pytest.raises(ValueError, match="job 3 fails"):
+        run_jobs(fails_on_three, list(range(6)), WorkerSetup(Counter, (1,)), EngineOptions(workers=1, progress=False))
+    assert Counter.closed == [0]
