@@ -324,7 +324,7 @@ def check(q: Question, ctx: AnswerContext) -> Answer:
     b = ctx.one("y", q.y)
     if isinstance(b, Answer):
         return replace(b, form=q.form)
-    rel = q.relation or ("in" if "contain" in q.wording or "in it" in q.wording else "near")
+    rel = q.relation or ("on" if "on" in q.words else "in" if {"contain", "in"} & q.words else "near")
     if q.x is not None and not q.x.definite:
         found = _related(ctx, rel, b, ctx.many(q.x))
         said = (f"Yes, {_names(ctx, found)} {'is' if len(found) == 1 else 'are'} {_phrase(rel)} {ctx.name(b)}."
@@ -339,6 +339,41 @@ def check(q: Question, ctx: AnswerContext) -> Answer:
                           f"{ctx.name(b)}.", yes=yes, about=a)
 
 
+def same(q: Question, ctx: AnswerContext) -> Answer:
+    """"Does the red block have the same colour as the blue block?" (top perceived labels)."""
+    a, b = ctx.one("x", q.x), ctx.one("y", q.y)
+    for side in (a, b):
+        if isinstance(side, Answer):
+            return replace(side, form=q.form)
+    kind = q.attribute or "color"
+    la, lb = top(a, kind)[0], top(b, kind)[0]
+    yes = la is not None and la == lb
+    word = {"color": "colour", "name": "kind"}.get(kind, kind)
+    if kind == "name":
+        said = f"Yes, both are {_plural(str(la))}." if yes else f"No: one is {_a(str(la))}, the other {_a(str(lb))}."
+    else:
+        said = f"Yes, both are {la}." if yes else f"No: {ctx.name(a)} is {la} and {ctx.name(b)} is {lb}."
+    return Answer(q.form, said, yes=yes, value=word)
+
+
+def between(q: Question, ctx: AnswerContext) -> Answer:
+    """"What is between the banana and the bottle?" (the three-place relation of perception.spatial)."""
+    a, b = ctx.one("y", q.y), ctx.one("x", q.x)
+    for side in (a, b):
+        if isinstance(side, Answer):
+            return replace(side, form=q.form)
+    from perception.relations import ObjectMetrics
+    from perception.spatial import Geometry, between as between_tensor
+    lay = ctx.layout
+    t = between_tensor(ObjectMetrics.of(lay.objects), Geometry.of(lay.objects))
+    ia, ib = lay.index[a.segment], lay.index[b.segment]
+    found = [o for i, o in enumerate(lay.objects) if i not in (ia, ib) and t[i, ia, ib] > 0.5 and lay.loose(o)]
+    names = f"{ctx.name(a)} and {ctx.name(b)}"
+    if not found:
+        return Answer(q.form, f"I see nothing between {names}.", objects=[], yes=False, count=0)
+    return Answer(q.form, f"Between {names} I see {_names(ctx, found)}.", objects=found, yes=True, count=len(found))
+
+
 def abilities(q: Question, ctx: AnswerContext) -> Answer:
     return Answer("abilities", ctx.abilities() if ctx.abilities else "I can pick things up and put them down.",
                   value="abilities")
@@ -348,7 +383,7 @@ ANSWERERS: dict[str, Callable[[Question, AnswerContext], Answer]] = {
     "holding": holding, "holding_check": holding_check, "see": see, "count": count, "contents": contents,
     "exists_in": exists_in, "exists": exists, "on_top": on_top, "under": under, "relation": relation,
     "which_container": which_container, "where": where, "attribute": attribute, "compare": compare,
-    "check": check, "abilities": abilities}
+    "check": check, "same": same, "between": between, "abilities": abilities}
 
 
 def answer_question(q: Question, ctx: AnswerContext) -> Answer:

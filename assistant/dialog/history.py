@@ -15,6 +15,7 @@ from typing import Iterator, Protocol
 
 import numpy as np
 
+from assistant.dialog.naming import short_name
 from perception.records import PerceivedObject, Percept
 
 FIND_RADIUS = 0.07        # m: the moved object is looked for this close to where it was put
@@ -32,6 +33,7 @@ class MoveRecord:
     spot: np.ndarray              # where it was put (bottom centre)
     phrase: str = ""              # "in the brown box"
     turn: int = 0
+    before: list[tuple[str, np.ndarray]] = field(default_factory=list)   # every object seen before it: look, xy
 
     def describe(self) -> str:
         return f"I moved {self.name} {self.phrase}".rstrip() + "."
@@ -58,7 +60,7 @@ class History:
 
     def __init__(self) -> None:
         self.moves: list[MoveRecord] = []
-        self._picked: tuple[str, float, float, np.ndarray] | None = None
+        self._picked: tuple | None = None      # the pick of a move in progress
         self._paused = False
         self.turn = 0
 
@@ -67,17 +69,18 @@ class History:
         self._picked = None
 
     # -- what the body reports ---------------------------------------------------------------
-    def picked(self, name: str, obj: PerceivedObject, origin: np.ndarray | None) -> None:
+    def picked(self, name: str, obj: PerceivedObject, origin: np.ndarray | None, percept: Percept | None = None) -> None:
         if not self._paused and origin is not None:
-            self._picked = (name, float(obj.width), float(obj.height), np.asarray(origin, float))
+            seen = [(short_name(o), np.asarray(o.centroid, float)[:2].copy()) for o in (percept.objects if percept else [])]
+            self._picked = (name, float(obj.width), float(obj.height), np.asarray(origin, float), seen)
 
     def put(self, spot: np.ndarray | None, phrase: str = "") -> None:
         if self._paused or self._picked is None or spot is None:
             self._picked = None
             return
-        name, width, height, origin = self._picked
+        name, width, height, origin, seen = self._picked
         self._picked = None
-        self.moves.append(MoveRecord(name, width, height, origin, np.asarray(spot, float), phrase, self.turn))
+        self.moves.append(MoveRecord(name, width, height, origin, np.asarray(spot, float), phrase, self.turn, seen))
 
     def returned(self) -> None:
         """The held object went back where it came from: no move happened."""
@@ -120,16 +123,21 @@ class History:
                                      f"say \"undo {len(self.moves)}\" or fewer.")
         done: list[str] = []
         moved: list[str] = []
+        warnings: list[str] = []
         for _ in range(todo):
             rec = self.moves[-1]
             ok, why = self._undo_one(body, rec, moved)
             if not ok:
                 head = f"I put back {len(done)} of {todo}; " if done else ""
                 return UndoResult(False, f"{head}I couldn't put {rec.name} back: {why}", moved)
+            if why:
+                warnings.append(why)
             self.moves.pop()
             done.append(rec.name)
         what = done[0] if len(done) == 1 else f"{len(done)} objects"
-        return UndoResult(True, f"OK, I put {what} back where {'it was' if len(done) == 1 else 'they were'}.", moved)
+        tail = f" But {warnings[0]}." if warnings else ""
+        return UndoResult(True, f"OK, I put {what} back where {'it was' if len(done) == 1 else 'they were'}.{tail}",
+                          moved)
 
     def _undo_one(self, body: UndoBody, rec: MoveRecord, moved: list[str]) -> tuple[bool, str]:
         with self.paused():
@@ -151,6 +159,12 @@ class History:
         near = [o for o in after.objects if np.linalg.norm(o.centroid[:2] - rec.origin[:2]) < RESTORED]
         if not near:
             return False, "I set it down, but I can't see it on its old spot."
+        missing = [look for look, xy in rec.before
+                   if not any(short_name(o) == look and np.linalg.norm(o.centroid[:2] - xy) < RESTORED
+                              for o in after.objects)]
+        if missing:                              # said, but the undo goes on
+            return True, (f"the {missing[0]} is not where it was before that move "
+                          "(it may have been knocked, or I took a look-alike)")
         return True, ""
 
 

@@ -134,7 +134,7 @@ class RobotBody:
         if result.status is Status.SUCCESS:
             self._held = obj
             self.origin = None if result.position is None else np.asarray(result.position, float)
-            self.history.picked(label or describe(obj), obj, self.origin)
+            self.history.picked(label or describe(obj), obj, self.origin, percept)
             self._push_after_pick()
             return ActResult(True, result.sentence)
         return ActResult(False, result.sentence)

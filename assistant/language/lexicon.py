@@ -32,7 +32,7 @@ _OPTIONAL_KEYS = {"ordinals", "ordinal_from", "middle", "negation", "other", "la
                   "layout_post", "speaker", "robot_frame", "robot_groups", "properties", "relations",
                   "support", "polite_verbs", "wants", "polite", "group_more", "nameless_more", "numbers",
                   "relative_more", "conversation", "questions", "question_prefixes",
-                  "question_relations", "question_comparatives", "teach_words"}
+                  "question_relations", "question_comparatives", "question_attributes", "teach_words"}
 _ENTRY_KEYS = {"words", "covers", "phrases"}
 
 

@@ -17,7 +17,7 @@ from assistant.language.lexicon import Lexicon
 from assistant.language.tokens import normalise
 from assistant.language.wordings import FREE_SLOTS, DescriptionSlots, bindings, compile_wordings, strip_prefixes
 
-CONSTRAINED = {"<rel>": "question_relations", "<cmp>": "question_comparatives"}
+CONSTRAINED = {"<rel>": "question_relations", "<cmp>": "question_comparatives", "<attr>": "question_attributes"}
 QUESTION_STARTS = {"what", "which", "where", "who", "how", "is", "are", "does", "do", "did", "can", "could",
                    "whats", "wheres", "has", "have", "will", "would", "am", "tell", "describe", "list", "count"}
 
@@ -32,6 +32,7 @@ class Question:
     y: Reference | None = None          # the landmark or container
     relation: str | None = None         # a question_relations key ("left", "in", ...)
     comparative: str | None = None      # a question_comparatives key ("bigger", "closer_speaker")
+    attribute: str | None = None        # a question_attributes key ("color"): "the same colour as"
     wording: str = ""                   # the lexicon wording that matched
     corrections: list = field(default_factory=list)
 
@@ -66,6 +67,7 @@ class QuestionReader:
                 return Question(w.key, text, x=refs.get("<x>"), y=refs.get("<y>"),
                                 relation=self.tables["<rel>"].get(binding.get("<rel>", "")),
                                 comparative=self.tables["<cmp>"].get(binding.get("<cmp>", "")),
+                                attribute=self.tables["<attr>"].get(binding.get("<attr>", "")),
                                 wording=w.text, corrections=fixes)
         return None
 
