@@ -5,17 +5,23 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 SYSPKGS := libusb-1.0-0 espeak-ng sox festival festvox-kallpc16k sphinxtrain sphinxbase-utils pocketsphinx chromium chromium-driver
 PYTEST_ARGS ?=
+TEST_JOBS   ?= auto   # pytest-xdist workers (one per core); test files are kept whole on one worker
 # State of `make` runs stays in the checkout (config.yaml, .cache/, tasks.yaml), as the tests' does;
 # an installed robot-assistant uses the user's directories instead (robot/paths.py).
 export ROBOT_ASSISTANT_HOME ?= $(CURDIR)
 
-.PHONY: demo test test-fast venv syspkgs bench clean
+.PHONY: demo test test-fast venv models syspkgs bench clean
 
 demo: venv
 	MPLBACKEND=Agg $(BIN)/robot-assistant demo --out out/demo
 
-test: venv
-	MPLBACKEND=Agg $(BIN)/python -m pytest -q $(PYTEST_ARGS)
+test: venv models
+	MPLBACKEND=Agg $(BIN)/python -m pytest -q -n $(TEST_JOBS) --dist loadfile $(PYTEST_ARGS)
+
+# The attribute models the tests and the demo use, trained once before the parallel test workers
+# start (each would otherwise train its own copy); a no-op when they are cached.
+models: venv
+	MPLBACKEND=Agg $(BIN)/python -c "from robot.config import load_config; from perception.attributes import AttributeModels as M; c = load_config(); M.load_or_train(c, quick=True); M.load_or_train(c)"
 
 test-fast: venv       # unit tests only: no pybullet scenarios, no full pipeline
 	MPLBACKEND=Agg $(BIN)/python -m pytest -q -m "not slow" $(PYTEST_ARGS)
