@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from bench.report import emit
 from robot.config import Config, load_config
 from robot.errors import RobotAssistantError
 
@@ -187,10 +188,7 @@ def main(argv: list[str] | None = None) -> int:
     modes = ["oracle", "full"] if args.perception == "both" else [args.perception]
     scores = score_questions(args.corpus, modes, config, progress=lambda s: print(s, file=sys.stderr))
     text = markdown(scores, args.corpus)
-    if args.out:
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.out).write_text(text, encoding="utf-8")
-    print(text if args.failures else text.split("\nFailures")[0])
+    emit(text, args.out, text if args.failures else text.split("\nFailures")[0])
     return 0
 
 

@@ -286,3 +286,12 @@ def main(argv: list[str] | None = None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+def emit(text: str, out: str | Path | None, shown: str | None = None) -> None:
+    """A side benchmark's markdown: written to ``out`` (folders made) if given, and printed
+    (``shown``: a shorter part for the terminal, e.g. the table without its failures)."""
+    if out:
+        Path(out).parent.mkdir(parents=True, exist_ok=True)
+        Path(out).write_text(text, encoding="utf-8")
+    print(text if shown is None else shown)

@@ -15,6 +15,7 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from bench.report import emit
 from robot.config import Config, load_config
 from robot.errors import LanguageError
 
@@ -123,11 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=None)
     args = ap.parse_args(argv)
     score = run(load_config(), args.scenes, args.first_seed, progress=lambda m: print(m, file=sys.stderr))
-    text = markdown(score)
-    if args.out:
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.out).write_text(text, encoding="utf-8")
-    print(text)
+    emit(markdown(score), args.out)
     return 0
 
 

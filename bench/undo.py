@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from bench.report import emit
 from robot.config import Config, load_config
 
 TOLERANCE = 0.01          # m
@@ -127,11 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default=None)
     args = ap.parse_args(argv)
     score = run(load_config(), args.sequences, args.seed, progress=lambda m: print(m, file=sys.stderr))
-    text = markdown(score)
-    if args.out:
-        Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(args.out).write_text(text, encoding="utf-8")
-    print(text)
+    emit(markdown(score), args.out)
     return 0
 
 
