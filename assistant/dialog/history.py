@@ -36,7 +36,7 @@ class MoveRecord:
     before: list[tuple[str, np.ndarray]] = field(default_factory=list)   # every object seen before it: look, xy
 
     def describe(self) -> str:
-        return f"I moved {self.name} {self.phrase}".rstrip() + "."
+        return f"I put {self.name} {self.phrase}".rstrip() + "."
 
 
 class UndoBody(Protocol):
@@ -119,8 +119,9 @@ class History:
             return UndoResult(False, "There is nothing to undo: I haven't moved anything in this scene.")
         todo = len(self.moves) if n < 0 else n
         if todo > len(self.moves):
-            return UndoResult(False, f"I can only undo {len(self.moves)} move{'s' if len(self.moves) != 1 else ''}; "
-                                     f"say \"undo {len(self.moves)}\" or fewer.")
+            n = len(self.moves)
+            return UndoResult(False, f"I have made only {n} move{'s' if n != 1 else ''} in this scene, so I can't "
+                                     f"undo {todo}; say \"undo\"" + (f" or \"undo the last {n} moves\"." if n > 1 else "."))
         done: list[str] = []
         moved: list[str] = []
         warnings: list[str] = []

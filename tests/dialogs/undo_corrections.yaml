@@ -6,7 +6,7 @@ turns:
   - say: no, the other one
     expect: {in: [r2, b1], on_ground: r1, left_of: [r1, g1], holding: null, reply: "(?i)put it back.*ok, i put"}
   - say: what did you do?
-    expect: {unchanged: true, reply: "(?i)1\\. i moved the red block in the white box"}
+    expect: {unchanged: true, reply: "(?i)1\\. i put the red block in the white box"}
   - say: undo
     expect: {on_ground: r2, right_of: [r2, g1], holding: null, reply: "(?i)back where it was"}
   - say: undo
