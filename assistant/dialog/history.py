@@ -161,12 +161,18 @@ class History:
         if not near:
             return False, "I set it down, but I can't see it on its old spot."
         missing = [look for look, xy in rec.before
-                   if not any(short_name(o) == look and np.linalg.norm(o.centroid[:2] - xy) < RESTORED
+                   if not any(_alike(short_name(o), look) and np.linalg.norm(o.centroid[:2] - xy) < RESTORED
                               for o in after.objects)]
         if missing:                              # said, but the undo goes on
             return True, (f"the {missing[0]} is not where it was before that move "
                           "(it may have been knocked, or I took a look-alike)")
         return True, ""
+
+
+def _alike(a: str, b: str) -> bool:
+    """Two looks ("black block", "black object") share a colour or a name: perception's top label
+    of one kind may flip between frames without the object having moved."""
+    return bool((set(a.split()) & set(b.split())) - {"object"})
 
 
 def find_moved(percept: Percept, rec: MoveRecord) -> PerceivedObject | None:
