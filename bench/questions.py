@@ -169,6 +169,8 @@ def markdown(scores: dict[str, QuestionScore], title: str, failures: bool = True
         lines.append(f"| {'**all**' if r == 'all' else r} | " + " | ".join(cells) + " |")
     lines.append("| moved anything | " + " | ".join(str(scores[m].moved) for m in modes) + " |")
     lines.append("| started teaching | " + " | ".join(str(scores[m].taught) for m in modes) + " |")
+    lines.append("| of the wrong: set-up failed (could not pick the object to hold) | "
+                 + " | ".join(str(sum(x.got.startswith("setup:") for x in scores[m].items)) for m in modes) + " |")
     if failures:
         for m, s in scores.items():
             bad = [x for x in s.items if not x.ok]

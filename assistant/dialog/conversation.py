@@ -22,6 +22,9 @@ from assistant.dialog.naming import Layout, short_name
 from assistant.language.command import Command
 from assistant.language.intents import Intent, parse_intent
 from assistant.language.questions import Question, looks_like_question, parse_question
+from assistant.language.tokens import normalise
+
+_ABOUT_ME = {"do", "help", "able", "capable", "skills", "abilities", "know", "learn", "learned", "learnt", "tasks"}
 
 if TYPE_CHECKING:
     from assistant.dialog.manager import DialogManager
@@ -83,7 +86,29 @@ class Conversation:
             parts = split_compound(text, dm.lexicon, dm.config)
             if parts is not None:
                 return self._sequence(parts)
-        return None
+        return self._unread_question(text)
+
+    def _unread_question(self, text: str) -> TurnOutcome | None:
+        """A question no wording reads and no command grammar parses: about the robot itself
+        ("what are you able to do?") it is answered with what it can do; otherwise it is asked
+        back with examples. Never a teaching episode, never an "unknown word" about a question word."""
+        if self.dm.pending is not None or not looks_like_question(text):
+            return None                          # "the left one?" answers the robot's question
+        from assistant.language.parser import parse
+        from robot.errors import LanguageError
+        try:
+            cmd = parse(text, self.dm.lexicon, self.dm.config)
+            if cmd.kind not in ("unknown", "answer"):      # a task word: command() asks back
+                return None
+        except LanguageError as e:
+            if "don't know the word" in str(e):
+                return None                      # "what is a florp?": the word is the news
+        words = set(normalise(text).split())
+        if "you" in words and words & _ABOUT_ME:
+            said = self.abilities()
+            return TurnOutcome(reply=said, answer=Answer("abilities", said, value="abilities"))
+        return TurnOutcome(reply="I'm not sure what you are asking. You can ask me what is in a box, where "
+                                 "something is, how many there are, what colour something is, or what I can do.")
 
     def command(self, cmd: Command, text: str, run) -> TurnOutcome:
         """Run one parsed command through ``run`` and remember it if it moved something."""
