@@ -13,12 +13,13 @@ from typing import Callable
 import numpy as np
 
 from assistant.dialog.naming import Layout, hedge, listing, short_name, top
-from assistant.dialog.resolve import Resolver, head_words
+from assistant.dialog.resolve import Resolver, head_words, means_held
 from assistant.grounding.ground import ground_plural
 from assistant.language.command import Reference
 from assistant.language.questions import Question
 from perception.records import PerceivedObject, Percept
-from perception.relations import bounding_volume
+from perception.relations import binary_predicate, bounding_volume
+from perception.spatial import between as between_tensor
 from robot.errors import GroundingError
 
 ATTRIBUTE_WORDS = {"colour": "color", "color": "color", "shape": "shape", "made": "material", "material": "material",
@@ -116,8 +117,7 @@ def _related(ctx: AnswerContext, relation: str, land: PerceivedObject, pool: lis
         gap = np.where((free > 0) & (np.arange(len(objs)) != j), gap, np.inf)
         values = (gap <= max(NEXT_TO, float(gap.min(initial=np.inf)) + 0.005)).astype(float)
     elif relation in _BINARY:
-        from perception.relations import binary_predicate, ObjectMetrics
-        crisp = binary_predicate(ObjectMetrics.of(lay.objects), ctx.resolver.config.perception.relations)[relation]
+        crisp = binary_predicate(lay.metrics, lay.config)[relation]
         values = crisp[:, j].astype(float) * np.array([lay.loose(o) for o in lay.objects])
     else:
         values = np.zeros(len(lay.objects))
@@ -142,10 +142,7 @@ def holding(q: Question, ctx: AnswerContext) -> Answer:
 def holding_check(q: Question, ctx: AnswerContext) -> Answer:
     if ctx.held is None:
         return Answer(q.form, "No, my hand is empty.", yes=False)
-    ghost = replace(ctx.held, segment=1 + max((o.segment for o in ctx.percept.objects), default=0))
-    with_held = Percept([ghost] + list(ctx.percept.objects), ctx.percept.timing_ms, ctx.percept.plane)
-    r = ctx.resolver.resolve(q.x, with_held, None)
-    yes = any(o is ghost for o in r.objects + r.candidates)
+    yes = means_held(ctx.resolver, q.x, ctx.held, ctx.percept)
     name = ctx.held_name or f"the {short_name(ctx.held)}"
     return Answer(q.form, f"Yes, I'm holding {name}." if yes else f"No, I'm holding {name}.", yes=yes,
                   objects=[ctx.held])
@@ -362,10 +359,8 @@ def between(q: Question, ctx: AnswerContext) -> Answer:
     for side in (a, b):
         if isinstance(side, Answer):
             return replace(side, form=q.form)
-    from perception.relations import ObjectMetrics
-    from perception.spatial import Geometry, between as between_tensor
     lay = ctx.layout
-    t = between_tensor(ObjectMetrics.of(lay.objects), Geometry.of(lay.objects))
+    t = between_tensor(lay.metrics, lay.geometry)
     ia, ib = lay.index[a.segment], lay.index[b.segment]
     found = [o for i, o in enumerate(lay.objects) if i not in (ia, ib) and t[i, ia, ib] > 0.5 and lay.loose(o)]
     names = f"{ctx.name(a)} and {ctx.name(b)}"

@@ -14,7 +14,7 @@ from typing import Callable, Protocol
 import numpy as np
 
 from assistant.dialog.expect import TurnOutcome
-from assistant.dialog.resolve import Resolved, Resolver, head_words, name_of, said_label
+from assistant.dialog.resolve import Resolved, Resolver, head_words, means_held, name_of, said_label
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.parser import parse
 from perception.records import PerceivedObject, Percept
@@ -207,7 +207,7 @@ class DialogManager:
         if held is not None and target is not None and not target.anaphora and "target" not in chosen:
             if cmd.kind == "pick":
                 return TurnOutcome(reply=f"I'm already holding {self._held_name()}; tell me where to put it first.")
-            if target.plural or not self._means_held(target, percept):   # never swap the named object
+            if target.plural or not means_held(self.resolver, target, self.body.held, percept):   # never swap the named object
                 what = said_label(target) or "that"                      # for the one in the hand
                 return TurnOutcome(reply=f"I'm holding {self._held_name()}, not {what}; "
                                          f"tell me where to put {self._held_name()} first.")
@@ -249,16 +249,6 @@ class DialogManager:
                 if not ok.ok:
                     return TurnOutcome(reply=ok.sentence, grounded=targets[0].id)
         return self._pick_and_place(targets, place, percept, cmd)
-
-    def _means_held(self, ref: Reference, percept: Percept) -> bool:
-        """Does ``ref`` pick out the held object (as last seen) among it and what is in view?"""
-        held = self.body.held
-        if held is None:
-            return False
-        ghost = replace(held, segment=1 + max((o.segment for o in percept.objects), default=0))
-        with_held = Percept([ghost] + list(percept.objects), percept.timing_ms, percept.plane)
-        r = self.resolver.resolve(ref, with_held, None)
-        return any(o is ghost for o in r.objects + r.candidates)
 
     def _place(self, cmd: Command, dest: Destination, percept: Percept, chosen, exclude: set[int]):
         if dest.landmark is None:
@@ -371,17 +361,21 @@ class DialogManager:
         return self.held_label or name_of(held)
 
     def _where(self, place: Place | None) -> str:
-        if place is None:
-            return ""
-        name = place.label or (name_of(place.landmark, self.said) if place.landmark is not None else "")
-        if place.relation in ("on", "in") and place.landmark is not None:
-            into = place.relation == "in" or is_container(place.landmark)
-            return f"{'in' if into else 'on'} {name}"
-        if place.landmark is not None and place.spatial:
-            phrase = {"left": "to the left of", "right": "to the right of",
-                      "in_front_of": "in front of", "behind": "behind"}[place.spatial]
-            return f"on the ground {phrase} {name}"
-        return "on the ground"
+        return "" if place is None else where_phrase(place, lambda o: name_of(o, self.said))
+
+
+def where_phrase(place: Place, name: Callable[[PerceivedObject], str]) -> str:
+    """"in the brown box" / "on the green block" / "on the ground to the left of the cup": where a
+    put goes, the landmark called by its label or ``name``."""
+    land = place.label or (name(place.landmark) if place.landmark is not None else "")
+    if place.relation in ("on", "in") and place.landmark is not None:
+        into = place.relation == "in" or is_container(place.landmark)
+        return f"{'in' if into else 'on'} {land}"
+    if place.landmark is not None and place.spatial:
+        phrase = {"left": "to the left of", "right": "to the right of",
+                  "in_front_of": "in front of", "behind": "behind"}[place.spatial]
+        return f"on the ground {phrase} {land}"
+    return "on the ground"
 
 
 def _nearest(percept: Percept, obj: PerceivedObject, within: float = 0.06) -> PerceivedObject | None:

@@ -7,6 +7,8 @@ the left of the bowl, on the left side of the table": landmarks first, metres ne
 """
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from assistant.grounding.describe import describe_candidates
@@ -52,13 +54,17 @@ class Layout:
     def __init__(self, percept: Percept, config: RelationsConfig | None = None) -> None:
         self.objects = list(percept.objects)
         self.percept = percept
+        self.config = config or RelationsConfig()
         self.index = {o.segment: i for i, o in enumerate(self.objects)}
-        if self.objects:
-            m, g = ObjectMetrics.of(self.objects), Geometry.of(self.objects)
-            self.on, self.inside = on_top(m, g), inside(m, g)
-            self.binary = improved_binary(m, config or RelationsConfig())
-            self.xy = np.stack([m.x, m.y], axis=1)
-        self.config = config
+        self.metrics = ObjectMetrics.of(self.objects)
+        self.geometry = Geometry.of(self.objects)
+        self.on, self.inside = on_top(self.metrics, self.geometry), inside(self.metrics, self.geometry)
+        self.xy = np.stack([self.metrics.x, self.metrics.y], axis=1)
+
+    @functools.cached_property
+    def binary(self) -> dict[str, np.ndarray]:
+        """The improved direction relations (only "where" replies need them)."""
+        return improved_binary(self.metrics, self.config)
 
     def _i(self, obj: PerceivedObject) -> int:
         return self.index[obj.segment]

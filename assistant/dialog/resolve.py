@@ -1,7 +1,7 @@
 """Turning parsed references into perceived objects: grounding, anaphora, plurals, clarification."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -124,6 +124,16 @@ class Resolver:
         if best is None:
             return Resolved(refusal="I can't see the object I moved last any more; please name it.")
         return Resolved(objects=[best])
+
+
+def means_held(resolver: Resolver, ref: Reference, held: PerceivedObject | None, percept: Percept) -> bool:
+    """Does ``ref`` pick out the held object (as last seen) among it and what is in view?"""
+    if held is None:
+        return False
+    ghost = replace(held, segment=1 + max((o.segment for o in percept.objects), default=0))
+    with_held = Percept([ghost] + list(percept.objects), percept.timing_ms, percept.plane)
+    r = resolver.resolve(ref, with_held, None)
+    return any(o is ghost for o in r.objects + r.candidates)
 
 
 def name_of(obj: PerceivedObject, said: dict[int, str] | None = None) -> str:

@@ -16,7 +16,7 @@ from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.history import History
 from assistant.dialog.teach_words import WordDesk
 from assistant.language.user_words import UserWords
-from assistant.dialog.manager import ActResult, DialogManager, Place
+from assistant.dialog.manager import ActResult, DialogManager, Place, where_phrase
 from assistant.dialog.teaching import TaskDesk
 from assistant.dialog.usage import Usage
 from perception.pipeline import Perceiver
@@ -191,7 +191,7 @@ class RobotBody:
         dest = self.destination(place, others, info.radius if info else 0.04, info.label if info else "it")
         if isinstance(dest, str):
             return ActResult(False, dest)
-        return self._put(dest, phrase=_phrase(place, describe))
+        return self._put(dest, phrase=where_phrase(place, describe))
 
     def put_at(self, xyz: np.ndarray, percept: Percept | None = None) -> ActResult:
         """Set the held object down with its bottom centre at ``xyz`` (undo: its old spot)."""
@@ -235,16 +235,6 @@ class RobotBody:
         if self.world is not None:
             self.world.close()
         self.world = self.arm = self.kinect = None
-
-
-def _phrase(place: Place, name) -> str:
-    """"in the brown box" / "on the green block" / "on the ground": for the history."""
-    land = place.label or (name(place.landmark) if place.landmark is not None else "")
-    if place.landmark is not None and place.relation in ("on", "in"):
-        return f"{'in' if place.relation == 'in' or is_container(place.landmark) else 'on'} {land}"
-    if place.landmark is not None and place.spatial:
-        return f"on the ground {place.spatial.replace('_', ' ')} {land}"
-    return "on the ground"
 
 
 class Session:
