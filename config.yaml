@@ -37,7 +37,8 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
 
 perception:
   segmentation:
-    mode: fast               # paper: Open3D voxel grid + normals; fast: organised depth image
+    mode: edges              # paper: Open3D voxel grid + normals; fast: the same on the organised depth
+                             # image; edges: cut at depth steps and colour edges (touching objects)
     voxel_size: 0.003        # m (paper: 3 mm)
     cluster_tolerance: 0.05  # m (paper: 5 cm)
     normal_radius: 0.02
@@ -49,6 +50,11 @@ perception:
     edge_jump: 0.02          # m, fast mode: neighbour pixels farther apart are not joined
     split_color_delta: 20.0  # colour distance (a*, b*, 0.3 L*) that splits a stacked cluster
     split_contents: true     # objects standing in an open box split off by geometry (same colour as the box)
+    edge_base: 0.004         # m, edges: neighbours farther apart than edge_base + edge_noise * z^2 are cut
+    edge_noise: 0.008        # 1/m (Kinect disparity steps grow with depth squared)
+    edge_color: 12.0         # edges: a colour-code step this big between neighbour pixels cuts
+    support: highest         # fast/edges: highest horizontal surface of >= 0.1 m2 (a table, not the
+                             # floor around it); dominant: the one most points lie on (paper)
   relations:
     mode: improved           # paper: Alg. 1 and 2 as published; improved: ours (see perception/relations.py)
     delta_x: 0.02            # m, Alg. 2 thresholds

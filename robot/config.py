@@ -59,7 +59,7 @@ class CameraConfig:
 
 @dataclass(frozen=True)
 class SegmentationConfig:
-    mode: Literal["paper", "fast"] = "fast"
+    mode: Literal["paper", "fast", "edges"] = "edges"
     voxel_size: float = 0.003
     cluster_tolerance: float = 0.05
     normal_radius: float = 0.02
@@ -71,6 +71,11 @@ class SegmentationConfig:
     edge_jump: float = 0.02              # m, fast mode: neighbour pixels farther apart are not joined
     split_color_delta: float = 20.0      # colour distance (a*, b*, 0.3 L*) that splits a cluster
     split_contents: bool = True          # split objects standing in an open container off by geometry
+    edge_base: float = 0.004             # m, edges mode: a depth step this big plus edge_noise·z² cuts
+    edge_noise: float = 0.008            # 1/m, edges mode: grows the step with range (disparity steps)
+    edge_color: float = 12.0             # edges mode: a colour-code step this big between pixels cuts
+    support: Literal["dominant", "highest"] = "highest"   # fast/edges: the plane most points lie on
+    #                                        (paper) or the highest large one (a table over the floor)
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,7 @@ from typing import Callable
 import numpy as np
 
 from perception.segmentation.common import Segment, SegmentationResult
+from perception.segmentation.edges import segment_edges
 from perception.segmentation.fast import segment_fast
 from perception.segmentation.paper import segment_paper
 from robot.config import SegmentationConfig
@@ -18,7 +19,7 @@ from robot.errors import ConfigError
 Segmenter = Callable[[np.ndarray, np.ndarray, object, SegmentationConfig, np.random.Generator],
                      SegmentationResult]
 
-SEGMENTERS: dict[str, Segmenter] = {"paper": segment_paper, "fast": segment_fast}
+SEGMENTERS: dict[str, Segmenter] = {"paper": segment_paper, "fast": segment_fast, "edges": segment_edges}
 
 
 def segment(frame, cfg: SegmentationConfig, rng: np.random.Generator, mode: str | None = None) -> SegmentationResult:

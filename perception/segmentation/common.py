@@ -55,20 +55,27 @@ def estimate_up(normals: np.ndarray, rng: np.random.Generator, angle_deg: float,
 
 
 def fit_support_plane(points: np.ndarray, up: np.ndarray, distance: float,
-                      bin_size: float = 0.01) -> np.ndarray:
+                      bin_size: float = 0.01, areas: np.ndarray | None = None,
+                      min_area: float = 0.1, min_share: float = 0.05) -> np.ndarray:
     """Dominant plane perpendicular to ``up`` among candidate points (those whose normals agree).
 
-    The offset is the mode of the points' heights along ``up`` (the surface most of them lie
-    on); the plane is then refitted by least squares on its inliers, in a shrinking band.
-    Returns (a, b, c, d), unit normal pointing up (towards the camera).
+    Paper form (``areas`` None): the offset is the mode of the points' heights along ``up`` (the
+    surface most of them lie on). Table-aware form (``areas``: each point's surface area in m²):
+    the highest horizontal surface of at least ``min_area`` m² (0.1: 32 cm square) and ``min_share`` of the largest
+    one, so a table top wins over the floor around it (the floor can fill more of the image) while
+    a box top never does. The plane is then refitted by least squares on its inliers, in a
+    shrinking band. Returns (a, b, c, d), unit normal pointing up (towards the camera).
     """
     if len(points) < 50:
         raise PerceptionError("no support plane found: too few points face up; "
                               "is a floor or table visible in the frame?")
     h = points @ up
     lo, hi = float(h.min()), float(h.max())
-    hist, edges = np.histogram(h, bins=max(1, int(np.ceil((hi - lo) / bin_size))), range=(lo, hi + 1e-9))
+    nbins = max(1, int(np.ceil((hi - lo) / bin_size)))
+    hist, edges = np.histogram(h, bins=nbins, range=(lo, hi + 1e-9))
     k = int(np.argmax(hist))
+    if areas is not None:
+        k = _highest_surface(h, areas, edges, k, min_area, min_share)
     plane = np.array([*up, -0.5 * (edges[k] + edges[k + 1])])
     for band in (3 * bin_size, 2 * distance, distance):
         inl = points[np.abs(points @ plane[:3] + plane[3]) < band]
@@ -82,6 +89,26 @@ def fit_support_plane(points: np.ndarray, up: np.ndarray, distance: float,
     if plane[3] < 0:                                   # camera must be on the up side
         raise PerceptionError("the support plane found lies above the camera; check the depth image")
     return plane
+
+
+def _highest_surface(h: np.ndarray, areas: np.ndarray, edges: np.ndarray, mode_bin: int,
+                     min_area: float, min_share: float) -> int:
+    """The bin of the highest height peak whose surface (its bin and both neighbours) is large
+    enough; the dominant bin when none is."""
+    area = np.histogram(h, bins=edges, weights=areas)[0]
+    window = np.convolve(area, np.ones(3), mode="same")       # a plane's points straddle bins
+    need = max(min_area, min_share * float(window.max()))
+    peaks = [i for i in range(len(area)) if window[i] >= need
+             and area[i] == area[max(0, i - 1):i + 2].max()]
+    return max(peaks) if peaks else mode_bin
+
+
+def point_areas(points: np.ndarray, up: np.ndarray, stride: int, fx: float) -> np.ndarray:
+    """Surface area (m²) of a horizontal patch seen by each ``stride``-pixel block: the block's
+    footprint at its depth, stretched by the grazing angle between the ray and ``up``."""
+    side = stride * points[:, 2] / fx
+    cos = np.abs(points @ up) / np.maximum(np.linalg.norm(points, axis=1), 1e-9)
+    return side * side / np.maximum(cos, 0.05)
 
 
 def merge_close(parts: list[np.ndarray], tolerance: float) -> list[list[int]]:

@@ -9,6 +9,7 @@ Euclidean clustering, on parts instead of points).
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse import coo_matrix
@@ -17,8 +18,9 @@ from scipy.sparse.csgraph import connected_components
 from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_transform, grid_normals, norm3, open3x3,
                               valid_depth)
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
-                                            merge_close, split_by_colour)
+                                            merge_close, point_areas, split_by_colour)
 from perception.segmentation.contents import split_contents
+from perception.segmentation.ledges import split_ledges
 from robot.config import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
@@ -29,8 +31,20 @@ def _ms(t0: float) -> float:
     return (time.perf_counter() - t0) * 1e3
 
 
-def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConfig,
-                 rng: np.random.Generator) -> SegmentationResult:
+@dataclass
+class Support:
+    """The plane stage's output: the organised cloud, the support plane and the off-plane mask."""
+
+    cloud: OrganisedCloud
+    plane: np.ndarray
+    keep: np.ndarray            # (H, W) bool: valid pixels between the plane and the height cap
+    valid: np.ndarray           # (H, W) bool: pixels with a depth reading in range
+    height: np.ndarray          # (H, W) height above the plane (m)
+    ms: float
+
+
+def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.random.Generator) -> Support:
+    """Gravity from block normals, the support plane (``cfg.support``), the off-plane pixels."""
     t0 = time.perf_counter()
     h, w = depth.shape
     cloud = OrganisedCloud(depth, intr)
@@ -42,46 +56,81 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
     normals, gpts = nrm[nok], grid[nok]
     up = estimate_up(normals, rng, cfg.gravity_angle_deg)
     cand = gpts[normals @ up > np.cos(np.radians(cfg.gravity_angle_deg))]
-    plane = fit_support_plane(cand, up, cfg.plane_distance)
-    t_plane = _ms(t0)
-
-    t1 = time.perf_counter()
+    areas = point_areas(cand, up, NORMAL_STRIDE, intr.fx) if cfg.support == "highest" else None
+    plane = fit_support_plane(cand, up, cfg.plane_distance, areas=areas)
     height = cloud.heights(plane).reshape(h, w)
-    keep = valid & (height > cfg.plane_distance) & (height < cfg.max_object_height)
-    keep = open3x3(keep)
-    flat_idx = np.flatnonzero(keep)
+    keep = open3x3(valid & (height > cfg.plane_distance) & (height < cfg.max_object_height))
+    return Support(cloud, plane, keep, valid, height, _ms(t0))
+
+
+def grid_edges(keep: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Flat pixel index pairs (a, b) of right and down neighbours that are both kept."""
+    w = keep.shape[1]
+    pairs = []
+    for shift, ok in ((1, keep[:, :-1] & keep[:, 1:]), (w, keep[:-1, :] & keep[1:, :])):
+        a = np.flatnonzero(np.pad(ok, ((0, 0), (0, 1))) if shift == 1 else np.pad(ok, ((0, 1), (0, 0))))
+        pairs.append((a, a + shift))
+    return np.concatenate([p[0] for p in pairs]), np.concatenate([p[1] for p in pairs])
+
+
+def components(n: int, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Connected-component label of each of ``n`` nodes joined by the edges (r, c)."""
+    graph = coo_matrix((np.ones(len(r), np.int8), (r, c)), shape=(n, n))
+    return connected_components(graph, directed=False)[1]
+
+
+def label_parts(flat_idx: np.ndarray, lab: np.ndarray, min_pixels: int) -> list[np.ndarray]:
+    """Pixel sets (flat indices) of the labels with at least ``min_pixels`` nodes."""
+    counts = np.bincount(lab)
+    order = np.argsort(lab, kind="stable")
+    bounds = np.concatenate([[0], np.cumsum(counts)])
+    return [flat_idx[order[bounds[k]:bounds[k + 1]]] for k in range(len(counts)) if counts[k] >= min_pixels]
+
+
+def finish_segments(groups: list[np.ndarray], rgb: np.ndarray, cloud, plane: np.ndarray,
+                    cfg: SegmentationConfig, tolerance: float, ledges: bool = False,
+                    absorb_below: int = 0) -> list[Segment]:
+    """Colour split, contents split (and with ``ledges`` the one-colour stack split) of each
+    pixel group; pieces under ``absorb_below`` pixels go back to their group's largest piece
+    (splits leave crumbs on glass and shaded floors); small pieces dropped."""
+    to_plane = gravity_aligned_transform(plane)
+    rgb_flat = rgb.reshape(-1, 3)
+    segments: list[Segment] = []
+    for pix in groups:
+        if len(pix) < cfg.min_cluster_points:
+            continue
+        found: list[np.ndarray] = []
+        for part in split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta, tolerance):
+            pieces = split_contents(part.pixels, cloud, to_plane) if cfg.split_contents else [part.pixels]
+            if ledges:
+                pieces = [q for p in pieces for q in split_ledges(p, cloud, to_plane)]
+            found.extend(pieces)
+        crumbs = [p for p in found if len(p) < absorb_below]
+        if crumbs and len(crumbs) < len(found):
+            found = [p for p in found if len(p) >= absorb_below]
+            big = int(np.argmax([len(p) for p in found]))
+            found[big] = np.sort(np.concatenate([found[big], *crumbs]))
+        segments.extend(Segment(p) for p in found)
+    return [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
+
+
+def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConfig,
+                 rng: np.random.Generator) -> SegmentationResult:
+    sup = support_stage(depth, intr, cfg, rng)
+    t1 = time.perf_counter()
+    cloud, plane = sup.cloud, sup.plane
+    flat_idx = np.flatnonzero(sup.keep)
     segments: list[Segment] = []
     if len(flat_idx):
-        node = np.full(h * w, -1, np.int64)
+        node = np.full(sup.keep.size, -1, np.int64)
         node[flat_idx] = np.arange(len(flat_idx))
         pts_flat = cloud[flat_idx]                       # only the off-plane points, by node
-        rows, cols = [], []
-        for shift, ok in ((1, keep[:, :-1] & keep[:, 1:]), (w, keep[:-1, :] & keep[1:, :])):
-            a = np.flatnonzero(np.pad(ok, ((0, 0), (0, 1))) if shift == 1 else np.pad(ok, ((0, 1), (0, 0))))
-            b = a + shift
-            close = norm3(pts_flat[node[a]] - pts_flat[node[b]]) < cfg.edge_jump
-            rows.append(node[a[close]])
-            cols.append(node[b[close]])
-        r = np.concatenate(rows)
-        c = np.concatenate(cols)
-        graph = coo_matrix((np.ones(len(r), np.int8), (r, c)), shape=(len(flat_idx),) * 2)
-        _, lab = connected_components(graph, directed=False)
-        counts = np.bincount(lab)
-        order = np.argsort(lab, kind="stable")
-        bounds = np.concatenate([[0], np.cumsum(counts)])
-        parts = [flat_idx[order[bounds[k]:bounds[k + 1]]] for k in range(len(counts))
-                 if counts[k] >= MIN_PART_PIXELS]
+        a, b = grid_edges(sup.keep)
+        close = norm3(pts_flat[node[a]] - pts_flat[node[b]]) < cfg.edge_jump
+        lab = components(len(flat_idx), node[a[close]], node[b[close]])
+        parts = label_parts(flat_idx, lab, MIN_PART_PIXELS)
         groups = merge_close([cloud[p[:: max(1, len(p) // 400)]] for p in parts], cfg.cluster_tolerance)
-        to_plane = gravity_aligned_transform(plane)
-        rgb_flat = rgb.reshape(-1, 3)
-        for g in groups:
-            pix = np.sort(np.concatenate([parts[i] for i in g]))
-            if len(pix) < cfg.min_cluster_points:
-                continue
-            for part in split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta,
-                                        cfg.cluster_tolerance):
-                pieces = split_contents(part.pixels, cloud, to_plane) if cfg.split_contents else [part.pixels]
-                segments.extend(Segment(p) for p in pieces)
-        segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
+        groups = [np.sort(np.concatenate([parts[i] for i in g])) for g in groups]
+        segments = finish_segments(groups, rgb, cloud, plane, cfg, cfg.cluster_tolerance)
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
-                              timing_ms={"plane": t_plane, "clusters": _ms(t1)})
+                              timing_ms={"plane": sup.ms, "clusters": _ms(t1)})

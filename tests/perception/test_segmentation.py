@@ -124,3 +124,47 @@ def test_split_apart_separates_far_pieces_and_keeps_near_ones_whole():
     assert set(pieces[0]) == set(range(300, 500))
     near = np.vstack([a, a[:50] + [0.07, 0.0, 0.0]])             # 2 cm gap: one object
     assert len(split_apart(np.arange(len(near)), near, 0.05)) == 1
+
+
+@pytest.mark.parametrize("gap", [0.005, 0.01, 0.03])
+def test_edges_mode_keeps_same_coloured_blocks_a_few_mm_apart_separate(config, gap):
+    """Five red blocks in a row: one segment each in edges mode; the paper's 5 cm tolerance
+    (fast mode) makes them one."""
+    boxes = [Box(-0.12 + k * (0.05 + gap), 0.66, (0.05, 0.05, 0.05), RED) for k in range(5)]
+    frame = render_boxes(config, boxes)
+    cfg = config.perception.segmentation
+    edges = segment(frame, cfg, np.random.default_rng(0), mode="edges")
+    assert sorted(scored(frame, edges)) == [0, 1, 2, 3, 4]
+    fast = segment(frame, cfg, np.random.default_rng(0), mode="fast")
+    assert len(fast.segments) < 5
+
+
+def test_edges_mode_splits_touching_different_colours_and_keeps_shaded_faces_whole(config):
+    boxes = [Box(0.0, 0.70, (0.05, 0.05, 0.05), RED), Box(0.0505, 0.70, (0.05, 0.05, 0.05), YELLOW),
+             Box(-0.2, 0.70, (0.08, 0.05, 0.12), (242, 242, 236))]
+    frame = render_boxes(config, boxes)
+    res = segment(frame, config.perception.segmentation, np.random.default_rng(0), mode="edges")
+    assert sorted(scored(frame, res)) == [0, 1, 2]
+
+
+def test_edges_mode_cuts_a_one_colour_stack_at_its_ledge(config):
+    boxes = [Box(0.0, 0.70, (0.065, 0.065, 0.05), RED), Box(0.0, 0.70, (0.04, 0.04, 0.04), RED, z0=0.05)]
+    frame = render_boxes(config, boxes)
+    res = segment(frame, config.perception.segmentation, np.random.default_rng(0), mode="edges")
+    assert sorted(scored(frame, res)) == [0, 1]
+
+
+def test_the_support_is_the_table_not_the_floor_around_it(config):
+    """A 0.5 x 0.4 m table 0.4 m high with blocks on it: the highest large surface is the
+    support (the floor fills more of the frame); the paper's dominant plane is the floor."""
+    from dataclasses import replace
+
+    table = Box(0.0, 0.71, (0.5, 0.4, 0.4), (189, 163, 128))
+    boxes = [table, Box(-0.1, 0.66, (0.05, 0.05, 0.05), RED, z0=0.4), Box(0.1, 0.75, (0.06, 0.06, 0.08), BLUE, z0=0.4)]
+    frame = render_boxes(config, boxes)
+    cfg = config.perception.segmentation
+    res = segment(frame, replace(cfg, support="highest"), np.random.default_rng(0), mode="edges")
+    assert res.plane[3] == pytest.approx(config.camera.mount_xyz[2] - 0.4, abs=0.006)
+    assert sorted(scored(frame, res)) == [1, 2]
+    floor = segment(frame, replace(cfg, support="dominant"), np.random.default_rng(0), mode="fast")
+    assert floor.plane[3] == pytest.approx(config.camera.mount_xyz[2], abs=0.006)

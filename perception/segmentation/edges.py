@@ -1,0 +1,179 @@
+"""Edge segmentation: objects that touch or stand a few millimetres apart stay separate.
+
+The paper clusters points within 5 cm of each other, so people's rows of blocks 3 cm apart become
+one object. Here the organised depth image is cut where a person sees a boundary:
+
+* a **depth step** between neighbouring pixels larger than the sensor's own noise at that range
+  (Kinect disparity quantisation grows with depth², so the step is ``edge_base + edge_noise·z²``);
+* a **colour edge**: neighbours whose shading-tolerant colour codes differ by ``edge_color``.
+
+The pieces the colour edges leave are joined again when they touch without a depth step and their
+mean colours agree (texture, highlights and shading fragment one object; two touching objects of
+different colours stay apart), and crumbs too small to be an object join the neighbour they touch.
+Nothing is merged across a depth step: two same-coloured blocks a few millimetres apart show the
+floor between them, and that is the boundary. The colour split, tower and contents stages follow as
+in the fast mode. Mode ``edges`` in ``perception.segmentation.mode``.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from perception.cloud import norm3
+from perception.segmentation.common import SegmentationResult, colour_code
+from perception.segmentation.fast import (MIN_PART_PIXELS, components, finish_segments, grid_edges, label_parts,
+                                          support_stage)
+from robot.config import SegmentationConfig
+
+CRUMB_PIXELS = 40            # pieces smaller than this join the neighbour they share most edges with
+MIN_SHARED_EDGES = 3         # pieces touch when at least this many neighbour pairs join them
+CONTINUITY_TOLERANCE = 0.05  # m: the colour split's "pieces farther apart" tolerance in this mode
+BRIDGE_SPANS = (2, 3, 4)     # px: neighbours this far apart with only depth dropouts between are joined
+LOW_PIECE = 0.02             # m: a piece no higher than this is a container's floor or an object's foot
+LOW_PIECE_PIXELS = 400       # ... when it is this small; it joins the piece whose image box holds it
+LOW_PIECE_REACH = 0.03       # m: ... if that piece comes this close
+FRAGMENT_PIXELS = 80         # pieces this small (a glass rim cut off by dropouts) join a piece of
+FRAGMENT_REACH = 0.015       # their colour this close (m)
+
+
+def _ms(t0: float) -> float:
+    return (time.perf_counter() - t0) * 1e3
+
+
+def _union(n: int, pairs: np.ndarray) -> np.ndarray:
+    """Component label of ``n`` pieces joined by the (k, 2) ``pairs``."""
+    if len(pairs) == 0:
+        return np.arange(n)
+    return components(n, pairs[:, 0], pairs[:, 1])
+
+
+def join_pieces(lab: np.ndarray, a: np.ndarray, b: np.ndarray, code: np.ndarray, delta: float) -> np.ndarray:
+    """Piece labels after re-joining colour fragments: pieces that share ``MIN_SHARED_EDGES``
+    depth-continuous neighbour pairs and whose mean colour codes differ by less than ``delta``,
+    and crumbs (< ``CRUMB_PIXELS``) with the touching piece they share most pairs with."""
+    n = int(lab.max()) + 1 if len(lab) else 0
+    la, lb = lab[a], lab[b]
+    cross = la != lb
+    if n == 0 or not cross.any():
+        return lab
+    lo, hi = np.minimum(la[cross], lb[cross]), np.maximum(la[cross], lb[cross])
+    pairs, shared = np.unique(np.stack([lo, hi], 1), axis=0, return_counts=True)
+    size = np.bincount(lab, minlength=n)
+    mean = np.stack([np.bincount(lab, code[:, k], minlength=n) for k in range(3)], 1) / np.maximum(size, 1)[:, None]
+    similar = norm3(mean[pairs[:, 0]] - mean[pairs[:, 1]]) < delta
+    join = pairs[(shared >= MIN_SHARED_EDGES) & similar]
+    crumbs = []
+    for k in np.flatnonzero(size < CRUMB_PIXELS):
+        touching = (pairs[:, 0] == k) | (pairs[:, 1] == k)
+        if touching.any():
+            best = np.flatnonzero(touching)[int(np.argmax(shared[touching]))]
+            crumbs.append(pairs[best])
+    if crumbs:
+        join = np.concatenate([join, np.array(crumbs)])
+    return _union(n, join)[lab]
+
+
+def bridge_edges(keep: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pixel pairs 2-4 apart along a row or column, both kept, with only pixels without a depth
+    reading between them: glass and dark surfaces lose scattered pixels, which are not edges."""
+    h, w = keep.shape
+    hole = ~valid
+    out_a, out_b = [], []
+    for span in BRIDGE_SPANS:
+        for axis in (0, 1):
+            n = (h if axis == 0 else w) - span
+            if n <= 0:
+                continue
+            take = (lambda m, k: m[k:k + n, :]) if axis == 0 else (lambda m, k: m[:, k:k + n])
+            ok = take(keep, 0) & take(keep, span)
+            for k in range(1, span):
+                ok &= take(hole, k)
+            a = np.flatnonzero(np.pad(ok, ((0, span), (0, 0)) if axis == 0 else ((0, 0), (0, span))))
+            out_a.append(a)
+            out_b.append(a + (span * w if axis == 0 else span))
+    return np.concatenate(out_a), np.concatenate(out_b)
+
+
+def join_low_pieces(lab: np.ndarray, pts: np.ndarray, height: np.ndarray, pix: np.ndarray, width: int,
+                    code: np.ndarray, delta: float) -> np.ndarray:
+    """Small pieces that stay within ``LOW_PIECE`` of the plane (a container's floor seen between
+    its contents and walls) join the nearest piece within reach whose image box holds them (a
+    flat object beside another is not inside its box); fragments (``FRAGMENT_PIXELS``) join the
+    nearest piece of their colour within ``FRAGMENT_REACH``."""
+    from scipy.spatial import cKDTree
+
+    n = int(lab.max()) + 1 if len(lab) else 0
+    size = np.bincount(lab, minlength=n)
+    top = np.full(n, -np.inf)
+    np.maximum.at(top, lab, height)
+    low = np.flatnonzero((top < LOW_PIECE) & (size < LOW_PIECE_PIXELS))
+    tiny = np.setdiff1d(np.flatnonzero(size < FRAGMENT_PIXELS), low)
+    if len(low) + len(tiny) == 0 or len(low) == n:
+        return lab
+    rows, cols = pix // width, pix % width
+    box = np.stack([np.full(n, 1 << 30), np.full(n, 1 << 30), np.full(n, -1), np.full(n, -1)], 1)
+    np.minimum.at(box[:, 0], lab, rows)
+    np.minimum.at(box[:, 1], lab, cols)
+    np.maximum.at(box[:, 2], lab, rows)
+    np.maximum.at(box[:, 3], lab, cols)
+    others = ~np.isin(lab, low)      # tiny pieces may join each other's neighbours: kept as targets
+    idx = np.flatnonzero(others)[:: max(1, int(others.sum()) // 20000)]
+    tree = cKDTree(pts[idx])
+    join = []
+    for k in low:
+        d, j = tree.query(pts[lab == k][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
+        for t in np.unique(lab[idx[j[np.isfinite(d)]]]):
+            if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all():
+                join.append((k, int(t)))
+                break
+    if len(tiny):
+        mean = np.stack([np.bincount(lab, code[:, c], minlength=n) for c in range(3)], 1) / np.maximum(size, 1)[:, None]
+        for k in tiny:
+            own = np.flatnonzero(lab == k)
+            d, j = tree.query(pts[own], k=1, distance_upper_bound=FRAGMENT_REACH)
+            ok = np.isfinite(d)
+            near = lab[idx[j[ok]]]
+            near = near[near != k]
+            if len(near) == 0:
+                continue
+            t = int(near[np.argmin(d[ok][lab[idx[j[ok]]] != k])])
+            if norm3(mean[k] - mean[t]) < delta:
+                join.append((k, t))
+    return _union(n, np.array(join)).take(lab) if join else lab
+
+
+def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConfig,
+                  rng: np.random.Generator) -> SegmentationResult:
+    sup = support_stage(depth, intr, cfg, rng)
+    t1 = time.perf_counter()
+    cloud, plane = sup.cloud, sup.plane
+    flat_idx = np.flatnonzero(sup.keep)
+    segments = []
+    if len(flat_idx):
+        node = np.full(sup.keep.size, -1, np.int64)
+        node[flat_idx] = np.arange(len(flat_idx))
+        pts = cloud[flat_idx]
+        code = colour_code(rgb.reshape(-1, 3)[flat_idx])
+        a, b = grid_edges(sup.keep)
+        na, nb = node[a], node[b]
+        z = np.minimum(pts[na, 2], pts[nb, 2])
+        continuous = norm3(pts[na] - pts[nb]) < cfg.edge_base + cfg.edge_noise * z * z
+        same_colour = norm3(code[na] - code[nb]) < cfg.edge_color
+        strong = continuous & same_colour
+        ba, bb = bridge_edges(sup.keep, sup.valid)
+        nba, nbb = node[ba], node[bb]
+        span = norm3(pts[nba] - pts[nbb])
+        zb = np.minimum(pts[nba, 2], pts[nbb, 2])
+        bridged = (span < 2 * (cfg.edge_base + cfg.edge_noise * zb * zb)) & \
+            (norm3(code[nba] - code[nbb]) < cfg.edge_color)
+        lab = components(len(flat_idx), np.concatenate([na[strong], nba[bridged]]),
+                         np.concatenate([nb[strong], nbb[bridged]]))
+        lab = join_pieces(lab, na[continuous], nb[continuous], code, cfg.split_color_delta)
+        lab = join_low_pieces(lab, pts, sup.height.reshape(-1)[flat_idx], flat_idx, sup.keep.shape[1], code,
+                              cfg.split_color_delta)
+        groups = label_parts(flat_idx, lab, MIN_PART_PIXELS)
+        segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE, ledges=True,
+                                   absorb_below=FRAGMENT_PIXELS)
+    return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
+                              timing_ms={"plane": sup.ms, "clusters": _ms(t1)})
