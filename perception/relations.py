@@ -37,7 +37,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from perception.records import PerceivedObject
-from robot.config import RelationsConfig
+from perception.settings import RelationsConfig
 
 BINARY_RELATIONS = ("left", "right", "in_front_of", "behind")
 GROUP_RELATIONS = ("leftmost", "rightmost", "foremost", "backmost", "highest", "lowest",

@@ -1,9 +1,22 @@
-"""Skills: PickUp(src) and PutDown(dest), the paper's two primitives, behind a verb registry."""
-from skills.base import SKILLS, VERBS, Skill, SkillContext, SkillResult, Status, skill_for
-from skills.pick import PickUp
-from skills.place import DESTINATIONS, AtSpot, InContainer, OnGround, OnObject, PutDown, Spot
-from skills.faults import FaultPlan
-from skills.preflight import preflight_move
+"""Skills: PickUp(src) and PutDown(dest), the paper's two primitives, behind a verb registry.
 
-__all__ = ["SKILLS", "VERBS", "Skill", "SkillContext", "SkillResult", "Status", "skill_for", "PickUp", "PutDown",
-           "OnObject", "InContainer", "OnGround", "AtSpot", "Spot", "DESTINATIONS", "FaultPlan", "preflight_move"]
+Names are imported on first use (PEP 562), so importing ``skills.settings`` (the config section,
+read by every ``load_config``) does not load pybullet, the arm and IK.
+"""
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+_WHERE = {"SKILLS": "base", "VERBS": "base", "Skill": "base", "SkillContext": "base", "SkillResult": "base",
+          "Status": "base", "skill_for": "base", "PickUp": "pick", "PutDown": "place", "OnObject": "place",
+          "InContainer": "place", "OnGround": "place", "AtSpot": "place", "Spot": "place", "DESTINATIONS": "place",
+          "FaultPlan": "faults", "preflight_move": "preflight"}
+
+__all__ = list(_WHERE)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _WHERE:
+        return getattr(importlib.import_module(f"skills.{_WHERE[name]}"), name)
+    raise AttributeError(f"module 'skills' has no attribute {name!r}")

@@ -2,18 +2,26 @@
 
 Public API (the dialog manager calls these; nothing here imports ``assistant``):
 ``facts_from_percept``, ``TeachingEpisode``, ``ObjectFilter``, ``TaskDefinition``, ``describe``,
-``TaskLibrary``, ``plan``, ``execute``, ``verify``.
+``TaskLibrary``, ``plan``, ``execute``, and ``verify`` from ``tasks.verify`` (a package attribute of that
+name is the submodule). Names are imported on first use (PEP 562), so importing ``tasks.settings``
+(the config section, read by every ``load_config``) stays cheap.
 """
-from tasks.definition import ContainerRef, MappingEntry, ObjectFilter, TaskDefinition
-from tasks.episode import TaughtStep, TeachingEpisode
-from tasks.facts import Location, ObjectFacts, Relation, WorldFacts, facts_from_percept, object_key
-from tasks.goals import GOAL_KINDS, GoalCheck, Inference, describe
-from tasks.library import TaskLibrary
-from tasks.planner import Move, Plan, plan
-from tasks.replay import ReplayResult, StepOutcome, execute
-from tasks.verify import verify
+from __future__ import annotations
 
-__all__ = ["ContainerRef", "GOAL_KINDS", "GoalCheck", "Inference", "Location", "MappingEntry", "Move",
-           "ObjectFacts", "ObjectFilter", "Plan", "Relation", "ReplayResult", "StepOutcome", "TaskDefinition",
-           "TaskLibrary", "TaughtStep", "TeachingEpisode", "WorldFacts", "describe", "execute",
-           "facts_from_percept", "object_key", "plan", "verify"]
+import importlib
+from typing import Any
+
+_WHERE = {"ContainerRef": "definition", "MappingEntry": "definition", "ObjectFilter": "definition",
+          "TaskDefinition": "definition", "TaughtStep": "episode", "TeachingEpisode": "episode",
+          "Location": "facts", "ObjectFacts": "facts", "Relation": "facts", "WorldFacts": "facts",
+          "facts_from_percept": "facts", "object_key": "facts", "GOAL_KINDS": "goals", "GoalCheck": "goals",
+          "Inference": "goals", "describe": "goals", "TaskLibrary": "library", "Move": "planner", "Plan": "planner",
+          "plan": "planner", "ReplayResult": "replay", "StepOutcome": "replay", "execute": "replay"}
+
+__all__ = sorted(_WHERE)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _WHERE:
+        return getattr(importlib.import_module(f"tasks.{_WHERE[name]}"), name)
+    raise AttributeError(f"module 'tasks' has no attribute {name!r}")

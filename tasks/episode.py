@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from perception.records import Percept, PerceivedObject
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import ObjectFilter
 from tasks.facts import ObjectFacts, WorldFacts, as_facts, object_facts, object_key
 from tasks.goals import Evidence, Inference, StepEvidence, infer

@@ -14,7 +14,7 @@ from typing import Iterable, Literal
 import numpy as np
 
 from perception.records import ATTRIBUTE_KINDS, Percept, PerceivedObject
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from skills.geometry import footprint as min_area_footprint
 
 RelationKind = Literal["in", "on"]

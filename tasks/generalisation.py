@@ -24,7 +24,8 @@ from pathlib import Path
 from typing import Callable, Protocol
 
 from perception.records import Percept
-from robot.config import REPO_ROOT, Config, TasksConfig, load_config
+from robot.config import REPO_ROOT, Config, load_config
+from tasks.settings import TasksConfig
 from robot.errors import RobotAssistantError
 from robot.jobs import EngineOptions, WorkerSetup, check_scheduler, run_jobs
 from robot.log import progress_enabled

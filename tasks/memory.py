@@ -25,7 +25,7 @@ from typing import Callable, Iterable, Literal
 
 import numpy as np
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.facts import ObjectFacts, Relation, WorldFacts, relations
 
 TWIN_KINDS = ("color", "shape")     # a perceived content "is" a placed object when these agree

@@ -15,7 +15,7 @@ from typing import Literal
 import networkx as nx
 
 from perception.records import PerceivedObject
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import ObjectFilter, TaskDefinition
 from tasks.facts import Location, WorldFacts, object_key
 from tasks.goals import Binding, Targets, goal_kind

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 from perception.records import Percept
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from robot.errors import RobotAssistantError
 from tasks.definition import TaskDefinition
 from tasks.facts import ObjectFacts, WorldFacts, as_facts

@@ -16,7 +16,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.facts import ObjectFacts, WorldFacts, container_names, relations
 from tasks.memory import is_remembered
 

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from perception.records import Percept
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import TaskDefinition
 from tasks.facts import WorldFacts, as_facts
 from tasks.goals import GoalCheck, goal_kind

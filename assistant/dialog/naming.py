@@ -15,7 +15,7 @@ from assistant.grounding.describe import describe_candidates
 from perception.records import PerceivedObject, Percept
 from perception.relations import improved_binary, ObjectMetrics
 from perception.spatial import Geometry, inside, on_top
-from robot.config import RelationsConfig
+from perception.settings import RelationsConfig
 
 SURE = 0.6            # a top label this likely is said plainly; below it, "probably"
 HOLDS = 0.5           # a support / containment likelihood above this is a fact for replies

@@ -12,7 +12,7 @@ import numpy as np
 from perception.segmentation.common import Segment, SegmentationResult
 from perception.segmentation.fast import segment_fast
 from perception.segmentation.paper import segment_paper
-from robot.config import SegmentationConfig
+from perception.settings import SegmentationConfig
 from robot.errors import ConfigError
 
 Segmenter = Callable[[np.ndarray, np.ndarray, object, SegmentationConfig, np.random.Generator],

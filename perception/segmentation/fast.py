@@ -19,7 +19,7 @@ from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_tran
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             merge_close, split_by_colour)
 from perception.segmentation.contents import split_contents
-from robot.config import SegmentationConfig
+from perception.settings import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
 MIN_PART_PIXELS = 12       # image-connected parts smaller than this are noise

@@ -17,7 +17,7 @@ from perception.cloud import backproject, gravity_aligned_transform, valid_depth
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             split_by_colour)
 from perception.segmentation.contents import split_contents
-from robot.config import SegmentationConfig
+from perception.settings import SegmentationConfig
 
 
 OUTLIER_RADIUS = 0.01      # m: depth-noise voxels left above the plane have almost no neighbours

@@ -5,7 +5,7 @@ does (or refuses with a reason) wins. Add a goal kind by writing a ``GoalKind`` 
 """
 from __future__ import annotations
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import TaskDefinition
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, StepEvidence,
                               Targets)

@@ -7,7 +7,7 @@ from typing import Iterable, Literal
 
 import numpy as np
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import ObjectFilter, TaskDefinition
 from tasks.facts import Location, ObjectFacts, WorldFacts, relations
 from tasks.memory import Placement, container_near, is_remembered, remember

@@ -6,7 +6,7 @@ needs the least travel.
 """
 from __future__ import annotations
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import ContainerRef, TaskDefinition
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,

@@ -14,7 +14,7 @@ from itertools import combinations
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import GROUPING_KINDS, ContainerRef, MappingEntry, TaskDefinition, plural
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,

@@ -6,7 +6,7 @@ the taught objects. Replay keeps the tallest correct partial tower, grows it nea
 """
 from __future__ import annotations
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import TaskDefinition
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,

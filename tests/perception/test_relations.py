@@ -9,7 +9,7 @@ import pytest
 from perception.records import PerceivedObject
 from perception.relations import (BINARY_MODES, BINARY_RELATIONS, GROUP_MODES, GROUP_RELATIONS,
                                   ObjectMetrics, compute_relations, relations_from_metrics)
-from robot.config import RelationsConfig
+from perception.settings import RelationsConfig
 
 
 def obj(x, y, height=0.05, width=0.05, volume=1.25e-4, segment=0):

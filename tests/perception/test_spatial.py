@@ -7,7 +7,7 @@ import pytest
 from perception import layout, spatial
 from perception.layout import LayoutRef
 from perception.relations import ObjectMetrics
-from robot.config import RelationsConfig
+from perception.settings import RelationsConfig
 
 CFG = RelationsConfig()
 

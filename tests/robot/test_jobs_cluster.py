@@ -34,7 +34,7 @@ def test_bench_quick_on_a_two_worker_cluster_equals_one_worker(scheduler, tmp_pa
 
 @pytest.mark.slow
 def test_a_four_setup_generalisation_on_a_two_worker_cluster_equals_one_worker(scheduler):
-    from robot.config import TasksConfig
+    from tasks.settings import TasksConfig
     from robot.jobs import EngineOptions
     from tasks.generalisation import reproducible, run, symbolic_world
     from tasks.setups import TASK_TYPES

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.generalisation import markdown, run, symbolic_world
 from tasks.setups import TASK_TYPES, minimum_moves, random_setup, to_items
 

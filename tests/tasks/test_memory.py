@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from task_helpers import block, box, key_of
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.definition import ObjectFilter
 from tasks.facts import Location, facts_from_percept
 from tasks.memory import Placement, is_remembered, relabel, remember

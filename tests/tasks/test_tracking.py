@@ -5,7 +5,7 @@ import dataclasses
 
 from task_helpers import block, box, key_of
 
-from robot.config import TasksConfig
+from tasks.settings import TasksConfig
 from tasks.facts import facts_from_percept
 from tasks.symbolic import SymbolicWorld
 from tasks.tracking import track

@@ -6,7 +6,7 @@ import dataclasses
 import pytest
 
 from assistant.speech.vtln import Reading, accept_first, vote
-from robot.config import SpeechConfig
+from assistant.speech.settings import SpeechConfig
 from robot.errors import ConfigError
 
 FRAMES = {"grab the apple": "pick apple", "pick up the apple": "pick apple", "drop the apple": "drop apple",
