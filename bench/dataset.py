@@ -21,6 +21,7 @@ from typing import Any, Iterable
 
 import yaml
 
+from bench.errors import BenchError
 from bench.describe import describe
 from bench.truth import Ref, TrueObject, TruthMargins, margins_from_config, objects_from_spec, picks_out
 from bench.words import all_attribute_tokens, all_name_tokens
@@ -198,13 +199,11 @@ def write(scenes: list[tuple[SceneEntry, Any]], instructions: list[Instruction],
 
 def load_dataset(config: Config, root: Path | None = None) -> Dataset:
     """Read the stored benchmark data (``config.bench.data_dir`` unless ``root`` is given)."""
-    from robot.errors import ConfigError
-
     root = Path(root) if root is not None else config.resolve(config.bench.data_dir)
     index_path = root / "scenes" / "index.yaml"
     inst_path = root / "instructions.jsonl"
     if not index_path.exists() or not inst_path.exists():
-        raise ConfigError(f"{root}: benchmark data missing (need scenes/index.yaml and instructions.jsonl); "
+        raise BenchError(f"{root}: benchmark data missing (need scenes/index.yaml and instructions.jsonl); "
                           "run `python -m bench.dataset --regenerate`")
     scenes = [SceneEntry(**d) for d in yaml.safe_load(index_path.read_text())]
     with open(inst_path) as f:

@@ -18,9 +18,11 @@ from typing import Sequence
 
 import yaml
 
+from bench.errors import BenchError
 from bench.report import emit
 from robot.config import Config, load_config
-from robot.errors import GroundingError, RobotAssistantError
+from assistant.grounding.errors import GroundingError
+from robot.errors import RobotAssistantError
 
 EXPECT_KEYS = ("target", "targets", "any_of", "ambiguous", "refuse")
 
@@ -60,7 +62,7 @@ def load_corpus(folder: str | Path) -> list[dict]:
     entries = yaml.safe_load(path.read_text(encoding="utf-8")) or []
     for e in entries:
         if sum(k in e for k in EXPECT_KEYS) != 1:
-            raise RobotAssistantError(f"{path}: entry {e.get('id')} needs exactly one of {', '.join(EXPECT_KEYS)}")
+            raise BenchError(f"{path}: entry {e.get('id')} needs exactly one of {', '.join(EXPECT_KEYS)}")
     return entries
 
 

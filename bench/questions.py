@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from bench.errors import BenchError
 from bench.report import emit
 from robot.config import Config, load_config
 from robot.errors import RobotAssistantError
@@ -69,7 +70,7 @@ def load_questions(folder: str | Path) -> list[dict]:
     for e in entries:
         exp = e.get("expect") or {}
         if sum(k in exp for k in EXPECT_KEYS) != 1:
-            raise RobotAssistantError(f"{path}: entry {e.get('id')}: expect needs exactly one of {', '.join(EXPECT_KEYS)}")
+            raise BenchError(f"{path}: entry {e.get('id')}: expect needs exactly one of {', '.join(EXPECT_KEYS)}")
     return entries
 
 

@@ -22,6 +22,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
+from bench.errors import BenchError
 from bench.dataset import Dataset, Instruction, SceneEntry, generate_scene, load_dataset
 from bench.evaluate import SceneEvaluator, SceneResult
 from bench.writers import WRITERS
@@ -214,13 +215,9 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
     from bench.report import summarise, write_markdown
 
     if scale not in SCALES:
-        from robot.errors import ConfigError
-
-        raise ConfigError(f"bench --scale {scale}: unknown scale; use one of {', '.join(SCALES)}")
+        raise BenchError(f"bench --scale {scale}: unknown scale; use one of {', '.join(SCALES)}")
     if quick and scale != "S":
-        from robot.errors import ConfigError
-
-        raise ConfigError("bench --quick runs the stored scenes only; drop --quick or --scale")
+        raise BenchError("bench --quick runs the stored scenes only; drop --quick or --scale")
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     dataset = load_dataset(config)

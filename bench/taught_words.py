@@ -17,7 +17,7 @@ from pathlib import Path
 
 from bench.report import emit
 from robot.config import Config, load_config
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 # word -> (catalogue name, colour or None: any); words checked to be unknown to the lexicon
 WORDS: dict[str, tuple[str, str | None]] = {

@@ -32,7 +32,7 @@ from sklearn.preprocessing import StandardScaler
 
 from perception.records import ATTRIBUTE_KINDS
 from robot.config import REPO_ROOT, Config
-from robot.errors import ModelError
+from perception.errors import ModelError
 
 PROBABILITY_FLOOR = 1e-3
 MAX_ITER = 400                 # lbfgs iterations (converges to tol 1e-4 on standardised features)

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robot.errors import PerceptionError
+from perception.errors import PerceptionError
 
 MIN_SIDE, MAX_SIDE = 64, 2048
 MAX_PIXELS = 1280 * 1024

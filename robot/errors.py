@@ -1,7 +1,11 @@
-"""The one exceptions module: every user-caused failure is a RobotAssistantError.
+"""The base of every user-caused failure, RobotAssistantError, and the robot layer's own errors.
 
-The CLI prints ``str(error)`` without a traceback and exits with ``error.exit_code``.
-Messages name the file, key or word at fault and say how to fix it.
+The CLI prints ``str(error)`` of any RobotAssistantError without a traceback and exits with
+``error.exit_code``. Messages name the file, key or word at fault and say how to fix it.
+Each layer defines its errors next to the code that raises them (perception/errors.py,
+tasks/errors.py, assistant/{language,grounding,dialog,speech}/errors.py, bench/errors.py);
+this module holds only the base and what robot/ raises (config, scene, catalogue, simulation,
+reach, job engine), so the bottom layer does not know the layers above it.
 """
 from __future__ import annotations
 
@@ -34,60 +38,6 @@ class UnreachableError(RobotAssistantError):
     """A pose the arm cannot reach (reported, never executed)."""
 
     exit_code = 1
-
-
-class PerceptionError(RobotAssistantError):
-    """An RGB-D frame could not be read or segmented (e.g. no support plane found)."""
-
-
-class ModelError(RobotAssistantError):
-    """A trained model is missing, stale or unreadable."""
-
-
-class LanguageError(RobotAssistantError):
-    """A sentence could not be parsed, or uses a word the lexicon does not know.
-
-    ``kind`` is the machine-readable reason (``ground --json``'s ``error.kind``): by default
-    "unknown_word" when ``word`` is given, else "not_understood"; raise sites may name another.
-    """
-
-    kind: str = "not_understood"
-
-    def __init__(self, message: str, word: str | None = None, kind: str | None = None) -> None:
-        super().__init__(message)
-        self.word = word
-        self.kind = kind or ("unknown_word" if word else type(self).kind)
-
-
-class GroundingError(RobotAssistantError):
-    """Nothing in the scene fits a reference (``kind``: "no_match" by default, e.g. "ambiguous")."""
-
-    exit_code = 1
-    kind: str = "no_match"
-
-    def __init__(self, message: str = "", kind: str | None = None, word: str | None = None) -> None:
-        super().__init__(message)
-        self.word = word
-        if kind:
-            self.kind = kind
-
-
-class SkillError(RobotAssistantError):
-    """A skill's precondition failed (empty hand, full hand, unreachable target)."""
-
-    exit_code = 1
-
-
-class TaskLibraryError(RobotAssistantError):
-    """The task library file is corrupt or unwritable."""
-
-
-class DialogScriptError(RobotAssistantError):
-    """A dialog script breaks the dialog-script contract."""
-
-
-class SpeechError(RobotAssistantError):
-    """A speech back end is unavailable or an audio file cannot be read."""
 
 
 class EngineError(RobotAssistantError):

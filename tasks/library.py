@@ -24,7 +24,7 @@ from pathlib import Path
 
 import yaml
 
-from robot.errors import TaskLibraryError
+from tasks.errors import TaskLibraryError
 from robot.files import atomic_write, clean_stale_temps, keep_aside, locked, temp_files
 from robot.schemas import check
 from robot.yamlio import clip_text, read_yaml_file

@@ -16,7 +16,7 @@ from assistant.speech.adapt import adapt, read_recordings
 from assistant.speech.enrol import synthetic_recordings, voices_named
 from assistant.speech.tuneset import ADAPT_SEED, adaptation_sentences
 from robot.config import Config
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 
 def write_prompts(config: Config, path: Path, n: int) -> None:

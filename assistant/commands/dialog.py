@@ -9,7 +9,7 @@ from assistant.dialog.script import format_report, load_script, report_json, run
 from assistant.dialog.record import RecordingSession, recorder_for, script_from_record
 from assistant.dialog.session import Session
 from robot.config import Config
-from robot.errors import DialogScriptError
+from assistant.dialog.errors import DialogScriptError
 
 
 def run(args, config: Config) -> int:

@@ -19,7 +19,8 @@ from assistant.grounding.ground import Grounding, ground_chain, ground_plural
 from perception.records import Percept
 from robot.config import Config
 from assistant.commands.output import SCHEMA, error_json
-from robot.errors import GroundingError, RobotAssistantError
+from assistant.grounding.errors import GroundingError
+from robot.errors import RobotAssistantError
 
 log = logging.getLogger(__name__)
 PERCEPTION_STAGES = ("capture", "segmentation", "attributes")

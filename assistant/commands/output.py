@@ -1,7 +1,9 @@
 """What every command's machine-readable output shares: the schema version and the error object."""
 from __future__ import annotations
 
-from robot.errors import GroundingError, LanguageError, RobotAssistantError
+from assistant.grounding.errors import GroundingError
+from assistant.language.errors import LanguageError
+from robot.errors import RobotAssistantError
 
 SCHEMA = 1          # "schema" of every JSON object the CLI prints; raised when a field changes meaning
 

@@ -18,7 +18,7 @@ from assistant.commands.output import SCHEMA
 from perception.records import Percept
 from perception.rgbd_input import read_rgbd      # header and range checks before decoding
 from robot.config import Config
-from robot.errors import PerceptionError
+from perception.errors import PerceptionError
 
 
 def scene_frame(scene: str, config: Config):

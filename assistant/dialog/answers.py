@@ -20,7 +20,7 @@ from assistant.language.questions import Question
 from perception.records import PerceivedObject, Percept
 from perception.relations import binary_predicate, bounding_volume
 from perception.spatial import between as between_tensor
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 
 ATTRIBUTE_WORDS = {"colour": "color", "color": "color", "shape": "shape", "made": "material", "material": "material",
                    "size": "size", "big": "size", "kind": "name", "type": "name", "sort": "name", "called": "name"}

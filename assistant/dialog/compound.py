@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 from assistant.language.command import Command
 from assistant.language.parser import parse, parse_sequence
 from assistant.language.tokens import normalise
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 _JOINS = (" and ", " then ", ",")
 ACTIONS = ("pick", "put", "move")

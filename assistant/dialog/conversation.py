@@ -95,7 +95,7 @@ class Conversation:
         if self.dm.pending is not None or not looks_like_question(text):
             return None                          # "the left one?" answers the robot's question
         from assistant.language.parser import parse
-        from robot.errors import LanguageError
+        from assistant.language.errors import LanguageError
         try:
             cmd = parse(text, self.dm.lexicon, self.dm.config)
             if cmd.kind not in ("unknown", "answer"):      # a task word: command() asks back

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import re
 from typing import Any, ClassVar
 
-from robot.errors import DialogScriptError
+from assistant.dialog.errors import DialogScriptError
 from robot.state import ObjectState, container_of, in_container, moved, on_ground, on_top_of
 
 

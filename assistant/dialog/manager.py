@@ -20,7 +20,7 @@ from assistant.language.parser import parse
 from perception.records import PerceivedObject, Percept
 from robot.config import Config
 from skills.rules import is_container, top_label
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 
 @dataclass

@@ -26,7 +26,8 @@ from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.explain import explain, percept_json, question
 from assistant.dialog.script import DialogScript, Turn
 from perception.records import Percept
-from robot.errors import DialogScriptError, RobotAssistantError
+from assistant.dialog.errors import DialogScriptError
+from robot.errors import RobotAssistantError
 from robot.state import ObjectState, container_of, on_ground, on_top_of
 
 log = logging.getLogger(__name__)

@@ -10,7 +10,7 @@ from assistant.grounding.ground import Grounding, describe_node, ground_chain, g
 from assistant.language.command import Reference
 from perception.records import PerceivedObject, Percept
 from robot.config import Config
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 from skills.geometry import stacked_on
 
 ANAPHORA_RADIUS = 0.08   # m: "it" is the perceived object nearest where we last put something

@@ -9,7 +9,7 @@ from typing import Any, Protocol
 
 from assistant.dialog.expect import CheckContext, CheckResult, TurnOutcome, check_expect, validate_expect
 from assistant.dialog.usage import Usage
-from robot.errors import DialogScriptError
+from assistant.dialog.errors import DialogScriptError
 from robot.scene import read_contract_file
 from robot.state import ObjectState
 

@@ -12,7 +12,7 @@ from assistant.dialog.expect import TurnOutcome
 from assistant.language.command import Command
 from perception.records import PerceivedObject, Percept
 from robot.config import Config
-from robot.errors import TaskLibraryError
+from tasks.errors import TaskLibraryError
 from tasks.definition import ObjectFilter
 from tasks.episode import TeachingEpisode
 from tasks.facts import WorldFacts, facts_from_percept

@@ -19,7 +19,7 @@ from assistant.grounding.likelihood import LabelWeights
 from perception.records import PerceivedObject, Percept
 from perception.relations import ObjectMetrics, improved_group
 from robot.config import Config
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 
 PHRASES = {"leftmost": "the one on the left", "rightmost": "the one on the right",
            "foremost": "the one in front", "backmost": "the one at the back",
@@ -49,7 +49,7 @@ def describe_candidates(candidates: Sequence[PerceivedObject | Candidate], perce
     objs = _objects(candidates, percept)
     if len(objs) <= 1:
         return ["that one"] * len(objs)
-    from robot.config import RelationsConfig
+    from perception.settings import RelationsConfig
     cfg = config.perception.relations if config is not None else RelationsConfig()
     metrics = ObjectMetrics.of(objs)
     scores = {g: improved_group(g, metrics, cfg, None) for g in PHRASES}

@@ -21,7 +21,7 @@ from assistant.grounding.solver import Factors, solve
 from perception.records import PerceivedObject, Percept
 from perception.relations import Relations, binary_predicate, compute_relations
 from robot.config import Config
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 
 RELATION_PHRASES = {"left": "to the left of", "right": "to the right of",
                     "in_front_of": "in front of", "behind": "behind"}

@@ -19,7 +19,7 @@ from assistant.grounding import wider
 from assistant.grounding.solver import Edge, Factors, Triple
 from perception.records import PerceivedObject
 from perception.relations import BINARY_RELATIONS, GROUP_RELATIONS, Relations
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 ATTRIBUTE_FIELDS = ("name", "color", "shape", "material")
 NAMELESS_WORDS = (None, "object")

@@ -21,7 +21,7 @@ from typing import Callable
 
 import numpy as np
 
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 
 EXHAUSTIVE_LIMIT = 20_000_000      # joint-table entries the exhaustive solver will enumerate
 

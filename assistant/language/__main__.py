@@ -9,7 +9,7 @@ import json
 import sys
 
 from assistant.language.parser import parse
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 
 def main(argv: list[str] | None = None) -> int:

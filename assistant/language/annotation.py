@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 PART_KINDS = ("name", "color", "shape", "material", "group", "binary",
               # the wider language (modifiers.py): ranks, layout, viewpoint, support, negation

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from assistant.language.annotation import Annotation, Part, parse_annotation
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 
 @dataclass

@@ -13,7 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 
-from robot.errors import ConfigError, LanguageError
+from assistant.language.errors import LanguageError
+from robot.errors import ConfigError
 
 ATTRIBUTE_KINDS = ("name", "color", "shape", "material")
 RELATION_KINDS = ("group", "binary")

@@ -17,7 +17,7 @@ from assistant.language.lexicon import Lexicon, load_lexicon
 from assistant.language.rules import Grammar
 from assistant.language.spelling import Correction, Speller
 from assistant.language.tokens import CONTENT_POS, Tok, match, normalise, spacy_model, strip_phrases, tokenize
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 MAX_CHARS = 400          # longer input is refused with a sentence (parsing time stays bounded)
 MAX_WORDS = 60

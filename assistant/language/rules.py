@@ -26,7 +26,7 @@ from assistant.language.command import Destination, Reference
 from assistant.language.lexicon import GROUP_ORDER, Lexicon, plural
 from assistant.language.modifiers import Modifiers
 from assistant.language.tokens import match
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 _DEMONSTRATIVES = {"that", "this", "these", "those"}
 _PARTICLES = {"down", "back", "up"}

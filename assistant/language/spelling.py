@@ -13,7 +13,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 FUNCTION_ZIPF = 6.0     # "are", "the", "of": never the word a typo is read as
 ENGLISH_ZIPF = 3.2      # a word this frequent is English in its own right ("sorting"), not a typo

@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from robot.errors import ModelError
+from perception.errors import ModelError
 
 _NLP_CACHE: dict[str, object] = {}
 _CONTRACTIONS = [

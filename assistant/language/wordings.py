@@ -96,7 +96,7 @@ class DescriptionSlots:
 
     def reference(self, phrase: str):
         if phrase not in self.cache:
-            from robot.errors import LanguageError
+            from assistant.language.errors import LanguageError
             try:
                 cmd = self.parser.parse(phrase)
                 ok = cmd.kind == "answer" and cmd.target is not None and cmd.destination is None

@@ -32,7 +32,7 @@ from assistant.speech.pronounce import Pronouncer
 from assistant.speech.s3files import read_sendump, write_s3
 from robot.config import Config
 from robot.files import atomic_write
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 logger = logging.getLogger(__name__)
 

@@ -24,7 +24,7 @@ import numpy as np
 from scipy.io import wavfile
 from scipy.signal import resample_poly
 
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 SAMPLE_RATE = 16000
 FRAME = 160                      # 10 ms at 16 kHz: the VAD's frame

@@ -16,7 +16,7 @@ import numpy as np
 
 from assistant.speech.audio import SAMPLE_RATE, decodable, read_wav
 from robot.config import Config
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 Validator = Callable[[str], bool]
 Framer = Callable[[str], str | None]     # text -> action-frame summary, None if it does not parse
@@ -131,7 +131,7 @@ def parse_framer(config: Config) -> Framer | None:
         from assistant.language.parser import parse  # noqa: PLC0415 (written by the language layer)
     except ImportError:
         return None
-    from robot.errors import LanguageError  # noqa: PLC0415
+    from assistant.language.errors import LanguageError  # noqa: PLC0415
 
     def frame(text: str) -> str | None:
         try:

@@ -17,7 +17,7 @@ from assistant.speech.adapt import PROFILE, Method, Recording, adapt
 from assistant.speech.synth import VOICES, Voice, available, cached_wav
 from assistant.speech.tuneset import adaptation_sentences
 from robot.config import Config
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 logger = logging.getLogger(__name__)
 

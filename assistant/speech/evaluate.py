@@ -21,7 +21,9 @@ from assistant.speech.base import Hypothesis, Recognizer, make_recognizer
 from assistant.speech.report import report
 from assistant.speech.synth import VOICES, Voice, available, cached_wav
 from robot.config import Config, load_config
-from robot.errors import LanguageError, RobotAssistantError, SpeechError
+from assistant.language.errors import LanguageError
+from assistant.speech.errors import SpeechError
+from robot.errors import RobotAssistantError
 
 COMMANDS = Path(__file__).resolve().parents[2] / "tests" / "assistant" / "speech" / "commands.yaml"
 ENROL = 150          # adaptation sentences per voice before its test commands (docs/SPEECH.md)

@@ -179,7 +179,7 @@ def _generate(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str) -> Com
     words = frozenset(JsgfGrammar.parse(text).words())
     bad = sorted(w for w in words if not _words_ok(w))
     if bad:
-        from robot.errors import SpeechError  # noqa: PLC0415
+        from assistant.speech.errors import SpeechError  # noqa: PLC0415
 
         raise SpeechError(f"{lex.source}: words {bad[:5]} cannot be spoken (letters and ' only); fix the lexicon")
     return CommandGrammar(text, words, task_words)

@@ -12,7 +12,7 @@ import random
 import re
 from dataclasses import dataclass
 
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 _RULE = re.compile(r"^\s*(public\s+)?<([\w.]+)>\s*=\s*(.*?);\s*$", re.S)
 _TOKEN = re.compile(r"<[\w.]+>|/[^/]*/|[()\[\]|*+]|[^\s()\[\]|*+<>/;]+")

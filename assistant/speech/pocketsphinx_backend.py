@@ -34,7 +34,7 @@ from assistant.speech.pronounce import Pronouncer
 from assistant.speech.session import CepstralSession
 from assistant.speech.vtln import Reading, accept_first, vote
 from robot.config import Config
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 SEARCH = "commands"
 FREE_WORD_LOGP = math.log(1.0 / 500.0)     # the free lattice path: any of ~500 words, uniformly

@@ -12,7 +12,7 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 DOMAIN_DICT = Path(__file__).with_name("domain.dict")
 _VOICELESS = {"P", "T", "K", "F", "TH"}

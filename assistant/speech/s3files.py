@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 _LOG_BASE = 1.0001          # pocketsphinx's logmath base for the quantised weights
 _BYTE_ORDER_MAGIC = 0x11223344

@@ -12,7 +12,7 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 from robot.files import atomic_write
 
 

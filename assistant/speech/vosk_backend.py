@@ -13,7 +13,7 @@ import numpy as np
 from assistant.speech.base import Framer, Recognizer, Validator
 from assistant.speech.grammar import CommandGrammar, command_grammar
 from robot.config import Config
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 NO_MODEL = ("Vosk needs a model: set speech.vosk_model in config.yaml to an unpacked model directory "
             "(e.g. vosk-model-small-en-us-0.15 from alphacephei.com/vosk/models); none is bundled")

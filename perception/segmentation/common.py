@@ -15,7 +15,7 @@ from scipy.spatial import cKDTree
 
 from perception import fastnp
 from perception.cloud import dot3, rgb_to_lab, transform
-from robot.errors import PerceptionError
+from perception.errors import PerceptionError
 
 
 @dataclass

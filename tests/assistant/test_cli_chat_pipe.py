@@ -7,7 +7,7 @@ import pytest
 
 from assistant.commands import chat
 from assistant.dialog.expect import TurnOutcome
-from robot.errors import SkillError
+from robot.errors import UnreachableError
 
 
 class FakeSession:
@@ -19,7 +19,7 @@ class FakeSession:
         if text == "crash":
             raise AttributeError("'NoneType' object has no attribute 'anaphora'")
         if text == "refuse":
-            raise SkillError("My hand is empty.")
+            raise UnreachableError("My hand is empty.")
         return TurnOutcome(reply=f"OK: {text}.")
 
 

@@ -9,7 +9,9 @@ import pytest
 from assistant import cli
 from assistant.cli import build_parser, main
 from assistant.commands.output import error_json
-from robot.errors import GroundingError, LanguageError, SceneError
+from assistant.grounding.errors import GroundingError
+from assistant.language.errors import LanguageError
+from robot.errors import SceneError
 
 
 def _subparsers(ap: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:

@@ -10,7 +10,7 @@ from perception.attributes import PROBABILITY_FLOOR, AttributeModels, evaluate, 
 from perception.records import ATTRIBUTE_KINDS
 from perception.training import held_out_combos, sample_camera, sample_specs
 from robot.catalogue import NAMES
-from robot.errors import ModelError
+from perception.errors import ModelError
 
 
 def _blobs(n=300, k=4, seed=0):

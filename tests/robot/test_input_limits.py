@@ -9,7 +9,8 @@ from PIL import Image
 
 from assistant.speech.confirm import ask_yes_no
 from perception.rgbd_input import read_rgbd
-from robot.errors import PerceptionError, SceneError
+from perception.errors import PerceptionError
+from robot.errors import SceneError
 from robot.scene import parse_scene
 
 
@@ -72,7 +73,7 @@ def test_a_wav_at_8_khz_is_refused_and_48_khz_stereo_float_is_resampled(tmp_path
     from scipy.io import wavfile
 
     from assistant.speech.audio import read_wav
-    from robot.errors import SpeechError
+    from assistant.speech.errors import SpeechError
 
     t = np.arange(48000) / 48000
     wavfile.write(str(tmp_path / "f.wav"), 48000, np.column_stack([np.sin(2 * np.pi * 300 * t)] * 2).astype(np.float32) * 0.5)

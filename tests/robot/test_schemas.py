@@ -6,7 +6,8 @@ from pathlib import Path
 import pytest
 
 from robot.config import REPO_ROOT
-from robot.errors import SceneError, TaskLibraryError
+from tasks.errors import TaskLibraryError
+from robot.errors import SceneError
 from robot.schemas import NAMES, first_error, validator
 from robot.scene import load_scene, parse_scene
 from robot.yamlio import read_yaml_file

@@ -5,7 +5,7 @@ import pytest
 from task_helpers import fig12a, teach
 from test_teaching import FIG12_STEPS
 
-from robot.errors import TaskLibraryError
+from tasks.errors import TaskLibraryError
 from tasks.definition import ContainerRef, MappingEntry, ObjectFilter, TaskDefinition
 from tasks.library import TaskLibrary
 

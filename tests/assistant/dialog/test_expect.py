@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from assistant.dialog.expect import EXPECTS, CheckContext, TurnOutcome, check_expect, validate_expect
-from robot.errors import DialogScriptError
+from assistant.dialog.errors import DialogScriptError
 from robot.state import ObjectState
 
 

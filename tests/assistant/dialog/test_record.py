@@ -7,7 +7,7 @@ import pytest
 
 from assistant.dialog.record import expectations, read_record, script_from_record
 from robot.config import REPO_ROOT
-from robot.errors import DialogScriptError
+from assistant.dialog.errors import DialogScriptError
 
 
 

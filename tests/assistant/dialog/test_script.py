@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 
 from assistant.dialog.script import load_script
-from robot.errors import DialogScriptError
+from assistant.dialog.errors import DialogScriptError
 
 SCENE = "surface: ground\nobjects:\n  - {id: o1, name: block, color: red, at: [0.0, 0.7]}\n"
 

@@ -10,7 +10,7 @@ from assistant.grounding.ground import ground_chain, ground_plural
 from assistant.language.chain import build_chain
 from assistant.language.lexicon import load_lexicon
 from perception.records import PerceivedObject, Percept
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 
 KINDS = ("name", "color", "shape", "material")
 

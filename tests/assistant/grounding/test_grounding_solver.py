@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from assistant.grounding.solver import SOLVERS, Edge, Factors, solve, solve_exhaustive, solve_factorized
-from robot.errors import GroundingError
+from assistant.grounding.errors import GroundingError
 
 
 def random_factors(rng: np.random.Generator, n: int, m: int) -> Factors:

@@ -5,7 +5,7 @@ import pytest
 
 from assistant.language.annotation import Annotation, Part, split_annotation
 from assistant.language.chain import build_chain
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 
 def test_paper_figure_4_chain():

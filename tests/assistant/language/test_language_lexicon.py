@@ -4,7 +4,8 @@ from __future__ import annotations
 import pytest
 
 from assistant.language.lexicon import GROUP_ORDER, load_lexicon, parse_lexicon
-from robot.errors import ConfigError, LanguageError
+from assistant.language.errors import LanguageError
+from robot.errors import ConfigError
 
 
 @pytest.fixture(scope="module")

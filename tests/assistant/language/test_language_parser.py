@@ -5,7 +5,7 @@ import pytest
 
 from assistant.language.command import Command
 from assistant.language.parser import parse, parse_reference, parse_sequence, task_lemma
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 
 @pytest.fixture(scope="module")

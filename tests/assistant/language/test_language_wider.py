@@ -5,7 +5,7 @@ import pytest
 
 from assistant.language.parser import parse
 from assistant.language.spelling import Speller, distance
-from robot.errors import LanguageError
+from assistant.language.errors import LanguageError
 
 
 @pytest.mark.parametrize("text,expect", [

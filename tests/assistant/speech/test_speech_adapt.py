@@ -12,7 +12,7 @@ from assistant.speech.base import make_recognizer
 from assistant.speech.enrol import synthetic_recordings, voices_named
 from assistant.speech.synth import VOICES, available
 from assistant.speech.tuneset import adaptation_sentences
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 
 def _profile(tmp_path, method="map", write=True):

@@ -6,7 +6,7 @@ import pytest
 from scipy.io import wavfile
 
 from assistant.speech.audio import find_speech, input_device, is_silence, read_wav, to_int16_mono
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 
 def _tone(seconds: float, rate: int, amp: float = 8000.0) -> np.ndarray:

@@ -10,7 +10,7 @@ import pytest
 from assistant.speech.base import BACKENDS, Hypothesis, backend_class, make_recognizer
 from assistant.speech.grammar import command_grammar
 from assistant.speech.vosk_backend import NO_MODEL, VoskRecognizer, vosk_word_list
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 
 @pytest.fixture(scope="module")

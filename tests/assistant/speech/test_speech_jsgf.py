@@ -6,7 +6,7 @@ import random
 import pytest
 
 from assistant.speech.jsgf import JsgfGrammar
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 TOY = """#JSGF V1.0;
 grammar toy;

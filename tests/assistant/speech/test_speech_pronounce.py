@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 
 from assistant.speech.pronounce import Pronouncer, letter_to_sound
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 
 def test_lookup_order_and_derivations(tmp_path):

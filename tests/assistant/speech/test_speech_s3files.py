@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from assistant.speech.s3files import read_sendump, write_s3
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 
 def _strings(*items: str) -> bytes:

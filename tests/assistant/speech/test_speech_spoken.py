@@ -14,7 +14,7 @@ import pytest
 from assistant.speech.base import make_recognizer
 from assistant.speech.evaluate import load_commands, run_voice
 from assistant.speech.synth import VOICES, available
-from robot.errors import SpeechError
+from assistant.speech.errors import SpeechError
 
 pytestmark = pytest.mark.slow
 
