@@ -1,4 +1,4 @@
-"""`robot-assistant` command line: parses arguments and dispatches to assistant.commands.*.
+"""`robot-assistant` command line: parses arguments and dispatches to assistant.commands.* and plugins.
 
 A RobotAssistantError is one line on stderr (no traceback) and its exit code; with ``--json`` it
 is ``{"schema": 1, "error": {"kind", "message", "word"}}`` on stdout instead. A closed stdout
@@ -7,14 +7,20 @@ is ``{"schema": 1, "error": {"kind", "message", "word"}}`` on stdout instead. A 
 from __future__ import annotations
 
 import argparse
+import functools
 import importlib
 import json
 import logging
 import os
 import sys
+from typing import TYPE_CHECKING, Protocol
 
 from assistant.commands.output import error_document
 from robot.errors import RobotAssistantError
+from robot.plugins import entry_points_of
+
+if TYPE_CHECKING:
+    from robot.config import Config
 
 log = logging.getLogger(__name__)
 
@@ -40,6 +46,35 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str):  # type: ignore[override]
         raise UsageError(f"{self.prog}: {message} (see {self.prog} --help)")
+
+
+class PluginCommand(Protocol):
+    """A command declared by a package above the assistant (entry point group ``robot_assistant.commands``)."""
+
+    HELP: str
+
+    def add_arguments(self, parser: argparse.ArgumentParser) -> None: ...
+
+    def run(self, args: argparse.Namespace, config: Config) -> int: ...
+
+
+COMMAND_GROUP = "robot_assistant.commands"
+
+
+@functools.lru_cache(maxsize=1)
+def _plugin_commands() -> dict[str, PluginCommand]:
+    """The ``robot_assistant.commands`` entry points (name = command, value = its module), loaded.
+
+    The registry that lets ``bench`` (above the assistant) add `robot-assistant bench` without the
+    assistant importing it. A plugin that cannot be imported is left out with a warning.
+    """
+    found: dict[str, PluginCommand] = {}
+    for name, ep in sorted(entry_points_of(COMMAND_GROUP).items()):
+        try:
+            found[name] = ep.load()
+        except ImportError as e:
+            log.warning("command '%s' left out: cannot import %s (%s); reinstall (make venv)", name, ep.value, e)
+    return found
 
 
 def version() -> str:
@@ -157,19 +192,11 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--workers", type=int, default=None, help="local processes rendering the views (default: one per core)")
     s.add_argument("--scheduler", default=None, metavar="ADDRESS", help="render the views on the Dask cluster at ADDRESS")
 
-    s = command("bench", "accuracy and timing tables and plots")
-    s.add_argument("--quick", action="store_true", help="a few scenes and writers only (a smoke run)")
-    s.add_argument("--out", default="out/bench", metavar="DIR", help="where results.json, results.md and plots go")
-    s.add_argument("--workers", type=int, default=None,
-                   help="local worker processes (default: bench.workers, 0 = one per core; 1: this process)")
-    s.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                   help="run the scenes on the running Dask cluster at ADDRESS (e.g. tcp://host:8786)")
-    s.add_argument("--scale", choices=["S", "L"], default="S",
-                   help="S: the 100 stored scenes (default); L: 1,000 generated scenes of 2-20 objects")
-    s.add_argument("--per-subset", type=int, default=None, metavar="N",
-                   help="only the first N scenes of every subset (a sample of a scale)")
-    s.add_argument("--no-extra-timing", action="store_true",
-                   help="skip the timing-only sections (sequential re-timing, perception modes, solvers)")
+    for name, plugin in _plugin_commands().items():       # e.g. bench (bench/command.py)
+        if name in sub.choices:
+            raise RobotAssistantError(f"the '{COMMAND_GROUP}' entry point '{name}' clashes with the built-in "
+                                      "command of that name (assistant/commands/); rename it in pyproject.toml")
+        plugin.add_arguments(command(name, plugin.HELP))
     return ap
 
 
@@ -206,7 +233,9 @@ def main(argv: list[str] | None = None) -> int:
         from robot.config import load_config
 
         config = load_config(args.config)
-        module = importlib.import_module(f"assistant.commands.{args.command}")
+        plugins = _plugin_commands()
+        module = plugins[args.command] if args.command in plugins else \
+            importlib.import_module(f"assistant.commands.{args.command}")
         return int(module.run(args, config))
     except BrokenPipeError:
         return _stdout_gone()
