@@ -9,96 +9,29 @@ are not executed (no text, or needs_confirmation).
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
-from assistant.speech.base import Hypothesis, Recognizer, make_recognizer
+from assistant.speech.adapt import with_profile
+from assistant.speech.base import Recognizer, make_recognizer
+from assistant.speech.enrol import voice_profile
 from assistant.speech.report import report
 from assistant.speech.synth import VOICES, Voice, available, cached_wav
+from assistant.speech.trials import COMMANDS, CommandSet, Trial, VoiceResult, frame, load_commands
 from robot.config import Config, load_config
-from assistant.language.errors import LanguageError
 from assistant.speech.errors import SpeechError
 from robot.errors import RobotAssistantError
 
-COMMANDS = Path(__file__).resolve().parents[2] / "tests" / "assistant" / "speech" / "commands.yaml"
+__all__ = ["COMMANDS", "ENROL", "CommandSet", "Trial", "VoiceResult", "enrolled", "frame", "load_commands", "main",
+           "run_voice"]   # the test set and its records live in assistant/speech/trials.py
+
 ENROL = 150          # adaptation sentences per voice before its test commands (docs/SPEECH.md)
-
-
-@dataclass(frozen=True)
-class CommandSet:
-    """The spoken-command test set: in-grammar commands and out-of-grammar utterances."""
-
-    commands: tuple[str, ...]
-    out_of_grammar: tuple[str, ...]
-
-
-def load_commands(path: Path = COMMANDS) -> CommandSet:
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    return CommandSet(tuple(str(c) for c in data["commands"]), tuple(str(c) for c in data.get("out_of_grammar", [])))
-
-
-def frame(text: str) -> str | None:
-    """The action frame summary of a text, None when it does not parse."""
-    from assistant.language.parser import parse  # noqa: PLC0415
-
-    try:
-        command = parse(text)
-    except LanguageError:
-        return None
-    return None if command.kind == "unknown" else command.summary()
 
 
 def enrolled(config: Config, voice: Voice, n: int) -> Config:
     """``config`` with ``voice``'s speech profile, enrolled with ``n`` adaptation sentences."""
-    from assistant.speech.adapt import with_profile  # noqa: PLC0415 (builds with sphinxtrain)
-    from assistant.speech.enrol import voice_profile  # noqa: PLC0415
-
     return with_profile(config, voice_profile(config, voice, n))
-
-
-@dataclass
-class Trial:
-    typed: str
-    heard: Hypothesis
-    expected: str | None
-    got: str | None
-
-    @property
-    def correct(self) -> bool:
-        return self.expected is not None and self.got == self.expected and not self.heard.needs_confirmation
-
-    @property
-    def executed_wrongly(self) -> bool:
-        """Would run a different action without asking: the worst outcome."""
-        return not self.correct and self.got is not None and not self.heard.needs_confirmation
-
-
-@dataclass
-class VoiceResult:
-    voice: Voice
-    trials: list[Trial] = field(default_factory=list)
-    rejected: list[Trial] = field(default_factory=list)      # out-of-grammar trials
-
-    @property
-    def accuracy(self) -> float:
-        return sum(t.correct for t in self.trials) / max(1, len(self.trials))
-
-    @property
-    def wrong_executions(self) -> int:
-        return sum(t.executed_wrongly for t in self.trials)
-
-    @property
-    def median_ms(self) -> float:
-        return statistics.median(t.heard.decode_ms for t in self.trials) if self.trials else 0.0
-
-    @property
-    def oog_rejected(self) -> int:
-        return sum(t.heard.silent or t.heard.needs_confirmation for t in self.rejected)
 
 
 def run_voice(recognizer: Recognizer, voice: Voice, commands: CommandSet, cache: Path,

@@ -1,16 +1,13 @@
 """The markdown report of the spoken-command evaluation (docs/SPEECH.md): tables, method, limits.
 
-Kept apart from assistant/speech/evaluate.py, which decodes and scores; this module only writes.
+Kept apart from assistant/speech/evaluate.py, which decodes, scores and calls this; this module only
+writes, from the records of assistant/speech/trials.py.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from assistant.speech.confidence import calibration_path
+from assistant.speech.trials import Trial, VoiceResult
 from robot.config import Config
-
-if TYPE_CHECKING:
-    from assistant.speech.evaluate import Trial, VoiceResult
 
 LIMITS = [
     "## Known limits", "",

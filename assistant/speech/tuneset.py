@@ -16,6 +16,7 @@ from typing import Callable
 import yaml
 
 from assistant.speech.grammar import SAMPLING_ODDS, CommandGrammar, command_grammar
+from assistant.speech.trials import COMMANDS, frame, load_commands
 from robot.config import Config, load_config
 
 TUNING = Path(__file__).resolve().parents[2] / "tests" / "assistant" / "speech" / "tuning.yaml"
@@ -47,16 +48,12 @@ def sample_sentences(grammar: CommandGrammar, frame: Callable[[str], str | None]
 def adaptation_sentences(config: Config, n: int) -> list[str]:
     """``n`` seeded grammar sentences for acoustic adaptation, none in the test or the tuning set,
     so a profile built from them is scored on sentences it never heard."""
-    from assistant.speech.evaluate import COMMANDS, frame, load_commands  # noqa: PLC0415
-
     held = [load_commands(COMMANDS), load_commands(TUNING)]
     exclude = {t for c in held for t in (*c.commands, *c.out_of_grammar)}
     return sample_sentences(command_grammar(config), frame, n, seed=ADAPT_SEED, exclude=exclude)
 
 
 def main(argv: list[str] | None = None) -> int:
-    from assistant.speech.evaluate import COMMANDS, frame, load_commands  # noqa: PLC0415
-
     ap = argparse.ArgumentParser(prog="python -m assistant.speech.tuneset", description=__doc__.splitlines()[0])
     ap.add_argument("-n", type=int, default=120)
     ap.add_argument("--out", default=str(TUNING))
