@@ -10,14 +10,12 @@ the cup", "with the red block in it"). Each sets fields of the NounPhrase; the a
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from assistant.language.lexicon import Lexicon
+from assistant.language.phrase import NounPhrase
 from assistant.language.tokens import match
 from perception.layout import LayoutRef
-
-if TYPE_CHECKING:
-    from assistant.language.rules import Grammar, NounPhrase
 
 LANDMARK_RELATIONS = ("on", "under", "in", "contains", "near", "far", "closest", "farthest", "bigger", "smaller",
                       "taller", "shorter", "wider", "narrower", "between")
@@ -30,10 +28,31 @@ def _table(lex: Lexicon, section: str) -> dict[str, str]:
     return {p: key for key, phrases in lex.table(section).items() for p in phrases}
 
 
+class Grammar(Protocol):
+    """What the modifier steps use of the grammar (assistant/language/rules.py's ``Grammar``, which owns
+    a ``Modifiers``): its phrase tables and the steps they recurse into. A protocol, so this module
+    does not import the grammar that imports it."""
+
+    lex: Lexicon
+    modifiers: dict[str, tuple[str, str]]
+    group_phrases: dict
+    binary: dict[str, str]
+    nameless: dict[str, bool]
+    determiners: set[str]
+    numbers: dict[str, int]
+    place_free: int | None
+
+    def reference(self, w: list[str], i: int, end: int) -> NounPhrase | None: ...
+
+    def binary_post(self, w: list[str], i: int, np: NounPhrase, predicate: bool = False) -> int | None: ...
+
+    def _core(self, w: list[str], i: int, np: NounPhrase) -> int | None: ...
+
+
 class Modifiers:
     """Phrase tables of the wider language and the parse steps that use them."""
 
-    def __init__(self, lexicon: Lexicon, grammar: "Grammar") -> None:
+    def __init__(self, lexicon: Lexicon, grammar: Grammar) -> None:
         self.g = grammar
         self.ordinals = {p: int(k) for p, k in _table(lexicon, "ordinals").items()}
         self.ordinal_from = _table(lexicon, "ordinal_from")
@@ -54,7 +73,7 @@ class Modifiers:
         self.support = _table(lexicon, "support")
 
     # -- before the head ---------------------------------------------------------------------
-    def premod(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
+    def premod(self, w: list[str], i: int, np: NounPhrase) -> int | None:
         """Parse one pre-modifier at w[i]; the index after it, or None."""
         lay = self._layout(w, i, np, bare=True)
         if lay is not None:
@@ -87,7 +106,7 @@ class Modifiers:
         return None
 
     # -- after the head ----------------------------------------------------------------------
-    def post(self, w: list[str], i: int, np: "NounPhrase", predicate: bool) -> int | None:
+    def post(self, w: list[str], i: int, np: NounPhrase, predicate: bool) -> int | None:
         """Parse one post-modifier at w[i]; the index after it, or None."""
         if w[i] == "right" and i + 1 < len(w) and (match(w, i + 1, self.robot_groups) or match(w, i + 1, self.speaker)
                                                    or match(w, i + 1, self.g.group_phrases)
@@ -136,7 +155,7 @@ class Modifiers:
             return got
         return self.relation(w, i, np, skip=PLACE_RELATIONS if placing else ())
 
-    def _middle_post(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
+    def _middle_post(self, w: list[str], i: int, np: NounPhrase) -> int | None:
         hit = match(w, i, self.middle)
         if not hit or " " not in hit[0] and not (i > 0 and w[i - 1] in ("the", "is")):
             return None
@@ -148,7 +167,7 @@ class Modifiers:
                 return lay
         return j
 
-    def _layout(self, w: list[str], i: int, np: "NounPhrase", bare: bool) -> int | None:
+    def _layout(self, w: list[str], i: int, np: NounPhrase, bare: bool) -> int | None:
         """"[in|of] [the] [side|ordinal] row|column|group [of <reference>] [in front of you]"."""
         j = i
         if not bare:
@@ -197,7 +216,7 @@ class Modifiers:
             np.plural = True
         return j
 
-    def _negation(self, w: list[str], i: int, np: "NounPhrase") -> int | None:
+    def _negation(self, w: list[str], i: int, np: NounPhrase) -> int | None:
         hit = match(w, i, self.neg_except)
         if hit:
             sub = self.g.reference(w, i + hit[2], len(w))
@@ -242,7 +261,7 @@ class Modifiers:
         return k if self._negate(sub, np) is not None else None
 
     @staticmethod
-    def _negate(sub: "NounPhrase", np: "NounPhrase") -> int | None:
+    def _negate(sub: NounPhrase, np: NounPhrase) -> int | None:
         """np excludes what ``sub`` describes: its attributes (and groups) as one negated conjunction."""
         parts = tuple([("color", c) for c in sub.colors] + [("shape", s) for s in sub.shapes]
                       + [("material", m) for m in sub.materials] + [("group", g) for g in sub.groups])
@@ -257,7 +276,7 @@ class Modifiers:
             return None
         return sub.end
 
-    def relation(self, w: list[str], i: int, np: "NounPhrase", skip: tuple[str, ...] = ()) -> int | None:
+    def relation(self, w: list[str], i: int, np: NounPhrase, skip: tuple[str, ...] = ()) -> int | None:
         """A wider binary (or three-place) relation with its landmark(s) at w[i] (not those in ``skip``)."""
         if np.relation is not None:
             return None
@@ -274,7 +293,7 @@ class Modifiers:
                 return got
         return None
 
-    def _landmarks(self, w: list[str], j: int, rel: str, np: "NounPhrase") -> int | None:
+    def _landmarks(self, w: list[str], j: int, rel: str, np: NounPhrase) -> int | None:
         if rel == "between":
             first = self.g.reference(w, j, len(w))
             if first is None or first.anaphora:

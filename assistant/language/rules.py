@@ -18,13 +18,12 @@ modifier or head follows it. Landmarks take their own post-modifiers (closest at
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
-from assistant.language.annotation import Annotation, Part
+from assistant.language.annotation import Annotation
 from assistant.language.chain import build_chain
 from assistant.language.command import Destination, Reference
-from assistant.language.lexicon import GROUP_ORDER, Lexicon, plural
+from assistant.language.lexicon import Lexicon, plural
 from assistant.language.modifiers import Modifiers
+from assistant.language.phrase import NounPhrase
 from assistant.language.tokens import match
 from assistant.language.errors import LanguageError
 
@@ -33,75 +32,6 @@ _PARTICLES = {"down", "back", "up"}
 _SIDE_GROUP = {"left": "leftmost", "right": "rightmost", "in_front_of": "foremost", "behind": "backmost"}
 _INDEFINITE = {"a", "an", "any", "some"}
 MAX_DEPTH = 8            # nested references ("the block left of the block left of ...") the grammar follows
-
-
-@dataclass
-class NounPhrase:
-    """A parsed reference before it becomes an annotation."""
-
-    start: int
-    end: int = 0
-    quantifier: str | None = None
-    plural: bool = False
-    anaphora: str | None = None          # "it" | "them"
-    head: str | None = None              # canonical name; None = nameless
-    colors: list[str] = field(default_factory=list)
-    shapes: list[str] = field(default_factory=list)
-    materials: list[str] = field(default_factory=list)
-    groups: list[str] = field(default_factory=list)
-    relation: str | None = None
-    landmark: "NounPhrase | None" = None
-    # the wider language (modifiers.py)
-    ordinal: int | None = None
-    ordinal_at: int = 0                  # index in ``groups`` of the superlative the ordinal ranks by
-    ordinal_from: str | None = None      # "from the left" -> leftmost
-    middle: bool = False
-    negations: list[tuple] = field(default_factory=list)
-    other: bool = False
-    props: list[str] = field(default_factory=list)
-    support: list[str] = field(default_factory=list)
-    layouts: list = field(default_factory=list)
-    speaker_groups: list[str] = field(default_factory=list)
-    landmark2: "NounPhrase | None" = None
-    relation_negated: bool = False
-    count: int | None = None             # "the two red blocks", "both cups", "three blocks"
-    definite: bool = True                # "a big red block": any that fits, no question
-
-    def parts(self) -> list[Part]:
-        """Annotation parts outermost first (order documented in annotation.py)."""
-        if self.anaphora:
-            raise LanguageError(f"I can't use '{self.anaphora}' as a landmark: please name the object.")
-        groups = list(self.groups)
-        ordinal = None
-        if self.ordinal is not None:
-            by = self.ordinal_from
-            rank = self.ordinal
-            if by is None and self.ordinal_at < len(groups):
-                by = groups.pop(self.ordinal_at)       # "the second largest": the ordinal ranks by it
-                rank = abs(rank)                       # "the last block on the right" is the rightmost
-            elif by is None and groups:
-                by = groups.pop(0)
-                rank = abs(rank)
-            ordinal = Part("ordinal", f"{rank}:{by or ''}")
-        groups = sorted(dict.fromkeys(groups), key=GROUP_ORDER.index)
-        out = [Part("group", g) for g in groups]
-        out += [ordinal] if ordinal is not None else []
-        out += [Part("middle", "middle")] if self.middle else []
-        out += [Part("speaker", g) for g in dict.fromkeys(self.speaker_groups)]
-        out += [Part("layout", lay.label(), args=(lay,)) for lay in self.layouts]
-        out += [Part("property", p) for p in dict.fromkeys(self.props)]
-        out += [Part("support", s) for s in dict.fromkeys(self.support)]
-        out += [Part("not", "not", args=tuple(n)) for n in self.negations]
-        out += [Part("other", "other")] if self.other else []
-        out += [Part("color", c) for c in dict.fromkeys(self.colors)]
-        out += [Part("shape", s) for s in dict.fromkeys(self.shapes)]
-        out += [Part("material", m) for m in dict.fromkeys(self.materials)]
-        out.append(Part("name", self.head))
-        if self.relation is not None and self.landmark is not None:
-            second = (Annotation(tuple(self.landmark2.parts())),) if self.landmark2 is not None else ()
-            out.append(Part("binary", self.relation, negated=self.relation_negated, args=second))
-            out += self.landmark.parts()
-        return out
 
 
 class Grammar:
