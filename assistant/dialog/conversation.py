@@ -11,7 +11,7 @@ question back, never a teaching episode.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -19,15 +19,44 @@ from assistant.dialog.answers import Answer, AnswerContext, answer_question
 from assistant.dialog.compound import OneHand, split_compound
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.naming import Layout, short_name
+from assistant.dialog.pending import Pending
+from assistant.dialog.resolve import Resolver
 from assistant.language.command import Command
 from assistant.language.intents import Intent, parse_intent
 from assistant.language.questions import Question, looks_like_question, parse_question
 from assistant.language.tokens import normalise
+from perception.records import PerceivedObject, Percept
+from robot.config import Config
 
 _ABOUT_ME = {"do", "help", "able", "capable", "skills", "abilities", "know", "learn", "learned", "learnt", "tasks"}
 
-if TYPE_CHECKING:
-    from assistant.dialog.manager import DialogManager
+
+class _Sees(Protocol):
+    held: PerceivedObject | None
+
+    def perceive(self) -> Percept: ...
+
+
+class DialogManager(Protocol):
+    """What the conversation front uses of the dialog manager that owns it (manager.py's
+    ``DialogManager``). A protocol, so this module does not import the manager that imports it."""
+
+    config: Config
+    body: _Sees
+    lexicon: Any
+    resolver: Resolver
+    tasks: Any                               # the session's task desk, or None
+    words: Any                               # teach_words.WordDesk, or None
+    pending: Pending | None
+    last_place: np.ndarray | None
+    last_target: PerceivedObject | None
+    held_label: str | None
+
+    def _act(self, cmd: Command, percept: Percept, chosen: dict[str, list[PerceivedObject]]) -> TurnOutcome: ...
+
+    def _handle(self, cmd: Command, text: str) -> TurnOutcome: ...
+
+    def _held_name(self) -> str: ...
 
 
 @dataclass
@@ -52,7 +81,7 @@ class AskedBack:
 class Conversation:
     """Greetings, help, questions, history, undo, corrections and compounds for one dialog manager."""
 
-    def __init__(self, dm: "DialogManager") -> None:
+    def __init__(self, dm: DialogManager) -> None:
         self.dm = dm
         self.last: LastAction | None = None
         self.asked: AskedBack | None = None
@@ -228,7 +257,6 @@ class Conversation:
         if not chosen:
             return TurnOutcome(reply=head + "I don't see another one that fits; which one do you mean?")
         if len(chosen) > 1:
-            from assistant.dialog.manager import Pending
             from assistant.grounding.describe import clarification_question
             dm.pending = Pending(cmd, "target", chosen, percept)
             return TurnOutcome(reply=head + clarification_question("one", chosen, percept, dm.config))
@@ -320,7 +348,6 @@ class Conversation:
             found.append(r.objects[0])
         if found[0].segment == found[1].segment:
             return self.command(two.first, two.first.text, lambda c: dm._act(c, percept, {"target": found[:1]}))
-        from assistant.dialog.manager import Pending
         from assistant.grounding.describe import clarification_question
         names = [Layout(percept).refer(o) for o in found]
         dm.pending = Pending(two.first, "target", found, percept, names=names)

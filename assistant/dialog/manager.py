@@ -14,6 +14,7 @@ from typing import Callable, Protocol
 import numpy as np
 
 from assistant.dialog.expect import TurnOutcome
+from assistant.dialog.pending import Pending
 from assistant.dialog.resolve import Resolved, Resolver, head_words, means_held, name_of, said_label
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.parser import parse
@@ -54,18 +55,6 @@ class Body(Protocol):
     def put(self, place: Place, percept: Percept) -> ActResult: ...
     def check_move(self, obj: PerceivedObject, place: Place, percept: Percept, label: str | None = None) -> ActResult: ...
     def put_back(self, percept: Percept | None = None) -> ActResult: ...
-
-
-@dataclass
-class Pending:
-    """A question we asked: which candidate did the user mean, for which role of which command."""
-
-    command: Command
-    role: str                                   # "target" | "landmark"
-    candidates: list[PerceivedObject]
-    percept: Percept
-    chosen: dict[str, list[PerceivedObject]] = field(default_factory=dict)
-    names: list[str] = field(default_factory=list)   # the words for each candidate, when not the command's
 
 
 StepHook = Callable[[str, PerceivedObject, Place | None, Percept, Percept], None]
