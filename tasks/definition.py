@@ -144,11 +144,9 @@ class TaskDefinition:
         for key in ("word", "goal", "objects"):
             if key not in data:
                 raise ValueError(f"{where} lacks the key '{key}'")
-        from tasks.goals import GOAL_KINDS  # late: goals import this module
-
         goal = data["goal"]
-        if goal not in GOAL_KINDS:
-            raise ValueError(f"{where}.goal is {goal!r}; use one of {', '.join(GOAL_KINDS)}")
+        if not isinstance(goal, str):       # which goal kinds exist is tasks.goals' registry (the library checks)
+            raise ValueError(f"{where}.goal is {goal!r}; use a goal kind's name")
         objs = data["objects"]
         if not isinstance(objs, dict) or set(objs) - {"name", "attributes"}:
             raise ValueError(f"{where}.objects must be a mapping with 'name' and 'attributes'")

@@ -29,6 +29,7 @@ from robot.files import atomic_write, clean_stale_temps, keep_aside, locked, tem
 from robot.schemas import check
 from robot.yamlio import clip_text, read_yaml_file
 from tasks.definition import TaskDefinition
+from tasks.goals import GOAL_KINDS
 
 VERSION = 2
 BUILTINS = Path(__file__).with_name("builtin.yaml")
@@ -55,6 +56,9 @@ def _read(path: Path) -> dict[str, TaskDefinition]:
             task = TaskDefinition.from_dict(entry, f"tasks.{word}")
         except (ValueError, TypeError, KeyError, AttributeError) as e:
             raise TaskLibraryError(f"{path}: {clip_text(str(e), 200)}; {FIX}") from None
+        if task.goal not in GOAL_KINDS:
+            raise TaskLibraryError(f"{path}: tasks.{clip_text(str(word), 40)}.goal is {clip_text(repr(task.goal), 40)}; "
+                                   f"use one of {', '.join(GOAL_KINDS)}; {FIX}")
         if task.word != str(word):
             raise TaskLibraryError(f"{path}: tasks.{clip_text(str(word), 40)} has word "
                                    f"{clip_text(repr(task.word), 40)}; they must agree")
