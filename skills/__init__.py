@@ -1,4 +1,4 @@
-"""Skills: PickUp(src) and PutDown(dest), the paper's two primitives, behind a verb registry.
+"""Skills: PickUp(src) and PutDown(dest), the paper's two primitives, and where a put may go (DESTINATIONS).
 
 Names are imported on first use (PEP 562), so importing ``skills.settings`` (the config section,
 read by every ``load_config``) does not load pybullet, the arm and IK.
@@ -8,8 +8,7 @@ from __future__ import annotations
 import importlib
 from typing import Any
 
-_WHERE = {"SKILLS": "base", "VERBS": "base", "Skill": "base", "SkillContext": "base", "SkillResult": "base",
-          "Status": "base", "skill_for": "base", "PickUp": "pick", "PutDown": "place", "OnObject": "place",
+_WHERE = {"Skill": "base", "SkillContext": "base", "SkillResult": "base", "Status": "base", "PickUp": "pick", "PutDown": "place", "OnObject": "place",
           "InContainer": "place", "OnGround": "place", "AtSpot": "place", "Spot": "place", "DESTINATIONS": "place",
           "FaultPlan": "faults", "preflight_move": "preflight"}
 

@@ -1,15 +1,16 @@
-"""Skill records and the verb -> skill registry.
+"""Skill records: the context a skill acts in, its result and statuses, the ``Skill`` base class.
 
-A skill gets grounded PerceivedObjects from its caller (the dialog manager or a task replay),
-checks its preconditions, plans every motion (IK verified) before anything moves, runs the arm,
-and returns a SkillResult whose sentence says what happened or why not.
+A skill gets grounded PerceivedObjects from its caller (the dialog's body, assistant/dialog/session.py,
+or a task replay), checks its preconditions, plans every motion (IK verified) before anything
+moves, runs the arm, and returns a SkillResult whose sentence says what happened or why not.
+Which words ask for which skill is the lexicon's ``verbs`` section (assistant/language/lexicon.yaml);
+there is no verb registry here.
 """
 from __future__ import annotations
 
 import enum
 import time
 from dataclasses import dataclass, field
-from typing import ClassVar
 
 import numpy as np
 
@@ -79,8 +80,6 @@ class SkillResult:
 class Skill:
     """Base class: ``check`` returns a failing status (or None) without moving; ``run`` acts."""
 
-    name: ClassVar[str] = ""
-
     def check(self, context: SkillContext) -> SkillResult | None:
         raise NotImplementedError
 
@@ -96,30 +95,3 @@ class Skill:
         result.wall_seconds = time.perf_counter() - t0
         result.sim_seconds = context.world.sim_time - s0
         return result
-
-
-SKILLS: dict[str, type[Skill]] = {}
-VERBS: dict[str, str] = {}
-
-
-def register(name: str, verbs: tuple[str, ...]):
-    """Class decorator: add a skill under ``name`` and each of its verbs."""
-
-    def deco(cls: type[Skill]) -> type[Skill]:
-        cls.name = name
-        SKILLS[name] = cls
-        for v in verbs:
-            VERBS[v] = name
-        return cls
-
-    return deco
-
-
-def skill_for(verb: str) -> type[Skill]:
-    """The skill class a verb names (``"grab"`` -> PickUp); KeyError names the verb."""
-    key = " ".join(verb.lower().split())
-    if key in SKILLS:
-        return SKILLS[key]
-    if key not in VERBS:
-        raise KeyError(f"no skill for the verb '{verb}'; known verbs: {', '.join(sorted(VERBS))}")
-    return SKILLS[VERBS[key]]

@@ -14,14 +14,13 @@ import pybullet as p
 from perception.records import PerceivedObject
 from robot.arm import HoldInfo
 from robot.errors import SimulationError, UnreachableError
-from skills.base import Skill, SkillContext, SkillResult, Status, register
+from skills.base import Skill, SkillContext, SkillResult, Status
 from skills.geometry import describe, footprint, grasp_axis, own_height, stacked_on, top_point
 from skills.motion import ColumnPlan, plan_column, run_down, run_up
 
 PAD_CLEARANCE = 0.004      # m the finger tips stay above anything below the grasped part
 
 
-@register("pick up", verbs=("pick up", "pick", "grab", "take", "lift", "get"))
 class PickUp(Skill):
     """Pick up a perceived object (the top of its stack)."""
 

@@ -20,7 +20,7 @@ from perception.records import PerceivedObject
 from robot.arm import HoldInfo
 from robot.errors import SimulationError, UnreachableError
 from robot.scene import WORKSPACE_X, WORKSPACE_Y
-from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status, register
+from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status
 from skills.geometry import bottom_z, describe, footprint, top_point
 from skills.motion import ColumnPlan, plan_column, run_down, run_up, settle_quietly
 
@@ -273,7 +273,6 @@ DESTINATIONS: dict[type, Callable[..., list[Spot]]] = {
     OnObject: spots_on_object, InContainer: spots_in_container, OnGround: spots_on_ground, AtSpot: spots_at}
 
 
-@register("put down", verbs=("put down", "put", "place", "drop", "set down", "lay down"))
 class PutDown(Skill):
     """Put the held object at ``dest``."""
 

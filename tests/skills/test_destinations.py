@@ -1,24 +1,11 @@
-"""The verb registry and the destination registry, every entry walked."""
+"""The destination registry, every entry walked."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from skills import DESTINATIONS, SKILLS, VERBS, AtSpot, InContainer, OnGround, OnObject, PickUp, PutDown, skill_for
-from skills.base import Skill
+from skills import DESTINATIONS, AtSpot, InContainer, OnGround, OnObject
 from skill_helpers import perceived_box
-
-
-def test_every_verb_names_a_registered_skill():
-    assert set(SKILLS) == {"pick up", "put down"}
-    for verb, name in VERBS.items():
-        assert skill_for(verb) is SKILLS[name] and issubclass(SKILLS[name], Skill)
-    for verb in ("pick up", "grab", "take", "lift"):
-        assert skill_for(verb) is PickUp
-    for verb in ("put down", "place", "drop", "Put  Down"):
-        assert skill_for(verb) is PutDown
-    with pytest.raises(KeyError, match="juggle"):
-        skill_for("juggle")
 
 
 class _Cfg:
