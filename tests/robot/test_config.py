@@ -55,3 +55,88 @@ def test_unreadable_config_is_one_line_naming_the_file(tmp_path, raw):
     with pytest.raises(ConfigError, match=r"bad\.yaml: ") as err:
         load_config(f)
     assert "\n" not in str(err.value) and len(str(err.value)) < 400
+
+
+# -- the section registry (robot/config.py: sections declared by their layers, assembled here) ----------
+
+
+def test_sections_come_from_their_layers_and_keep_attribute_access(config):
+    from assistant.speech.settings import SpeechConfig
+    from bench.settings import BenchConfig
+    from perception.settings import SegmentationConfig
+
+    assert isinstance(config.speech, SpeechConfig) and isinstance(config.bench, BenchConfig)
+    assert isinstance(config.perception.segmentation, SegmentationConfig)
+    assert config.speech.min_confidence == 0.3 and config.bench.seed == 2016
+
+
+def test_the_assembled_config_is_a_plain_dataclass(config):
+    import dataclasses
+    import pickle
+
+    from robot.config import Config
+
+    assert isinstance(config, Config) and isinstance(Config(), type(config))
+    off = dataclasses.replace(config, speech=dataclasses.replace(config.speech, vtln="off"))
+    assert off.speech.vtln == "off" and config.speech.vtln == "grid"
+    assert pickle.loads(pickle.dumps(off)) == off
+    assert dataclasses.asdict(config)["tasks"]["library"] == "tasks.yaml"
+
+
+def test_a_missing_section_says_where_sections_come_from(config):
+    with pytest.raises(AttributeError, match=r"no section 'dialog'.*robot_assistant\.config.*make venv"):
+        config.dialog  # noqa: B018
+
+
+@pytest.fixture
+def registry(monkeypatch):
+    """The section registry, restored after the test (it is process-wide)."""
+    import robot.config as rc
+
+    rc.config_class()                                   # the entry points, registered
+    monkeypatch.setattr(rc, "_SECTIONS", dict(rc._SECTIONS))
+    return rc
+
+
+def test_a_registered_section_is_loaded_and_validated(registry, tmp_path):
+    from dataclasses import dataclass
+
+    @dataclass(frozen=True)
+    class GreeterConfig:
+        greeting: str = "hello"
+        times: int = 1
+
+    registry.register_section("greeter", GreeterConfig)
+    assert registry.register_section("greeter", GreeterConfig) is GreeterConfig   # the same class again: fine
+    f = tmp_path / "c.yaml"
+    f.write_text("greeter:\n  times: 3\nspeech:\n  vtln: \"off\"\n")
+    cfg = load_config(f)
+    assert cfg.greeter == GreeterConfig(times=3) and cfg.speech.vtln == "off"
+    f.write_text("greeter:\n  times: many\n")
+    with pytest.raises(ConfigError, match=r"c\.yaml.*greeter\.times.*integer"):
+        load_config(f)
+
+
+def test_register_section_refuses_what_cannot_work(registry):
+    from dataclasses import dataclass
+
+    @dataclass
+    class Mutable:
+        x: int = 0
+
+    @dataclass(frozen=True)
+    class NoDefault:
+        x: int
+
+    @dataclass(frozen=True)
+    class Other:
+        x: int = 0
+
+    with pytest.raises(ConfigError, match="frozen dataclass"):
+        registry.register_section("mutable", Mutable)
+    with pytest.raises(ConfigError, match="give x defaults"):
+        registry.register_section("nodefault", NoDefault)
+    with pytest.raises(ConfigError, match="declared twice.*rename one"):
+        registry.register_section("speech", Other)
+    with pytest.raises(ConfigError, match="robot layer's own keys"):
+        registry.register_section("camera", Other)
