@@ -72,7 +72,7 @@ def _plugin_commands() -> dict[str, PluginCommand]:
     for name, ep in sorted(entry_points_of(COMMAND_GROUP).items()):
         try:
             found[name] = ep.load()
-        except ImportError as e:
+        except (ImportError, AttributeError) as e:
             log.warning("command '%s' left out: cannot import %s (%s); reinstall (make venv)", name, ep.value, e)
     return found
 

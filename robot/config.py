@@ -135,9 +135,9 @@ _DISCOVERED = False
 def register_section(name: str, schema: type) -> type:
     """Declare the top-level section ``name`` of config.yaml, validated as the frozen dataclass ``schema``.
 
-    Entry points of ``robot_assistant.config`` come through here; registering the same class twice
-    is a no-op, another class under a taken name is an error. Returns ``schema`` (usable as a decorator
-    factory's result).
+    Entry points of ``robot_assistant.config`` come through here (so may a plugin's or a test's own
+    section); registering the same class twice is a no-op, another class under a taken name is an
+    error. Returns ``schema``.
     """
     if not name.isidentifier() or name in _OWN:
         raise ConfigError(f"config section name '{name}' is not usable: use a Python identifier other than "
@@ -171,7 +171,7 @@ def _discover() -> None:
     for ep in found:
         try:
             schema = ep.load()
-        except ImportError as e:
+        except (ImportError, AttributeError) as e:
             raise ConfigError(f"config section '{ep.name}': cannot import {ep.value} ({e}); "
                               "reinstall the package (make venv, or pip install -e .)") from None
         register_section(ep.name, schema)
