@@ -28,8 +28,7 @@ import numpy as np
 from robot.catalogue import NAMES
 from robot.config import Config, load_config
 from robot.errors import RobotAssistantError
-from robot.scene import ObjectSpec, SceneSpec, footprint, validate_layout
-from robot.scene_gen import footprint_gap
+from robot.scene import ObjectSpec, SceneSpec, validate_layout
 
 GAPS = (0.0, 0.005, 0.01, 0.02, 0.03, 0.04, 0.05, 0.06)   # m between neighbouring footprints
 KINDS = ("row_same", "row_mixed", "pair", "stack", "contents", "handle")

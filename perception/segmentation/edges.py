@@ -24,7 +24,7 @@ from perception.cloud import norm3
 from perception.segmentation.common import SegmentationResult, colour_code
 from perception.segmentation.fast import (MIN_PART_PIXELS, components, finish_segments, grid_edges, label_parts,
                                           support_stage)
-from robot.config import SegmentationConfig
+from perception.settings import SegmentationConfig
 
 CRUMB_PIXELS = 40            # pieces smaller than this join the neighbour they share most edges with
 MIN_SHARED_EDGES = 3         # pieces touch when at least this many neighbour pairs join them

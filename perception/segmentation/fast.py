@@ -21,7 +21,7 @@ from perception.segmentation.common import (Segment, SegmentationResult, estimat
                                             merge_close, point_areas, split_by_colour)
 from perception.segmentation.contents import split_contents
 from perception.segmentation.ledges import split_ledges
-from robot.config import SegmentationConfig
+from perception.settings import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
 MIN_PART_PIXELS = 12       # image-connected parts smaller than this are noise
