@@ -86,7 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
         return sub.add_parser(name, help=help_text, description=help_text, parents=[common])
 
     s = command("demo", "run the paper's scenarios end to end (headless by default)")
-    s.add_argument("--gui", action="store_true", help="show the pybullet window")
+    s.add_argument("--gui", action="store_true", help="show the simulator's window")
     s.add_argument("--out", default="out/demo", metavar="DIR",
                    help="where transcript.md, per-turn images and GIFs go (default: out/demo)")
 
@@ -94,7 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--scene", default=None, metavar="FILE",
                    help="scene YAML (default: the shipped scenes/figure10b.yaml; a bare name such as "
                         "figure2 means a shipped scene)")
-    s.add_argument("--gui", action="store_true", help="show the pybullet window")
+    s.add_argument("--gui", action="store_true", help="show the simulator's window")
     s.add_argument("--speech", default=None, metavar="mic|FILE.wav",
                    help="speak instead of typing: the microphone, or one recorded WAV file")
     s.add_argument("--profile", default=None, metavar="DIR",

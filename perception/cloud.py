@@ -10,14 +10,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from perception.fastnp import dilate3x3, erode3x3
-from robot.kinect import Intrinsics
+from robot.rgbd import Intrinsics
 
 
 @dataclass
 class RGBDFrame:
     """A frame that did not come from the simulator (``perceive --color/--depth``).
 
-    It has the attributes perception reads from ``robot.kinect.Frame``; ``segmentation`` and
+    It has the attributes perception reads from ``robot.body.Frame``; ``segmentation`` and
     ``camera_to_base`` are unknown (None), so ids are null and results are reported in a frame
     aligned to the estimated gravity.
     """

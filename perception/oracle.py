@@ -6,7 +6,7 @@ errors (``robot-assistant ground --perception oracle``, the benchmark's oracle r
 robot's own perception (perception.pipeline) never uses it.
 
 Per object: centroid = centre of its axis-aligned bounding box in x, y (z: halfway between its
-bottom and its top = bottom + catalogue height, since pybullet's AABB of a mesh body can be
+bottom and its top = bottom + catalogue height, since the simulator's AABB of a mesh body can be
 loose or cover only the base part), height = top above the support surface (the state's
 ``surface_z``, else the lowest object bottom), width = largest horizontal extent, volume =
 product of its extents; labels are one-hot smoothed, ``p(true) = 0.98`` and the rest shared by the other

@@ -114,19 +114,10 @@ def benchmark_frames(frames: list, modes=("paper", "fast"), config: Config | Non
 
 
 def render_random_frames(config: Config, n_frames: int, n_objects: int = 10, seed: int = 0) -> list:
-    """Frames of random scenes (robot.scene_gen) captured by the robot's Kinect."""
-    from robot.kinect import Kinect
-    from robot.scene import build_scene
-    from robot.scene_gen import random_scene
-    from robot.world import World
+    """Frames of random scenes (robot.scene_gen) captured by the simulated Kinect (robot/sim/render.py)."""
+    from robot.sim.render import render_random_frames as render
 
-    frames = []
-    with World(config, seed=seed) as world:
-        cam = Kinect(world)
-        for i in range(n_frames):
-            build_scene(world, random_scene(n_objects, seed + i))
-            frames.append(cam.capture(np.random.default_rng([seed, i])))
-    return frames
+    return render(config, n_frames, n_objects, seed)
 
 
 def format_rows(rows: list[BenchRow]) -> str:

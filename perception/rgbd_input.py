@@ -131,7 +131,7 @@ def check_depth(depth_m: np.ndarray, path: str) -> None:
 def read_rgbd(color: str, depth: str, depth_scale: float, fx: float, fy: float, cx: float, cy: float):
     """A real RGB-D frame from two image files, checked by the module's rules before decoding."""
     from perception.cloud import RGBDFrame  # noqa: PLC0415
-    from robot.kinect import Intrinsics  # noqa: PLC0415
+    from robot.rgbd import Intrinsics  # noqa: PLC0415
 
     cim = _open("--color", color, depth=False)
     dim = _open("--depth", depth, depth=True)

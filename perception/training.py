@@ -164,37 +164,6 @@ def sample_camera(config: Config, rng: np.random.Generator, split: str):
     return dataclasses.replace(cam, mount_xyz=mount, look_at=look, light_direction=light)
 
 
-class FrameRenderer:
-    """One pybullet world reused across frames: spawn specs, capture, remove."""
-
-    def __init__(self, config: Config) -> None:
-        from robot.world import World
-
-        self.config = config
-        self.world = World(config)
-
-    def render(self, specs: list[ObjectSpec], cam, rng: np.random.Generator):
-        import pybullet as p
-
-        from robot.catalogue import spawn_object
-        from robot.kinect import Kinect
-
-        uids = {}
-        for s in specs:
-            uid = spawn_object(self.world, s.name, s.color, s.material, s.shape, s.size, (s.x, s.y, s.z), s.yaw)
-            uids[uid] = s
-        frame = Kinect(self.world, cam).capture(rng)
-        for uid in uids:
-            p.removeBody(uid, physicsClientId=self.world.client)
-        glass = getattr(self.world, "glass_bodies", None)
-        if glass:
-            glass.difference_update(uids)
-        return frame, uids
-
-    def close(self) -> None:
-        self.world.close()
-
-
 def label_frame(frame, uids: dict, config: Config, rng: np.random.Generator) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
     """Segment a rendered frame and pair each clean segment's features with its object."""
     seg_cfg = config.perception.segmentation
@@ -228,8 +197,9 @@ class ViewJob:
     index: int
 
 
-def render_view(renderer: FrameRenderer, job: ViewJob) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
-    """Sample, render and label one view (its own random stream: the same whatever worker runs it)."""
+def render_view(renderer, job: ViewJob) -> tuple[list[np.ndarray], list[ObjectSpec], int]:
+    """Sample, render and label one view (its own random stream: the same whatever worker runs
+    it); ``renderer``: robot.sim.render.FrameRenderer (one per worker)."""
     rng = np.random.default_rng([job.seed, zlib.crc32(job.split.encode()), job.index])
     specs = sample_specs(rng, job.split)
     frame, uids = renderer.render(specs, sample_camera(renderer.config, rng, job.split), rng)
@@ -254,6 +224,8 @@ def generate_splits(config: Config, requests: list[tuple[int, str]], seed: int |
     if engine is None:
         engine = EngineOptions(workers=max(1, min(workers or os.cpu_count() or 1, max(len(jobs), 1))))
     engine = dataclasses.replace(engine, progress=False)          # ``progress`` draws, if given
+    from robot.sim.render import FrameRenderer     # the simulator renders the labelled views
+
     results = run_jobs(render_view, jobs, WorkerSetup(FrameRenderer, (config,)), engine, progress).results
     out, start = [], 0
     for n, _ in requests:

@@ -10,7 +10,6 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
-import pybullet as p
 
 from robot import meshes as M
 from robot.meshes import Mesh
@@ -41,8 +40,17 @@ class Geometry:
     floor: float | None = None   # open containers: height of the inner floor above the bottom
 
 
+def _quaternion(rpy: list[float]) -> tuple[float, ...]:
+    """The simulator's own Euler -> quaternion conversion (bit-identical collision shapes; a
+    numpy formula differs in the last bit). Imported here, on first use, so reading the
+    catalogue needs no physics engine."""
+    import pybullet
+
+    return tuple(pybullet.getQuaternionFromEuler(rpy))
+
+
 def _box_part(sx, sy, sz, pos, yaw=0.0, tilt=0.0) -> CollisionPart:
-    q = p.getQuaternionFromEuler([0.0, tilt, yaw])
+    q = _quaternion([0.0, tilt, yaw])
     return CollisionPart("box", tuple(map(float, pos)), tuple(q), (sx / 2, sy / 2, sz / 2))
 
 
@@ -69,7 +77,7 @@ def _wall_ring(r0: float, z0: float, r1: float, z1: float, n: int = 16, t: float
     parts = []
     for k in range(n):
         a = 2 * np.pi * k / n
-        q = p.getQuaternionFromEuler([0.0, tilt, a])     # tilt about the local y (tangent) axis
+        q = _quaternion([0.0, tilt, a])     # tilt about the local y (tangent) axis
         parts.append(CollisionPart("box", (rm * np.cos(a), rm * np.sin(a), zm), tuple(q), (t / 2, chord / 2, length / 2)))
     return parts
 

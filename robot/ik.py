@@ -10,7 +10,6 @@ joint limits, floor and base clearance). Anything that fails the check raises Un
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -19,46 +18,8 @@ from scipy.spatial.transform import Rotation
 
 from robot import lwa3
 from robot.config import ArmConfig
+from robot.body import IKSolution, JointTarget, Pose
 from robot.errors import UnreachableError
-
-
-@dataclass(frozen=True)
-class JointTarget:
-    """A whole-robot configuration: base offset (x, y) from home and the 7 arm joint angles."""
-
-    base: np.ndarray   # (2,) m
-    q: np.ndarray      # (7,) rad
-
-
-@dataclass(frozen=True)
-class Pose:
-    """A frame in the world: position (3,) and rotation matrix (3, 3) whose columns are its axes."""
-
-    position: np.ndarray
-    rotation: np.ndarray
-
-    @property
-    def tilt_deg(self) -> float:
-        """Angle between the frame's z axis and straight down (the top-down approach direction)."""
-        return math.degrees(math.acos(float(np.clip(-self.rotation[2, 2], -1.0, 1.0))))
-
-    @property
-    def yaw(self) -> float:
-        """Heading of the frame's x axis (the fingers' closing direction) in the floor plane."""
-        return math.atan2(self.rotation[1, 0], self.rotation[0, 0])
-
-
-@dataclass(frozen=True)
-class IKSolution:
-    """A verified answer: the configuration and the errors FK measured for it."""
-
-    target: JointTarget
-    pose: Pose
-    position_error: float      # m
-    tilt_deg: float            # gripper axis from vertical
-    yaw_error_deg: float       # modulo pi: the parallel gripper is symmetric
-    iterations: int
-    min_link_z: float          # lowest point of any arm or gripper link (m)
 
 
 def top_down_rotation(yaw: float) -> np.ndarray:

@@ -16,17 +16,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pybullet as p
 import yaml
 
-from robot.catalogue import NAMES, build_geometry, geometry_key, resolve, spawn_object
-from robot.errors import CatalogueError, RobotAssistantError, SceneError, SimulationError
+from robot.body import WORKSPACE_X, WORKSPACE_Y
+from robot.catalogue import NAMES, build_geometry, geometry_key, resolve
+from robot.errors import CatalogueError, RobotAssistantError, SceneError
 from robot.files import atomic_write
 from robot.scene_checks import overlapping_pair, tower_warnings
 from robot.yamlio import ContractLoader, clip, clip_text, parse_yaml, read_yaml_file  # noqa: F401 (re-exported)
 
-WORKSPACE_X = (-0.30, 0.30)     # object centres, world frame (m)
-WORKSPACE_Y = (0.50, 0.92)
 SURFACES = ("ground", "table")
 SCENE_KEYS = ("surface", "table_height", "objects")
 OBJECT_KEYS = ("id", "name", "color", "material", "shape", "size", "at", "on", "yaw_deg")
@@ -344,40 +342,14 @@ def save_scene(spec: SceneSpec, path: str | Path) -> None:
 
 
 def clear_scene(world) -> None:
-    """Remove the bodies of a previously built scene (and its table) from ``world``."""
-    for uid in list((getattr(world, "objects", None) or {}).values()) + list(getattr(world, "scene_fixtures", [])):
-        p.removeBody(uid, physicsClientId=world.client)
-    world.objects, world.scene, world.scene_fixtures = {}, None, []
-    world.__dict__.pop("glass_bodies", None)
+    """Remove a built scene from a simulator world (robot/sim/scene.py)."""
+    from robot.sim.scene import clear_scene as clear
 
-
-def _table(world, height: float) -> int:
-    c = world.client
-    half = [0.45, 0.36, height / 2]
-    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=c)
-    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=[0.74, 0.64, 0.50, 1],
-                              specularColor=[0.05] * 3, physicsClientId=c)   # plain light oak top
-    uid = p.createMultiBody(0, col, vis, basePosition=[0, 0.71, height / 2], physicsClientId=c)
-    p.changeDynamics(uid, -1, lateralFriction=0.9, physicsClientId=c)
-    return uid
+    clear(world)
 
 
 def build_scene(world, spec: SceneSpec) -> dict[str, int]:
-    """Spawn ``spec`` into ``world`` (replacing any previous scene), settle, return id -> uid."""
-    poses = placements(spec)          # raises before anything is spawned
-    clear_scene(world)
-    if spec.surface == "table":
-        world.scene_fixtures = [_table(world, spec.table_height)]
-    objects: dict[str, int] = {}
-    try:
-        for o in spec.objects:
-            material, shape, size = o.resolved()
-            pl = poses[o.id]
-            objects[o.id] = spawn_object(world, o.name, o.color, material, shape, size, pl.position, pl.yaw)
-        world.objects, world.scene = objects, spec
-        world.settle(list(objects.values()), what=f"scene {spec.source}")
-    except (CatalogueError, SimulationError):
-        world.objects = objects
-        clear_scene(world)
-        raise
-    return dict(objects)
+    """Spawn ``spec`` into a simulator world and settle (robot/sim/scene.py); id -> handle."""
+    from robot.sim.scene import build_scene as build
+
+    return build(world, spec)

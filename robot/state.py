@@ -2,14 +2,13 @@
 
 Perception never reads this: it works from the camera's pixels and depth. The relation helpers
 decide from axis-aligned bounding boxes with small tolerances (a few millimetres of contact
-margin and settling), and from pybullet's contacts where a tilted object's box misleads.
+margin and settling), and from the simulator's contacts where a tilted object's box misleads.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as p
 
 from robot.catalogue import NAMES
 
@@ -33,8 +32,8 @@ class ObjectState:
     aabb_max: np.ndarray        # (3,)
     size: tuple[float, float, float]   # catalogue extents (x, y, z) of the object
     surface_z: float = 0.0      # height of the scene's support surface (floor or table top)
-    uid: int = -1               # pybullet body
-    supported_by: tuple[str, ...] = ()   # scene objects bearing it from below (pybullet contacts)
+    uid: int = -1               # the simulator's body handle
+    supported_by: tuple[str, ...] = ()   # scene objects bearing it from below (simulator contacts)
 
     @property
     def bottom(self) -> float:
@@ -50,35 +49,10 @@ class ObjectState:
 
 
 def true_state(world) -> dict[str, ObjectState]:
-    """Every scene object's state, keyed by scene id (needs a world built by build_scene)."""
-    spec = getattr(world, "scene", None)
-    objects = getattr(world, "objects", None) or {}
-    if spec is None:
-        return {}
-    out: dict[str, ObjectState] = {}
-    ids = {v: k for k, v in objects.items()}
-    for o in spec.objects:
-        if o.id not in objects:
-            continue
-        uid = objects[o.id]
-        material, shape, size = o.resolved()
-        lo, hi = (np.array(v, float) for v in p.getAABB(uid, physicsClientId=world.client))
-        pos, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
-        yaw = float(p.getEulerFromQuaternion(orn)[2])
-        if NAMES[o.name].container:
-            lo, hi = _container_box(np.asarray(pos, float), yaw, size, float(lo[2]))
-        out[o.id] = ObjectState(o.id, o.name, o.color, shape, material, (lo + hi) / 2, yaw, lo, hi,
-                                size, spec.surface_z, uid, _supporters(world.client, uid, ids))
-    return out
+    """Every scene object's state in a simulator world (robot/sim/truth.py), keyed by scene id."""
+    from robot.sim.truth import true_state as truth
 
-
-def _supporters(client: int, uid: int, ids: dict[int, str]) -> tuple[str, ...]:
-    """Scene objects touching ``uid`` with a near-vertical contact normal pointing up at it: what
-    it rests on. A tilted block's bounding box reaches below the top of the block it lies on, so
-    the box test alone calls a block bridging two tilted ones loose. ``ids``: body -> scene id."""
-    found = {ids[c[2]] for c in p.getContactPoints(bodyA=uid, physicsClientId=client)
-             if c[2] in ids and c[2] != uid and c[7][2] >= SUPPORT_NORMAL_Z}
-    return tuple(sorted(found))
+    return truth(world)
 
 
 def _container_box(pos: np.ndarray, yaw: float, size, bottom: float) -> tuple[np.ndarray, np.ndarray]:

@@ -14,9 +14,8 @@ from typing import ClassVar
 import numpy as np
 
 from perception.records import PerceivedObject
-from robot.arm import Arm
+from robot.body import Manipulator, Workcell
 from robot.config import Config
-from robot.world import World
 from skills.faults import FaultPlan
 
 
@@ -45,12 +44,13 @@ FORGET_WITHIN = 0.03     # m: picking an object up here forgets a put record thi
 
 @dataclass
 class SkillContext:
-    """What a skill acts with: the world, the arm in it, the configuration, and what the robot
-    itself put into containers (``PutDown`` adds, ``PickUp`` removes; ``spots_in_container``
-    reads), and an optional ``FaultPlan``."""
+    """What a skill acts with: the body's workcell (clock, waits) and its arm with gripper
+    (robot.body protocols: the simulator's or any other body's), the configuration, what the
+    robot itself put into containers (``PutDown`` adds, ``PickUp`` removes;
+    ``spots_in_container`` reads), and an optional ``FaultPlan``."""
 
-    world: World
-    arm: Arm
+    world: Workcell
+    arm: Manipulator
     config: Config
     puts: list[PutRecord] = field(default_factory=list)
     faults: FaultPlan | None = None       # injected faults (tests, soak); None in normal use
@@ -66,7 +66,7 @@ class SkillResult:
     status: Status
     sentence: str
     object: PerceivedObject | None = None      # what was picked up / put down
-    body: int | None = None                    # its pybullet body (sensed by the fingers)
+    body: int | None = None                    # its handle in the body (sensed by the fingers)
     position: np.ndarray | None = None         # where it was put (world xyz of its bottom centre)
     sim_seconds: float = 0.0
     wall_seconds: float = 0.0

@@ -10,10 +10,8 @@ from typing import Callable
 
 import numpy as np
 
-from robot.arm import Arm
+from robot.body import JointTarget, Manipulator as Arm, Workcell
 from robot.errors import SimulationError, UnreachableError
-from robot.ik import JointTarget
-from robot.world import World
 from skills.faults import FaultPlan
 
 TRANSIT_SAMPLES = 16
@@ -85,9 +83,9 @@ def check_transit(arm: Arm, start: JointTarget, end: JointTarget) -> None:
             raise UnreachableError(f"the move to the spot above the target would pass {why}")
 
 
-def settle_quietly(world: World, body: int | None, max_steps: int | None = None) -> bool:
+def settle_quietly(world: Workcell, body: int | None, max_steps: int | None = None) -> bool:
     """Wait (capped) until ``body`` is at rest; False if it was still moving at the cap (the
-    caller words the sentence: the world's own message lists pybullet body ids)."""
+    caller words the sentence: the world's own message lists body handles)."""
     if body is None:
         return True
     try:

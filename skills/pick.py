@@ -2,17 +2,16 @@
 
 Approach from above at transit height, descend straight down until the pads straddle the top
 ``grasp_depth`` of the object, close, verify the grasp (both pads touch one body), hold it with
-the arm's fixed constraint, rise, verify it rose by ``lift_height``, and park. A stack is
+the gripper's hold (``attach``), rise, verify it rose by ``lift_height``, and park. A stack is
 grasped at its top object: if ``others`` shows objects resting on ``src``, the topmost of them
 is the one taken (``result.object`` says which).
 """
 from __future__ import annotations
 
 import numpy as np
-import pybullet as p
 
 from perception.records import PerceivedObject
-from robot.arm import HoldInfo
+from robot.body import HoldInfo
 from robot.errors import SimulationError, UnreachableError
 from skills.base import Skill, SkillContext, SkillResult, Status, register
 from skills.geometry import describe, footprint, grasp_axis, own_height, stacked_on, top_point
@@ -79,7 +78,7 @@ class PickUp(Skill):
         return HoldInfo(self._below_tcp, self._radius, name or self.label or describe(self.target), self.plan.yaw)
 
     def execute(self, context: SkillContext) -> SkillResult:
-        arm, world, cfg = context.arm, context.world, context.config
+        arm, cfg = context.arm, context.config
         plan = self.plan
         assert plan is not None, "check() plans before execute()"
         name = self.label or describe(self.target)
@@ -99,11 +98,11 @@ class PickUp(Skill):
                 arm.open_gripper(report.opening + 0.006)   # injected: the grip gives way as it lifts
             if body is None:
                 return self._abort(context, f"I couldn't get a grip on {name}.", plan)
-            z0 = p.getBasePositionAndOrientation(body, physicsClientId=world.client)[0][2]
+            z0 = arm.held_position(body)[2]
             if not slipped:
                 arm.attach(body, self.hold_info(name))
             run_up(arm, plan)
-            z1 = p.getBasePositionAndOrientation(body, physicsClientId=world.client)[0][2]
+            z1 = arm.held_position(body)[2]
             still_held = body in arm.grasp_report().both
             if z1 - z0 < 0.9 * cfg.skills.lift_height or not still_held:
                 arm.release()
@@ -135,9 +134,5 @@ HOLD_SHIFT = 0.01     # m an object may shift against the palm and still count a
 
 def _offset_from_palm(arm, body: int) -> np.ndarray:
     """Where ``body`` is relative to the palm, in the palm's frame (constant while it is held)."""
-    ps = p.getLinkState(arm.uid, arm.palm, computeForwardKinematics=True, physicsClientId=arm.client)
-    bpos, _ = p.getBasePositionAndOrientation(body, physicsClientId=arm.client)
-    inv_pos, inv_orn = p.invertTransform(ps[0], ps[1])
-    rel, _ = p.multiplyTransforms(inv_pos, inv_orn, bpos, [0, 0, 0, 1])
-    return np.array(rel)
+    return arm.offset_from_palm(body)
 

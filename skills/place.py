@@ -14,12 +14,10 @@ from dataclasses import dataclass, field
 from typing import Callable, Literal, Union
 
 import numpy as np
-import pybullet as p
 
 from perception.records import PerceivedObject
-from robot.arm import HoldInfo
+from robot.body import WORKSPACE_X, WORKSPACE_Y, HoldInfo
 from robot.errors import SimulationError, UnreachableError
-from robot.scene import WORKSPACE_X, WORKSPACE_Y
 from skills.base import PutRecord, Skill, SkillContext, SkillResult, Status, register
 from skills.geometry import bottom_z, describe, footprint, top_point
 from skills.motion import ColumnPlan, plan_column, run_down, run_up, settle_quietly
@@ -102,9 +100,7 @@ def resting(arm, body: int | None) -> bool:
     """Is the held ``body`` pushed up by something other than the arm (it has touched down)?"""
     if body is None:
         return False
-    up = sum(c[9] * c[7][2] for c in p.getContactPoints(bodyA=body, physicsClientId=arm.client)
-             if c[2] != arm.uid)
-    return up > SUPPORT_FORCE
+    return arm.support_force(body) > SUPPORT_FORCE
 
 
 def finger_clearance(spot: Spot, yaw: float, opening: float, thickness: float) -> float:

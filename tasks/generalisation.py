@@ -6,7 +6,7 @@
 Tasks are learned by teaching (never hard-coded): sort on the paper's Fig. 12a setup, put away
 with one box, stack on three blocks; "sort by shape" replays the learned sort with the grouping
 attribute replaced. ``--level plan`` runs on the symbolic tabletop (known labels, geometric
-moves); ``--level sim`` runs pybullet with the real skills and perception (``tasks.simrun``).
+moves); ``--level sim`` runs the simulator (robot/sim) with the real skills and perception (``tasks.simrun``).
 Success is judged on the world's truth after the replay; the report lists every failure's
 cause and the mean number of moves against a lower bound. The sim setups are robot.jobs jobs
 (``--workers`` local processes or the Dask cluster at ``--scheduler``): each worker gets the
@@ -167,7 +167,7 @@ class Replayer:
 
 
 def sim_replayer(config: Config, perception: str, tasks: dict[str, TaskDefinition]) -> Replayer:
-    """A worker's pybullet replayer (its own world factory, closed with it)."""
+    """A worker's simulator replayer (its own world factory, closed with it)."""
     from tasks.simrun import sim_world_factory
 
     return Replayer(sim_world_factory(config, perception), tasks, config.tasks, owned=True)
@@ -203,7 +203,7 @@ def run(level: str, n: int, types: tuple[str, ...], make_world: Callable[[dict, 
         tasks: dict[str, TaskDefinition] | None = None) -> Report:
     """Teach each task needed by ``types`` in ``make_world``, then replay it on seeds 0..n-1 per
     type as jobs on ``engine`` (default: here, in ``make_world``). On a distributed engine each
-    worker builds its own pybullet worlds from ``config`` (and ``perception``), or, without a
+    worker builds its own simulator worlds from ``config`` (and ``perception``), or, without a
     config, gets ``make_world`` itself (a picklable function such as ``symbolic_world``).
     ``tasks``: tasks learned already (no teaching)."""
     report = Report(level)
@@ -318,7 +318,7 @@ def _main(args: argparse.Namespace) -> int:
         factory = sim_world_factory(config, args.perception)
         try:
             n_sim = args.n if args.sim_n is None else args.sim_n
-            reports.append(run(f"sim (pybullet, real skills, {args.perception} perception)", n_sim, types,
+            reports.append(run(f"sim (simulator, real skills, {args.perception} perception)", n_sim, types,
                                factory, config.tasks, engine=engine, perception=args.perception, config=config))
         finally:
             factory.close()

@@ -2,7 +2,7 @@
 
 Every setup is a new world for a learned task: other colours, counts, shapes, containers and
 positions than the teaching, sometimes with a block already in a container or stacked, plus
-distractor objects the task must leave alone. The same dicts feed the pybullet scene loader
+distractor objects the task must leave alone. The same dicts feed the simulator's scene loader
 (``robot.scene.parse_scene``) and the symbolic tabletop (``to_items``).
 """
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The generalisation test's pybullet level: real scenes, the Kinect model, perception, skills.
+"""The generalisation test's simulator level: real scenes, the Kinect model, perception, skills.
 
 ``SimTaskWorld`` builds one setup in a fresh headless World, perceives it through the camera
 (full perception, or the oracle percept to isolate planning from perception), carries out each
@@ -10,12 +10,10 @@ from __future__ import annotations
 from collections import defaultdict
 
 from perception.records import Percept
-from robot.arm import Arm
 from robot.config import Config
-from robot.kinect import Kinect
-from robot.scene import build_scene, parse_scene
-from robot.state import container_of, on_ground, on_top_of, true_state
-from robot.world import World
+from robot.scene import parse_scene
+from robot.sim.body import sim_body
+from robot.state import container_of, on_ground, on_top_of
 from skills import InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext
 from tasks.facts import WorldFacts
 from tasks.planner import Move
@@ -23,26 +21,22 @@ from tasks.replay import StepOutcome
 
 
 class SimTaskWorld:
-    """One setup in pybullet, driven through perception and the skills."""
+    """One setup in the simulator (a ``robot.sim`` body), driven through perception and the
+    skills; its truth judges the goal."""
 
     def __init__(self, config: Config, scene: dict, seed: int, perceiver=None) -> None:
         self.config = config
         self.perceiver = perceiver
-        self.world = World(config, seed=seed)
-        self.arm = Arm(self.world, config)
-        build_scene(self.world, parse_scene(scene, f"<generalisation setup {seed}>"))
-        self.arm.home()
-        self.kinect = Kinect(self.world, config.camera)
+        self.body = sim_body(config, parse_scene(scene, f"<generalisation setup {seed}>"), seed=seed)
+        self.world, self.arm, self.kinect = self.body.workcell, self.body.arm, self.body.camera
         self.context = SkillContext(self.world, self.arm, config)
         self.last: Percept | None = None
 
     def percept(self) -> Percept:
         if self.perceiver is None:
-            from perception.oracle import oracle_percept
-
-            self.last = oracle_percept(self.world)
+            self.last = self.body.truth.oracle_percept()
         else:
-            self.last = self.perceiver.perceive(self.kinect.capture(self.world.rng))
+            self.last = self.perceiver.perceive(self.kinect.capture())
         return self.last
 
     def apply(self, move: Move, facts: WorldFacts) -> StepOutcome:
@@ -65,7 +59,7 @@ class SimTaskWorld:
 
     def truth_check(self, task_type: str) -> tuple[bool, str]:
         """The goal on the simulator's truth (docs/CONTRACTS.md ``sorted_by`` / ``all_in`` semantics, towers)."""
-        state = true_state(self.world)
+        state = self.body.truth.true_state()
         blocks = [s for s in state.values() if s.name == "block"]
         home = {b.id: container_of(b, state) for b in blocks}
         loose = [b.id for b in blocks if home[b.id] is None]
@@ -97,7 +91,7 @@ class SimTaskWorld:
         return len(chain) == len(blocks), f"tower {chain} of {len(blocks)} blocks"
 
     def close(self) -> None:
-        self.world.close()
+        self.body.close()
 
 
 class SimWorldFactory:

@@ -4,7 +4,7 @@ It renders itself as a ``Percept`` (points sampled on each object's faces, one-h
 segments numbered in a shuffled order every frame so nothing may rely on keys across frames)
 and applies ``Move``s geometrically (into a free spot of a container, onto an object, onto a
 free floor spot). It exercises inference, planning, ordering and replay without the
-simulator; the pybullet path (``tasks.generalisation --level sim``) uses the real skills and
+simulator; the simulator path (``tasks.generalisation --level sim``) uses the real skills and
 perception instead.
 """
 from __future__ import annotations

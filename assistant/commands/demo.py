@@ -34,7 +34,7 @@ def run(args, config: Config) -> int:
             frames: list[Image.Image] = []
 
             def snap(label: str) -> None:
-                img = Image.fromarray(session.body.kinect.capture(session.body.world.rng).rgb)
+                img = Image.fromarray(session.body.kinect.capture().rgb)
                 img.save(out / f"{stem}_{label}.png")
                 frames.append(img.resize((320, 240)))
 

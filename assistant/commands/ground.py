@@ -68,8 +68,9 @@ def perceive_scene(scene: str, mode: str, config: Config) -> Percept:
 
 def perceive_scene_modes(scene: str, modes, config: Config) -> dict[str, Percept]:
     """Build the scene once and perceive it in each of ``modes`` ("oracle", "full")."""
-    from robot.scene import build_scene, load_scene
-    from robot.world import World
+    from robot.scene import load_scene
+    from robot.sim.scene import build_scene
+    from robot.sim.world import World
 
     spec = load_scene(scene)                      # names the file if it is missing or bad
     out: dict[str, Percept] = {}
@@ -82,7 +83,7 @@ def perceive_scene_modes(scene: str, modes, config: Config) -> dict[str, Percept
         if "full" in modes:
             from assistant.commands.output import note_model_training
             from perception.pipeline import Perceiver
-            from robot.kinect import Kinect
+            from robot.sim.kinect import Kinect
 
             note_model_training(config)
             t0 = time.perf_counter()

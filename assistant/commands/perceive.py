@@ -23,9 +23,10 @@ from robot.errors import PerceptionError
 
 def scene_frame(scene: str, config: Config):
     """Build the scene headless and capture it with the robot's Kinect."""
-    from robot.kinect import Kinect
-    from robot.scene import build_scene, load_scene
-    from robot.world import World
+    from robot.scene import load_scene
+    from robot.sim.kinect import Kinect
+    from robot.sim.scene import build_scene
+    from robot.sim.world import World
 
     spec = load_scene(scene)                      # names the file if it is missing or bad
     with World(config, gui=False) as world:

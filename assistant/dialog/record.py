@@ -109,7 +109,7 @@ def run_turn(session, text: str, catch: bool = True) -> tuple[TurnOutcome, TurnR
     view = (None if first is None and pending is None     # nothing perceived, nothing asked: no grounding
             else explain(text, first, session.manager.lexicon, session.config, pending))
     asked = question(session, outcome.reply)
-    truth = truth_json(session.true_state()) if body.world is not None else {}
+    truth = truth_json(session.true_state()) if body.truth is not None else {}
     rec = TurnRecord(say=text, reply=outcome.reply, ok=ok, grounded=outcome.grounded, moved=list(outcome.moved),
                      holding=session.holding(), perceived=percept_json(first),
                      grounding=None if view is None else view.to_json(),

@@ -1,8 +1,10 @@
-"""A conversation with the simulated robot: world, arm, camera, perception, dialog, task library.
+"""A conversation with the robot: its body (robot.body), perception, dialog, task library.
 
-``Session`` is what `chat`, `dialog` and `demo` drive: ``load_scene`` builds a fresh world
-(learned tasks are kept), ``handle`` answers one utterance. The robot only ever acts on what
-its camera sees; the simulator's true state is read for scoring (``true_state``, ``holding``).
+``Session`` is what `chat`, `dialog` and `demo` drive: ``load_scene`` gets a fresh body from its
+factory (the simulator's ``SimBodyFactory`` by default: a new world with the scene built; a
+``ReplayBodyFactory`` plays a recording), learned tasks are kept; ``handle`` answers one
+utterance. The robot only ever acts on what its camera sees; the body's truth (the simulator's,
+when there is one) is read for scoring (``true_state``, ``holding``) and fault injection.
 """
 from __future__ import annotations
 
@@ -10,7 +12,6 @@ from pathlib import Path
 from typing import Callable
 
 import numpy as np
-import pybullet as p
 
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.history import History
@@ -21,13 +22,11 @@ from assistant.dialog.teaching import TaskDesk
 from assistant.dialog.usage import Usage
 from perception.pipeline import Perceiver
 from perception.records import PerceivedObject, Percept
-from robot.arm import Arm
+from robot.body import Body, BodyFactory, Camera, Manipulator, Workcell, WorldTruth
 from robot.config import Config
 from robot.errors import SceneError
-from robot.kinect import Kinect
-from robot.scene import WORKSPACE_X, WORKSPACE_Y, SceneSpec, build_scene, load_scene
-from robot.state import ObjectState, true_state
-from robot.world import World
+from robot.scene import SceneSpec, load_scene
+from robot.state import ObjectState
 from skills import (AtSpot, FaultPlan, InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext, Status,
                     preflight_move)
 from skills.base import PutRecord
@@ -38,7 +37,10 @@ from tasks.library import TaskLibrary
 
 
 class RobotBody:
-    """The robot's side: sees with the Kinect + perception, acts with the PickUp/PutDown skills.
+    """The robot's side: sees with its camera + perception, acts with the PickUp/PutDown skills.
+
+    The parts come from ``factory`` (a ``robot.body.BodyFactory``; default: the simulator's)
+    for every scene: ``world``, ``arm`` and ``kinect`` are its workcell, manipulator and camera.
 
     ``held`` is read from the arm (what its gripper really holds), so a reload or a dropped
     object can never leave a stale name behind. ``faults`` (a seeded FaultPlan) injects grasp
@@ -46,19 +48,26 @@ class RobotBody:
     """
 
     def __init__(self, config: Config, gui: bool = False, perceiver: Perceiver | None = None,
-                 faults: FaultPlan | None = None, perception: str = "full") -> None:
+                 faults: FaultPlan | None = None, perception: str = "full",
+                 factory: BodyFactory | None = None) -> None:
         if perception not in ("full", "oracle"):
             raise ValueError(f"perception must be 'full' or 'oracle', not {perception!r}")
         self.config = config
-        self.perception = perception             # "oracle": read the simulator (evaluation only)
+        self.perception = perception             # "oracle": read the body's truth (evaluation only)
         self.history = History()                 # every move of this scene (undo, "what did you do?")
         self.annotators: list = []               # called on every percept's objects (taught words)
         self.gui = gui
         self.perceiver = perceiver or Perceiver(config)
         self.faults = faults
-        self.world: World | None = None
-        self.arm: Arm | None = None
-        self.kinect: Kinect | None = None
+        if factory is None:
+            from robot.sim.body import SimBodyFactory
+
+            factory = SimBodyFactory(config, gui=gui)
+        self.factory = factory
+        self.parts: Body | None = None
+        self.world: Workcell | None = None
+        self.arm: Manipulator | None = None
+        self.kinect: Camera | None = None
         self._held: PerceivedObject | None = None
         self._aim: str | None = None             # scene id of the next put's landmark (faults only)
         self.origin: np.ndarray | None = None    # where the held object was picked from (bottom centre)
@@ -78,15 +87,11 @@ class RobotBody:
     def load_scene(self, path: str | Path) -> None:
         self.load_spec(load_scene(path))         # validate before tearing anything down
 
-    def load_spec(self, spec: SceneSpec) -> None:
-        """A fresh world with ``spec`` built in it; the hand is empty."""
+    def load_spec(self, spec: SceneSpec | None) -> None:
+        """A fresh body from the factory with ``spec`` set up (a replay ignores it); the hand is empty."""
         self.close()
-        self.world = World(self.config, gui=self.gui)
-        self.arm = Arm(self.world, self.config)
-        self.arm.on_step = self._stepped
-        build_scene(self.world, spec)
-        self.arm.home()
-        self.kinect = Kinect(self.world, self.config.camera)
+        self.parts = self.factory(spec, on_step=self._stepped)
+        self.world, self.arm, self.kinect = self.parts.workcell, self.parts.arm, self.parts.camera
         self._held = None
         self.origin = None
         self.history.clear()
@@ -96,7 +101,19 @@ class RobotBody:
         if self.on_step is not None:
             self.on_step()
 
-    def _require(self) -> World:
+    @property
+    def truth(self) -> WorldTruth | None:
+        """The body's truth (tests, scoring, fault injection), None without a body or for a replay."""
+        return None if self.parts is None else self.parts.truth
+
+    def _require_truth(self, what: str) -> WorldTruth:
+        self._require()
+        if self.truth is None:
+            raise SceneError(f"{what} needs the world's truth, which this body (a recording or a real "
+                             "robot) does not have; use the simulator")
+        return self.truth
+
+    def _require(self) -> Workcell:
         if self.world is None:
             raise SceneError("no scene is loaded; start with --scene FILE or a script's scene")
         return self.world
@@ -106,13 +123,10 @@ class RobotBody:
                             faults=self.faults)
 
     def perceive(self) -> Percept:
-        world = self._require()
-        self.last_frame = self.kinect.capture(world.rng)
-        if self.perception == "oracle":          # evaluation only: the simulator's truth
-            from perception.oracle import oracle_percept
-            percept = oracle_percept(world)
-            held = self.holding()
-            percept = Percept([o for o in percept.objects if o.id != held], percept.timing_ms, percept.plane)
+        self._require()
+        self.last_frame = self.kinect.capture()
+        if self.perception == "oracle":          # evaluation only: the body's truth
+            percept = self._require_truth("--perception oracle").oracle_percept(exclude=self.holding())
         else:
             percept = self.perceiver.perceive(self.last_frame)
         if self.faults is not None:                  # injected: this frame misses an object
@@ -143,20 +157,15 @@ class RobotBody:
         """Injected: while the robot carries, something else is pushed aside."""
         if self.faults is None:
             return
-        world = self._require()
+        truth = self._require_truth("fault injection")
         held_uid = self.arm.held_body
-        ids = sorted(sid for sid, uid in world.objects.items() if uid != held_uid)
+        objects = truth.object_ids()
+        ids = sorted(sid for sid, uid in objects.items() if uid != held_uid)
         aim = self._aim if self._aim in ids else (ids[int(self.faults.rng.integers(len(ids)))] if ids else None)
         hit = self.faults.push(aim)
-        if hit is None or hit[0] not in world.objects:
+        if hit is None or hit[0] not in objects:
             return
-        uid = world.objects[hit[0]]
-        pos, orn = p.getBasePositionAndOrientation(uid, physicsClientId=world.client)
-        x = float(np.clip(pos[0] + hit[1], WORKSPACE_X[0], WORKSPACE_X[1]))
-        y = float(np.clip(pos[1] + hit[2], WORKSPACE_Y[0], WORKSPACE_Y[1]))
-        p.resetBasePositionAndOrientation(uid, [x, y, pos[2] + 0.002], orn, physicsClientId=world.client)
-        world.settle(list(world.objects.values()) if held_uid is None else
-                     [u for u in world.objects.values() if u != held_uid], max_steps=2000)
+        truth.displace(hit[0], hit[1], hit[2], keep_still=held_uid)
 
     def destination(self, place: Place, others: list[PerceivedObject], held_radius: float,
                     held_name: str) -> Destination | str:
@@ -224,16 +233,17 @@ class RobotBody:
         return ActResult(False, result.sentence, acted=result.sim_seconds > 0)
 
     def true_state(self) -> dict[str, ObjectState]:
-        return true_state(self._require())
+        return self._require_truth("the true state").true_state()
 
     def holding(self) -> str | None:
-        if self.world is None or self.arm is None or self.arm.held_body is None:
+        if self.truth is None or self.arm is None or self.arm.held_body is None:
             return None
-        return next((sid for sid, uid in self.world.objects.items() if uid == self.arm.held_body), None)
+        return self.truth.holding(self.arm.held_body)
 
     def close(self) -> None:
-        if self.world is not None:
-            self.world.close()
+        if self.parts is not None:
+            self.parts.close()
+        self.parts = None
         self.world = self.arm = self.kinect = None
 
 
@@ -242,9 +252,11 @@ class Session:
 
     def __init__(self, config: Config, scene: str | Path | None = None, tasks_path: str | Path | None = None,
                  gui: bool = False, faults: FaultPlan | None = None, perceiver: Perceiver | None = None,
-                 perception: str = "full", words_path: str | Path | None = None) -> None:
+                 perception: str = "full", words_path: str | Path | None = None,
+                 body_factory: BodyFactory | None = None) -> None:
         """``words_path``: the user lexicon (default: next to ``tasks_path`` when that is given, so
-        a session's state files stay together; else ``language.user_words``)."""
+        a session's state files stay together; else ``language.user_words``). ``body_factory``:
+        where the robot's body comes from (default: the simulator)."""
         self.config = config
         self.warnings: list[str] = []
         path = Path(tasks_path) if tasks_path else config.resolve(config.tasks.library)
@@ -257,7 +269,8 @@ class Session:
         if warning:
             self.warnings.append(warning)
         self.words = WordDesk(words)
-        self.body = RobotBody(config, gui=gui, perceiver=perceiver, faults=faults, perception=perception)
+        self.body = RobotBody(config, gui=gui, perceiver=perceiver, faults=faults, perception=perception,
+                              factory=body_factory)
         self.body.annotators.append(self.words.annotate)
         self.desk = TaskDesk(config, library)
         self.manager = DialogManager(config, self.body, self.words.lexicon_for(config), self.desk)
@@ -269,8 +282,9 @@ class Session:
         self.body.load_scene(path)
         self._reloaded()
 
-    def load_spec(self, spec: SceneSpec) -> None:
-        """A scene given as a spec (e.g. ``robot.scene_gen.random_scene``)."""
+    def load_spec(self, spec: SceneSpec | None) -> None:
+        """A scene given as a spec (e.g. ``robot.scene_gen.random_scene``); None for a body that
+        brings its own scene (a replay)."""
         self.body.load_spec(spec)
         self._reloaded()
 

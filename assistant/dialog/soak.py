@@ -1,4 +1,4 @@
-"""A bounded random soak of the whole robot: dialog, perception, skills, pybullet.
+"""A bounded random soak of the whole robot: dialog, perception, skills, the simulator.
 
 Over random scenes (the shipped ones, the test dialogs' and seeded ``random_scene`` layouts)
 it mixes valid commands, questions, refusals and scene reloads (optionally injected faults),
@@ -19,7 +19,6 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
 
 from assistant.dialog import commands
 from assistant.dialog.session import Session
@@ -97,18 +96,17 @@ def invariants(session: Session, n_objects: int, reply: str) -> list[str]:
         bad.append(f"in the air but not held: {high}")
     if (body.held is None) != (held is None):
         bad.append(f"the dialog's hand ({'empty' if body.held is None else 'full'}) differs from the arm's ({held})")
-    client = body.world.client if body.world is not None else -1
+    truth = body.truth                      # the simulator's (robot/sim/truth.py)
     for k, s in state.items():
         # a tilted body's axis-aligned box reaches below the floor it lies on (robot/state.py):
         # judge by its centre and by how deep it really penetrates the floor
-        depth = min((c[8] for c in p.getContactPoints(bodyA=s.uid, bodyB=body.world.floor, physicsClientId=client)),
-                    default=0.0) if client >= 0 else 0.0
+        depth = truth.floor_penetration(s.uid) if truth is not None else 0.0
         if s.position[2] < surface - FLOOR_TOL or depth < -PENETRATION_TOL:
             bad.append(f"{k} below the floor (centre z {s.position[2]:.3f} m, penetration {-depth * 1000:.1f} mm)")
         if float(np.hypot(s.position[0], s.position[1])) > WORLD_XY:
             bad.append(f"{k} outside the world at {s.position[:2].round(2).tolist()}")
-    if body.world is not None and p.getNumBodies(physicsClientId=body.world.client) < n_objects:
-        bad.append("pybullet lost bodies")
+    if truth is not None and truth.body_count() < n_objects:
+        bad.append("the simulator lost bodies")
     if not isinstance(reply, str) or not reply.strip():
         bad.append("no reply")
     elif len(reply) > MAX_REPLY:

@@ -12,10 +12,9 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-import pybullet as p
 
 from assistant.web.views import base_position, jpeg_data_url
-from robot.kinect import Intrinsics, projection_matrix, view_matrix
+from robot.rgbd import Intrinsics
 
 DEFAULT_FPS = 6.0
 SCALE = 0.6                     # of the Kinect's pixels (of the region the page shows)
@@ -69,19 +68,14 @@ class FrameStreamer:
         """The current colour image of ``region`` at ``scale`` (None without a scene); an off-centre
         frustum renders only those pixels."""
         body = self.body
-        if body is None or body.kinect is None or body.world is None:
+        if body is None or body.kinect is None:
             return None
         k = body.kinect.intrinsics
         s = self.scale
         x0, y0, x1, y1 = self.region or (0, 0, k.width, k.height)      # render only the part shown
         small = Intrinsics(int((x1 - x0) * s), int((y1 - y0) * s), k.fx * s, k.fy * s,
                            (k.cx - x0 + 0.5) * s - 0.5, (k.cy - y0 + 0.5) * s - 0.5)
-        cam = body.kinect.cam
-        _, _, rgba, _, _ = p.getCameraImage(small.width, small.height, view_matrix(body.kinect.camera_to_base),
-                                            projection_matrix(small, cam.render_near, cam.render_far),
-                                            renderer=p.ER_TINY_RENDERER, flags=p.ER_NO_SEGMENTATION_MASK,
-                                            physicsClientId=body.world.client)
-        return np.asarray(rgba, dtype=np.uint8).reshape(small.height, small.width, 4)[:, :, :3]
+        return body.kinect.preview(small)
 
     def send(self) -> None:
         rgb = self.render()

@@ -1,6 +1,6 @@
 """One robot session per server, driven by one worker thread that takes commands one at a time.
 
-Every pybullet call happens on the worker thread (the session is built there too). Tabs
+Every simulator call happens on the worker thread (the session is built there too). Tabs
 ``submit`` jobs (an utterance, a clicked answer, a recording, a scene, a task to forget); the
 worker answers them in order and ``publish``es what changed to every tab (busy, each perception,
 live frames while the arm moves, the turn with its grounding and question, the task list). A

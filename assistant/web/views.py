@@ -52,7 +52,7 @@ def outline(obj: PerceivedObject) -> list[list[int]]:
 
 def workspace_region(kinect, margin: int = 40, height: float = 0.25) -> tuple[int, int, int, int]:
     """The image box (x0, y0, x1, y1) that holds the workspace (and objects up to ``height`` m), 4:3."""
-    from robot.scene import WORKSPACE_X, WORKSPACE_Y
+    from robot.body import WORKSPACE_X, WORKSPACE_Y
 
     k = kinect.intrinsics
     corners = np.array([[x, y, z] for x in WORKSPACE_X for y in WORKSPACE_Y for z in (0.0, height)], float)
@@ -101,7 +101,7 @@ def camera_footprint(kinect) -> list[list[float]]:
 
 def map_view(body) -> dict:
     """The fixed parts of the map: workspace, camera position and field of view, the arm base."""
-    from robot.scene import WORKSPACE_X, WORKSPACE_Y
+    from robot.body import WORKSPACE_X, WORKSPACE_Y
 
     out: dict = {"workspace": {"x": list(WORKSPACE_X), "y": list(WORKSPACE_Y)}, "base": [0.0, 0.0],
                  "camera": None, "fov": []}
