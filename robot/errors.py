@@ -94,3 +94,19 @@ class EngineError(RobotAssistantError):
     """The job engine (Dask distributed) cannot start, reach its scheduler or find workers."""
 
     exit_code = 1
+
+
+class BodyError(RobotAssistantError):
+    """The robot's body (robot.body: arm, gripper, camera) cannot do what was asked."""
+
+    exit_code = 1
+
+
+class RecordingError(BodyError):
+    """A body recording (robot/replay, docs/ROBOTS.md) is missing, malformed or of another version."""
+
+    exit_code = 2
+
+
+class BodyCannotMoveError(BodyError):
+    """A motion was commanded on a body that cannot move (a replay of a recording)."""

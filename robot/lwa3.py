@@ -232,3 +232,9 @@ def write_urdf(path: Path, g: MobileLWA3Geometry = MobileLWA3Geometry()) -> Path
 
 if __name__ == "__main__":  # pragma: no cover
     print(write_urdf(DEFAULT_URDF))
+
+
+def geometry_for(config) -> MobileLWA3Geometry:
+    """Robot geometry with the camera where ``config`` (robot.config.Config) mounts it."""
+    return MobileLWA3Geometry(camera_xyz=tuple(config.camera.mount_xyz),
+                              camera_look_at=tuple(config.camera.look_at))

@@ -24,7 +24,7 @@ from perception.pipeline import Perceiver
 from perception.records import PerceivedObject, Percept
 from robot.body import Body, BodyFactory, Camera, Manipulator, Workcell, WorldTruth
 from robot.config import Config
-from robot.errors import SceneError
+from robot.errors import BodyError, SceneError
 from robot.scene import SceneSpec, load_scene
 from robot.state import ObjectState
 from skills import (AtSpot, FaultPlan, InContainer, OnGround, OnObject, PickUp, PutDown, SkillContext, Status,
@@ -143,7 +143,10 @@ class RobotBody:
         return percept
 
     def pick(self, obj: PerceivedObject, percept: Percept, label: str | None = None) -> ActResult:
-        result = PickUp(obj, others=percept.objects, label=label).run(self.context())
+        try:
+            result = PickUp(obj, others=percept.objects, label=label).run(self.context())
+        except BodyError as e:                   # a body that cannot do it (a replay): its reason
+            return ActResult(False, str(e))
         self.used = self.used.add(picks=1, picks_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
             self._held = obj
@@ -190,7 +193,10 @@ class RobotBody:
         dest = self.destination(place, others, footprint(obj).radius, label or describe(obj))
         if isinstance(dest, str):
             return ActResult(False, dest)
-        failed = preflight_move(obj, percept.objects, dest, context, label)
+        try:
+            failed = preflight_move(obj, percept.objects, dest, context, label)
+        except BodyError as e:
+            return ActResult(False, str(e))
         return ActResult(True) if failed is None else ActResult(False, failed.sentence)
 
     def put(self, place: Place, percept: Percept) -> ActResult:
@@ -217,7 +223,10 @@ class RobotBody:
         return self._put(OnGround(others=others, region=None), stage="return")
 
     def _put(self, dest: Destination, stage: str = "put", phrase: str = "") -> ActResult:
-        result = PutDown(dest, stage=stage).run(self.context())
+        try:
+            result = PutDown(dest, stage=stage).run(self.context())
+        except BodyError as e:
+            return ActResult(False, str(e))
         self.used = self.used.add(puts=1, puts_ok=int(result.ok), sim_s=result.sim_seconds)
         if result.status is Status.SUCCESS:
             self._held = None

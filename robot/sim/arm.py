@@ -29,13 +29,8 @@ from robot.config import Config
 from robot.errors import ConfigError, SimulationError, UnreachableError
 from robot.body import GraspReport, HoldInfo, IKSolution, JointTarget, Pose
 from robot.ik import KinematicModel, TopDownIK
+from robot.lwa3 import geometry_for
 from robot.sim.world import World
-
-
-def geometry_for(config: Config) -> lwa3.MobileLWA3Geometry:
-    """Robot geometry with the camera where the config mounts it."""
-    return lwa3.MobileLWA3Geometry(camera_xyz=tuple(config.camera.mount_xyz),
-                                   camera_look_at=tuple(config.camera.look_at))
 
 
 class Arm:
