@@ -106,10 +106,10 @@ class SceneEvaluator:
 
     def _run(self, entry: SceneEntry, spec: Any, instructions: list[Instruction]) -> SceneResult:
         from perception.oracle import oracle_percept
-        from robot.kinect import Kinect
-        from robot.scene import build_scene
-        from robot.state import true_state
-        from robot.world import World
+        from robot.sim.kinect import Kinect
+        from robot.sim.scene import build_scene
+        from robot.sim.truth import true_state
+        from robot.sim.world import World
 
         with World(self.config, seed=entry.seed) as world:
             build_scene(world, spec)

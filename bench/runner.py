@@ -121,9 +121,9 @@ def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry]
                       models: Any) -> list[dict]:
     """Perception per frame in the paper (Open3D) and fast segmentation modes, same frames."""
     from perception.pipeline import benchmark_frames
-    from robot.kinect import Kinect
-    from robot.scene import build_scene
-    from robot.world import World
+    from robot.sim.kinect import Kinect
+    from robot.sim.scene import build_scene
+    from robot.sim.world import World
     import numpy as np
 
     frames = []

@@ -45,10 +45,10 @@ SECTIONS = ("perception", "images", "grounding", "dialog", "engine", "throughput
 def _frames(config: Config, n: int, scenes: int, camera=None) -> list:
     """Kinect frames of ``scenes`` generated scenes of ``n`` objects (bench.dataset's layout gaps)."""
     from bench.dataset import scene_gap
-    from robot.kinect import Kinect
-    from robot.scene import build_scene
+    from robot.sim.kinect import Kinect
+    from robot.sim.scene import build_scene
     from robot.scene_gen import random_scene
-    from robot.world import World
+    from robot.sim.world import World
 
     out = []
     for k in range(scenes):

@@ -74,9 +74,9 @@ def sequential_timing(config: Config, dataset: Dataset, scenes: Iterable[SceneEn
     from assistant.language.lexicon import load_lexicon
     from assistant.language.parser import parse
     from perception.pipeline import Perceiver
-    from robot.kinect import Kinect
-    from robot.scene import build_scene
-    from robot.world import World
+    from robot.sim.kinect import Kinect
+    from robot.sim.scene import build_scene
+    from robot.sim.world import World
 
     lexicon = load_lexicon(config)
     perceiver = Perceiver(config, models=models)

@@ -15,13 +15,15 @@ import numpy as np
 import pybullet as p
 from PIL import Image, ImageDraw
 
-from robot.catalogue import NAMES, spawn_object
+from robot.catalogue import NAMES
+from robot.sim.objects import spawn_object
 from robot.config import Config, load_config
 from robot.images import depth_colormap
-from robot.kinect import Kinect
+from robot.sim.kinect import Kinect
 from robot.materials import COLORS, MATERIALS
-from robot.scene import build_scene, clear_scene, load_scene
-from robot.world import World
+from robot.scene import load_scene
+from robot.sim.scene import build_scene, clear_scene
+from robot.sim.world import World
 
 TILE = 160
 

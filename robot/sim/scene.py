@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pybullet as p
 
-from robot.catalogue import spawn_object
+from robot.sim.objects import spawn_object
 from robot.errors import CatalogueError, SimulationError
 from robot.scene import SceneSpec, placements
 
