@@ -105,11 +105,11 @@ class SceneEvaluator:
             return SceneResult(entry.id, entry.subset, entry.target, zero, 0, entry.subset, [], [], [], results, error)
 
     def _run(self, entry: SceneEntry, spec: Any, instructions: list[Instruction]) -> SceneResult:
-        from perception.oracle import oracle_percept
-        from robot.kinect import Kinect
-        from robot.scene import build_scene
-        from robot.state import true_state
-        from robot.world import World
+        from perception.oracle import oracle_from_states
+        from robot.sim.kinect import Kinect
+        from robot.sim.scene import build_scene
+        from robot.sim.truth import true_state
+        from robot.sim.world import World
 
         with World(self.config, seed=entry.seed) as world:
             build_scene(world, spec)
@@ -118,7 +118,7 @@ class SceneEvaluator:
             frame = Kinect(world, self.config.camera).capture(np.random.default_rng(entry.seed))
             capture_ms = (time.perf_counter() - t0) * 1e3
             full = self.perceiver.perceive(frame)
-            oracle = oracle_percept(world)
+            oracle = oracle_from_states(states)
         timing = {"capture": capture_ms, "segmentation": float(full.timing_ms.get("segmentation", 0.0)),
                   "attributes": float(full.timing_ms.get("attributes", 0.0))}
         seg = segmentation_report(frame, full)

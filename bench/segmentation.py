@@ -177,9 +177,9 @@ def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, p
         keep_frames: int = 0) -> tuple[SegmentationReport, list]:
     """Build, render and segment ``n_scenes`` gap scenes; the worst ``keep_frames`` frames too."""
     from perception.segmentation import segment
-    from robot.kinect import Kinect
-    from robot.scene import build_scene
-    from robot.world import World
+    from robot.sim.kinect import Kinect
+    from robot.sim.scene import build_scene
+    from robot.sim.world import World
 
     report = SegmentationReport()
     worst: list = []

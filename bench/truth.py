@@ -211,7 +211,7 @@ def referents(ref: Ref, objects: list[TrueObject], m: TruthMargins) -> list[tupl
 # --- building the truth from a scene ---------------------------------------------------------
 
 def objects_from_states(states: dict[str, Any]) -> list[TrueObject]:
-    """From ``robot.state.true_state(world)`` (the settled simulator truth, for re-checking)."""
+    """From ``robot.sim.truth.true_state(world)`` (the settled simulator truth, for re-checking)."""
     out = []
     for sid, s in states.items():
         lo, hi = [float(v) for v in s.aabb_min], [float(v) for v in s.aabb_max]

@@ -1,12 +1,12 @@
 """Oracle perception: a Percept built from the simulator's true state, not from pixels.
 
 **This reads the simulator** (true poses, dimensions and catalogue labels via
-``robot.state.true_state``). It exists only to isolate language and grounding from perception
+``robot.sim.truth.true_state``). It exists only to isolate language and grounding from perception
 errors (``robot-assistant ground --perception oracle``, the benchmark's oracle rows); the
 robot's own perception (perception.pipeline) never uses it.
 
 Per object: centroid = centre of its axis-aligned bounding box in x, y (z: halfway between its
-bottom and its top = bottom + catalogue height, since pybullet's AABB of a mesh body can be
+bottom and its top = bottom + catalogue height, since the simulator's AABB of a mesh body can be
 loose or cover only the base part), height = top above the support surface (the state's
 ``surface_z``, else the lowest object bottom), width = largest horizontal extent, volume =
 product of its extents; labels are one-hot smoothed, ``p(true) = 0.98`` and the rest shared by the other
@@ -61,8 +61,10 @@ def oracle_from_states(states: Mapping[str, object], p: float = TRUE_PROBABILITY
     return Percept(objects=objects, timing_ms={"capture": 0.0, "segmentation": 0.0, "attributes": 0.0})
 
 
-def oracle_percept(world) -> Percept:
-    """The oracle Percept of a World with a built scene (reads the simulator; see module doc)."""
-    from robot.state import true_state
-
-    return oracle_from_states(true_state(world))
+def oracle_percept(truth, exclude: str | None = None) -> Percept:
+    """The oracle Percept read from a ``robot.body.WorldTruth`` (the simulator's ``SimTruth``),
+    without the object ``exclude`` (the one in the hand); see the module doc."""
+    percept = oracle_from_states(truth.true_state())
+    if exclude is not None:
+        percept.objects = [o for o in percept.objects if o.id != exclude]
+    return percept

@@ -69,8 +69,9 @@ def perceive_scene(scene: str, mode: str, config: Config) -> Percept:
 
 def perceive_scene_modes(scene: str, modes, config: Config) -> dict[str, Percept]:
     """Build the scene once and perceive it in each of ``modes`` ("oracle", "full")."""
-    from robot.scene import build_scene, load_scene
-    from robot.world import World
+    from robot.scene import load_scene
+    from robot.sim.scene import build_scene
+    from robot.sim.world import World
 
     spec = load_scene(scene)                      # names the file if it is missing or bad
     out: dict[str, Percept] = {}
@@ -78,12 +79,13 @@ def perceive_scene_modes(scene: str, modes, config: Config) -> dict[str, Percept
         build_scene(world, spec)
         if "oracle" in modes:
             from perception.oracle import oracle_percept
+            from robot.sim.truth import SimTruth
 
-            out["oracle"] = oracle_percept(world)
+            out["oracle"] = oracle_percept(SimTruth(world))
         if "full" in modes:
             from assistant.commands.output import note_model_training
             from perception.pipeline import Perceiver
-            from robot.kinect import Kinect
+            from robot.sim.kinect import Kinect
 
             note_model_training(config)
             t0 = time.perf_counter()

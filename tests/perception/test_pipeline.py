@@ -13,7 +13,8 @@ from robot.config import REPO_ROOT
 @pytest.fixture(scope="module")
 def rendered(config):
     from robot.kinect import Kinect
-    from robot.scene import build_scene, load_scene
+    from robot.scene import load_scene
+from robot.sim.scene import build_scene
     from robot.world import World
 
     spec = load_scene(REPO_ROOT / "scenes" / "ten_objects.yaml")
@@ -63,7 +64,8 @@ def test_benchmark_rows_per_mode(config, rendered, quick_models):
 @pytest.mark.slow
 def test_rendered_stack_of_two_colours_comes_apart_and_same_colour_stays_one(config, quick_models):
     from robot.kinect import Kinect
-    from robot.scene import build_scene, parse_scene
+    from robot.scene import parse_scene
+    from robot.sim.scene import build_scene
     from robot.world import World
 
     spec = parse_scene({"surface": "ground", "objects": [

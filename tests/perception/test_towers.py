@@ -23,7 +23,8 @@ def _by_size(views):
 @pytest.fixture(scope="module")
 def tower_frame(config):
     from robot.kinect import Kinect
-    from robot.scene import build_scene, parse_scene
+    from robot.scene import parse_scene
+    from robot.sim.scene import build_scene
     from robot.world import World
 
     with World(config) as world:

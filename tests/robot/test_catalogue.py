@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from robot import geometry, materials, meshes, textures
-from robot.catalogue import CONTAINERS, NAMES, build_geometry, random_size, resolve, spawn_object
+from robot.catalogue import CONTAINERS, NAMES, build_geometry, random_size, resolve
+from robot.sim.objects import spawn_object
 from robot.errors import CatalogueError
 from robot.kinect import Kinect
 

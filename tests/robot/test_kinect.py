@@ -140,7 +140,7 @@ def test_png_writers(tmp_path, world):
 
 
 def test_glass_loses_part_of_its_depth_other_materials_do_not(world, config):
-    from robot.catalogue import spawn_object
+    from robot.sim.objects import spawn_object
 
     jar = spawn_object(world, "jar", "transparent", "glass", position=(-0.1, 0.7, 0.0))
     cup = spawn_object(world, "cup", "blue", "plastic", position=(0.1, 0.7, 0.0))

@@ -9,8 +9,10 @@ import pytest
 
 from robot.errors import SceneError
 from robot.kinect import Kinect
-from robot.scene import build_scene, load_scene, parse_scene, save_scene, yaml_load
-from robot.state import inside, on_ground, on_top_of, true_state
+from robot.scene import load_scene, parse_scene, save_scene, yaml_load
+from robot.sim.scene import build_scene
+from robot.sim.truth import true_state
+from robot.state import inside, on_ground, on_top_of
 
 SCENES = Path(__file__).resolve().parents[2] / "scenes"
 

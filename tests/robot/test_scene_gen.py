@@ -8,7 +8,8 @@ import pytest
 from robot.catalogue import NAMES
 from robot.errors import SceneError
 from robot.kinect import Kinect
-from robot.scene import WORKSPACE_X, WORKSPACE_Y, build_scene, footprint, scene_to_dict
+from robot.scene import WORKSPACE_X, WORKSPACE_Y, footprint, scene_to_dict
+from robot.sim.scene import build_scene
 from robot.scene_gen import footprint_gap, random_scene
 
 

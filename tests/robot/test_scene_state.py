@@ -56,8 +56,9 @@ def test_a_block_on_a_block_in_a_bowl_is_in_the_bowl_but_not_one_beside_it():
 
 
 def test_a_bucket_in_pybullet_is_as_tall_and_wide_as_its_size(config):
-    from robot.scene import build_scene, parse_scene
-    from robot.state import true_state
+    from robot.scene import parse_scene
+    from robot.sim.scene import build_scene
+    from robot.sim.truth import true_state
     from robot.world import World
 
     scene = {"surface": "ground", "objects": [
@@ -88,8 +89,10 @@ def test_a_block_bridging_two_blocks_in_a_bowl_is_in_the_bowl(config):
     the generalisation test had called it loose, having taken the rim for its support."""
     import pybullet as p
 
-    from robot.scene import build_scene, parse_scene
-    from robot.state import container_of, true_state
+    from robot.scene import parse_scene
+    from robot.sim.scene import build_scene
+    from robot.sim.truth import true_state
+    from robot.state import container_of
     from robot.world import World
 
     cube = [0.05, 0.05, 0.05]

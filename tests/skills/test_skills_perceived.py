@@ -7,7 +7,8 @@ import pytest
 
 from perception.pipeline import Perceiver
 from robot.kinect import Kinect
-from robot.scene import build_scene, load_scene
+from robot.scene import load_scene
+from robot.sim.scene import build_scene
 from skill_helpers import pose_of
 from skills import OnGround, OnObject, PickUp, PutDown
 
