@@ -37,8 +37,9 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
 
 perception:
   segmentation:
-    mode: edges              # paper: Open3D voxel grid + normals; fast: the same on the organised depth
-                             # image; edges: cut at depth steps and colour edges (touching objects)
+    mode: fast               # paper: Open3D voxel grid + normals; fast: the same on the organised depth
+                             # image; edges: cut at depth steps and colour edges (keeps touching and
+                             # close objects apart; costs 2.8 points on NL-INST-1, docs/PERCEPTION.md)
     voxel_size: 0.003        # m (paper: 3 mm)
     cluster_tolerance: 0.05  # m (paper: 5 cm)
     normal_radius: 0.02

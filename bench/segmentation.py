@@ -174,8 +174,9 @@ def score_frame(frame, segments, ids: list[str], min_pixels: int) -> dict[str, s
 
 
 def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, progress=None,
-        keep_frames: int = 0) -> tuple[SegmentationReport, list]:
-    """Build, render and segment ``n_scenes`` gap scenes; the worst ``keep_frames`` frames too."""
+        keep_frames: int = 0, start: int = 0) -> tuple[SegmentationReport, list]:
+    """Build, render and segment gap scenes ``start`` .. ``start + n_scenes - 1``; the worst
+    ``keep_frames`` frames too."""
     from perception.segmentation import segment
     from robot.sim.kinect import Kinect
     from robot.sim.scene import build_scene
@@ -186,7 +187,7 @@ def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, p
     cfg = config.perception.segmentation
     with World(config, gui=False) as world:
         cam = Kinect(world, config.camera)
-        for i in range(n_scenes):
+        for done, i in enumerate(range(start, start + n_scenes)):
             try:
                 spec, meta = gap_scene(i, seed)
                 build_scene(world, spec)
@@ -205,7 +206,7 @@ def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, p
                 worst.append((bad, i, frame, result))
                 worst = sorted(worst, key=lambda t: -t[0])[:keep_frames]
             if progress:
-                progress(i + 1, n_scenes)
+                progress(done + 1, n_scenes)
     return report, worst
 
 
@@ -233,6 +234,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m bench.segmentation", description=__doc__.splitlines()[0])
     ap.add_argument("--scenes", type=int, default=200)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--start", type=int, default=0, help="first scene index (the constants were tuned on 0-39)")
     ap.add_argument("--mode", default=None, help="segmentation mode (default: the config's)")
     ap.add_argument("--out", type=Path, default=None, help="write table.md and the worst cases' overlays here")
     args = ap.parse_args(argv)
@@ -240,7 +242,7 @@ def main(argv: list[str] | None = None) -> int:
 
     config = load_config()
     report, worst = run(args.scenes, config, args.seed, args.mode, progress=ProgressBar("gap scenes"),
-                        keep_frames=3 if args.out else 0)
+                        keep_frames=3 if args.out else 0, start=args.start)
     text = table(report) + (f"\n\n{len(report.scores)} objects in {args.scenes - report.skipped_scenes} scenes "
                             f"({report.skipped_scenes} not built, {report.hidden_objects} hidden objects not counted)")
     print(text)

@@ -40,7 +40,7 @@ TEST_FRACTION = 0.25           # held-out frames per training frame
 MODEL_VERSION = 1
 CODE_FILES = ("perception/cloud.py", "perception/fastnp.py", "perception/texture.py", "perception/objects.py", "perception/features.py",
               "perception/training.py", "perception/attributes.py", "perception/segmentation/common.py",
-              "perception/segmentation/fast.py", "perception/segmentation/edges.py", "perception/segmentation/ledges.py",
+              "perception/segmentation/fast.py", "perception/segmentation/edges.py",
               "perception/segmentation/contents.py", "robot/catalogue.py", "robot/materials.py",
               "robot/textures.py", "robot/geometry.py", "robot/meshes.py", "robot/rgbd.py", "robot/sim/kinect.py",
               "robot/sim/world.py", "robot/sim/objects.py", "robot/sim/render.py")

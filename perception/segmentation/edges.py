@@ -34,7 +34,8 @@ LOW_PIECE = 0.02             # m: a piece no higher than this is a container's f
 LOW_PIECE_PIXELS = 400       # ... when it is this small; it joins the piece whose image box holds it
 LOW_PIECE_REACH = 0.03       # m: ... if that piece comes this close
 FRAGMENT_PIXELS = 80         # pieces this small (a glass rim cut off by dropouts) join a piece of
-FRAGMENT_REACH = 0.015       # their colour this close (m)
+FRAGMENT_REACH = 0.02        # their colour this close (m), or any piece if under CRUMB_REACH_PIXELS
+CRUMB_REACH_PIXELS = 50
 
 
 def _ms(t0: float) -> float:
@@ -129,16 +130,17 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, height: np.ndarray, pix: n
                 break
     if len(tiny):
         mean = np.stack([np.bincount(lab, code[:, c], minlength=n) for c in range(3)], 1) / np.maximum(size, 1)[:, None]
+        whole_idx = np.flatnonzero(~np.isin(lab, low) & (size[lab] >= FRAGMENT_PIXELS))
+        whole_tree = cKDTree(pts[whole_idx]) if len(whole_idx) else None
         for k in tiny:
-            own = np.flatnonzero(lab == k)
-            d, j = tree.query(pts[own], k=1, distance_upper_bound=FRAGMENT_REACH)
+            if whole_tree is None:
+                break
+            d, j = whole_tree.query(pts[lab == k], k=1, distance_upper_bound=FRAGMENT_REACH)
             ok = np.isfinite(d)
-            near = lab[idx[j[ok]]]
-            near = near[near != k]
-            if len(near) == 0:
+            if not ok.any():
                 continue
-            t = int(near[np.argmin(d[ok][lab[idx[j[ok]]] != k])])
-            if norm3(mean[k] - mean[t]) < delta:
+            t = int(lab[whole_idx[j[ok][np.argmin(d[ok])]]])
+            if size[k] < CRUMB_REACH_PIXELS or norm3(mean[k] - mean[t]) < delta:
                 join.append((k, t))
     return _union(n, np.array(join)).take(lab) if join else lab
 
@@ -173,7 +175,7 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         lab = join_low_pieces(lab, pts, sup.height.reshape(-1)[flat_idx], flat_idx, sup.keep.shape[1], code,
                               cfg.split_color_delta)
         groups = label_parts(flat_idx, lab, MIN_PART_PIXELS)
-        segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE, ledges=True,
+        segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE,
                                    absorb_below=FRAGMENT_PIXELS)
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
                               timing_ms={"plane": sup.ms, "clusters": _ms(t1)})

@@ -20,7 +20,6 @@ from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_tran
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
                                             merge_close, point_areas, split_by_colour)
 from perception.segmentation.contents import split_contents
-from perception.segmentation.ledges import split_ledges
 from perception.settings import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
@@ -88,11 +87,10 @@ def label_parts(flat_idx: np.ndarray, lab: np.ndarray, min_pixels: int) -> list[
 
 
 def finish_segments(groups: list[np.ndarray], rgb: np.ndarray, cloud, plane: np.ndarray,
-                    cfg: SegmentationConfig, tolerance: float, ledges: bool = False,
-                    absorb_below: int = 0) -> list[Segment]:
-    """Colour split, contents split (and with ``ledges`` the one-colour stack split) of each
-    pixel group; pieces under ``absorb_below`` pixels go back to their group's largest piece
-    (splits leave crumbs on glass and shaded floors); small pieces dropped."""
+                    cfg: SegmentationConfig, tolerance: float, absorb_below: int = 0) -> list[Segment]:
+    """Colour split and contents split of each pixel group; pieces under ``absorb_below`` pixels
+    go back to their group's largest piece (splits leave crumbs on glass and shaded floors);
+    small pieces dropped."""
     to_plane = gravity_aligned_transform(plane)
     rgb_flat = rgb.reshape(-1, 3)
     segments: list[Segment] = []
@@ -102,8 +100,6 @@ def finish_segments(groups: list[np.ndarray], rgb: np.ndarray, cloud, plane: np.
         found: list[np.ndarray] = []
         for part in split_by_colour(Segment(pix), rgb_flat, cloud, to_plane, cfg.split_color_delta, tolerance):
             pieces = split_contents(part.pixels, cloud, to_plane) if cfg.split_contents else [part.pixels]
-            if ledges:
-                pieces = [q for p in pieces for q in split_ledges(p, cloud, to_plane)]
             found.extend(pieces)
         crumbs = [p for p in found if len(p) < absorb_below]
         if crumbs and len(crumbs) < len(found):

@@ -147,13 +147,6 @@ def test_edges_mode_splits_touching_different_colours_and_keeps_shaded_faces_who
     assert sorted(scored(frame, res)) == [0, 1, 2]
 
 
-def test_edges_mode_cuts_a_one_colour_stack_at_its_ledge(config):
-    boxes = [Box(0.0, 0.70, (0.065, 0.065, 0.05), RED), Box(0.0, 0.70, (0.04, 0.04, 0.04), RED, z0=0.05)]
-    frame = render_boxes(config, boxes)
-    res = segment(frame, config.perception.segmentation, np.random.default_rng(0), mode="edges")
-    assert sorted(scored(frame, res)) == [0, 1]
-
-
 def test_the_support_is_the_table_not_the_floor_around_it(config):
     """A 0.5 x 0.4 m table 0.4 m high with blocks on it: the highest large surface is the
     support (the floor fills more of the frame); the paper's dominant plane is the floor."""
