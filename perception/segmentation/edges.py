@@ -9,9 +9,10 @@ one object. Here the organised depth image is cut where a person sees a boundary
 
 The pieces the colour edges leave are joined again when they touch without a depth step and their
 mean colours agree (texture, highlights and shading fragment one object; two touching objects of
-different colours stay apart), and crumbs too small to be an object join the neighbour they touch.
-Nothing is merged across a depth step: two same-coloured blocks a few millimetres apart show the
-floor between them, and that is the boundary. The colour split, tower and contents stages follow as
+different colours stay apart), and crumbs too small to be an object join the neighbour they touch
+or the nearest whole piece within 2 cm (glass loses pixels and rims). Nothing else is merged
+across a depth step: two same-coloured blocks a few millimetres apart show the floor between
+them, and that is the boundary. The colour split, tower and contents stages follow as
 in the fast mode. Mode ``edges`` in ``perception.segmentation.mode``.
 """
 from __future__ import annotations
@@ -118,7 +119,7 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, height: np.ndarray, pix: n
     np.minimum.at(box[:, 1], lab, cols)
     np.maximum.at(box[:, 2], lab, rows)
     np.maximum.at(box[:, 3], lab, cols)
-    others = ~np.isin(lab, low)      # tiny pieces may join each other's neighbours: kept as targets
+    others = ~np.isin(lab, low)      # a low piece joins a piece that is not low
     idx = np.flatnonzero(others)[:: max(1, int(others.sum()) // 20000)]
     tree = cKDTree(pts[idx])
     join = []
