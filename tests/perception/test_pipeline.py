@@ -14,7 +14,7 @@ from robot.config import REPO_ROOT
 def rendered(config):
     from robot.kinect import Kinect
     from robot.scene import load_scene
-from robot.sim.scene import build_scene
+    from robot.sim.scene import build_scene
     from robot.world import World
 
     spec = load_scene(REPO_ROOT / "scenes" / "ten_objects.yaml")
