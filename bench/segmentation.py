@@ -11,7 +11,9 @@ An object is *exact* when exactly one segment is mostly it, and that segment hol
 of the object's visible pixels and is at least 80 % the object's. Otherwise it is *merged* (no
 segment is mostly it, or its segment is less than 80 % pure), *split* (several segments are
 mostly it) or *missed* (its segment holds under half of it). Objects with fewer visible pixels than
-``min_cluster_points`` are not counted (hidden by their neighbours).
+``min_cluster_points`` are not counted (hidden by their neighbours). This scores the segmenter's
+output before classification, by purity; ``bench.failures.segmentation_report`` scores a classified
+Percept's masks by coverage for the benchmark's failure classes.
 
 ``python -m bench.segmentation --scenes 200`` prints the table by gap and by group kind.
 """

@@ -6,6 +6,7 @@ surface among the points whose normals agree with it.
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -35,6 +36,11 @@ class SegmentationResult:
     up: np.ndarray                          # (3,) unit, minus gravity, camera frame
     cloud: object = field(default=None, repr=False)   # cloud[flat pixels] -> (K, 3) camera points
     timing_ms: dict[str, float] = field(default_factory=dict)
+
+
+def ms_since(t0: float) -> float:
+    """Milliseconds since ``time.perf_counter()`` returned ``t0`` (the stages' timing rows)."""
+    return (time.perf_counter() - t0) * 1e3
 
 
 def estimate_up(normals: np.ndarray, rng: np.random.Generator, angle_deg: float,

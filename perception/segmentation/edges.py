@@ -22,7 +22,7 @@ import time
 import numpy as np
 
 from perception.cloud import norm3
-from perception.segmentation.common import SegmentationResult, colour_code
+from perception.segmentation.common import SegmentationResult, colour_code, ms_since
 from perception.segmentation.fast import (MIN_PART_PIXELS, components, finish_segments, grid_edges, label_parts,
                                           support_stage)
 from perception.settings import SegmentationConfig
@@ -39,15 +39,17 @@ FRAGMENT_REACH = 0.02        # their colour this close (m), or any piece if unde
 CRUMB_REACH_PIXELS = 50
 
 
-def _ms(t0: float) -> float:
-    return (time.perf_counter() - t0) * 1e3
-
-
 def _union(n: int, pairs: np.ndarray) -> np.ndarray:
     """Component label of ``n`` pieces joined by the (k, 2) ``pairs``."""
     if len(pairs) == 0:
         return np.arange(n)
     return components(n, pairs[:, 0], pairs[:, 1])
+
+
+def piece_means(lab: np.ndarray, code: np.ndarray, size: np.ndarray) -> np.ndarray:
+    """(n, 3) mean colour code of each piece label (``size``: its pixel count)."""
+    n = len(size)
+    return np.stack([np.bincount(lab, code[:, k], minlength=n) for k in range(3)], 1) / np.maximum(size, 1)[:, None]
 
 
 def join_pieces(lab: np.ndarray, a: np.ndarray, b: np.ndarray, code: np.ndarray, delta: float) -> np.ndarray:
@@ -62,7 +64,7 @@ def join_pieces(lab: np.ndarray, a: np.ndarray, b: np.ndarray, code: np.ndarray,
     lo, hi = np.minimum(la[cross], lb[cross]), np.maximum(la[cross], lb[cross])
     pairs, shared = np.unique(np.stack([lo, hi], 1), axis=0, return_counts=True)
     size = np.bincount(lab, minlength=n)
-    mean = np.stack([np.bincount(lab, code[:, k], minlength=n) for k in range(3)], 1) / np.maximum(size, 1)[:, None]
+    mean = piece_means(lab, code, size)
     similar = norm3(mean[pairs[:, 0]] - mean[pairs[:, 1]]) < delta
     join = pairs[(shared >= MIN_SHARED_EDGES) & similar]
     crumbs = []
@@ -113,24 +115,25 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, height: np.ndarray, pix: n
     tiny = np.setdiff1d(np.flatnonzero(size < FRAGMENT_PIXELS), low)
     if len(low) + len(tiny) == 0 or len(low) == n:
         return lab
-    rows, cols = pix // width, pix % width
-    box = np.stack([np.full(n, 1 << 30), np.full(n, 1 << 30), np.full(n, -1), np.full(n, -1)], 1)
-    np.minimum.at(box[:, 0], lab, rows)
-    np.minimum.at(box[:, 1], lab, cols)
-    np.maximum.at(box[:, 2], lab, rows)
-    np.maximum.at(box[:, 3], lab, cols)
-    others = ~np.isin(lab, low)      # a low piece joins a piece that is not low
-    idx = np.flatnonzero(others)[:: max(1, int(others.sum()) // 20000)]
-    tree = cKDTree(pts[idx])
     join = []
-    for k in low:
-        d, j = tree.query(pts[lab == k][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
-        for t in np.unique(lab[idx[j[np.isfinite(d)]]]):
-            if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all():
-                join.append((k, int(t)))
-                break
+    if len(low):
+        rows, cols = pix // width, pix % width
+        box = np.stack([np.full(n, 1 << 30), np.full(n, 1 << 30), np.full(n, -1), np.full(n, -1)], 1)
+        np.minimum.at(box[:, 0], lab, rows)
+        np.minimum.at(box[:, 1], lab, cols)
+        np.maximum.at(box[:, 2], lab, rows)
+        np.maximum.at(box[:, 3], lab, cols)
+        others = ~np.isin(lab, low)      # a low piece joins a piece that is not low
+        idx = np.flatnonzero(others)[:: max(1, int(others.sum()) // 20000)]
+        tree = cKDTree(pts[idx])
+        for k in low:
+            d, j = tree.query(pts[lab == k][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
+            for t in np.unique(lab[idx[j[np.isfinite(d)]]]):
+                if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all():
+                    join.append((k, int(t)))
+                    break
     if len(tiny):
-        mean = np.stack([np.bincount(lab, code[:, c], minlength=n) for c in range(3)], 1) / np.maximum(size, 1)[:, None]
+        mean = piece_means(lab, code, size)
         whole_idx = np.flatnonzero(~np.isin(lab, low) & (size[lab] >= FRAGMENT_PIXELS))
         whole_tree = cKDTree(pts[whole_idx]) if len(whole_idx) else None
         for k in tiny:
@@ -151,11 +154,9 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
     sup = support_stage(depth, intr, cfg, rng)
     t1 = time.perf_counter()
     cloud, plane = sup.cloud, sup.plane
-    flat_idx = np.flatnonzero(sup.keep)
+    flat_idx, node = sup.flat_idx, sup.node
     segments = []
     if len(flat_idx):
-        node = np.full(sup.keep.size, -1, np.int64)
-        node[flat_idx] = np.arange(len(flat_idx))
         pts = cloud[flat_idx]
         code = colour_code(rgb.reshape(-1, 3)[flat_idx])
         a, b = grid_edges(sup.keep)
@@ -179,4 +180,4 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE,
                                    absorb_below=FRAGMENT_PIXELS)
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
-                              timing_ms={"plane": sup.ms, "clusters": _ms(t1)})
+                              timing_ms={"plane": sup.ms, "clusters": ms_since(t1)})

@@ -18,16 +18,12 @@ from scipy.sparse.csgraph import connected_components
 from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_transform, grid_normals, norm3, open3x3,
                               valid_depth)
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
-                                            merge_close, point_areas, split_by_colour)
+                                            merge_close, ms_since, point_areas, split_by_colour)
 from perception.segmentation.contents import split_contents
 from perception.settings import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
 MIN_PART_PIXELS = 12       # image-connected parts smaller than this are noise
-
-
-def _ms(t0: float) -> float:
-    return (time.perf_counter() - t0) * 1e3
 
 
 @dataclass
@@ -40,6 +36,8 @@ class Support:
     valid: np.ndarray           # (H, W) bool: pixels with a depth reading in range
     height: np.ndarray          # (H, W) height above the plane (m)
     ms: float
+    flat_idx: np.ndarray        # (K,) flat indices of the kept pixels, the graph's nodes in order
+    node: np.ndarray            # (H*W,) each pixel's node number, -1 where not kept
 
 
 def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.random.Generator) -> Support:
@@ -59,7 +57,10 @@ def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.rand
     plane = fit_support_plane(cand, up, cfg.plane_distance, areas=areas)
     height = cloud.heights(plane).reshape(h, w)
     keep = open3x3(valid & (height > cfg.plane_distance) & (height < cfg.max_object_height))
-    return Support(cloud, plane, keep, valid, height, _ms(t0))
+    flat_idx = np.flatnonzero(keep)
+    node = np.full(keep.size, -1, np.int64)
+    node[flat_idx] = np.arange(len(flat_idx))
+    return Support(cloud, plane, keep, valid, height, ms_since(t0), flat_idx, node)
 
 
 def grid_edges(keep: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -115,11 +116,9 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
     sup = support_stage(depth, intr, cfg, rng)
     t1 = time.perf_counter()
     cloud, plane = sup.cloud, sup.plane
-    flat_idx = np.flatnonzero(sup.keep)
+    flat_idx, node = sup.flat_idx, sup.node
     segments: list[Segment] = []
     if len(flat_idx):
-        node = np.full(sup.keep.size, -1, np.int64)
-        node[flat_idx] = np.arange(len(flat_idx))
         pts_flat = cloud[flat_idx]                       # only the off-plane points, by node
         a, b = grid_edges(sup.keep)
         close = norm3(pts_flat[node[a]] - pts_flat[node[b]]) < cfg.edge_jump
@@ -129,4 +128,4 @@ def segment_fast(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConf
         groups = [np.sort(np.concatenate([parts[i] for i in g])) for g in groups]
         segments = finish_segments(groups, rgb, cloud, plane, cfg, cfg.cluster_tolerance)
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
-                              timing_ms={"plane": sup.ms, "clusters": _ms(t1)})
+                              timing_ms={"plane": sup.ms, "clusters": ms_since(t1)})

@@ -15,17 +15,13 @@ import open3d as o3d
 
 from perception.cloud import backproject, gravity_aligned_transform, valid_depth
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
-                                            split_by_colour)
+                                            ms_since, split_by_colour)
 from perception.segmentation.contents import split_contents
 from perception.settings import SegmentationConfig
 
 
 OUTLIER_RADIUS = 0.01      # m: depth-noise voxels left above the plane have almost no neighbours
 OUTLIER_NEIGHBOURS = 8     # ... while object surfaces at 3 mm have ~30 within 1 cm
-
-
-def _ms(t0: float) -> float:
-    return (time.perf_counter() - t0) * 1e3
 
 
 def voxelise(points: np.ndarray, size: float) -> tuple[np.ndarray, np.ndarray]:
@@ -52,7 +48,7 @@ def segment_paper(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
     up = estimate_up(normals, rng, cfg.gravity_angle_deg)
     cand = centres[normals @ up > np.cos(np.radians(cfg.gravity_angle_deg))]
     plane = fit_support_plane(cand, up, cfg.plane_distance)
-    t_plane = _ms(t0)
+    t_plane = ms_since(t0)
 
     t1 = time.perf_counter()
     height = centres @ plane[:3] + plane[3]
@@ -83,4 +79,4 @@ def segment_paper(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
                 segments.extend(Segment(p) for p in pieces)
         segments = [s for s in segments if len(s.pixels) >= cfg.min_cluster_points]
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=pts,
-                              timing_ms={"plane": t_plane, "clusters": _ms(t1)})
+                              timing_ms={"plane": t_plane, "clusters": ms_since(t1)})
