@@ -20,6 +20,8 @@ STACK_GAP = 0.03        # m: centres this close in the plane are one stack (a to
 ROW_GAP = 0.05          # m: objects farther apart than this along the row's normal are other rows
 GROUP_GAP = 0.13        # m: centre distance that still links two objects into one group
 IN, OUT = 0.97, 0.03
+MIRRORED = {"left": "right", "right": "left", "front": "back", "back": "front"}
+SIDE_OF_GROUP = {"leftmost": "left", "rightmost": "right", "foremost": "front", "backmost": "back"}
 
 
 @dataclass(frozen=True)
@@ -29,9 +31,18 @@ class LayoutRef:
 
     kind: str
     side: str | int | None = None
+    speaker: bool = False     # the side was said in the speaker's frame ("the group on my left")
 
     def label(self) -> str:
-        return self.kind if self.side is None else f"{self.side}_{self.kind}"
+        return self.kind if self.side is None else f"{'my_' if self.speaker else ''}{self.side}_{self.kind}"
+
+    def in_robot_frame(self, speaker: str) -> "LayoutRef":
+        """The same cluster named in the robot's frame (``speaker`` as in ``language.speaker``:
+        ``across`` mirrors left/right and front/back, ``beside`` keeps them)."""
+        if not self.speaker:
+            return self
+        side = MIRRORED.get(self.side, self.side) if speaker == "across" else self.side
+        return LayoutRef(self.kind, side)
 
 
 def _chain_clusters(values: np.ndarray, gap: float) -> list[np.ndarray]:

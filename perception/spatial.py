@@ -102,6 +102,16 @@ def inside(m: ObjectMetrics, g: Geometry) -> np.ndarray:
     return out
 
 
+def apart(m: ObjectMetrics, g: Geometry) -> np.ndarray:
+    """``[i, j]``: i and j are two places on the surface, neither in or on the other.
+
+    "The block next to the box", "between the boxes", "left of the bowl" speak of objects
+    outside the landmark: a block standing in the box is not next to it (nor the box next to
+    the apple it holds)."""
+    held = np.maximum(inside(m, g), on_top(m, g))
+    return 1.0 - np.maximum(held, held.T)
+
+
 def support_unary(m: ObjectMetrics, g: Geometry) -> dict[str, np.ndarray]:
     """on_surface (stands on the support plane), stacked, empty (a container holding nothing), full."""
     on, ins = on_top(m, g), inside(m, g)

@@ -22,6 +22,7 @@ from perception.records import PerceivedObject
 from perception.relations import BINARY_RELATIONS, Relations
 
 SPEAKER_ACROSS = {"leftmost": "rightmost", "rightmost": "leftmost", "foremost": "backmost", "backmost": "foremost"}
+APART_RELATIONS = ("near", "far", "closest", "farthest")   # between applies it to both landmarks
 NEGATION_FLOOR = 0.02          # 1 - p never reaches exactly 0 (the Eq. 3 product stays informative)
 
 
@@ -71,7 +72,7 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
         words: dict[str, list[str]] = {}
         for kind, label in conj:
             if kind == "layout":
-                p = p * layout.membership(label, scene.metrics, head_weights)
+                p = p * layout.membership(label.in_robot_frame(scene.speaker), scene.metrics, head_weights)
             elif kind in ("group", "speaker"):      # "not the big one": the largest of the look-alikes
                 g = robot_group(label, scene.speaker) if kind == "speaker" else label
                 p = p * scene.relations.group_among(g, head_weights)
@@ -89,7 +90,8 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
         values = scene.support(s[4:] if negated else s)
         out.append(("support", s, np.maximum(1.0 - values, NEGATION_FLOOR) if negated else values))
     for lay in node.layouts:
-        out.append(("layout", lay.label(), layout.membership(lay, scene.metrics, head_weights)))
+        out.append(("layout", lay.label(),
+                    layout.membership(lay.in_robot_frame(scene.speaker), scene.metrics, head_weights)))
     if node.other and scene.previous is not None:
         values = np.ones(len(scene.objects))
         values[scene.previous] = NEGATION_FLOOR
@@ -147,9 +149,14 @@ def relation_matrix(node, scene: Scene, child_weights: np.ndarray, plural: bool 
     elif rel in spatial.COMPARATIVES:
         mat = spatial.comparative(rel, m, g)
     elif rel == "between":
-        mat = scene.cached("between", lambda: spatial.between(m, g))
+        def make() -> np.ndarray:
+            sep = spatial.apart(m, g).astype(np.float32)
+            return spatial.between(m, g) * sep[:, :, None] * sep[:, None, :]
+        mat = scene.cached("between", make)
     else:
         raise KeyError(rel)
+    if rel in APART_RELATIONS:
+        mat = mat * scene.cached("apart", lambda: spatial.apart(m, g))
     return mat
 
 

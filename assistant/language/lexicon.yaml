@@ -162,7 +162,7 @@ criterion:
   shape: [shape, shapes, form]
   material: [material, materials]
 # Words that carry no meaning for the robot and are skipped anywhere.
-fillers: [please, kindly, uh, um, uhm, er, erm, hmm, ah, for me, for us, directly, immediately, exactly, right now, now, then, just, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very"]
+fillers: [please, kindly, uh, um, uhm, er, erm, hmm, ah, for me, for us, directly, immediately, exactly, right now, now, then, just, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very", whole, entire, "all right", alright]
 
 # Whole-utterance forms of the dialog (checked before the command grammar).
 cancel: [cancel, forget it, forget about it, never mind, nevermind, stop, abort, stop teaching, cancel that, cancel it, forget that, quit teaching]
@@ -287,11 +287,11 @@ support:
 # Verbs and polite frames of a request to pick something up (typed language; a first word is
 # also matched by its lemma, so "handing me" is "hand me").
 polite_verbs:
-  pick: [pass, "pass me", "hand over", "give me", "hand me", "bring me", "get me", "fetch me", "grab me", reach, retrieve, snag, nab, pluck, "scoop up", "lift up", "grab hold of", "get hold of", "pick"]
+  pick: [pass, "pass me", "hand over", "give me", "hand me", "bring me", "get me", "fetch me", "grab me", reach, retrieve, snag, nab, pluck, "scoop up", "lift up", "grab hold of", "get hold of", "pick", "go {get|fetch|grab|take|pick up|bring me|get me|fetch me}", "come {get|fetch|grab|take}"]
 # Wishes that name only the object: "I'd like the red cup" = pick it up.
 wants: ["i {would|d|will} {like|love|take}", "i {want|need|wish for}", "i am looking for", "{may|can|could} i {have|get|please have}", "let me have", "what i want is", "i would like to have", "i want to have", "i need to have"]
 # Polite and wordy frames that carry no meaning for the robot (skipped like fillers).
-polite: ["{could|can|would|will} you {please|kindly|maybe|perhaps|possibly|}", "{would|do} you mind", "{would|could} you be so kind {as to|and|}", "please {could|can|would} you", "i {would|d} like you to", "i {want|need} you to", "if you {could|would|can|do not mind|please}", "{thank you|thanks}", "for me", "for us", "if possible", "when you get a chance", "real quick", "would it be possible to", "is it possible to", "do me a favour and", "do me a favor and", "be a dear and", "be a sweetheart and", "go and", "help me", "pretty please", "thx", "cheers", "you know", "actually", "basically", "i think", "i guess", "maybe", "perhaps", "over there", "for a second", "for a moment", "right away", "at once", "my friend", "buddy", "sir"]
+polite: ["{could|can|would|will} you {please|kindly|maybe|perhaps|possibly|}", "{would|do} you mind", "{would|could} you be so kind {as to|and|}", "please {could|can|would} you", "i {would|d} like you to", "i {want|need} you to", "if you {could|would|can|do not mind|please}", "{thank you|thanks}", "for me", "for us", "if possible", "when you get a chance", "real quick", "would it be possible to", "is it possible to", "do me a favour and", "do me a favor and", "be a dear and", "be a sweetheart and", "go and", "help me", "pretty please", "thx", "cheers", "you know", "actually", "basically", "i think", "i guess", "maybe", "perhaps", "over there", "for a second", "for a moment", "right away", "at once", "my friend", "buddy", "sir", "if it is {no|not too much|not any} trouble", "if that is {ok|okay|alright|fine}", "{i would|i will|i d} {appreciate it|be grateful|be glad|love it} if you {could|would|can|}", "i would appreciate it if you", "when you {can|have a moment|get a moment}", "if you have a {moment|second|minute}"]
 
 # ---- Conversation (typed and spoken): turns that are not commands. Checked before the
 # command grammar, so a greeting, a thanks or a question never opens a teaching episode.

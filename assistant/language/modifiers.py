@@ -15,7 +15,7 @@ from typing import Protocol
 from assistant.language.lexicon import Lexicon
 from assistant.language.phrase import NounPhrase
 from assistant.language.tokens import match
-from perception.layout import LayoutRef
+from perception.layout import SIDE_OF_GROUP, LayoutRef
 
 LANDMARK_RELATIONS = ("on", "under", "in", "contains", "near", "far", "closest", "farthest", "bigger", "smaller",
                       "taller", "shorter", "wider", "narrower", "between")
@@ -165,6 +165,9 @@ class Modifiers:
             lay = self._layout(w, j, np, bare=False)
             if lay is not None:
                 return lay
+            inner = self.g.partitive_set(w, j, np)          # "in the centre of the three at the back"
+            if inner is not None:
+                return self.g.merge_set(np, inner)
         return j
 
     def _layout(self, w: list[str], i: int, np: NounPhrase, bare: bool) -> int | None:
@@ -189,7 +192,8 @@ class Modifiers:
         if not kind:
             return None
         j += kind[2]
-        if bare and side is None and not (j < len(w) and (w[j] == "of" or match(w, j, self.layout_post))):
+        if bare and side is None and not (j < len(w) and (w[j] == "of" or match(w, j, self.layout_post)
+                                                          or self._side_phrase(w, j))):
             return None                                      # a lone "row" is no modifier
         if j < len(w) and w[j] == "of":                      # "the row of blocks", "the stack of three"
             inner = type(np)(start=j + 1)
@@ -207,14 +211,26 @@ class Modifiers:
             elif k > j + 1 and k <= len(w) and w[k - 1] in self.g.numbers:
                 j = k
         post = match(w, j, self.layout_post)
+        speaker = False
         if post and side is None:
             side, j = post[1], j + post[2]
+        elif side is None and self._side_phrase(w, j):      # "the group on my left", "the row nearest you"
+            side, speaker, n = self._side_phrase(w, j)
+            j += n
         if kind[1] == "row" and side in ("left", "right"):
             kind = (kind[0], "group", kind[2])
-        np.layouts.append(LayoutRef(kind[1], side))
+        np.layouts.append(LayoutRef(kind[1], side, speaker=speaker))
         if bare and np.head is None:
             np.plural = True
         return j
+
+    def _side_phrase(self, w: list[str], j: int) -> tuple[str, bool, int] | None:
+        """(side, said in the speaker's frame, words) of "on my left" / "nearest you" at w[j]."""
+        for table, said_by_speaker in ((self.speaker, True), (self.robot_groups, False)):
+            hit = match(w, j, table, max_len=9)
+            if hit and hit[1] in SIDE_OF_GROUP:
+                return SIDE_OF_GROUP[hit[1]], said_by_speaker, hit[2]
+        return None
 
     def _negation(self, w: list[str], i: int, np: NounPhrase) -> int | None:
         hit = match(w, i, self.neg_except)
@@ -222,7 +238,7 @@ class Modifiers:
             sub = self.g.reference(w, i + hit[2], len(w))
             if sub is None or sub.anaphora:
                 return None
-            return self._negate(sub, np)
+            return self.negate(sub, np)
         hit = match(w, i, self.neg_predicate)
         if not hit:
             return None
@@ -258,10 +274,10 @@ class Modifiers:
         k = self.g._core(w, j, sub)
         if k is None:
             return None
-        return k if self._negate(sub, np) is not None else None
+        return k if self.negate(sub, np) is not None else None
 
     @staticmethod
-    def _negate(sub: NounPhrase, np: NounPhrase) -> int | None:
+    def negate(sub: NounPhrase, np: NounPhrase) -> int | None:
         """np excludes what ``sub`` describes: its attributes (and groups) as one negated conjunction."""
         parts = tuple([("color", c) for c in sub.colors] + [("shape", s) for s in sub.shapes]
                       + [("material", m) for m in sub.materials] + [("group", g) for g in sub.groups])

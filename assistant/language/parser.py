@@ -29,6 +29,8 @@ _CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respe
 _NOT_VERB_POS = {"PRON", "DET", "ADP", "SCONJ", "CCONJ", "AUX", "PART", "INTJ", "NUM", "PUNCT", "SYM"}
 _WH_WORDS = {"which", "what", "where", "who", "whom", "whose", "why", "when", "how"}
 _VOCATIVES = {"robot", "hey", "ok", "okay"}
+_OPENERS = {"next", "first", "finally", "lastly", "after that", "and next", "now then"}   # before a verb only
+_WHAT_IS = ("what is", "what are", "whatever is", "what s")                   # "what is in the box": its contents
 _RECIPIENTS = {"me", "us", "to me", "to us"}
 _CRITERION_DETS = {"the", "their", "its", "his", "her", "our"}
 
@@ -102,9 +104,7 @@ class Parser:
         while words and words[0] in _VOCATIVES:          # "robot, pick up ..." / "hey robot ..."
             words = words[1:]
         norm = " ".join(words)
-        kept_words = [words[i] for i in strip_phrases(words, self.fillers)]
-        while kept_words and kept_words[0] in _VOCATIVES:
-            kept_words = kept_words[1:]
+        kept_words = self._openers([words[i] for i in strip_phrases(words, self.fillers)])
         kept = " ".join(kept_words)
         for candidate in dict.fromkeys((norm, kept)):
             cmd = self._utterance(candidate, text)
@@ -123,6 +123,32 @@ class Parser:
         if want and cmd.kind == "answer" and cmd.target is not None:
             return Command("pick", "pick up", target=cmd.target, text=text, references=cmd.references)
         return cmd
+
+    def _openers(self, w: list[str]) -> list[str]:
+        """Drop what opens a request and says nothing about it: a vocative, "next," / "first,"
+        before a verb, a leading robot-frame phrase ("from your side, ..."); "whichever block is
+        X" reads as "the block that is X"."""
+        while True:
+            if w and w[0] in _VOCATIVES:
+                w = w[1:]
+                continue
+            hit = match(w, 0, _OPENERS)
+            if hit and match(w, hit[2], self.verbs):
+                w = w[hit[2]:]
+                continue
+            hit = match(w, 0, self.g.ext.robot_frame, max_len=9)
+            if hit and len(w) > hit[2]:
+                w = w[hit[2]:]
+                continue
+            break
+        if "whichever" in w:
+            k = w.index("whichever")
+            w = w[:k] + ["the"] + w[k + 1:]
+            for j in range(k + 1, len(w)):
+                if w[j] in ("is", "are"):
+                    w = w[:j] + ["that"] + w[j:]
+                    break
+        return w
 
     def _utterance(self, s: str, text: str) -> Command | None:
         for kind in ("cancel", "affirm", "deny"):
@@ -153,10 +179,16 @@ class Parser:
         if not toks:                                   # "by colour" alone: an answer naming a criterion
             return Command("answer", "", criterion=criterion, text=text)
         verb_hit = match(w, 0, self.verbs)
-        if verb_hit is None and w[0].endswith("ing") and toks[0].lemma != w[0]:   # "handing me": the lemma
+        if verb_hit is None and w[0].endswith(("ing", "ed")) and toks[0].lemma != w[0]:   # "handing me": the lemma
             verb_hit = match([toks[0].lemma] + w[1:], 0, self.verbs)
         if verb_hit is None:
             np = self.g.full_reference(w, 0, len(w)) or self.g.bare_group(w)
+            if np is None and w[0] == "not":               # "not that mug, the other white one"
+                np = self._not_this_but_that(w)
+            what = match(w, 0, _WHAT_IS)
+            if np is None and what and len(w) > what[2]:        # "what's between the cup and the bowl"
+                w = ["the", "thing"] + w[what[2]:]
+                np = self.g.full_reference(w, 0, len(w))
             if np is not None:
                 ref = self.g.to_reference(w, np)
                 return Command("answer", "", target=ref, text=text, references=[ref])
@@ -182,6 +214,29 @@ class Parser:
             return self._task(toks, f"{w[0]} {w[n]}", n + 1, criterion, text)
         self._check_unknown(toks[n:], text)
         return self._action(toks, kind, verb, n, criterion, text)
+
+    def _not_this_but_that(self, w: list[str]):
+        """"not <X>[,] <Y>": Y, excluding what X describes (and of X's kind when Y names none)."""
+        for k in range(2, len(w)):
+            second = self.g.full_reference(w, k, len(w))
+            if second is None or second.anaphora:
+                continue
+            first = self.g.full_reference(w, 1, k)
+            if first is None or first.anaphora:
+                continue
+            nameless = second.head is None
+            if nameless:
+                second.head = first.head
+            if nameless and not (second.colors or second.shapes or second.materials):   # "..., the other one"
+                second.colors, second.shapes, second.materials = list(first.colors), list(first.shapes), \
+                    list(first.materials)
+                first.colors, first.shapes, first.materials = [], [], []
+            if first.colors or first.shapes or first.materials or first.groups or first.relation:
+                if self.g.ext.negate(first, second) is None:
+                    continue
+            second.start = 0
+            return second
+        return None
 
     def _is_task_verb(self, toks: list[Tok]) -> bool:
         """An unknown first word is a task word when a phrase follows or spaCy sees a verb.

@@ -189,16 +189,38 @@ class Grammar:
         return end is not None and (probe.head is not None or bool(match(w, end - 1, self.nameless)))
 
     def _partitive(self, w: list[str], i: int, np: NounPhrase) -> int:
-        """"the leftmost (one) of the red blocks": the group words apply to the inner phrase."""
-        if not (i < len(w) and w[i] == "of" and np.head is None and np.groups):
+        """"the leftmost (one) of the red blocks", "the middle one of the three cups", "the second
+        block of the four at the front": the rank words apply to the inner phrase's set."""
+        ranked = np.groups or np.middle or np.ordinal is not None
+        if not (i < len(w) and w[i] == "of" and ranked):
             return i
         inner = self.reference(w, i + 1, len(w))
-        if inner is None or inner.anaphora or inner.relation and np.relation:
+        if inner is None or inner.anaphora or inner.relation and np.relation \
+                or np.head is not None and inner.head not in (None, np.head) \
+                or np.head is not None and not (inner.plural or inner.count):
             return i
-        np.head = inner.head
-        for attr in ("colors", "shapes", "materials", "groups"):
+        return self.merge_set(np, inner)
+
+    def partitive_set(self, w: list[str], i: int, np: NounPhrase) -> NounPhrase | None:
+        """The set "of the three at the back" names for a rank word at w[i] ("of"), or None."""
+        if not (i < len(w) and w[i] == "of"):
+            return None
+        inner = self.reference(w, i + 1, len(w))
+        if inner is None or inner.anaphora or inner.relation and np.relation \
+                or np.head is not None and inner.head not in (None, np.head) or not (inner.plural or inner.count):
+            return None
+        return inner
+
+    @staticmethod
+    def merge_set(np: NounPhrase, inner: NounPhrase) -> int:
+        """np ranks among ``inner``'s set: its description joins np's; the index after it."""
+        np.head = np.head or inner.head
+        for attr in ("colors", "shapes", "materials", "groups", "layouts", "support", "props", "negations",
+                     "speaker_groups"):
             getattr(np, attr).extend(getattr(inner, attr))
-        np.relation, np.landmark = inner.relation, inner.landmark
+        if inner.relation is not None:
+            np.relation, np.landmark, np.landmark2 = inner.relation, inner.landmark, inner.landmark2
+            np.relation_negated = inner.relation_negated
         np.plural = False
         return inner.end
 

@@ -18,6 +18,10 @@ _CONTRACTIONS = [
     (r"\bthere's\b", "there is"), (r"\bhere's\b", "here is"), (r"\blet's\b", "let us"),
     (r"\bdon't\b", "do not"), (r"\bdoesn't\b", "does not"), (r"\bisn't\b", "is not"),
     (r"\bwhich's\b", "which is"), (r"\bwho's\b", "who is"), (r"\bi'd\b", "i would"), (r"\byou've\b", "you have"),
+    (r"\bcan'?t\b", "can not"), (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
+    (r"\b(\w+)(?:n't|'nt)\b", r"\1 not"),                            # "aren't", "wasn't", "is'nt"
+    (r"\b(\w+)'re\b", r"\1 are"), (r"\b(\w+)'ve\b", r"\1 have"), (r"\b(\w+)'ll\b", r"\1 will"),
+    (r"\b(i|you|we|they|he|she)'d\b", r"\1 would"),
 ]
 CONTENT_POS = {"NOUN", "PROPN", "ADJ", "X", "VERB", "NUM", "INTJ"}
 
@@ -85,7 +89,7 @@ def strip_phrases(words: list[str], phrases: set[str]) -> list[int]:
     keep: list[int] = []
     i = 0
     while i < len(words):
-        hit = match(words, i, phrases)
+        hit = match(words, i, phrases, max_len=9)      # "would you be so kind as to": seven words
         if hit:
             i += hit[2]
         else:
