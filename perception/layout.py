@@ -15,7 +15,10 @@ import numpy as np
 
 from perception.relations import ObjectMetrics
 
-LAYOUT_KINDS = ("row", "column", "group", "stack")
+LAYOUT_KINDS = ("row", "column", "group", "stack", "line", "diagonal")
+LINE_TOLERANCE = 0.025  # m: centres this close to a straight line are on it ("the line", "the diagonal")
+LINE_GAP = 2.5          # a line breaks where a step exceeds this many times its median step
+DIAGONAL = (20.0, 70.0) # degrees from the robot's x axis that make a line a diagonal
 STACK_GAP = 0.03        # m: centres this close in the plane are one stack (a tower of blocks)
 ROW_GAP = 0.05          # m: objects farther apart than this along the row's normal are other rows
 GROUP_GAP = 0.13        # m: centre distance that still links two objects into one group
@@ -88,6 +91,52 @@ def _plane_clusters(xy: np.ndarray, gap: float, adaptive: bool = True) -> list[n
     return [np.nonzero(label == c)[0] for c in range(k)]
 
 
+def _line_through(xy: np.ndarray, pool: list[int], a: int, b: int) -> tuple[list[int], float]:
+    """The unbroken run of ``pool`` points on the straight line through a and b, and its angle
+    (degrees from x, 0-90)."""
+    u = xy[b] - xy[a]
+    u = u / max(float(np.hypot(*u)), 1e-9)
+    rel = xy[pool] - xy[a]
+    off = np.abs(rel[:, 0] * u[1] - rel[:, 1] * u[0])
+    on = [p for p, d in zip(pool, off) if d <= LINE_TOLERANCE]
+    t = (xy[on] - xy[a]) @ u
+    order = [on[k] for k in np.argsort(t, kind="stable")]
+    steps = np.diff(np.sort(t))
+    run: list[int] = [order[0]]
+    limit = LINE_GAP * float(np.median(steps)) if len(steps) else 0.0
+    best: list[int] = []
+    for k, step in enumerate(steps):          # keep the run that holds a and b
+        if step > limit:
+            best = run if a in run and b in run else best
+            run = []
+        run.append(order[k + 1])
+    best = run if a in run and b in run else best
+    angle = float(np.degrees(np.arctan2(abs(u[1]), abs(u[0]))))
+    return best, angle
+
+
+def _line_clusters(xy: np.ndarray, diagonal: bool) -> list[np.ndarray]:
+    """Straight lines of at least three centres, longest first and taken greedily; a diagonal
+    leans 20-70 degrees from the robot's x axis. Points on no line are singletons."""
+    pool = list(range(len(xy)))
+    lines: list[np.ndarray] = []
+    while len(pool) >= 3:
+        best: tuple = ()
+        for ia, a in enumerate(pool):
+            for b in pool[ia + 1:]:
+                run, angle = _line_through(xy, pool, a, b)
+                if diagonal != (DIAGONAL[0] <= angle <= DIAGONAL[1]) or len(run) < 3:
+                    continue
+                score = (len(run), -min(angle, 90.0 - angle) if not diagonal else 0.0)
+                if not best or score > best[0]:
+                    best = (score, run)
+        if not best:
+            break
+        lines.append(np.array(sorted(best[1])))
+        pool = [p for p in pool if p not in best[1]]
+    return lines + [np.array([p]) for p in pool]
+
+
 def clusters(kind: str, m: ObjectMetrics, members: np.ndarray) -> list[np.ndarray]:
     """Clusters (indices into the objects) of the member objects, for one layout kind."""
     idx = np.nonzero(members)[0]
@@ -97,6 +146,8 @@ def clusters(kind: str, m: ObjectMetrics, members: np.ndarray) -> list[np.ndarra
         parts = _chain_clusters(m.y[idx], ROW_GAP)
     elif kind == "column":
         parts = _chain_clusters(m.x[idx], ROW_GAP)
+    elif kind in ("line", "diagonal"):
+        parts = _line_clusters(np.stack([m.x[idx], m.y[idx]], axis=1), diagonal=kind == "diagonal")
     elif kind == "stack":
         parts = _plane_clusters(np.stack([m.x[idx], m.y[idx]], axis=1), STACK_GAP, adaptive=False)
     else:
@@ -138,6 +189,8 @@ def membership(ref: LayoutRef, m: ObjectMetrics, weights: np.ndarray) -> np.ndar
     """(M,) likelihood that each object belongs to the referenced row / column / group."""
     members = np.asarray(weights, float) >= 0.5
     chosen = _choose(ref, m, clusters(ref.kind, m, members))
+    if not chosen and not members.all():       # "the middle row" of the whole scene, not of the blocks
+        chosen = _choose(ref, m, clusters(ref.kind, m, np.ones(m.count, bool)))
     out = np.full(m.count, OUT)
     for part in chosen:
         out[part] = IN

@@ -1,7 +1,7 @@
 """Relations beyond Alg. 1 and 2, for the wider referring language (all from perceived geometry).
 
 * support and containment: ``on[i, j]`` (i rests on top of j), ``inside[i, j]`` (i stands in the
-  open container j), and the unary ``on_surface`` / ``empty`` / ``stacked`` / ``full``;
+  open container j), and the unary ``on_surface`` / ``loose`` / ``stacked`` / ``in_stack`` / ``empty`` / ``full``;
 * distance: ``near`` (edge gap), ``far``; ``closest`` / ``farthest`` (a soft rank of the
   distance to a landmark among look-alikes);
 * comparatives: ``bigger`` / ``smaller`` / ``taller`` / ``shorter`` / ``wider`` / ``narrower``;
@@ -113,12 +113,16 @@ def apart(m: ObjectMetrics, g: Geometry) -> np.ndarray:
 
 
 def support_unary(m: ObjectMetrics, g: Geometry) -> dict[str, np.ndarray]:
-    """on_surface (stands on the support plane), stacked, empty (a container holding nothing), full."""
+    """on_surface (stands on the support plane), stacked (rests on another), in_stack (part of a
+    stack: on another or under one), loose (on the surface with nothing on it), empty (a
+    container holding nothing), full, clear (nothing on it)."""
     on, ins = on_top(m, g), inside(m, g)
     resting = np.maximum(on.max(axis=1, initial=0.0), ins.max(axis=1, initial=0.0))
     holds = ins.max(axis=0, initial=0.0)
     covered = on.max(axis=0, initial=0.0)
-    return {"on_surface": 1.0 - resting, "stacked": on.max(axis=1, initial=0.0),
+    stacked = on.max(axis=1, initial=0.0)
+    return {"on_surface": 1.0 - resting, "stacked": stacked, "in_stack": np.maximum(stacked, covered),
+            "loose": (1.0 - resting) * (1.0 - covered),
             "empty": g.container * (1.0 - holds), "full": g.container * holds, "clear": 1.0 - covered}
 
 

@@ -116,6 +116,8 @@ def ranks(node, scene: Scene, weights: np.ndarray) -> list[tuple[str, str, np.nd
         if group is None:
             column = any(lay.kind == "column" for lay in node.layouts)
             group = "foremost" if column else "leftmost"
+        elif group.startswith("speaker_"):          # "the second cup from my left"
+            group = robot_group(group[len("speaker_"):], scene.speaker)
         out.append(("ordinal", f"{k}:{group}", spatial.ordinal_rank(group, k, scene.metrics, cfg, weights)))
     if node.middle:
         vertical = any(lay.kind == "stack" for lay in node.layouts)

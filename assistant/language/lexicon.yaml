@@ -194,8 +194,13 @@ ordinal_from:
   leftmost: ["from the {left|left side|left end|left hand side}", from left, "{counting|starting} from the left"]
   rightmost: ["from the {right|right side|right end|right hand side}", from right, "counting from the right", "starting from the right"]
   foremost: ["from the {front|front side|near side|near end|robot|camera}", "{counting|starting|} from {you|the robot|the front}", "{nearest|closest} {to you|to the robot|}", from front]
-  backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back]
-middle: [middle, center, centre, central, midmost, centermost, centremost, "{in|at} the {middle|center|centre|very middle}", "in between the others", "between the others", "{in|at} the {middle|center|centre} of {the row|the line|them|the others|the group|the table|the bunch|the floor|everything}"]
+  backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back, "from the back end {of the line|of the row|of the column|}", "from the far end {of the line|of the row|of the column|}"]
+  # Counted from the speaker's side (language.speaker): "the second cup from my left".
+  speaker_leftmost: ["from my {left|left side|left end|left hand side}", "counting from my left", "starting from my left"]
+  speaker_rightmost: ["from my {right|right side|right end|right hand side}", "counting from my right", "starting from my right"]
+  speaker_foremost: ["from {my end|my side|me|where i am|where i stand}", "counting from {my end|my side|me}", "{nearest|closest} to me"]
+  speaker_backmost: ["{farthest|furthest} from me", "from the end farthest from me"]
+middle: [middle, center, centre, central, midmost, centermost, centremost, halfway, "{in|at} the {middle|center|centre|very middle}", "in between the others", "between the others", "{in|at} the {middle|center|centre} of {the row|the line|them|the others|the group|the table|the bunch|the floor|everything}"]
 # Negation of a description: "the non-red block", "the block that is not red", exclusion phrases.
 negation:
   prefix: [non, not]
@@ -205,7 +210,9 @@ negation:
 other: [other, another, "the remaining", remaining, "the other one", "the other ones", else]
 # Rows, columns and groups found in the perceived layout.
 layout:
-  row: [row, line, rank]
+  row: [row, rank]
+  line: [line, straight line, chain, string, sequence]
+  diagonal: [diagonal, diagonal line, slanted line]
   column: [column, col, file, queue]
   group: [group, cluster, bunch, set, collection, clump, lot]
   stack: [stack, tower, pile, heap]
@@ -279,10 +286,12 @@ relations:
 # Surfaces a reference can stand on ("the block on the floor": on the support plane, not stacked).
 # Containers that hold nothing: "the empty box".
 support:
-  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}", "by itself", "on its own", "alone", "loose", "free"]
+  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}"]
+  loose: ["by itself", "on its own", "alone", "loose", "free", "not in a stack", "not stacked", "standing alone", "all alone"]
+  in_stack: ["in a {stack|tower|pile}", "part of a {stack|tower|pile}", "in one of the stacks", "stacked up"]
   empty: [empty, "with nothing in it", "that is empty", "which is empty", "that has nothing in it", "with nothing inside", vacant, unused]
   clear: ["with nothing on {it|top|top of it}", "that has nothing on {it|top}", "with nothing stacked on {it|top}", uncovered, "not covered", "free on top", "with its top free"]
-  stacked: ["on top", "stacked", "on a stack", "on top of a stack", "in a stack", "on a tower", "in a tower", "on another block", "on another one", "on top of another", "on top of something"]
+  stacked: ["on top", "on a stack", "on top of a stack", "on a tower", "on another block", "on another one", "on top of another", "on top of something"]
   full: [full, filled, "with something in it", "that has something in it", "occupied", "loaded"]
 # Verbs and polite frames of a request to pick something up (typed language; a first word is
 # also matched by its lemma, so "handing me" is "hand me").

@@ -19,7 +19,9 @@ from perception.layout import SIDE_OF_GROUP, LayoutRef
 
 LANDMARK_RELATIONS = ("on", "under", "in", "contains", "near", "far", "closest", "farthest", "bigger", "smaller",
                       "taller", "shorter", "wider", "narrower", "between")
-_PREPS = {"in", "of", "from", "on", "at", "within", "along", "across", "inside"}
+_PREPS = {"in", "of", "from", "on", "at", "within", "along", "across", "inside", "down", "up", "through"}
+_SURFACE_NOUNS = {"floor", "ground", "table"}     # "the floor block": standing on the surface
+_SUPPORT_PREMODS = {"loose": "loose", "free": "loose", "stacked": "in_stack"}   # before the head ("the stacked blocks")
 PLACE_RELATIONS = ("on", "in", "near", "under")   # worded like destinations ("put it on / in / next to X")
 _IT = {"in it", "inside it", "inside", "in there", "on it", "on top", "on top of it", "in them", "on them"}
 
@@ -103,6 +105,12 @@ class Modifiers:
         if hit and hit[1] in ("empty", "full") and " " not in hit[0]:
             np.support.append(hit[1])
             return i + hit[2]
+        if w[i] in _SUPPORT_PREMODS:
+            np.support.append(_SUPPORT_PREMODS[w[i]])
+            return i + 1
+        if w[i] in _SURFACE_NOUNS and np.head is None and self.g.starts_np_core(w, i + 1):
+            np.support.append("on_surface")
+            return i + 1
         return None
 
     # -- after the head ----------------------------------------------------------------------
@@ -133,6 +141,10 @@ class Modifiers:
         if hit and np.ordinal is not None and np.ordinal_from is None:
             np.ordinal_from = hit[1]
             return i + hit[2]
+        if hit and np.ordinal is None and hit[0].startswith("from the ") and hit[1] not in np.groups \
+                and not (i + hit[2] < len(w) and (w[i + hit[2]] == "of" or match(w, i + hit[2], self.layout))):
+            np.groups.append(hit[1])                           # "the green block from the front"
+            return i + hit[2]
         hit = match(w, i, self.ordinals)
         if hit and np.ordinal is None:
             frm = match(w, i + hit[2], self.ordinal_from)
@@ -157,7 +169,7 @@ class Modifiers:
 
     def _middle_post(self, w: list[str], i: int, np: NounPhrase) -> int | None:
         hit = match(w, i, self.middle)
-        if not hit or " " not in hit[0] and not (i > 0 and w[i - 1] in ("the", "is")):
+        if not hit or " " not in hit[0] and not (i > 0 and w[i - 1] in ("the", "is")) and hit[0] != "halfway":
             return None
         np.middle = True
         j = i + hit[2]
@@ -331,7 +343,8 @@ class Modifiers:
         land = self.g.reference(w, j, len(w))
         if land is None or land.anaphora and rel != "contains":
             return None
-        if not land.anaphora and land.head is None and not (land.colors or land.shapes or land.materials):
+        if not land.anaphora and land.head is None and not (land.colors or land.shapes or land.materials
+                                                            or land.layouts):
             return None                                      # "on your far left" is a place, not a landmark
         end = land.end
         if rel == "contains":

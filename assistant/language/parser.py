@@ -85,7 +85,7 @@ class Parser:
         self.query = _patterns(lexicon, "query")
         self.vocab = lexicon.vocabulary()
         self.np_words = lexicon.reference_words()
-        self.speller = Speller(self.vocab)
+        self.speller = Speller(self.vocab, preferred=self.np_words)
 
     # -- entry point ---------------------------------------------------------------------------
     def parse(self, text: str) -> Command:

@@ -382,7 +382,7 @@ class Grammar:
 def _has_speaker(np: NounPhrase | None) -> bool:
     """True when a direction of the phrase (or of a landmark's) is in the speaker's frame."""
     while np is not None:
-        if np.speaker_groups:
+        if np.speaker_groups or (np.ordinal_from or "").startswith("speaker_"):
             return True
         if np.landmark2 is not None and _has_speaker(np.landmark2):
             return True

@@ -58,6 +58,12 @@ def distance(a: str, b: str, limit: int = 2) -> int:
     return prev[-1]
 
 
+def _dropped_double(typo: str, word: str) -> bool:
+    """True when ``typo`` is ``word`` with one of its doubled letters written once ("aple", "botle")."""
+    return len(word) == len(typo) + 1 and any(
+        word[k] == word[k + 1] and word[:k] + word[k + 1:] == typo for k in range(len(word) - 1))
+
+
 def _plural_pair(a: str, b: str) -> bool:
     return a + "s" == b or b + "s" == a or a + "es" == b or b + "es" == a
 
@@ -65,8 +71,9 @@ def _plural_pair(a: str, b: str) -> bool:
 class Speller:
     """Corrects words against one vocabulary (the lexicon's)."""
 
-    def __init__(self, vocabulary: set[str]) -> None:
+    def __init__(self, vocabulary: set[str], preferred: set[str] | None = None) -> None:
         self.vocab = vocabulary
+        self.preferred = preferred or set()     # words of object references win a tie ("tpo" -> top, not too)
         self.targets = sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha() and zipf(w) < FUNCTION_ZIPF)
         self.function_words = sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha() and zipf(w) >= FUNCTION_ZIPF)
 
@@ -89,7 +96,7 @@ class Speller:
                 continue
             d = distance(word, t, limit)
             if d <= limit and zipf(t) - own >= MARGIN:
-                out.append((d, -zipf(t), t))
+                out.append((d - 0.5 * _dropped_double(word, t) - 0.25 * (t in self.preferred), -zipf(t), t))
         return sorted(out)
 
     def correct(self, words: list[str]) -> tuple[list[str], list[Correction]]:
