@@ -158,7 +158,9 @@ def clusters(kind: str, m: ObjectMetrics, members: np.ndarray) -> list[np.ndarra
 def _choose(ref: LayoutRef, m: ObjectMetrics, parts: list[np.ndarray]) -> list[np.ndarray]:
     if not parts:
         return []
-    multi = [p for p in parts if len(p) > 1] or parts
+    multi = [p for p in parts if len(p) > 1] or ([] if ref.kind in ("line", "diagonal") else parts)
+    if not multi:                                   # a line needs three: none among these
+        return []
     if ref.side is None or ref.side in ("tall", "short"):
         size = (min if ref.side == "short" else max)(len(p) for p in multi)
         chosen = [p for p in multi if len(p) == size]

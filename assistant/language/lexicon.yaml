@@ -25,9 +25,9 @@ name:
   box: {words: [box, cardboard box, food box, carton, crate, cereal box, package, packet, parcel, shoebox, shoe box]}
   bucket: {words: [bucket, pail, basket, bin, tub]}
   can: {words: [can, soda, coke, pepsi, tin, tin can, soda can, coke can, pepsi can, drink can, beer can, tin of soda, canister, cola, cola can, soft drink]}
-  cup: {words: [cup, beaker, tumbler, teacup, coffee cup, drinking cup], covers: {cup: 1.0, mug: 0.5}}
+  cup: {words: [cup, beaker, tumbler, teacup, coffee cup, drinking cup], covers: {cup: 1.0, mug: 0.3}}
   jar: {words: [jar, pot, jam jar, vase]}
-  mug: {words: [mug, coffee mug, tea mug], covers: {mug: 1.0, cup: 0.5}}
+  mug: {words: [mug, coffee mug, tea mug], covers: {mug: 1.0, cup: 0.3}}
   orange: {words: [orange]}
   pear: {words: [pear]}
   tape: {words: [tape, roll of tape, tape roll, duct tape, sticky tape, scotch tape, rolls of tape, masking tape, adhesive tape, roll]}
