@@ -35,6 +35,7 @@ class LayoutRef:
     kind: str
     side: str | int | None = None
     speaker: bool = False     # the side was said in the speaker's frame ("the group on my left")
+    robot_said: bool = False  # the side was said in the robot's frame ("the row nearest you")
 
     def label(self) -> str:
         return self.kind if self.side is None else f"{'my_' if self.speaker else ''}{self.side}_{self.kind}"

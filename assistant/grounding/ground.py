@@ -180,6 +180,12 @@ def describe_node(node, with_group: bool = False) -> str:
     return " ".join(words)
 
 
+def _look_alikes(att: np.ndarray) -> np.ndarray:
+    """(M,) bool: objects whose description fits at least half as well as the best one's (and
+    above RELATION_FLOOR): "between the two mugs" is between two mugs, not two cups."""
+    return att >= max(RELATION_FLOOR, 0.5 * float(att.max(initial=0.0)))
+
+
 def failure_reason(chain, tables: ChainTables, best_belief: float, min_probability: float,
                    min_cue: dict[str, float]) -> str | None:
     """A sentence naming the cue nothing satisfies, or None when the reference can be grounded.
@@ -200,11 +206,11 @@ def failure_reason(chain, tables: ChainTables, best_belief: float, min_probabili
         if c.kind == "relation":
             att = tables.attributes
             rows = np.nonzero(att[c.variable] >= RELATION_FLOOR)[0]      # only these can reach the floor
-            cols = np.nonzero(att[c.landmark] >= RELATION_FLOOR)[0]
+            cols = np.nonzero(_look_alikes(att[c.landmark]))[0]         # landmarks: what fits their words
             values = c.values[np.ix_(rows, cols)] if c.values.ndim == 2 else c.values[rows][:, cols]
             if values.ndim == 3:                # between: the best second landmark for each pair
                 second = att[c.landmark2] if c.landmark2 is not None else np.ones(values.shape[2])
-                keep = np.nonzero(second >= RELATION_FLOOR)[0]
+                keep = np.nonzero(_look_alikes(second))[0]
                 values = (values[:, :, keep] * second[keep].astype(values.dtype)[None, None, :]).max(
                     axis=2, initial=0.0)
             pair = att[c.variable][rows, None] * values * att[c.landmark][None, cols]

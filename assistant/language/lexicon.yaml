@@ -238,6 +238,9 @@ speaker:
   foremost: ["{nearest|closest|nearer|closer} {to me|me|to us|us}", "in front of me", "near me", "by me", "{on|at} my side", "on my end"]
   backmost: ["{farthest|furthest} {from me|from us|away from me}", "far from me", "far away from me"]
 # Robot-frame markers that say nothing more ("on your left", "from where you are").
+# A leading speaker-frame phrase turns every direction of the sentence to the speaker's side
+# ("from my side, the leftmost block" = the leftmost as the speaker sees it).
+speaker_frame: ["from my {side|end|point of view|perspective|view|position}", "from where i am {standing|sitting|}", "from where i stand", "as i see it", "the way i see it", "looking from my side", "from my side of the table", "seen from my side"]
 robot_frame: ["from where you are", "from where you stand", "from your side", "from your point of view", "from your view", "as you see it", "from your perspective", "from the robot's side", "from the robot s view", "from the robot"]
 robot_groups:
   leftmost: ["{on|to|at} your {far|very|} left", "your left", "{on|to|at} your left {side|hand side}", "on the robot left", "to the robot left"]

@@ -133,6 +133,7 @@ class Modifiers:
                     np.speaker_groups.append(hit[1])
                 else:
                     np.groups.append(hit[1])
+                    np.robot_said.append(hit[1])
                 return i + hit[2]
         hit = match(w, i, self.robot_frame, max_len=9)
         if hit:
@@ -223,15 +224,17 @@ class Modifiers:
             elif k > j + 1 and k <= len(w) and w[k - 1] in self.g.numbers:
                 j = k
         post = match(w, j, self.layout_post)
-        speaker = False
+        speaker = robot_said = False
         if post and side is None:
             side, j = post[1], j + post[2]
-        elif side is None and self._side_phrase(w, j):      # "the group on my left", "the row nearest you"
+            robot_said = bool({"you", "robot", "camera"} & set(post[0].split()))
+        elif side is None and self._side_phrase(w, j):        # "the group on my left", "the row nearest you"
             side, speaker, n = self._side_phrase(w, j)
+            robot_said = not speaker
             j += n
         if kind[1] == "row" and side in ("left", "right"):
             kind = (kind[0], "group", kind[2])
-        np.layouts.append(LayoutRef(kind[1], side, speaker=speaker))
+        np.layouts.append(LayoutRef(kind[1], side, speaker=speaker, robot_said=robot_said))
         if bare and np.head is None:
             np.plural = True
         return j

@@ -86,6 +86,7 @@ class Parser:
         self.vocab = lexicon.vocabulary()
         self.np_words = lexicon.reference_words()
         self.speller = Speller(self.vocab, preferred=self.np_words)
+        self.speaker_frame = set(lexicon.list("speaker_frame"))
 
     # -- entry point ---------------------------------------------------------------------------
     def parse(self, text: str) -> Command:
@@ -95,7 +96,10 @@ class Parser:
                                 f"I read at most {MAX_CHARS} characters and {MAX_WORDS} words): "
                                 "please say it in shorter steps.", kind="too_long")
         words, fixes = self.speller.correct(normalise(text).split())
-        cmd = self._parse(" ".join(words), text)
+        try:
+            cmd = self._parse(" ".join(words), text)
+        finally:
+            self.g.speaker_frame = False
         cmd.corrections = fixes
         return cmd
 
@@ -139,6 +143,11 @@ class Parser:
             hit = match(w, 0, self.g.ext.robot_frame, max_len=9)
             if hit and len(w) > hit[2]:
                 w = w[hit[2]:]
+                continue
+            hit = match(w, 0, self.speaker_frame, max_len=9)
+            if hit and len(w) > hit[2]:                  # "from my side, the leftmost block"
+                w = w[hit[2]:]
+                self.g.speaker_frame = True
                 continue
             break
         if "whichever" in w:

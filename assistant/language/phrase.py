@@ -40,6 +40,7 @@ class NounPhrase:
     support: list[str] = field(default_factory=list)
     layouts: list = field(default_factory=list)
     speaker_groups: list[str] = field(default_factory=list)
+    robot_said: list[str] = field(default_factory=list)   # groups said in the robot's frame ("nearest you")
     landmark2: "NounPhrase | None" = None
     relation_negated: bool = False
     count: int | None = None             # "the two red blocks", "both cups", "three blocks"

@@ -59,6 +59,7 @@ class Grammar:
         self.dest = {p: rel for rel, ps in dest.items() for p in ps}
         self.ext = Modifiers(lexicon, self)
         self.place_free: int | None = None   # set by the parser: the target starting here leaves places alone
+        self.speaker_frame = False           # set by the parser: "from my side, ..." (every direction the speaker's)
         self._depth = 0                      # nesting of reference() calls (MAX_DEPTH)
         for phrase, key in self.ext.properties.items():   # "flat" is a form, not the rectangle shape
             self.modifiers.pop(phrase, None)
@@ -273,6 +274,8 @@ class Grammar:
         group = match(w, i, self.group_phrases)
         if group and not (i + group[2] < len(w) and w[i + group[2]] == "of"):
             np.groups.append(group[1])
+            if _ROBOT_WORDS & set(group[0].split()):
+                np.robot_said.append(group[1])           # "nearest you": the robot's side whatever the frame
             return i + group[2]
         if predicate:                                   # "that is red", "which is the biggest one"
             j = i + 1 if w[i] in self.determiners else i
@@ -299,6 +302,8 @@ class Grammar:
         text = " ".join(w[np.start:np.end])
         if np.anaphora:
             return Reference(text, np.anaphora, None, plural=np.plural, anaphora=True, quantifier=np.quantifier)
+        if self.speaker_frame:
+            _to_speaker_frame(np)
         ann = Annotation(tuple(np.parts()))
         return Reference(text, str(ann), build_chain(ann), plural=np.plural or bool(np.count and np.count > 1),
                          quantifier=np.quantifier, count=np.count, definite=np.definite,
@@ -377,6 +382,27 @@ class Grammar:
             j += 1
         hit = match(w[:end], j, self.ground)
         return j + hit[2] if hit else None
+
+
+_SIDES = ("leftmost", "rightmost", "foremost", "backmost")
+_ROBOT_WORDS = {"you", "your", "yourself", "robot"}
+
+
+def _to_speaker_frame(np: NounPhrase | None) -> None:
+    """Every direction of the phrase and its landmarks said from the speaker's side."""
+    while np is not None:
+        keep = [g for g in np.robot_said if g in np.groups]          # "nearest you" stays the robot's
+        turned = [g for g in np.groups if g in _SIDES and g not in keep]
+        np.speaker_groups += turned
+        np.groups = [g for g in np.groups if g not in turned]
+        np.layouts = [type(lay)(lay.kind, lay.side, speaker=True)
+                      if lay.side in ("left", "right", "front", "back") and not lay.robot_said else lay
+                      for lay in np.layouts]
+        if np.ordinal_from in _SIDES:
+            np.ordinal_from = "speaker_" + np.ordinal_from
+        if np.landmark2 is not None:
+            _to_speaker_frame(np.landmark2)
+        np = np.landmark
 
 
 def _has_speaker(np: NounPhrase | None) -> bool:
