@@ -238,6 +238,13 @@ def ordinal_rank(name: str, k: int, m: ObjectMetrics, cfg, weights: np.ndarray) 
     return out
 
 
+def within_first(name: str, n: int, m: ObjectMetrics, cfg, weights: np.ndarray) -> np.ndarray:
+    """p(object j is among the ``n`` most ``name`` of the weighted look-alikes) ("the three at the back")."""
+    beats = soft_beats(name, m, cfg)
+    w = np.clip(np.asarray(weights, float), 0.0, 1.0)
+    return np.array([_count_distribution(np.delete(beats[j] * w, j), max(n - 1, 0)).sum() for j in range(m.count)])
+
+
 def middle(m: ObjectMetrics, cfg, weights: np.ndarray, axis: np.ndarray | None = None) -> np.ndarray:
     """p(as many weighted look-alikes lie on either side of j) along the set's long axis.
 

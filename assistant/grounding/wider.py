@@ -89,6 +89,9 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
         negated = s.startswith("not_")
         values = scene.support(s[4:] if negated else s)
         out.append(("support", s, np.maximum(1.0 - values, NEGATION_FLOOR) if negated else values))
+    for n, group in node.firsts:                     # "the middle one of the three at the back"
+        out.append(("first", f"first {n} {group}",
+                    spatial.within_first(group, n, scene.metrics, scene.relations.config, head_weights)))
     for lay in node.layouts:
         out.append(("layout", lay.label(),
                     layout.membership(lay.in_robot_frame(scene.speaker), scene.metrics, head_weights)))

@@ -17,7 +17,7 @@ from assistant.language.errors import LanguageError
 
 PART_KINDS = ("name", "color", "shape", "material", "group", "binary",
               # the wider language (modifiers.py): ranks, layout, viewpoint, support, negation
-              "ordinal", "middle", "speaker", "layout", "property", "support", "not", "other")
+              "ordinal", "middle", "speaker", "layout", "property", "support", "not", "other", "first")
 
 
 @dataclass(frozen=True)
@@ -32,7 +32,11 @@ class Part:
 
     def text(self) -> str:
         if self.kind == "not":
-            return "not_" + "_".join(str(label).replace(" ", "_") for _, label in self.args)
+            return "not_" + "_".join(getattr(label, "label", lambda: str(label))().replace(" ", "_")
+                                     for _, label in self.args)
+        if self.kind == "first":                       # "the three at the back": first3_backmost
+            n, _, group = str(self.label).partition(":")
+            return f"first{n}_{group}"
         if self.kind == "binary" and self.args:
             return f"{'not_' if self.negated else ''}{self.label}[{self.args[0]}]"
         base = "object" if self.label is None else self.label

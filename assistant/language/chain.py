@@ -40,6 +40,7 @@ class ChainNode:
     other: bool = False                                    # "the other block": not the one meant before
     relation_negated: bool = False
     landmark2: str | None = None                           # "between": the second landmark's variable
+    firsts: list[tuple[int, str]] = field(default_factory=list)   # (n, superlative): among the n most ...
 
 
 @dataclass
@@ -145,5 +146,8 @@ def _attach(node: ChainNode, part: Part, annotation) -> None:
         node.negations.insert(0, tuple(part.args))
     elif part.kind == "other":
         node.other = True
+    elif part.kind == "first":
+        n, _, group = str(part.label).partition(":")
+        node.firsts.insert(0, (int(n), group))
     else:
         raise LanguageError(f"Annotation '{annotation}': unknown part kind '{part.kind}'.")

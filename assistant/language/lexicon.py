@@ -30,7 +30,7 @@ _TOP_KEYS = {"labels", *ATTRIBUTE_KINDS, "group", "binary", "verbs", "task_parti
              "criterion", "fillers", "task_words", "receptacles", "cancel", "affirm", "deny", "teach_end", "query"}
 # The wider typed language (rules.py, modifiers.py); optional so an older lexicon still loads.
 _OPTIONAL_KEYS = {"ordinals", "ordinal_from", "middle", "negation", "other", "layout", "layout_side",
-                  "layout_post", "speaker", "speaker_frame", "robot_frame", "robot_groups", "properties", "relations",
+                  "layout_post", "speaker", "speaker_frame", "corners", "layout_end", "robot_frame", "robot_groups", "properties", "relations",
                   "support", "polite_verbs", "wants", "polite", "group_more", "nameless_more", "numbers",
                   "relative_more", "conversation", "questions", "question_prefixes",
                   "question_relations", "question_comparatives", "question_attributes", "teach_words"}

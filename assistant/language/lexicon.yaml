@@ -194,7 +194,7 @@ ordinal_from:
   leftmost: ["from the {left|left side|left end|left hand side}", from left, "{counting|starting} from the left"]
   rightmost: ["from the {right|right side|right end|right hand side}", from right, "counting from the right", "starting from the right"]
   foremost: ["from the {front|front side|near side|near end|robot|camera}", "{counting|starting|} from {you|the robot|the front}", "{nearest|closest} {to you|to the robot|}", from front]
-  backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back, "from the back end {of the line|of the row|of the column|}", "from the far end {of the line|of the row|of the column|}"]
+  backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back]
   # Counted from the speaker's side (language.speaker): "the second cup from my left".
   speaker_leftmost: ["from my {left|left side|left end|left hand side}", "counting from my left", "starting from my left"]
   speaker_rightmost: ["from my {right|right side|right end|right hand side}", "counting from my right", "starting from my right"]
@@ -237,6 +237,19 @@ speaker:
   rightmost: ["{on|to|at} my {far|very|} right", "{on|to|at} my right {side|hand side}", "my right", "{on|to} the right {from my side|from where i am|from where i stand|from my point of view|from my view|as i see it}", "rightmost from my side", "farthest to my right"]
   foremost: ["{nearest|closest|nearer|closer} {to me|me|to us|us}", "in front of me", "near me", "by me", "{on|at} my side", "on my end"]
   backmost: ["{farthest|furthest} {from me|from us|away from me}", "far from me", "far away from me"]
+# "at the far end of the column": a layout, and the side of it when the end is named ("any": either end).
+layout_end:
+  backmost: ["{at|on|from|near} the {far|back|rear|top} end of"]
+  foremost: ["{at|on|from|near} the {near|front|bottom} end of"]
+  leftmost: ["{at|on|from|near} the left end of"]
+  rightmost: ["{at|on|from|near} the right end of"]
+  any: ["{at|on|from|near} the {end|ends|edge|tip} of", "{at|on} {either|one} end of"]
+# Corners named by two sides: "the object in the back left corner" (two superlatives at once).
+corners:
+  backmost leftmost: ["{in|at|on|from} the {back|far|rear|top} left corner", "{in|at|on|from} the left {back|far|rear} corner", "{in|at} the {back|far|rear} left", "back left corner"]
+  backmost rightmost: ["{in|at|on|from} the {back|far|rear|top} right corner", "{in|at|on|from} the right {back|far|rear} corner", "{in|at} the {back|far|rear} right", "back right corner"]
+  foremost leftmost: ["{in|at|on|from} the {front|near|bottom} left corner", "{in|at|on|from} the left {front|near} corner", "{in|at} the front left", "front left corner"]
+  foremost rightmost: ["{in|at|on|from} the {front|near|bottom} right corner", "{in|at|on|from} the right {front|near} corner", "{in|at} the front right", "front right corner"]
 # Robot-frame markers that say nothing more ("on your left", "from where you are").
 # A leading speaker-frame phrase turns every direction of the sentence to the speaker's side
 # ("from my side, the leftmost block" = the leftmost as the speaker sees it).

@@ -70,6 +70,8 @@ class Modifiers:
         self.speaker = _table(lexicon, "speaker")
         self.robot_frame = set(lexicon.list("robot_frame"))
         self.robot_groups = _table(lexicon, "robot_groups")
+        self.corners = _table(lexicon, "corners")
+        self.layout_end = _table(lexicon, "layout_end")
         self.properties = _table(lexicon, "properties")
         self.relations = _table(lexicon, "relations")
         self.support = _table(lexicon, "support")
@@ -137,6 +139,17 @@ class Modifiers:
                 return i + hit[2]
         hit = match(w, i, self.robot_frame, max_len=9)
         if hit:
+            return i + hit[2]
+        hit = match(w, i, self.layout_end, max_len=7)
+        if hit:                                                 # "at the far end of the column"
+            lay = self._layout(w, i + hit[2] - 1, np, bare=False)
+            if lay is not None:
+                if hit[1] != "any" and hit[1] not in np.groups:
+                    np.groups.append(hit[1])
+                return lay
+        hit = match(w, i, self.corners, max_len=7)
+        if hit and not (i + hit[2] < len(w) and w[i + hit[2]] == "of"):
+            np.groups += [g for g in hit[1].split() if g not in np.groups]   # "in the back left corner"
             return i + hit[2]
         hit = match(w, i, self.ordinal_from)
         if hit and np.ordinal is not None and np.ordinal_from is None:

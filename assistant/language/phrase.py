@@ -40,7 +40,8 @@ class NounPhrase:
     support: list[str] = field(default_factory=list)
     layouts: list = field(default_factory=list)
     speaker_groups: list[str] = field(default_factory=list)
-    robot_said: list[str] = field(default_factory=list)   # groups said in the robot's frame ("nearest you")
+    robot_said: list[str] = field(default_factory=list)
+    firsts: list[tuple[int, str]] = field(default_factory=list)   # "of the three at the back": (3, backmost)   # groups said in the robot's frame ("nearest you")
     landmark2: "NounPhrase | None" = None
     relation_negated: bool = False
     count: int | None = None             # "the two red blocks", "both cups", "three blocks"
@@ -68,6 +69,7 @@ class NounPhrase:
         out += [Part("middle", "middle")] if self.middle else []
         out += [Part("speaker", g) for g in dict.fromkeys(self.speaker_groups)]
         out += [Part("layout", lay.label(), args=(lay,)) for lay in self.layouts]
+        out += [Part("first", f"{n}:{g}") for n, g in self.firsts]
         out += [Part("property", p) for p in dict.fromkeys(self.props)]
         out += [Part("support", s) for s in dict.fromkeys(self.support)]
         out += [Part("not", "not", args=tuple(n)) for n in self.negations]

@@ -216,8 +216,11 @@ class Grammar:
     def merge_set(np: NounPhrase, inner: NounPhrase) -> int:
         """np ranks among ``inner``'s set: its description joins np's; the index after it."""
         np.head = np.head or inner.head
+        if inner.count and inner.groups:               # "of the three at the back": the three backmost
+            np.firsts += [(inner.count, g) for g in inner.groups]
+            inner.groups = []
         for attr in ("colors", "shapes", "materials", "groups", "layouts", "support", "props", "negations",
-                     "speaker_groups"):
+                     "speaker_groups", "firsts"):
             getattr(np, attr).extend(getattr(inner, attr))
         if inner.relation is not None:
             np.relation, np.landmark, np.landmark2 = inner.relation, inner.landmark, inner.landmark2
