@@ -63,12 +63,16 @@ class NounPhrase:
                 by = groups.pop(0)
                 rank = abs(rank)
             ordinal = Part("ordinal", f"{rank}:{by or ''}")
+        layouts = list(self.layouts)
+        if ordinal is not None or self.middle or self.speaker_groups:   # "the second from the left at the front"
+            by = ordinal.label.partition(":")[2] if ordinal is not None else None
+            groups, layouts = _regions_as_layouts(groups, layouts, by or (self.speaker_groups or [None])[0])
         groups = sorted(dict.fromkeys(groups), key=GROUP_ORDER.index)
         out = [Part("group", g) for g in groups]
         out += [ordinal] if ordinal is not None else []
         out += [Part("middle", "middle")] if self.middle else []
         out += [Part("speaker", g) for g in dict.fromkeys(self.speaker_groups)]
-        out += [Part("layout", lay.label(), args=(lay,)) for lay in self.layouts]
+        out += [Part("layout", lay.label(), args=(lay,)) for lay in layouts]
         out += [Part("first", f"{n}:{g}") for n, g in self.firsts]
         out += [Part("property", p) for p in dict.fromkeys(self.props)]
         out += [Part("support", s) for s in dict.fromkeys(self.support)]
@@ -83,3 +87,25 @@ class NounPhrase:
             out.append(Part("binary", self.relation, negated=self.relation_negated, args=second))
             out += self.landmark.parts()
         return out
+
+
+_ACROSS = {"foremost": ("row", "front"), "backmost": ("row", "back"),
+           "leftmost": ("column", "left"), "rightmost": ("column", "right")}
+_AXIS = {"foremost": "y", "backmost": "y", "leftmost": "x", "rightmost": "x"}
+
+
+def _regions_as_layouts(groups: list[str], layouts: list, by: str | None) -> tuple[list[str], list]:
+    """Beside a rank along one axis, a side on the other axis names a region, not a rival rank:
+    "the second block from the left at the front" counts within the front row."""
+    from perception.layout import LayoutRef
+
+    axis = _AXIS.get((by or "").replace("speaker_", ""))
+    keep, extra = [], []
+    for g in groups:
+        if g in _ACROSS and _AXIS[g] != axis:
+            kind, side = _ACROSS[g]
+            extra.append(LayoutRef(kind, side))
+        else:
+            keep.append(g)
+    return keep, layouts + extra
+
