@@ -16,6 +16,7 @@ import numpy as np
 from perception.records import ATTRIBUTE_KINDS, Percept, PerceivedObject
 from tasks.settings import TasksConfig
 from skills.geometry import footprint as min_area_footprint
+from tasks.sizes import with_sizes
 
 RelationKind = Literal["in", "on"]
 LocationKind = Literal["in", "on", "ground"]
@@ -265,10 +266,10 @@ def facts_from_objects(objects: Iterable[ObjectFacts], settings: TasksConfig | N
 
 
 def facts_from_percept(percept: Percept, settings: TasksConfig | None = None) -> WorldFacts:
-    """Symbols and relations of every perceived object of one frame."""
+    """Symbols and relations of every perceived object of one frame (with size classes, ``tasks.sizes``)."""
     s = settings or TasksConfig()
     names = container_names()
-    objs = {object_key(o): object_facts(o, names) for o in percept.objects}
+    objs = with_sizes({object_key(o): object_facts(o, names) for o in percept.objects})
     return WorldFacts(objs, relations(objs, s), percept)
 
 

@@ -161,6 +161,7 @@ criterion:
   color: [color, colour, colors, colours]
   shape: [shape, shapes, form]
   material: [material, materials]
+  size: [size, sizes]
 # Words that carry no meaning for the robot and are skipped anywhere.
 fillers: [please, kindly, uh, um, uhm, er, erm, hmm, ah, for me, for us, directly, immediately, exactly, right now, now, then, just, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very"]
 

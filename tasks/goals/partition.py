@@ -19,6 +19,7 @@ from tasks.definition import GROUPING_KINDS, ContainerRef, MappingEntry, TaskDef
 from tasks.facts import Location, WorldFacts
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, Targets, binding_of,
                               bound_containers, criterion_attribute, xy_distance)
+from tasks.sizes import NO_SPLIT, SIZE_KIND, width_range
 
 MOVE_COST = 1.0         # per pick-and-place, in metres of travel: fewer moves first, then less travel
 OVERFULL_COST = 10.0    # per object beyond a container's rough capacity (worse than any move count)
@@ -32,7 +33,7 @@ def overfull(facts: WorldFacts, container: str, keys: list[str]) -> int:
     return max(0, len(keys) - facts.get(container).capacity(width))
 
 
-_ATTRIBUTE_PLURALS = {"color": "colors", "shape": "shapes", "material": "materials", "name": "kinds"}
+_ATTRIBUTE_PLURALS = {"color": "colors", "shape": "shapes", "material": "materials", "name": "kinds", "size": "sizes"}
 
 
 def group_noun(attribute: str, value: str, name: str | None) -> str:
@@ -153,6 +154,19 @@ def group_values(facts: WorldFacts, keys: list[str], attribute: str, most: int,
     return best
 
 
+def nothing_to_split(task: TaskDefinition, facts: WorldFacts, objs: list[str], attribute: str,
+                     values: list[str]) -> str | None:
+    """Why a criterion the user named cannot split the objects (one value for them all), or None."""
+    noun = task.objects.noun()
+    if attribute == SIZE_KIND and values == [NO_SPLIT]:
+        return (f"I can't {task.word} {noun} by size: they are all about the same size "
+                f"({width_range([facts.get(k) for k in objs])}), so there is nothing to split them by.")
+    if len(values) == 1 and len(objs) > 1:
+        return (f"I can't {task.word} {noun} by {attribute}: they all have the same {attribute} "
+                f"({values[0]}), so there is nothing to split them by.")
+    return None
+
+
 class PartitionGoal(GoalKind):
     name = "partition"
 
@@ -223,6 +237,10 @@ class PartitionGoal(GoalKind):
         for k in objs:
             groups[labels[k]].append(k)
         values = sorted(groups)
+        if criterion is not None:
+            refusal = nothing_to_split(task, facts, objs, attribute, values)
+            if refusal is not None:
+                return Targets.refuse(refusal)
         fixed: dict[str, str] = {}
         for b in keep:
             kind, _, value = b.role.partition("=")

@@ -14,7 +14,8 @@ def _facts(items):
 def test_top_labels_and_container_flag():
     f = _facts([block("a", "red", 0.0), box("b", "brown", 0.2)])
     a, b = f.get(key_of(f, "a")), f.get(key_of(f, "b"))
-    assert a.labels == {"name": "block", "color": "red", "shape": "cuboid", "material": "wood"}
+    assert a.labels == {"name": "block", "color": "red", "shape": "cuboid", "material": "wood",
+                        "size": "medium"}              # one block: no size class to split (tasks.sizes)
     assert a.confidence["color"] == 0.9 and not a.container and b.container
     assert a.describe() == "the red block"
 
