@@ -63,6 +63,9 @@ def task_lemma(word: str) -> str:
     return (first + " " + rest).strip()
 
 
+_SURFACE_NOT_VERBS = {"the", "a", "an", "this", "that", "my", "your", "our", "off", "from", "on", "in", "onto", "to"}
+
+
 class Parser:
     """The command parser for one lexicon and spaCy model (see module docstring)."""
 
@@ -83,6 +86,7 @@ class Parser:
         self.query = _patterns(lexicon, "query")
         self.vocab = lexicon.vocabulary()
         self.np_words = lexicon.reference_words()
+        self.ground_words = set(lexicon.list("ground"))
         self.speller = Speller(self.vocab)
 
     # -- entry point ---------------------------------------------------------------------------
@@ -161,6 +165,9 @@ class Parser:
                 ref = self.g.to_reference(w, np)
                 return Command("answer", "", target=ref, text=text, references=[ref])
             first = toks[0]
+            if self._surface_phrase(w, 1) and w[0] not in _SURFACE_NOT_VERBS | self.ground_words | _WH_WORDS:
+                # "clear the table": a task over what stands on it
+                return self._task(toks, task_lemma(first.lemma or first.text), 1, criterion, text)
             if self._is_task_verb(toks):
                 self._check_unknown(toks[1:], text)
                 return self._task(toks, task_lemma(first.lemma or first.text), 1, criterion, text)
@@ -192,6 +199,15 @@ class Parser:
         if known or first.pos in _NOT_VERB_POS or first.text in _WH_WORDS:
             return False
         return len(toks) > 1 or first.pos in ("VERB", "ADV")
+
+    def _surface_phrase(self, w: list[str], start: int) -> bool:
+        """Is ``w[start:]`` the surface itself ("the table", "off the floor"): a task's place, not its objects?"""
+        rest = w[start:]
+        if rest[:1] and rest[0] in ("off", "from"):
+            rest = rest[1:]
+        if rest[:1] and rest[0] in ("the", "this", "that", "my", "your", "our"):
+            rest = rest[1:]
+        return bool(rest) and " ".join(rest) in self.ground_words
 
     def _criterion(self, w: list[str]) -> tuple[str | None, list[int]]:
         """Find and remove "by colour" / "according to their shape"; returns (kind, kept indices)."""
@@ -280,6 +296,9 @@ class Parser:
         w = [t.text for t in toks]
         if start < len(w) and w[start] in self.task_particles and " " not in task:
             task, start = f"{task} {w[start]}", start + 1
+        if start < len(w) and self._surface_phrase(w, start):     # "clear the table": every object on it
+            return Command("task", task, destination=Destination("ground"), task=task, criterion=criterion,
+                           text=text)
         got = self._split(w, start, prefer_destination=False)
         if got is None:
             self._check_unknown(toks[start:], text, any_pos=True)
