@@ -11,9 +11,10 @@ from typing import Any, Literal
 
 from tasks.facts import ObjectFacts
 
-GoalKindName = Literal["partition", "collect", "stack"]
+GoalKindName = Literal["partition", "collect", "stack", "sequence"]
+SEQUENCE = "sequence"                       # a task made of learned tasks (tasks.composite), not a goal state
 StackOrder = Literal["largest_bottom", "smallest_bottom"]
-GROUPING_KINDS = ("color", "shape", "material", "name")
+GROUPING_KINDS = ("color", "shape", "material", "name", "size")   # size: tasks.sizes (small / large)
 _IRREGULAR_PLURALS = {"box": "boxes", "glass": "glasses", "bus": "buses"}
 
 
@@ -53,7 +54,7 @@ class ObjectFilter:
 
     def bare(self) -> str:
         """'red blocks' / 'objects'."""
-        words = [self.attributes[k] for k in ("color", "material", "shape") if k in self.attributes]
+        words = [self.attributes[k] for k in ("size", "color", "material", "shape") if k in self.attributes]
         words.append(plural(self.name) if self.name else "objects")
         return " ".join(words)
 
@@ -94,6 +95,60 @@ class MappingEntry:
 
 
 @dataclass(frozen=True)
+class TaskStep:
+    """One step of a composed task: a known task word with its own arguments ("stack the cups")."""
+
+    word: str
+    objects: ObjectFilter | None = None         # None: the objects the step's task was taught on
+    criterion: str | None = None                # "by size"
+
+    def describe(self) -> str:
+        """'put away the blocks', 'sort the blocks by size', 'stack'."""
+        what = f" {self.objects.noun()}" if self.objects is not None else ""
+        by = f" by {self.criterion}" if self.criterion else ""
+        return f"{self.word}{what}{by}"
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"word": self.word}
+        if self.objects is not None:
+            out["objects"] = _filter_dict(self.objects)
+        if self.criterion is not None:
+            out["criterion"] = self.criterion
+        return out
+
+    @staticmethod
+    def from_dict(data: Any, where: str) -> "TaskStep":
+        if not isinstance(data, dict) or "word" not in data or set(data) - {"word", "objects", "criterion"}:
+            raise ValueError(f"{where} must be a mapping with 'word' and optional 'objects', 'criterion'")
+        criterion = data.get("criterion")
+        if criterion is not None and criterion not in GROUPING_KINDS:
+            raise ValueError(f"{where}.criterion is {criterion!r}; use one of {', '.join(GROUPING_KINDS)}")
+        objs = data.get("objects")
+        return TaskStep(str(data["word"]), None if objs is None else _filter_of(objs, f"{where}.objects"), criterion)
+
+
+def describe_steps(steps: tuple[TaskStep, ...]) -> str:
+    """'First put away the blocks, then stack the cups.'"""
+    said = [s.describe() for s in steps]
+    if len(said) == 1:
+        return said[0][0].upper() + said[0][1:] + "."
+    return "First " + ", then ".join(said) + "."
+
+
+def _filter_dict(f: ObjectFilter) -> dict[str, Any]:
+    return {"name": f.name, "attributes": dict(sorted(f.attributes.items()))}
+
+
+def _filter_of(objs: Any, where: str) -> ObjectFilter:
+    if not isinstance(objs, dict) or set(objs) - {"name", "attributes"}:
+        raise ValueError(f"{where} must be a mapping with 'name' and 'attributes'")
+    attrs = objs.get("attributes") or {}
+    if not isinstance(attrs, dict) or any(k not in GROUPING_KINDS for k in attrs):
+        raise ValueError(f"{where}.attributes must map {', '.join(GROUPING_KINDS)} to labels")
+    return ObjectFilter(objs.get("name"), {str(k): str(v) for k, v in attrs.items()})
+
+
+@dataclass(frozen=True)
 class TaskDefinition:
     """A learned task: quantified objects, goal kind, grouping / order rule, taught bindings."""
 
@@ -108,12 +163,13 @@ class TaskDefinition:
     order: StackOrder | None = None             # stack: size order bottom to top, if taught
     mapping: tuple[MappingEntry, ...] = ()      # partition: taught value -> container
     taught_objects: int = 0                     # how many objects the teaching placed
+    steps: tuple[TaskStep, ...] = ()            # sequence: the learned tasks it is made of, in order
 
     def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"word": self.word, "goal": self.goal,
-                               "objects": {"name": self.objects.name,
-                                           "attributes": dict(sorted(self.objects.attributes.items()))},
+        out: dict[str, Any] = {"word": self.word, "goal": self.goal, "objects": _filter_dict(self.objects),
                                "relation": self.relation}
+        if self.steps:
+            out["steps"] = [s.to_dict() for s in self.steps]
         if self.group_by is not None:
             out["group_by"] = self.group_by
         if self.alternatives:
@@ -147,12 +203,12 @@ class TaskDefinition:
         goal = data["goal"]
         if not isinstance(goal, str):       # which goal kinds exist is tasks.goals' registry (the library checks)
             raise ValueError(f"{where}.goal is {goal!r}; use a goal kind's name")
-        objs = data["objects"]
-        if not isinstance(objs, dict) or set(objs) - {"name", "attributes"}:
-            raise ValueError(f"{where}.objects must be a mapping with 'name' and 'attributes'")
-        attrs = objs.get("attributes") or {}
-        if not isinstance(attrs, dict) or any(k not in GROUPING_KINDS for k in attrs):
-            raise ValueError(f"{where}.objects.attributes must map {', '.join(GROUPING_KINDS)} to labels")
+        objects = _filter_of(data["objects"], f"{where}.objects")
+        steps = data.get("steps") or []
+        if not isinstance(steps, list):
+            raise ValueError(f"{where}.steps must be a list of steps")
+        if (goal == SEQUENCE) != bool(steps):
+            raise ValueError(f"{where}: a task has steps exactly when its goal is {SEQUENCE}")
         relation = data.get("relation", "in")
         if relation not in ("in", "on"):
             raise ValueError(f"{where}.relation is {relation!r}; use in or on")
@@ -178,10 +234,10 @@ class TaskDefinition:
         if isinstance(taught, bool) or not isinstance(taught, int):
             raise ValueError(f"{where}.taught_objects must be an integer")
         return TaskDefinition(
-            word=str(data["word"]), goal=goal,
-            objects=ObjectFilter(objs.get("name"), {str(k): str(v) for k, v in attrs.items()}),
+            word=str(data["word"]), goal=goal, objects=objects,
             relation=relation, group_by=group_by,
             alternatives=tuple(str(a) for a in data.get("alternatives") or ()),
             named_criterion=data.get("named_criterion"),
             container=ref(data["container"], "container") if data.get("container") is not None else None,
-            order=order, mapping=tuple(mapping), taught_objects=taught)
+            order=order, mapping=tuple(mapping), taught_objects=taught,
+            steps=tuple(TaskStep.from_dict(st, f"{where}.steps[{i}]") for i, st in enumerate(steps)))

@@ -28,7 +28,7 @@ from tasks.errors import TaskLibraryError
 from robot.files import atomic_write, clean_stale_temps, keep_aside, locked, temp_files
 from robot.schemas import check
 from robot.yamlio import clip_text, read_yaml_file
-from tasks.definition import TaskDefinition
+from tasks.definition import SEQUENCE, TaskDefinition
 from tasks.goals import GOAL_KINDS
 
 VERSION = 2
@@ -56,9 +56,9 @@ def _read(path: Path) -> dict[str, TaskDefinition]:
             task = TaskDefinition.from_dict(entry, f"tasks.{word}")
         except (ValueError, TypeError, KeyError, AttributeError) as e:
             raise TaskLibraryError(f"{path}: {clip_text(str(e), 200)}; {FIX}") from None
-        if task.goal not in GOAL_KINDS:
+        if task.goal not in GOAL_KINDS and task.goal != SEQUENCE:
             raise TaskLibraryError(f"{path}: tasks.{clip_text(str(word), 40)}.goal is {clip_text(repr(task.goal), 40)}; "
-                                   f"use one of {', '.join(GOAL_KINDS)}; {FIX}")
+                                   f"use one of {', '.join([*GOAL_KINDS, SEQUENCE])}; {FIX}")
         if task.word != str(word):
             raise TaskLibraryError(f"{path}: tasks.{clip_text(str(word), 40)} has word "
                                    f"{clip_text(repr(task.word), 40)}; they must agree")

@@ -1,7 +1,9 @@
 """The conversational front of the dialog: what a turn is before it is a command.
 
 ``Conversation.handle(text)`` runs before the command grammar and answers, in this order: a
-question the robot asked back ("which cup?") being answered; conversation acts (greetings,
+question the robot asked back ("which cup?") being answered; a task defined in words as steps
+of known tasks ("tidy up means put away the blocks and then stack the cups", compose.py);
+words taught (teach_words.py); conversation acts (greetings,
 thanks, help, "what can you do?", "what did you do?", undo, put it back, again, "no, the other
 one"); questions about the world (answers.py, no motion); compound commands ("pick up X and put
 it on Y", "put X and Y in the box", "... then ..."). Anything else returns None and goes to
@@ -99,6 +101,10 @@ class Conversation:
         dm = self.dm
         if self.asked is not None:
             out = self._asked_back(text)
+            if out is not None:
+                return out
+        if dm.tasks is not None:                 # "tidy up means put away the blocks and then ..."
+            out = dm.tasks.define(text, dm)
             if out is not None:
                 return out
         if dm.words is not None:

@@ -221,14 +221,22 @@ class TaskKnown(Condition):
 
 
 @register
+class TaskUnknown(Condition):
+    key = "task_unknown"
+
+    def check(self, value: Any, ctx: CheckContext) -> CheckResult:
+        return CheckResult(str(value) not in ctx.known_tasks, self.key, value, sorted(ctx.known_tasks))
+
+
+@register
 class SortedBy(Condition):
     key = "sorted_by"
 
     def validate(self, value: Any, where: str) -> None:
         if not (isinstance(value, dict) and set(value) == {"name", "attribute"}):
             raise DialogScriptError(f"{where}: expect sorted_by needs {{name, attribute}}, got {value!r}")
-        if value["attribute"] not in ("name", "color", "shape", "material"):
-            raise DialogScriptError(f"{where}: sorted_by attribute must be name, color, shape or material")
+        if value["attribute"] not in ("name", "color", "shape", "material", "size"):
+            raise DialogScriptError(f"{where}: sorted_by attribute must be name, color, shape, material or size")
 
     def check(self, value: Any, ctx: CheckContext) -> CheckResult:
         objs = [s for s in ctx.after.values() if s.name == value["name"]]
@@ -236,11 +244,12 @@ class SortedBy(Condition):
         loose = sorted(i for i, c in where.items() if c is None)
         by_container: dict[str, set[str]] = {}
         by_value: dict[str, set[str]] = {}
+        sizes = _true_sizes(objs) if value["attribute"] == "size" else {}
         for s in objs:
             c = where[s.id]
             if c is None:
                 continue
-            v = str(getattr(s, value["attribute"]))
+            v = sizes[s.id] if sizes else str(getattr(s, value["attribute"]))
             by_container.setdefault(c, set()).add(v)
             by_value.setdefault(v, set()).add(c)
         mixed = {c: sorted(v) for c, v in by_container.items() if len(v) > 1}
@@ -248,6 +257,18 @@ class SortedBy(Condition):
         ok = bool(objs) and not loose and not mixed and not split
         return CheckResult(ok, self.key, value, {"not_in_container": loose, "mixed": mixed, "split": split,
                                                   "containers": {c: sorted(v) for c, v in by_container.items()}})
+
+
+def _true_sizes(objs: list[ObjectState]) -> dict[str, str]:
+    """small / large / medium from the catalogue extents, split as perception's widths are (tasks.sizes)."""
+    from tasks.sizes import size_distribution, split_width
+
+    split = split_width([max(s.size[0], s.size[1]) for s in objs])
+    out = {}
+    for s in objs:
+        dist = size_distribution(max(s.size[0], s.size[1]), split)
+        out[s.id] = max(dist, key=dist.get)
+    return out
 
 
 @register

@@ -2,7 +2,9 @@
 
 "Sort the blocks." with no "sort" in the library → "What do you mean by this sort?" and every
 executed instruction is recorded until "Now you achieve the sort action" (learn) or "cancel"
-(forget). A known task is planned on the current percept and executed with the skills.
+(forget). A known task is planned on the current percept and executed with the skills; a task
+defined in words as a sequence of known tasks ("tidy up means put away the blocks and then
+stack the cups", ``compose.py``) runs its steps in order (``tasks.composite``).
 """
 from __future__ import annotations
 
@@ -12,8 +14,12 @@ from assistant.dialog.expect import TurnOutcome
 from assistant.language.command import Command
 from perception.records import PerceivedObject, Percept
 from robot.config import Config
-from tasks.errors import TaskLibraryError
-from tasks.definition import ObjectFilter
+from dataclasses import replace
+
+from assistant.dialog.compose import object_filter, read_definition
+from tasks.composite import compose, run_sequence
+from tasks.errors import TaskCompositionError, TaskLibraryError
+from tasks.definition import SEQUENCE, TaskDefinition
 from tasks.episode import TeachingEpisode
 from tasks.facts import WorldFacts, facts_from_percept
 from tasks.goals import describe
@@ -53,7 +59,34 @@ class TaskDesk:
         task = self.library.get(word)
         if task is None:
             return TurnOutcome(reply=f"I don't know how to {word} yet. Tell me to {word} something and show me.")
-        return TurnOutcome(reply=describe(task))
+        return TurnOutcome(reply=f"To {word}: {_lower(describe(task))}")
+
+    # ---------------------------------------------------------------- defined in words
+    def define(self, text: str, dm: "DialogManager") -> TurnOutcome | None:
+        """"tidy up means put away the blocks and then stack the cups": store a task made of
+        tasks (None when ``text`` defines no task). Nothing moves; a refusal stores nothing."""
+        said = read_definition(text, dm.lexicon, dm.config)
+        if said is None:
+            return None
+        if self.episode is not None:
+            return TurnOutcome(reply=f"We are still teaching {self.episode.task}; say \"done\" when it is "
+                                     "finished, or \"cancel\", then tell me what it means.")
+        if said.refusal is not None:
+            return TurnOutcome(reply=said.refusal + " I have not stored anything.")
+        try:
+            task = compose(said.word, list(said.steps), self.library.get)
+        except TaskCompositionError as e:
+            return TurnOutcome(reply=f"{e} I have not stored anything.")
+        before = self.library.get(said.word)
+        self.library.add(task)
+        sentence = f"I see. To {task.word}: {_lower(describe(task))}"
+        if before is not None and before != task:
+            sentence += f" (This replaces what {task.word} meant before.)"
+        try:
+            self.library.save()
+        except TaskLibraryError as e:
+            return TurnOutcome(reply=f"{sentence} (but I could not save it: {e})")
+        return TurnOutcome(reply=sentence)
 
     # ---------------------------------------------------------------- teaching
     def _task(self, cmd: Command, dm: "DialogManager") -> TurnOutcome:
@@ -101,16 +134,9 @@ class TaskDesk:
         dm.on_step = None
 
     # ---------------------------------------------------------------- replay
-    def _replay(self, task, cmd: Command, dm: "DialogManager") -> TurnOutcome:
+    def _replay(self, task: TaskDefinition, cmd: Command, dm: "DialogManager") -> TurnOutcome:
         if dm.body.held is not None:
             return TurnOutcome(reply="I'm holding something; tell me where to put it first.")
-        self._percept = dm.body.perceive()
-        facts = facts_from_percept(self._percept, self.config.tasks)
-        first = plan(task, facts, cmd.criterion, settings=self.config.tasks)
-        if first.impossible:
-            return TurnOutcome(reply=first.sentence)
-        if not first.moves:
-            return TurnOutcome(reply=first.sentence or "It is already done.")
 
         def perceive() -> Percept:
             self._percept = dm.body.perceive()
@@ -119,8 +145,23 @@ class TaskDesk:
         def step(move: Move, f: WorldFacts) -> StepOutcome:
             return self._step(move, f, dm)
 
+        if task.goal == SEQUENCE:
+            try:
+                done = run_sequence(task, self.library.get, step, perceive, self.config.tasks)
+            except TaskCompositionError as e:
+                return TurnOutcome(reply=str(e))
+            return TurnOutcome(reply=done.sentence, done=done.moves > 0)
+        facts = facts_from_percept(perceive(), self.config.tasks)
+        first = plan(task, facts, cmd.criterion, settings=self.config.tasks)
+        said = ""
+        if cmd.criterion is not None and task.goal == "partition" and cmd.criterion != task.group_by:
+            said = describe(replace(task, group_by=cmd.criterion)) + " "    # the new criterion read back
+        if first.impossible:
+            return TurnOutcome(reply=first.sentence)
+        if not first.moves:
+            return TurnOutcome(reply=said + (first.sentence or "It is already done."))
         result = execute(task, first, step, perceive, self.config.tasks)
-        return TurnOutcome(reply=result.sentence)
+        return TurnOutcome(reply=said + result.sentence, done=bool(result.moves))
 
     def _step(self, move: Move, facts: WorldFacts, dm: "DialogManager") -> StepOutcome:
         from assistant.dialog.manager import Place
@@ -139,11 +180,5 @@ class TaskDesk:
         return StepOutcome(res.ok, res.sentence)
 
 
-def object_filter(cmd: Command) -> ObjectFilter:
-    """The objects a task word quantifies over, from its noun phrase ("the red blocks")."""
-    ref = cmd.target
-    if ref is None or ref.chain is None:
-        return ObjectFilter()
-    node = ref.chain.target_node
-    attrs = {k: v for k, v in (("color", node.color), ("shape", node.shape), ("material", node.material)) if v}
-    return ObjectFilter(name=node.name if node.name not in (None, "object") else None, attributes=attrs)
+def _lower(sentence: str) -> str:
+    return sentence[:1].lower() + sentence[1:]

@@ -6,7 +6,7 @@ does (or refuses with a reason) wins. Add a goal kind by writing a ``GoalKind`` 
 from __future__ import annotations
 
 from tasks.settings import TasksConfig
-from tasks.definition import TaskDefinition
+from tasks.definition import SEQUENCE, TaskDefinition, describe_steps
 from tasks.goals.base import (Binding, Evidence, GoalCheck, GoalKind, Inference, StepEvidence,
                               Targets)
 from tasks.goals.collect import CollectGoal
@@ -41,5 +41,8 @@ def infer(evidence: Evidence, settings: TasksConfig | None = None) -> Inference:
 
 
 def describe(task: TaskDefinition) -> str:
-    """The task read back: 'Put the blocks into containers so that each container holds one color.'"""
+    """The task read back: 'Put the blocks into containers so that each container holds one color.'
+    (a task made of tasks: 'First put away the blocks, then stack the cups.')"""
+    if task.goal == SEQUENCE:
+        return describe_steps(task.steps)
     return goal_kind(task).describe(task)
