@@ -5,7 +5,9 @@
 
 Tasks are learned by teaching (never hard-coded): sort on the paper's Fig. 12a setup, put away
 with one box, stack on three blocks; "sort by shape" replays the learned sort with the grouping
-attribute replaced. ``--level plan`` runs on the symbolic tabletop (known labels, geometric
+attribute replaced, and so does "sort by size" (``tasks.sizes``); "clear the table" is taught on a
+table (everything into the box); "tidy up" is said, not shown: put away the red blocks, then stack
+the green blocks, from the taught put away and stack (``tasks.composite``). ``--level plan`` runs on the symbolic tabletop (known labels, geometric
 moves); ``--level sim`` runs the simulator (robot/sim) with the real skills and perception (``tasks.simrun``).
 Success is judged on the world's truth after the replay; the report lists every failure's
 cause and the mean number of moves against a lower bound. The sim setups are robot.jobs jobs
@@ -29,7 +31,8 @@ from tasks.settings import TasksConfig
 from robot.errors import RobotAssistantError
 from robot.jobs import EngineOptions, WorkerSetup, check_scheduler, run_jobs
 from robot.log import progress_enabled
-from tasks.definition import ObjectFilter, TaskDefinition
+from tasks.composite import compose, run_sequence
+from tasks.definition import SEQUENCE, ObjectFilter, TaskDefinition, TaskStep
 from tasks.episode import TeachingEpisode
 from tasks.facts import WorldFacts, facts_from_percept
 from tasks.goals import describe
@@ -70,8 +73,22 @@ TEACHING: dict[str, tuple[dict, str, list[tuple[str, str, str]], str | None]] = 
         {"id": "s3", "name": "block", "color": "blue", "shape": "cuboid", "at": [0.15, 0.60]}]},
         "stack", [("s2", "on", "s1"), ("s3", "on", "s2")], None),
 }
+TEACHING["clear"] = ({"surface": "table", "table_height": 0.4, "objects": [
+    {"id": "r1", "name": "block", "color": "red", "shape": "cuboid", "at": [-0.20, 0.58]},
+    {"id": "a1", "name": "apple", "color": "red", "at": [0.02, 0.58]},
+    {"id": "bx", "name": "box", "color": "brown", "size": [0.20, 0.16, 0.07], "at": [0.14, 0.82]}]},
+    "clear the table", [("r1", "in", "bx"), ("a1", "in", "bx")], None)
+TAUGHT_ON = {"clear": ObjectFilter()}            # what a teaching quantifies over (default: the blocks)
+COMPOSED = {"tidy up": (TaskStep("put away", ObjectFilter("block", {"color": "red"})),   # said, not shown
+                        TaskStep("stack", ObjectFilter("block", {"color": "green"})))}
 REPLAY = {"sort_color": ("sort", None), "sort_shape": ("sort", "shape"), "put_away": ("put away", None),
-          "stack": ("stack", None)}
+          "stack": ("stack", None), "sort_size": ("sort", "size"), "clear_table": ("clear", None),
+          "tidy_up": ("tidy up", None)}
+
+
+def needed(word: str) -> set[str]:
+    """The task words replaying ``word`` needs learned: itself, or a composed task's steps."""
+    return {word} if word not in COMPOSED else {w for s in COMPOSED[word] for w in needed(s.word)}
 
 
 def _key(facts: WorldFacts, scene_id: str) -> str:
@@ -84,7 +101,7 @@ def _key(facts: WorldFacts, scene_id: str) -> str:
 def teach(world: TaskWorld, word: str, steps: list[tuple[str, str, str]], criterion: str | None,
           settings: TasksConfig) -> TeachingEpisode:
     """Carry out the teacher's instructions in ``world``, recording each like the dialog does."""
-    episode = TeachingEpisode(word, ObjectFilter("block"), criterion, settings)
+    episode = TeachingEpisode(word, TAUGHT_ON.get(word, ObjectFilter("block")), criterion, settings)
     for moved, relation, dest in steps:
         before = facts_from_percept(world.percept(), settings)
         move = Move(_key(before, moved), relation, _key(before, dest))
@@ -115,15 +132,20 @@ class Report:
 
 
 def run_setup(world: TaskWorld, task: TaskDefinition, task_type: str, setup: Setup,
-              settings: TasksConfig) -> Outcome:
+              settings: TasksConfig, tasks: dict[str, TaskDefinition] | None = None) -> Outcome:
     criterion = REPLAY[task_type][1]
     t0 = time.perf_counter()
-    facts = facts_from_percept(world.percept(), settings)
-    first = plan(task, facts, criterion, settings=settings)
-    result: ReplayResult = execute(task, first, world.apply, world.percept, settings)
+    if task.goal == SEQUENCE:
+        done = run_sequence(task, (tasks or {}).get, world.apply, world.percept, settings)
+        said, moves, robot_ok = done.sentence, done.moves, done.ok
+    else:
+        facts = facts_from_percept(world.percept(), settings)
+        first = plan(task, facts, criterion, settings=settings)
+        result: ReplayResult = execute(task, first, world.apply, world.percept, settings)
+        said, moves, robot_ok = result.sentence, len(result.moves), result.ok
     ok, why = world.truth_check(task_type)
-    cause = "" if ok else (why if result.ok else f"{result.sentence} | truth: {why}")
-    return Outcome(task_type, setup.seed, ok, len(result.moves), minimum_moves(task_type, setup.objects),
+    cause = "" if ok else (why if robot_ok else f"{said} | truth: {why}")
+    return Outcome(task_type, setup.seed, ok, moves, minimum_moves(task_type, setup.objects),
                    cause, time.perf_counter() - t0)
 
 
@@ -134,8 +156,14 @@ class SymbolicTaskWorld(SymbolicWorld):
         from tasks.verify import verify
 
         word, criterion = REPLAY[task_type]
+        if word in COMPOSED:                 # every step's goal holds at the end
+            checks = [verify(TaskDefinition(s.word, "collect" if s.word == "put away" else "stack", s.objects,
+                                            "in" if s.word == "put away" else "on"), self.percept())
+                      for s in COMPOSED[word]]
+            return all(c.ok for c in checks), " ".join(c.sentence for c in checks)
         probe = {"sort": TaskDefinition("sort", "partition", ObjectFilter("block"), group_by="color"),
                  "put away": TaskDefinition("put away", "collect", ObjectFilter("block")),
+                 "clear": TaskDefinition("clear", "collect", ObjectFilter()),
                  "stack": TaskDefinition("stack", "stack", ObjectFilter("block"), "on")}[word]
         check = verify(probe, self.percept(), criterion)
         return check.ok, check.sentence
@@ -178,15 +206,17 @@ def replay_setup(replayer: Replayer, job: SetupJob) -> Outcome:
     """Replay the task of ``job.task_type`` on its setup, judged on the world's truth."""
     setup = random_setup(job.task_type, job.seed)
     world = replayer.make_world(setup.scene(), job.seed)
-    return run_setup(world, replayer.tasks[REPLAY[job.task_type][0]], job.task_type, setup, replayer.settings)
+    return run_setup(world, replayer.tasks[REPLAY[job.task_type][0]], job.task_type, setup, replayer.settings,
+                     replayer.tasks)
 
 
 def learn(types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld], settings: TasksConfig,
           report: Report, log: Callable[[str], None] = print) -> dict[str, TaskDefinition]:
     """Teach, in ``make_world``, each task the replays of ``types`` need; the read-backs go to ``report``."""
     tasks: dict[str, TaskDefinition] = {}
+    wanted = {w for t in types for w in needed(REPLAY[t][0])}
     for word, (scene, _, steps, criterion) in TEACHING.items():
-        if not any(REPLAY[t][0] == word for t in types):
+        if word not in wanted:
             continue
         result = teach(make_world(scene, 0), word, steps, criterion, settings).close()
         if result.task is None:
@@ -195,6 +225,10 @@ def learn(types: tuple[str, ...], make_world: Callable[[dict, int], TaskWorld], 
         report.learned[word] = describe(result.task)
         report.teach_notes[word] = result.sentence
         log(f"learned {word}: {report.learned[word]}")
+    for word, steps in COMPOSED.items():
+        if any(REPLAY[t][0] == word for t in types):
+            tasks[word] = compose(word, list(steps), tasks.get)
+            report.learned[word] = describe(tasks[word])
     return tasks
 
 

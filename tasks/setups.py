@@ -14,7 +14,12 @@ import numpy as np
 
 from tasks.symbolic import WALL, Item
 
-TASK_TYPES = ("sort_color", "sort_shape", "put_away", "stack")
+TASK_TYPES = ("sort_color", "sort_shape", "put_away", "stack", "sort_size", "clear_table", "tidy_up")
+SIZED = {"small": (0.035, 0.035, 0.035), "large": (0.06, 0.06, 0.055)}   # sort_size blocks (x, y, z)
+CLEARABLE = (("block", "cuboid", (0.05, 0.05, 0.05)), ("apple", "ellipsoid", (0.06, 0.06, 0.056)),
+             ("cup", "cylinder", (0.058, 0.058, 0.08)), ("can", "cylinder", (0.052, 0.052, 0.06)))
+CLEAR_COLORS = {"block": ("red", "green", "blue", "yellow"), "apple": ("red", "green"),
+                "cup": ("white", "blue", "red"), "can": ("green", "red", "blue")}
 BLOCK_COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "pink", "white", "black")
 CONTAINER_COLORS = {"box": ("brown", "white", "red", "blue"), "bowl": ("white", "blue", "red", "green", "black"),
                     "bucket": ("blue", "red", "yellow", "green", "gray")}
@@ -38,9 +43,11 @@ class Setup:
     task_type: str
     seed: int
     objects: list[dict] = field(default_factory=list)
+    surface: str = "ground"                     # clear_table: "table" (0.4 m)
 
     def scene(self) -> dict:
-        return {"surface": "ground", "objects": [dict(o) for o in self.objects]}
+        table = {"table_height": 0.4} if self.surface == "table" else {}
+        return {"surface": self.surface, **table, "objects": [dict(o) for o in self.objects]}
 
 
 def _gap(dx: float, dy: float, reach_x: float, reach_y: float) -> float:
@@ -155,6 +162,29 @@ def random_setup(task_type: str, seed: int) -> Setup:
                   for _ in range(int(rng.integers(2, most + 1)))]
         blocks = _blocks(rng, labels, containers, disorder=True)
         objs = containers + blocks + _distractors(rng, int(rng.integers(0, 2)), blocks, containers)
+    elif task_type == "sort_size":
+        counts = [int(rng.integers(1, 4)) for _ in SIZED]
+        while sum(counts) > 5:
+            counts[int(np.argmax(counts))] -= 1
+        sizes = [v for v, c in zip(SIZED, counts) for _ in range(c)]
+        rng.shuffle(sizes)
+        containers = _containers(rng, 2)          # three 15 cm boxes hold one 6 cm block each
+        pos = _positions(rng, len(sizes), [], containers)
+        objs = containers + [{"id": f"b{i + 1}", "name": "block", "color": str(rng.choice(BLOCK_COLORS)),
+                              "shape": "cuboid", "size": list(SIZED[v]), "at": list(p)}
+                             for i, (v, p) in enumerate(zip(sizes, pos))]
+    elif task_type == "clear_table":
+        containers = _containers(rng, 1)
+        kinds = [CLEARABLE[int(rng.integers(len(CLEARABLE)))] for _ in range(int(rng.integers(2, 5)))]
+        pos = _positions(rng, len(kinds), [], containers)
+        objs = containers + [{"id": f"o{i + 1}", "name": n, "color": str(rng.choice(CLEAR_COLORS[n])), "shape": sh,
+                              "size": list(sz), "at": list(p)} for i, ((n, sh, sz), p) in enumerate(zip(kinds, pos))]
+        return Setup(task_type, seed, objs, surface="table")
+    elif task_type == "tidy_up":
+        containers = _containers(rng, 1)
+        labels = ([("red", "cuboid")] * int(rng.integers(1, 3)) + [("green", "cuboid")] * int(rng.integers(2, 4)))
+        rng.shuffle(labels)
+        objs = containers + _blocks(rng, labels, containers, disorder=False)
     elif task_type == "stack":
         n = int(rng.choice([3, 4, 4]))
         labels = [(str(c), "cuboid") for c in rng.choice(BLOCK_COLORS, size=n, replace=False)]
@@ -209,7 +239,16 @@ def minimum_moves(task_type: str, objects: list[dict]) -> int:
         return len(blocks) - best
     if task_type == "put_away":
         return min(sum(1 for b in blocks if home[b["id"]] != c) for c in boxes)
-    attr = "color" if task_type == "sort_color" else "shape"
+    if task_type == "clear_table":
+        return sum(1 for o in objects if o["id"] not in boxes and o.get("on") not in boxes)
+    if task_type == "tidy_up":
+        red = [o for o in blocks if o["color"] == "red"]
+        green = [o for o in blocks if o["color"] == "green"]
+        return minimum_moves("put_away", red + [o for o in objects if o["id"] in boxes]) + \
+            minimum_moves("stack", green)
+    attr = {"sort_color": "color", "sort_shape": "shape"}.get(task_type, "size")
+    if attr == "size":
+        blocks = [{**b, "size": "small" if max(b["size"][:2]) < 0.045 else "large"} for b in blocks]
     values = sorted({b[attr] for b in blocks})
     best = len(blocks)
     for perm in permutations(boxes, len(values)):

@@ -19,6 +19,7 @@ from skills import InContainer, OnGround, OnObject, PickUp, PutDown, SkillContex
 from tasks.facts import WorldFacts
 from tasks.planner import Move
 from tasks.replay import StepOutcome
+from tasks.sizes import size_distribution, split_width
 
 
 class SimTaskWorld:
@@ -62,37 +63,69 @@ class SimTaskWorld:
         """The goal on the simulator's truth (docs/CONTRACTS.md ``sorted_by`` / ``all_in`` semantics, towers)."""
         state = self.body.truth.true_state()
         blocks = [s for s in state.values() if s.name == "block"]
-        home = {b.id: container_of(b, state) for b in blocks}
-        loose = [b.id for b in blocks if home[b.id] is None]
-        if task_type in ("sort_color", "sort_shape"):
-            attr = "color" if task_type == "sort_color" else "shape"
+        if task_type == "clear_table":
+            return _one_home([s for s in state.values() if s.name not in CONTAINERS], state)
+        if task_type == "tidy_up":
+            away = _one_home([b for b in blocks if b.color == "red"], state)
+            tower = _tower([b for b in blocks if b.color == "green"])
+            return away[0] and tower[0], f"{away[1]}; {tower[1]}"
+        if task_type in ("sort_color", "sort_shape", "sort_size"):
+            home = {b.id: container_of(b, state) for b in blocks}
+            loose = [b.id for b in blocks if home[b.id] is None]
             if loose:
                 return False, f"not in a container: {', '.join(loose)}"
+            value = _attribute(task_type, blocks)
             per_box: dict[str, set[str]] = defaultdict(set)
             per_value: dict[str, set[str]] = defaultdict(set)
             for b in blocks:
-                per_box[home[b.id]].add(getattr(b, attr))
-                per_value[getattr(b, attr)].add(home[b.id])
+                per_box[home[b.id]].add(value[b.id])
+                per_value[value[b.id]].add(home[b.id])
             mixed = [c for c, v in per_box.items() if len(v) > 1]
             split = [v for v, c in per_value.items() if len(c) > 1]
             if mixed or split:
                 return False, f"mixed containers {mixed}, split values {split}"
             return True, "sorted"
         if task_type == "put_away":
-            homes = set(home.values())
-            return (not loose and len(homes) == 1), f"loose {loose}, containers {sorted(map(str, homes))}"
-        bases = [b for b in blocks if on_ground(b)]
-        above = {b.id: [a.id for a in blocks if on_top_of(a, b)] for b in blocks}
-        if len(bases) != 1:
-            return False, f"{len(bases)} blocks on the ground"
-        chain, k = [bases[0].id], bases[0].id
-        while above[k] and len(chain) <= len(blocks):
-            k = above[k][0]
-            chain.append(k)
-        return len(chain) == len(blocks), f"tower {chain} of {len(blocks)} blocks"
+            return _one_home(blocks, state)
+        return _tower(blocks)
 
     def close(self) -> None:
         self.body.close()
+
+
+CONTAINERS = ("box", "bowl", "bucket")
+
+
+def _attribute(task_type: str, blocks: list) -> dict[str, str]:
+    """Each block's true value of the sort's attribute (size: the class ``tasks.sizes`` splits by)."""
+    if task_type != "sort_size":
+        attr = "color" if task_type == "sort_color" else "shape"
+        return {b.id: str(getattr(b, attr)) for b in blocks}
+    split = split_width([max(b.size[:2]) for b in blocks])
+    out = {}
+    for b in blocks:
+        dist = size_distribution(max(b.size[:2]), split)
+        out[b.id] = max(dist, key=dist.get)
+    return out
+
+
+def _one_home(objs: list, state: dict) -> tuple[bool, str]:
+    home = {o.id: container_of(o, state) for o in objs}
+    loose = [i for i, c in home.items() if c is None]
+    homes = set(home.values())
+    return bool(objs) and not loose and len(homes) == 1, f"loose {loose}, containers {sorted(map(str, homes))}"
+
+
+def _tower(blocks: list) -> tuple[bool, str]:
+    bases = [b for b in blocks if on_ground(b)]
+    above = {b.id: [a.id for a in blocks if on_top_of(a, b)] for b in blocks}
+    if len(bases) != 1:
+        return False, f"{len(bases)} blocks on the ground"
+    chain, k = [bases[0].id], bases[0].id
+    while above[k] and len(chain) <= len(blocks):
+        k = above[k][0]
+        chain.append(k)
+    return len(chain) == len(blocks), f"tower {chain} of {len(blocks)} blocks"
 
 
 class SimWorldFactory:

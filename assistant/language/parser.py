@@ -21,7 +21,8 @@ from assistant.language.errors import LanguageError
 
 MAX_CHARS = 400          # longer input is refused with a sentence (parsing time stays bounded)
 MAX_WORDS = 60
-_TASK_SLOT = r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
+_TASK_SLOT = (r"(?P<task>[a-z]+(?: (?:away|together|aside|out|up|in order))?)"
+              r"(?P<surface> (?:off |from )?(?:the )?(?:table|floor|ground))?")   # "what does clear the table mean"
 _NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them", "so", "now", "all", "done",
               "in", "on", "inside", "under", "behind", "between", "near", "at", "to", "of", "there", "here",
               "where", "your", "my", "there", "left", "right", "next"}   # "what is in the box" asks no task
@@ -138,8 +139,10 @@ class Parser:
                 if m is None:
                     continue
                 task = m.groupdict().get("task")
+                surface = m.groupdict().get("surface")         # a task over a surface: its verb may be a label word
                 if task is not None:
-                    if task.split()[0] in _NOT_TASKS or self.lex.kind_of(task.split()[0]) is not None:
+                    first = task.split()[0]
+                    if first in _NOT_TASKS or (not surface and self.lex.kind_of(first) is not None):
                         if kind == "query_task":
                             continue
                         task = None

@@ -48,12 +48,14 @@ def test_minimum_moves_on_known_setups():
 
 def test_every_task_type_generalises_on_a_few_setups():
     report = run("plan", 3, TASK_TYPES, symbolic_world, TasksConfig(), log=lambda s: None)
-    assert len(report.outcomes) == 12
+    assert len(report.outcomes) == 3 * len(TASK_TYPES)
     assert all(o.ok for o in report.outcomes), [o.cause for o in report.outcomes if not o.ok]
     assert all(o.moves >= o.minimum for o in report.outcomes)
     assert report.learned["sort"] == "Put the blocks into containers so that each container holds one color."
     text = markdown([report])
     assert "| sort_shape | 3 | 3 | 100.0 % |" in text
+    assert report.learned["tidy up"] == "First put away the red blocks, then stack the green blocks."
+    assert "| tidy_up | 3 | 3 | 100.0 % |" in text and "| sort_size | 3 | 3 | 100.0 % |" in text
 
 
 def test_the_report_goes_into_a_directory_or_a_new_path_without_a_suffix(tmp_path):
