@@ -72,9 +72,21 @@ def test_sorted_by_and_all_in():
     assert check_expect({"all_in": {"name": "block", "container": "k"}}, ctx(after=s))[0].ok
 
 
+def test_sorted_by_size_splits_the_true_footprints():
+    s = {"k": box("k", "box", "brown", (-0.15, 0.8), 0.0, (0.2, 0.16, 0.06)),
+         "w": box("w", "box", "white", (0.15, 0.8), 0.0, (0.2, 0.16, 0.06)),
+         "a": box("a", "block", "red", (-0.18, 0.8), 0.005, (0.035, 0.035, 0.035)),
+         "b": box("b", "block", "blue", (-0.12, 0.8), 0.005, (0.035, 0.035, 0.035)),
+         "c": box("c", "block", "red", (0.15, 0.8), 0.005, (0.06, 0.06, 0.055))}
+    assert check_expect({"sorted_by": {"name": "block", "attribute": "size"}}, ctx(after=s))[0].ok
+    s["b"] = box("b", "block", "blue", (-0.12, 0.8), 0.005, (0.06, 0.06, 0.055))
+    (bad,) = check_expect({"sorted_by": {"name": "block", "attribute": "size"}}, ctx(after=s))
+    assert not bad.ok and bad.found["mixed"] == {"k": ["large", "small"]}
+
+
 def test_registry_covers_the_contract():
     assert set(EXPECTS) == {"reply", "grounded", "holding", "on", "in", "on_ground", "left_of", "right_of",
-                            "in_front_of", "behind", "unchanged", "task_known", "sorted_by", "all_in"}
+                            "in_front_of", "behind", "unchanged", "task_known", "task_unknown", "sorted_by", "all_in"}
 
 
 @pytest.mark.parametrize("expect", [{"onn": ["a", "b"]}, {"on": "a"}, {"reply": "("},
