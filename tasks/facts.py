@@ -230,8 +230,11 @@ def _over_footprint(x: float, y: float, c: ObjectFacts, margin: float) -> bool:
 
 def _inside(a: ObjectFacts, c: ObjectFacts, s: TasksConfig) -> bool:
     x, y, _ = a.position
-    return (_over_footprint(x, y, c, s.in_margin)   # centre over the footprint
-            and a.bottom < c.height)                # and its lowest point below the rim
+    # centre over the footprint, and its lowest point below the rim; or its top hardly above the rim:
+    # an object as tall as the box's inside (a 6 cm cup on a 1 cm floor) shows no point below the
+    # rim, while one resting on the rim has its whole height above it
+    return (_over_footprint(x, y, c, s.in_margin)
+            and (a.bottom < c.height or a.height <= c.height + s.on_tolerance))
 
 
 def _on(a: ObjectFacts, b: ObjectFacts, s: TasksConfig) -> bool:

@@ -90,6 +90,19 @@ def test_resting_on_the_rim_or_above_a_full_box_is_not_in_it():
     assert f.location(key_of(f, "low")) == Location("in", key_of(f, "b"))
 
 
+def test_an_object_as_tall_as_the_box_inside_is_in_it():
+    """A 6 cm cup on a 1 cm floor of a 7 cm box: the camera sees none of it below the rim."""
+    from dataclasses import replace
+
+    from tasks.facts import facts_from_objects
+
+    f = _facts([box("b", "brown", 0.0, 0.7), block("cup", "blue", 0.0, 0.7, z0=0.01, size=(0.05, 0.05, 0.055))])
+    cup, b = key_of(f, "cup"), key_of(f, "b")
+    seen = replace(f.get(cup), bottom=f.get(b).height + 0.002)      # its lowest visible point: at the rim
+    again = facts_from_objects([seen, f.get(b)])
+    assert again.location(cup) == Location("in", b)
+
+
 def test_a_lone_misread_value_joins_a_shared_one_it_gives_enough_probability():
     from tasks.goals.partition import merge_singletons
 
