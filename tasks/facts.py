@@ -16,6 +16,7 @@ import numpy as np
 from perception.records import ATTRIBUTE_KINDS, Percept, PerceivedObject
 from tasks.settings import TasksConfig
 from skills.geometry import footprint as min_area_footprint
+from tasks.sizes import with_sizes
 
 RelationKind = Literal["in", "on"]
 LocationKind = Literal["in", "on", "ground"]
@@ -229,8 +230,11 @@ def _over_footprint(x: float, y: float, c: ObjectFacts, margin: float) -> bool:
 
 def _inside(a: ObjectFacts, c: ObjectFacts, s: TasksConfig) -> bool:
     x, y, _ = a.position
-    return (_over_footprint(x, y, c, s.in_margin)   # centre over the footprint
-            and a.bottom < c.height)                # and its lowest point below the rim
+    # centre over the footprint, and its lowest point below the rim; or its top hardly above the rim:
+    # an object as tall as the box's inside (a 6 cm cup on a 1 cm floor) shows no point below the
+    # rim, while one resting on the rim has its whole height above it
+    return (_over_footprint(x, y, c, s.in_margin)
+            and (a.bottom < c.height or a.height <= c.height + s.on_tolerance))
 
 
 def _on(a: ObjectFacts, b: ObjectFacts, s: TasksConfig) -> bool:
@@ -265,10 +269,10 @@ def facts_from_objects(objects: Iterable[ObjectFacts], settings: TasksConfig | N
 
 
 def facts_from_percept(percept: Percept, settings: TasksConfig | None = None) -> WorldFacts:
-    """Symbols and relations of every perceived object of one frame."""
+    """Symbols and relations of every perceived object of one frame (with size classes, ``tasks.sizes``)."""
     s = settings or TasksConfig()
     names = container_names()
-    objs = {object_key(o): object_facts(o, names) for o in percept.objects}
+    objs = with_sizes({object_key(o): object_facts(o, names) for o in percept.objects})
     return WorldFacts(objs, relations(objs, s), percept)
 
 

@@ -14,7 +14,8 @@ def _facts(items):
 def test_top_labels_and_container_flag():
     f = _facts([block("a", "red", 0.0), box("b", "brown", 0.2)])
     a, b = f.get(key_of(f, "a")), f.get(key_of(f, "b"))
-    assert a.labels == {"name": "block", "color": "red", "shape": "cuboid", "material": "wood"}
+    assert a.labels == {"name": "block", "color": "red", "shape": "cuboid", "material": "wood",
+                        "size": "medium"}              # one block: no size class to split (tasks.sizes)
     assert a.confidence["color"] == 0.9 and not a.container and b.container
     assert a.describe() == "the red block"
 
@@ -87,6 +88,19 @@ def test_resting_on_the_rim_or_above_a_full_box_is_not_in_it():
                 block("low", "green", 0.06, 0.7, z0=0.01)])
     assert f.location(key_of(f, "rim")).kind != "in"
     assert f.location(key_of(f, "low")) == Location("in", key_of(f, "b"))
+
+
+def test_an_object_as_tall_as_the_box_inside_is_in_it():
+    """A 6 cm cup on a 1 cm floor of a 7 cm box: the camera sees none of it below the rim."""
+    from dataclasses import replace
+
+    from tasks.facts import facts_from_objects
+
+    f = _facts([box("b", "brown", 0.0, 0.7), block("cup", "blue", 0.0, 0.7, z0=0.01, size=(0.05, 0.05, 0.055))])
+    cup, b = key_of(f, "cup"), key_of(f, "b")
+    seen = replace(f.get(cup), bottom=f.get(b).height + 0.002)      # its lowest visible point: at the rim
+    again = facts_from_objects([seen, f.get(b)])
+    assert again.location(cup) == Location("in", b)
 
 
 def test_a_lone_misread_value_joins_a_shared_one_it_gives_enough_probability():
