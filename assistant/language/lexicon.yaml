@@ -94,10 +94,10 @@ group:
     phrases: ["{on|at|to|in} the {right|far right|right side|right hand side|right end|right edge}", "{farthest|furthest} {to the right|right}", "most to the right", "{on|at|in} the {very|extreme} right", "{on|at|in} the {rightmost|right most} {position|place|spot|side|end|}", "{on|at|in} the right {position|place|spot}", "{more|further|farther} {to the right|right}"]
   foremost:
     words: [foremost, frontmost, front most, front, nearest, closest, nearer, closer, near, front row]
-    phrases: ["{in|at|on} the {front|very front|far front|front row|foremost position|frontmost position}", "{nearest|closest|nearer|closer} {to you|to me|to us|to the robot|to the camera|you|me|us|the robot|the camera}", "{in|at} front", "most in front", "more {in front|to the front|forward}"]
+    phrases: ["{in|at|on} the {front|very front|far front|front row|foremost position|frontmost position}", "{nearest|closest|nearer|closer} {to you|to me|to us|to the robot|to the camera|you|me|us|the robot|the camera}", "{in|at} front", "most in front", "more {in front|to the front|forward}", "along the {front|front edge|near side|near edge}"]
   backmost:
     words: [backmost, back most, rearmost, hindmost, back, rear, farthest, furthest, farther, further, far, back row]
-    phrases: ["{in|at|on} the {back|rear|far back|very back|back row|backmost position}", "{farthest|furthest|farther|further} {from you|from me|from us|from the robot|from the camera|away|back|away from you|away from me|away from the robot}", "at back", "most in the back", "more {in the back|to the back|at the back|back}"]
+    phrases: ["{in|at|on} the {back|rear|far back|very back|back row|backmost position}", "{farthest|furthest|farther|further} {from you|from me|from us|from the robot|from the camera|away|back|away from you|away from me|away from the robot}", "at back", "most in the back", "more {in the back|to the back|at the back|back}", "along the {back|back edge|far side|far edge}"]
   highest:
     words: [highest, tallest, higher, taller, tall, high, topmost, uppermost]
   lowest:
@@ -215,7 +215,7 @@ layout:
   line: [line, straight line, chain, string, sequence]
   diagonal: [diagonal, diagonal line, slanted line]
   column: [column, col, file, queue]
-  group: [group, cluster, bunch, set, collection, clump, lot]
+  group: [group, cluster, bunch, set, collection, clump, lot, grid, arrangement, formation, block of blocks]
   stack: [stack, tower, pile, heap]
 layout_side:
   back: [back, rear, far, farther, further, farthest, furthest, behind, top, last, second, upper, rearmost, backmost, "farthest from you"]

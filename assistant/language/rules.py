@@ -232,6 +232,9 @@ class Grammar:
         """Post-modifiers: relative clauses, binary relations with landmarks, group phrases."""
         while i < len(w):
             j = i + 1 if w[i] == "and" and i + 1 < len(w) else i
+            if w[j:j + 2] in (["the", "one"], ["the", "ones"]) and j + 2 < len(w) and j > np.start \
+                    and not np.anaphora:
+                j += 2                                     # "the last block of the back row, the one on your right"
             rel = match(w, j, self.relative)
             if not rel and np.head is None and not np.colors:
                 rel = match(w, j, self.relative_more)      # "whatever is between ..."
