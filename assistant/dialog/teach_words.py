@@ -23,7 +23,7 @@ if TYPE_CHECKING:
 
 _NOT_WORDS = {"it", "this", "that", "one", "thing", "object", "the", "a", "an", "what", "which", "here", "there",
               "me", "you", "them", "something", "anything", "also", "too"}
-_PREFIXES = ["ok", "okay", "so", "now", "and", "look", "see", "hey", "robot", "please", "well", "listen"]
+PREFIXES = ["ok", "okay", "so", "now", "and", "look", "see", "hey", "robot", "please", "well", "listen"]
 
 
 class WordDesk:
@@ -48,7 +48,7 @@ class WordDesk:
             self._wordings = compile_wordings(lex.table("teach_words"), {"<k>"})
             self._known = {w: k for k in ("name", "color", "shape", "material") for w in lex.surface.get(k, {})}
             self._known_for = lex
-        words = strip_prefixes(normalise(text).split(), _PREFIXES, ("please", "robot", "thanks"))
+        words = strip_prefixes(normalise(text).split(), PREFIXES, ("please", "robot", "thanks"))
         if not words or not self._wordings:
             return None
         from assistant.language.parser import _parser

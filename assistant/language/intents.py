@@ -16,7 +16,7 @@ from assistant.language.tokens import normalise
 from assistant.language.wordings import DescriptionSlots, bindings, compile_wordings, strip_prefixes
 
 ACTS = ("greet", "thanks", "help", "abilities", "history", "undo", "put_back", "again", "other")
-_PREFIXES = ["robot", "hey robot", "ok", "okay", "please", "so", "oh", "ah", "um", "uh", "well", "and"]
+PREFIXES = ["robot", "hey robot", "ok", "okay", "please", "so", "oh", "ah", "um", "uh", "well", "and"]
 
 
 @dataclass
@@ -42,7 +42,7 @@ class IntentReader:
 
     def read(self, text: str) -> Intent | None:
         words, fixes = self.parser.speller.correct(normalise(text).split())
-        words = strip_prefixes(words, _PREFIXES, ("please", "robot", "now", "thanks"))
+        words = strip_prefixes(words, PREFIXES, ("please", "robot", "now", "thanks"))
         if not words:
             return None
         slots = DescriptionSlots(self.parser)

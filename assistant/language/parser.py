@@ -310,6 +310,11 @@ def _default_config():
     return load_config()
 
 
+# Words that join the steps of a compound command before the next verb, longest first (the
+# speech grammar says the same: assistant/speech/grammar.py).
+SEQUENCE_JOINS = ("and then", "and", "then")
+
+
 def parse_sequence(text: str, lexicon: Lexicon | None = None, config=None) -> list[Command]:
     """Several commands in one utterance, split before an action verb after "and" / "then" / ",":
     "pick up the red block and put it on the green block" -> [pick ..., put ...]."""
@@ -317,7 +322,8 @@ def parse_sequence(text: str, lexicon: Lexicon | None = None, config=None) -> li
     lexicon = lexicon or load_lexicon(config)
     parser = _parser(lexicon, config.language.spacy_model)
     verbs = sorted(parser.verbs, key=len, reverse=True)
-    pattern = r"\s*(?:,\s*)?\b(?:and then|and|then)\b\s*(?=(?:%s)\b)" % "|".join(map(re.escape, verbs))
+    joins = "|".join(map(re.escape, SEQUENCE_JOINS))
+    pattern = r"\s*(?:,\s*)?\b(?:%s)\b\s*(?=(?:%s)\b)" % (joins, "|".join(map(re.escape, verbs)))
     parts = [p for p in re.split(pattern, normalise(text)) if p.strip()]
     return [parser.parse(p) for p in parts] or [parser.parse(text)]
 

@@ -55,7 +55,9 @@ def _word_index(a: Automaton) -> dict[int, dict[str, list[int]]]:
 
 
 def _closure(states: set[int], eps: dict[int, list[int]]) -> set[int]:
-    stack, seen = list(states), set(states)
+    """``states`` and every state reached from them by epsilon arcs (only states with epsilon
+    arcs are walked: a reversed DFA has none, and the subsets there are large)."""
+    stack, seen = [s for s in states if s in eps], set(states)
     while stack:
         for d in eps.get(stack.pop(), ()):
             if d not in seen:
@@ -159,7 +161,42 @@ def minimize(a: Automaton) -> Automaton:
 
 
 def minimal_dfa(grammar: JsgfGrammar) -> Automaton:
-    return minimize(to_nfa(grammar))
+    """The grammar's minimal DFA; one public rule is already minimised while the NFA is built."""
+    memo: dict[str, Automaton] = {}
+    nfa = to_nfa(grammar, memo=memo)
+    if len(grammar.public) == 1:
+        return memo[grammar.public[0]]
+    return minimize(nfa)
+
+
+def read_fsg(text: str) -> Automaton:
+    """The automaton of an FSG file written by ``fsg_text`` (its extra final state dropped)."""
+    n = start = final = 0
+    arcs: list[tuple[int, str, int]] = []
+    finals: set[int] = set()
+    for line in text.splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "NUM_STATES":
+            n = int(parts[1])
+        elif parts[0] == "START_STATE":
+            start = int(parts[1])
+        elif parts[0] == "FINAL_STATE":
+            final = int(parts[1])
+        elif parts[0] == "TRANSITION":
+            src, dst = int(parts[1]), int(parts[2])
+            if len(parts) == 4 and dst == final:
+                finals.add(src)
+            else:
+                arcs.append((src, parts[4], dst))
+    return Automaton(n - 1, arcs, {start}, finals)
+
+
+def cached_dfa(grammar: JsgfGrammar, jsgf_text: str, cache_dir: Path) -> Automaton:
+    """The grammar's minimal DFA, read back from its cached FSG file (built on first use: the
+    conversation grammar takes tens of seconds to minimise here)."""
+    return read_fsg(cached_fsg(grammar, jsgf_text, cache_dir).read_text(encoding="utf-8"))
 
 
 def fsg_text(dfa: Automaton, name: str = "commands") -> str:

@@ -5,19 +5,25 @@ verbs (pick / put / move), task words, referring expressions (determiners, quant
 shapes, materials, group words before the head, group phrases after it, names and their plurals,
 nameless heads, binary relations with a landmark, relative clauses two levels deep),
 destinations (on / in / to X, the ground in front of X, to the left of X), task commands
-("sort the blocks by color"), the teaching phrases and the control words (cancel, yes, no).
-pocketsphinx decodes with it directly; ``CommandGrammar.accepts`` and the Vosk word list use
-the same text through ``assistant.speech.jsgf``.
+("sort the blocks by color"), compound commands ("pick up X and put it on Y", "put X and Y in
+the box"), the teaching phrases and the control words (cancel, yes, no); and the conversation
+(grammar_conversation.py): questions, first contact, history / undo / corrections and the
+word-teaching phrases. Words a user taught (the user lexicon, ``UserWords``) are in it with the
+lexicon's own: names and colours as entries, synonyms beside their label's words, in either
+vocabulary. pocketsphinx decodes with it directly; ``CommandGrammar.accepts`` and the Vosk word
+list use the same text through ``assistant.speech.jsgf``.
 """
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
-from pathlib import Path
 
-import yaml
-
-from assistant.language.lexicon import Lexicon, expand, load_lexicon, plural
+from assistant.dialog.teach_words import PREFIXES as TEACH_PREFIXES
+from assistant.language.intents import PREFIXES as INTENT_PREFIXES
+from assistant.language.lexicon import Lexicon, extended_lexicon, load_lexicon, plural
+from assistant.language.parser import SEQUENCE_JOINS
+from assistant.language.user_words import UserWords
+from assistant.speech.grammar_conversation import conversation_rules
 from assistant.speech.jsgf import JsgfGrammar
 from robot.config import Config
 
@@ -54,6 +60,7 @@ class CommandGrammar:
     jsgf: str
     words: frozenset[str]
     task_words: tuple[str, ...]
+    taught: tuple[str, ...] = ()         # the user's taught words in it (sorted)
     parsed: JsgfGrammar = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -69,10 +76,8 @@ class CommandGrammar:
 
 
 def _task_phrases(lex: Lexicon, section: str) -> list[str]:
-    """A phrase section with its {task} slot as the <task> rule (the lexicon expands it to a word)."""
-    raw = yaml.safe_load(Path(lex.source).read_text(encoding="utf-8"))[section]
-    slot = "tasksslot"
-    return [p.replace(slot, "<task>") for pat in raw for p in expand(str(pat).replace("{task}", slot))]
+    """A phrase section with its {task} slot (kept by the lexicon's expansion) as the <task> rule."""
+    return [p.replace("{task}", "<task>") for p in lex.list(section)]
 
 
 # Words kept per lexicon entry / list in the "core" vocabulary (the lexicon lists the usual
@@ -80,22 +85,28 @@ def _task_phrases(lex: Lexicon, section: str) -> list[str]:
 CORE_TAKE = {"verbs": 5, "task": 99, "det": 2, "quant": 1, "color": 1, "shape": 1, "material": 2,
              "group_word": 3, "group_phrase": 1, "name": 1, "nameless": 3, "binary": 2, "relative": 1,
              "anaphor": 1, "dest_prep": 3, "ground": 3, "criterion": 1, "filler": 2, "cancel": 6,
-             "affirm": 1, "deny": 1, "teach_end": 1, "query": 3}
+             "affirm": 1, "deny": 1, "teach_end": 1, "query": 3, "join": 3}
 
 
 # Odds of each optional part when sampling sentences for the language model, keyed by the
 # optional's last symbol (see JsgfGrammar.sample): people say "the" nearly always, "all" rarely.
 SAMPLING_ODDS = {"quant": 0.08, "det": 0.92, "premod": 0.7, "group_phrase": 0.12, "relative": 0.4,
                  "ref0": 0.3, "ref1": 0.2, "down": 0.35, "dest": 0.5, "criterion": 0.15, "the": 0.5,
-                 "dest_prep": 0.7, "and": 0.3}
+                 "dest_prep": 0.7, "and": 0.3, "question_prefix": 0.1, "intent_prefix": 0.1,
+                 "teach_word_prefix": 0.1}
 
 
-def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full") -> dict[str, str]:
-    """Rule name -> JSGF expansion, every terminal taken from the lexicon (or the task words)."""
+def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full",
+           taught: tuple[str, ...] = ()) -> dict[str, str]:
+    """Rule name -> JSGF expansion, every terminal taken from the lexicon (or the task words);
+    ``taught``: the user's words in ``lex`` (kept in the core vocabulary too)."""
+    keep = set(taught)
 
     def take(slot: str, items) -> list[str]:
         items = list(dict.fromkeys(items))
-        return items[: CORE_TAKE[slot]] if vocabulary == "core" else items
+        if vocabulary != "core":
+            return items
+        return items[: CORE_TAKE[slot]] + [i for i in items[CORE_TAKE[slot]:] if i in keep]
 
     def per_entry(kind: str, slot: str, attr: str = "words") -> list[str]:
         out: list[str] = []
@@ -160,41 +171,61 @@ def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full") 
     r["verb"] = "/3/ <pick_verb> | /3/ <put_verb> | /2/ <move_verb> | /1/ <task>"
     r["command"] = ("/20/ <verb> <target> [up | down] [<dest>] [by [their | its | the] <criterion>]"
                     " | /1/ <task> [by [their | its | the] <criterion>]")
+    # Compound commands (assistant/dialog/compound.py): two steps joined before the second verb,
+    # or one verb shared by two objects ("put the red block and the blue block in the box").
+    r["join"] = _alt(take("join", list(SEQUENCE_JOINS)), zipf=True)
+    r["compound"] = "/3/ <command> <join> <command> | /1/ <verb> <target> and <target> [up | down] [<dest>]"
+    r.update(conversation_rules(lex, taught, INTENT_PREFIXES, TEACH_PREFIXES))
     r["utterance"] = ("/30/ <command> | /2/ <filler> <command> | /1/ <command> <filler> | /1/ <teach_end>"
-                      " | /1/ <query> | /1/ <cancel> | /1/ <affirm> | /1/ <deny> | /3/ <target>")
+                      " | /1/ <query> | /1/ <cancel> | /1/ <affirm> | /1/ <deny> | /3/ <target>"
+                      " | /2/ <compound> | /8/ <talk>")
     return r
 
 
-def build_jsgf(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full") -> str:
-    """The JSGF text of the command grammar (``vocabulary``: core or full)."""
-    rules = _rules(lex, task_words, vocabulary)
+def build_jsgf(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full",
+               taught: tuple[str, ...] = ()) -> str:
+    """The JSGF text of the command grammar (``vocabulary``: core or full; ``taught``: user words in ``lex``)."""
+    rules = _rules(lex, task_words, vocabulary, taught)
     lines = ["#JSGF V1.0;", "grammar commands;", f"public <utterance> = {rules.pop('utterance')};"]
     for name, body in rules.items():
         lines.append(f"<{name}> = {body};")
     return "\n".join(lines) + "\n"
 
 
-def _generate(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str) -> CommandGrammar:
-    text = build_jsgf(lex, task_words, vocabulary)
+def _generate(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str, taught: tuple[str, ...] = ()) -> CommandGrammar:
+    text = build_jsgf(lex, task_words, vocabulary, taught)
     words = frozenset(JsgfGrammar.parse(text).words())
     bad = sorted(w for w in words if not _words_ok(w))
     if bad:
         from assistant.speech.errors import SpeechError  # noqa: PLC0415
 
         raise SpeechError(f"{lex.source}: words {bad[:5]} cannot be spoken (letters and ' only); fix the lexicon")
-    return CommandGrammar(text, words, task_words)
+    return CommandGrammar(text, words, task_words, taught)
 
 
-def command_grammar(config: Config, extra_tasks: tuple[str, ...] = (), vocabulary: str | None = None) -> CommandGrammar:
-    """The command grammar: lexicon words (``speech.vocabulary``) + ``speech.task_words`` + ``extra_tasks``."""
+def taught_words(words: UserWords | None) -> tuple[str, ...]:
+    """The user's taught words that can be spoken (letters and ' only), sorted; a word taught
+    with other characters stays typed-only."""
+    if words is None:
+        return ()
+    return tuple(sorted(w for w in (*words.labels, *words.synonyms) if _WORD.match(w)))
+
+
+def command_grammar(config: Config, extra_tasks: tuple[str, ...] = (), vocabulary: str | None = None,
+                    words: UserWords | None = None) -> CommandGrammar:
+    """The command grammar: lexicon words (``speech.vocabulary``) + ``speech.task_words`` +
+    ``extra_tasks``, and the words taught in ``words`` (a user lexicon) with the lexicon's own."""
     vocabulary = vocabulary or config.speech.vocabulary
-    lex = load_lexicon(config)
+    base = load_lexicon(config)
     tasks = tuple(sorted({" ".join(t.lower().split()) for t in (*config.speech.task_words, *extra_tasks)}))
-    key = (lex.source, id(lex), tasks, vocabulary)
+    signature = () if words is None else (
+        tuple(sorted((w, t.kind) for w, t in words.labels.items())), tuple(sorted(words.synonyms.items())))
+    key = (base.source, id(base), signature, tasks, vocabulary)
     if key not in _GRAMMARS:
-        _GRAMMARS[key] = _generate(lex, tasks, vocabulary)
+        lex = base if words is None else extended_lexicon(config, words)
+        _GRAMMARS[key] = _generate(lex, tasks, vocabulary, taught_words(words))
     return _GRAMMARS[key]
 
 
-# Generated grammars per (lexicon file, lexicon object, task words, vocabulary): a pure cache.
-_GRAMMARS: dict[tuple[str, int, tuple[str, ...], str], CommandGrammar] = {}
+# Generated grammars per (lexicon file, lexicon object, taught words, task words, vocabulary): a pure cache.
+_GRAMMARS: dict[tuple, CommandGrammar] = {}

@@ -15,6 +15,7 @@ import math
 import re
 from collections import defaultdict
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from assistant.speech.fsg import Automaton
@@ -172,13 +173,16 @@ def free_path(lat: Lattice, word_penalty: float, filler_penalty: float) -> float
 _DFAS: dict[tuple[str, int, int], WeightedDfa] = {}
 
 
-def grammar_dfa(grammar: "CommandGrammar", n_sentences: int, seed: int) -> WeightedDfa:
-    """The grammar's minimal DFA weighted by the LM's own seeded sample (memoised per process)."""
-    from assistant.speech.fsg import minimal_dfa  # noqa: PLC0415
+def grammar_dfa(grammar: "CommandGrammar", n_sentences: int, seed: int,
+                cache_dir: Path | None = None) -> WeightedDfa:
+    """The grammar's minimal DFA weighted by the LM's own seeded sample (memoised per process;
+    with ``cache_dir`` the automaton is also kept on disk, as the FSG search's file)."""
+    from assistant.speech.fsg import cached_dfa, minimal_dfa  # noqa: PLC0415
     from assistant.speech.lm import corpus  # noqa: PLC0415
 
     key = (grammar.jsgf, n_sentences, seed)
     if key not in _DFAS:
         sample = [s.split() for s in corpus(grammar, n_sentences, seed)]
-        _DFAS[key] = WeightedDfa.from_counts(minimal_dfa(grammar.parsed), sample)
+        dfa = minimal_dfa(grammar.parsed) if cache_dir is None else cached_dfa(grammar.parsed, grammar.jsgf, cache_dir)
+        _DFAS[key] = WeightedDfa.from_counts(dfa, sample)
     return _DFAS[key]

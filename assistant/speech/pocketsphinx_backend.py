@@ -81,7 +81,8 @@ class PocketsphinxRecognizer(Recognizer):
         self.decoder.activate_search(SEARCH)
         s = config.speech
         self.lattice = s.search == "lm" and s.rescore == "lattice"
-        self.dfa = grammar_dfa(self.grammar, s.lm_sentences, config.seed) if self.lattice else None
+        self.dfa = grammar_dfa(self.grammar, s.lm_sentences, config.seed,
+                               config.resolve(s.cache_dir)) if self.lattice else None
         calibrated = s.confidence == "calibrated" and self.lattice
         self.calibration = load_calibration(calibration_path(s.cmn)) if calibrated else None
         self._tmp = tempfile.TemporaryDirectory(prefix="ps-lattice-")

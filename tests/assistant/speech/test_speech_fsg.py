@@ -45,3 +45,14 @@ def test_fsg_text_format():
         assert parts[0] == "TRANSITION" and 0 <= int(parts[1]) < n and 0 <= int(parts[2]) < n
         outgoing[int(parts[1])] = outgoing.get(int(parts[1]), 0.0) + float(parts[3])
     assert all(abs(p - 1.0) < 1e-3 for p in outgoing.values())
+
+
+def test_the_cached_automaton_reads_back_as_the_minimal_dfa(tmp_path):
+    from assistant.speech.fsg import cached_dfa, read_fsg  # noqa: PLC0415
+
+    g = JsgfGrammar.parse(TOY)
+    small = minimal_dfa(g)
+    back = read_fsg(fsg_text(small))
+    assert (back.n, sorted(back.arcs), back.starts, back.finals) == (small.n, sorted(small.arcs), small.starts, small.finals)
+    assert sorted(cached_dfa(g, TOY, tmp_path).arcs) == sorted(small.arcs)
+    assert sorted(cached_dfa(g, TOY, tmp_path).arcs) == sorted(small.arcs)     # the second time from the file

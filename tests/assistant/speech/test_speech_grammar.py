@@ -1,6 +1,8 @@
 """The command grammar generated from the lexicon: coverage of the test set, pronunciations."""
 from __future__ import annotations
 
+from assistant.dialog.teach_words import PREFIXES as TEACH_PREFIXES
+from assistant.language.intents import PREFIXES as INTENT_PREFIXES
 from assistant.language.lexicon import load_lexicon, plural
 from assistant.speech.evaluate import load_commands
 from assistant.speech.grammar import build_jsgf, command_grammar
@@ -21,6 +23,7 @@ def test_grammar_words_come_from_the_lexicon(config):
     g = command_grammar(config)
     task_words = {w for t in config.speech.task_words for w in t.split()}
     extra = {"up", "down", "and", "by", "their", "its", "the"} | {plural(w) for w in lex.list("nameless")}
+    extra |= {w for p in (*INTENT_PREFIXES, *TEACH_PREFIXES) for w in p.split()}   # the typed readers' prefixes
     assert g.words - lex.vocabulary() - task_words - extra == set()
     # the paper's words are all there
     for w in ["pick", "grab", "leftmost", "rightmost", "foremost", "backmost", "behind", "sort", "cancel"]:
