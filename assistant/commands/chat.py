@@ -95,7 +95,7 @@ def say(session, text: str) -> tuple[str, bool]:
     return outcome.reply, bool(getattr(outcome, "ok", True))
 
 
-def _say(session: Session, text: str) -> None:
+def _say(session, text: str) -> None:
     reply, _ = say(session, text)
     print(f"robot> {reply}", flush=True)
 
@@ -108,30 +108,32 @@ def _ask_yes(question: str) -> bool:
 
 
 def _speech_loop(session: Session, config: Config, source: str, profile: str | None = None) -> int:
-    """Recognise a WAV file (or the microphone), confirm doubtful hypotheses, then act."""
+    """Recognise a WAV file (or the microphone), confirm doubtful hypotheses, then act; the
+    grammar follows the words taught in the conversation (assistant/speech/listening.py)."""
     from assistant.speech.adapt import with_profile
-    from assistant.speech.base import make_recognizer
+    from assistant.speech.listening import SpeechSession
 
     if profile:                 # a user's path: relative to where they run the command
         config = with_profile(config, Path(profile).resolve())
-    recognizer = make_recognizer(config)
+    speech = SpeechSession(session, config=config)
     while True:
         if source == "mic":
             from assistant.speech.audio import listen
 
             print("robot> (listening...)", flush=True)
-            hyp = recognizer.recognize(listen(rate=config.speech.sample_rate, min_level_db=config.speech.silence_db))
+            hyp = speech.hear(listen(rate=config.speech.sample_rate, min_level_db=config.speech.silence_db),
+                              act=False).hypothesis
         else:
-            hyp = recognizer.recognize_file(source)
+            hyp = speech.hear_file(source, act=False).hypothesis
         if not hyp.text:
             print("robot> I heard nothing.")
         elif hyp.needs_confirmation:
             if _ask_yes(f"I heard \"{hyp.text}\". Is that right? (yes/no)"):
-                _say(session, hyp.text)
+                _say(speech, hyp.text)
             else:
                 print("robot> OK, please say it again or type it.")
         else:
             print(f"you (heard)> {hyp.text}")
-            _say(session, hyp.text)
+            _say(speech, hyp.text)
         if source != "mic":
             return 0

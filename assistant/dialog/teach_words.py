@@ -21,7 +21,7 @@ from perception.records import PerceivedObject
 if TYPE_CHECKING:
     from assistant.dialog.manager import DialogManager
 
-_NOT_WORDS = {"it", "this", "that", "one", "thing", "object", "the", "a", "an", "what", "which", "here", "there",
+NOT_WORDS = {"it", "this", "that", "one", "thing", "object", "the", "a", "an", "what", "which", "here", "there",
               "me", "you", "them", "something", "anything", "also", "too"}
 PREFIXES = ["ok", "okay", "so", "now", "and", "look", "see", "hey", "robot", "please", "well", "listen"]
 
@@ -56,7 +56,7 @@ class WordDesk:
         for w in self._wordings:
             for b in bindings(w.parts, words, {"<k>": self._known}):
                 word = b.get("<w>")
-                if word is not None and (word in _NOT_WORDS or not word.isalpha() or len(word) < 2):
+                if word is not None and (word in NOT_WORDS or not word.isalpha() or len(word) < 2):
                     continue
                 ref = slots.reference(b["<x>"]) if "<x>" in b else None
                 if "<x>" in b and ref is None:

@@ -96,6 +96,10 @@ class Recognizer(abc.ABC):
     def reset_session(self) -> None:
         """A new speaker or session begins; back ends that adapt over a session forget it here."""
 
+    def set_grammar(self, grammar) -> None:
+        """Decode over ``grammar`` (a ``CommandGrammar`` with words taught or forgotten) from the next utterance."""
+        raise SpeechError(f"the {self.name} back end cannot change its grammar while it runs; restart it")
+
     def recognize_file(self, path: str | Path) -> Hypothesis:
         """Decode any WAV file (resampled to 16 kHz mono)."""
         return self.recognize(read_wav(path, SAMPLE_RATE))
@@ -125,22 +129,18 @@ def backend_class(name: str) -> type[Recognizer]:
     return getattr(importlib.import_module(module), cls)
 
 
-def parse_framer(config: Config) -> Framer | None:
-    """``text -> action-frame summary`` (None when the text does not parse); None if no parser is installed."""
+def parse_framer(config: Config, lexicon=None, taught: frozenset[str] = frozenset()) -> Framer | None:
+    """``text -> summary of the dialog's reading`` (assistant/speech/turns.py: a command's action
+    frame, a question, a conversation act, a teaching form; None when nothing reads it), with
+    ``lexicon`` (default: the configured one) and the user's ``taught`` words; None if no parser
+    is installed."""
     try:
-        from assistant.language.parser import parse  # noqa: PLC0415 (written by the language layer)
+        from assistant.language.lexicon import load_lexicon  # noqa: PLC0415 (written by the language layer)
+        from assistant.speech.turns import turn_frame  # noqa: PLC0415
     except ImportError:
         return None
-    from assistant.language.errors import LanguageError  # noqa: PLC0415
-
-    def frame(text: str) -> str | None:
-        try:
-            command = parse(text, config=config)
-        except LanguageError:
-            return None
-        return None if command.kind == "unknown" else command.summary()
-
-    return frame
+    lex = lexicon if lexicon is not None else load_lexicon(config)
+    return lambda text: turn_frame(text, lex, config, taught)
 
 
 def parse_validator(config: Config) -> Validator | None:

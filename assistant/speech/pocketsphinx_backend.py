@@ -62,32 +62,45 @@ class PocketsphinxRecognizer(Recognizer):
         self.decoder = Decoder(PsConfig(hmm=str(model / "en-us"), dict=str(model / "cmudict-en-us.dict"),
                                         lm=None, samprate=16000, loglevel="FATAL", fsgusefiller=False,
                                         lw=config.speech.lm_weight, **(profile.decoder_options() if profile else {})))
-        for word, prons in self.pronouncer.missing(self.grammar.words).items():
-            for k, phones in enumerate(prons):
-                self.decoder.add_word(word if k == 0 else f"{word}({k + 1})", phones, False)
-        try:
-            if config.speech.search == "fsg":
-                path = cached_fsg(self.grammar.parsed, self.grammar.jsgf, config.resolve(config.speech.cache_dir))
-                self.decoder.add_fsg(SEARCH, self.decoder.read_fsg(str(path)))
-            elif config.speech.search == "jsgf":
-                self.decoder.add_jsgf_string(SEARCH, self.grammar.jsgf)
-            else:
-                lm = cached_lm(self.grammar, config.resolve(config.speech.cache_dir),
-                               config.speech.lm_sentences, config.seed, config.speech.lm_discount)
-                self.decoder.add_lm_file(SEARCH, str(lm))
-        except (RuntimeError, ValueError) as e:
-            raise SpeechError(f"pocketsphinx refused the generated grammar ({e}); a grammar word may "
-                              "lack a pronunciation: add it to assistant/speech/domain.dict") from None
-        self.decoder.activate_search(SEARCH)
         s = config.speech
         self.lattice = s.search == "lm" and s.rescore == "lattice"
-        self.dfa = grammar_dfa(self.grammar, s.lm_sentences, config.seed,
-                               config.resolve(s.cache_dir)) if self.lattice else None
+        self._known: set[str] = set()           # words added to the decoder's dictionary
+        self._search(self.grammar)
         calibrated = s.confidence == "calibrated" and self.lattice
         self.calibration = load_calibration(calibration_path(s.cmn)) if calibrated else None
         self._tmp = tempfile.TemporaryDirectory(prefix="ps-lattice-")
         self._front: tuple[float | None, str] = (None, "batch")   # (warp, cmn) the front end was built with
         self.session = CepstralSession()
+
+    def _search(self, grammar: CommandGrammar) -> None:
+        """Decode over ``grammar`` from now on: pronunciations for the words the dictionary lacks
+        (assistant/speech/pronounce.py), its search (LM, FSG or JSGF) and the lattice DFA."""
+        config, s = self.config, self.config.speech
+        for word, prons in self.pronouncer.missing(grammar.words - self._known).items():
+            for k, phones in enumerate(prons):
+                self.decoder.add_word(word if k == 0 else f"{word}({k + 1})", phones, False)
+        self._known |= grammar.words
+        try:
+            if s.search == "fsg":
+                path = cached_fsg(grammar.parsed, grammar.jsgf, config.resolve(s.cache_dir))
+                self.decoder.add_fsg(SEARCH, self.decoder.read_fsg(str(path)))
+            elif s.search == "jsgf":
+                self.decoder.add_jsgf_string(SEARCH, grammar.jsgf)
+            else:
+                lm = cached_lm(grammar, config.resolve(s.cache_dir), s.lm_sentences, config.seed, s.lm_discount)
+                self.decoder.add_lm_file(SEARCH, str(lm))
+        except (RuntimeError, ValueError) as e:
+            raise SpeechError(f"pocketsphinx refused the generated grammar ({e}); a grammar word may "
+                              "lack a pronunciation: add it to assistant/speech/domain.dict") from None
+        self.decoder.activate_search(SEARCH)
+        self.dfa = grammar_dfa(grammar, s.lm_sentences, config.seed, config.resolve(s.cache_dir)) \
+            if self.lattice else None
+        self.grammar = grammar
+
+    def set_grammar(self, grammar: CommandGrammar) -> None:
+        """Decode over another grammar (words taught or forgotten); the session's state stays."""
+        if grammar.jsgf != self.grammar.jsgf:
+            self._search(grammar)
 
     def reset_session(self) -> None:
         """A new speaker or session: forget the carried cepstral means (speech.cmn: session)."""

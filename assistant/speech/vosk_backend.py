@@ -48,6 +48,11 @@ class VoskRecognizer(Recognizer):
         self._vosk = vosk
         self.words_json = json.dumps(vosk_word_list(self.grammar))
 
+    def set_grammar(self, grammar: CommandGrammar) -> None:
+        """Restrict the next utterances to ``grammar``'s words (a new KaldiRecognizer is made per utterance)."""
+        self.grammar = grammar
+        self.words_json = json.dumps(vosk_word_list(grammar))
+
     def accepts(self, text: str) -> bool:
         return "[unk]" not in text and self.grammar.accepts(text)
 
