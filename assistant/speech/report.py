@@ -9,6 +9,20 @@ from assistant.speech.confidence import calibration_path
 from assistant.speech.trials import Trial, VoiceResult
 from robot.config import Config
 
+# The conversation's figures (measured by assistant/speech/evaluate_turns.py; kept here so a new report keeps them).
+CONVERSATION = [
+    "## Conversation (questions, undo, corrections, compounds, taught words)",
+    "",
+    "Since commit d514d5c the grammar also holds the conversation, generated from the lexicon sections the typed readers match (`assistant/speech/grammar_conversation.py`: `questions` with their prefixes, relations, comparatives and attributes, `conversation`, `teach_words`, `numbers`; compound commands from `parser.SEQUENCE_JOINS`), and the user's taught words (names, colours, synonyms; `assistant/speech/listening.py` rebuilds the grammar when the speech session starts and after a word is taught or forgotten). Hypotheses are read as the dialog reads them (`assistant/speech/turns.py`).",
+    "",
+    "Measured at d514d5c with festival kal-170, speaker-independent (`--enrol 0`), the shipped settings:",
+    "",
+    "- Conversation set (`tests/assistant/speech/conversation.yaml`, 40 sentences: 14 questions, 14 first-contact / history / undo / correction turns, 4 compound commands, 8 with the taught words keystone, amber and ruby): 30 right and acted on (75.0 %), 6 asked, 4 acted on wrongly (`how many red blocks are there` → `... red box ...`, `undo the last two moves` → `... three moves`, `pick up the keystone` → `... keystones`, `how many ruby blocks` → `... ruby box`), median decode 718 ms. Reproduce: `python -m assistant.speech.evaluate_turns --voice kal-170`.",
+    "- Command set (this page's 122 commands + 8 out-of-grammar sentences), before (8533565) and after (d514d5c): 113 right (92.6 %) both; asked 5 and 4, executed wrongly 4 and 5; out-of-grammar rejected 8/8 both; median decode 1047 and 1705 ms (a larger trigram; the machine was shared). Reproduce: `python -m assistant.speech.evaluate --voices kal-170 --enrol 0 --out /tmp/speech.md`.",
+    "- Limits: one-word turns (`hello`, `undo`) and `where is the cup` were asked, not acted on, at confidence 0: the grammar-free lattice path gate (`speech.max_free_gap`) and the confidence calibration were fitted on commands only and were not refitted for the conversation. A word never taught is not in the vocabulary, so it cannot be taught by voice the first time: type it once (\"this is a keystone\"), then it can be spoken. A taught word makes the recogniser rebuild its trigram and lattice automaton (tens of seconds here, cached per grammar under `speech.cache_dir`). The enrolled six-voice table above was measured before the conversation grammar (its adaptation sentences are grammar samples) and was not re-run.",
+    ""
+]
+
 LIMITS = [
     "## Known limits", "",
     "- The figures above are after enrolment: each voice's profile was adapted to 150 sentences spoken by "
@@ -279,5 +293,6 @@ def report(results: list[VoiceResult], config: Config, seconds: float, enrol: in
         lines += [f"- `{t.typed}` → `{t.heard.text}` (confidence {t.heard.confidence:.2f}"
                   f"{', asked' if t.heard.needs_confirmation else ''})" for t in bad]
         lines.append("")
+    lines += CONVERSATION
     lines += LIMITS
     return "\n".join(lines) + "\n"
