@@ -21,9 +21,9 @@ from perception.records import PerceivedObject
 if TYPE_CHECKING:
     from assistant.dialog.manager import DialogManager
 
-_NOT_WORDS = {"it", "this", "that", "one", "thing", "object", "the", "a", "an", "what", "which", "here", "there",
+NOT_WORDS = {"it", "this", "that", "one", "thing", "object", "the", "a", "an", "what", "which", "here", "there",
               "me", "you", "them", "something", "anything", "also", "too"}
-_PREFIXES = ["ok", "okay", "so", "now", "and", "look", "see", "hey", "robot", "please", "well", "listen"]
+PREFIXES = ["ok", "okay", "so", "now", "and", "look", "see", "hey", "robot", "please", "well", "listen"]
 
 
 class WordDesk:
@@ -48,7 +48,7 @@ class WordDesk:
             self._wordings = compile_wordings(lex.table("teach_words"), {"<k>"})
             self._known = {w: k for k in ("name", "color", "shape", "material") for w in lex.surface.get(k, {})}
             self._known_for = lex
-        words = strip_prefixes(normalise(text).split(), _PREFIXES, ("please", "robot", "thanks"))
+        words = strip_prefixes(normalise(text).split(), PREFIXES, ("please", "robot", "thanks"))
         if not words or not self._wordings:
             return None
         from assistant.language.parser import _parser
@@ -56,7 +56,7 @@ class WordDesk:
         for w in self._wordings:
             for b in bindings(w.parts, words, {"<k>": self._known}):
                 word = b.get("<w>")
-                if word is not None and (word in _NOT_WORDS or not word.isalpha() or len(word) < 2):
+                if word is not None and (word in NOT_WORDS or not word.isalpha() or len(word) < 2):
                     continue
                 ref = slots.reference(b["<x>"]) if "<x>" in b else None
                 if "<x>" in b and ref is None:
