@@ -2,7 +2,7 @@
 
 The held-out corpus (heldout/) was written by an author who had not read the parser and was
 never tuned on; the floors below sit a little under the figures measured at the commit that
-wrote docs/LANGUAGE.md (see there). The tuning corpus (tune/) is only checked for form.
+wrote docs/LANGUAGE.md (see there). The tuning corpora (tune/, tune2/) are only checked for form.
 """
 from __future__ import annotations
 
@@ -14,9 +14,11 @@ import pytest
 from bench.language import score_corpus
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "language"
-# oracle perception: measured per construction on heldout/ at a589023 (docs/LANGUAGE.md), floors 3 points under
-ORACLE_FLOORS = {'between': 0.72, 'counting': 0.87, 'distance': 0.87, 'groups': 0.6, 'middle': 0.69, 'negation': 0.75, 'ordinal': 0.85, 'polite': 0.89, 'size': 0.84, 'support': 0.73, 'typos': 0.76, 'viewpoint': 0.75, 'all': 0.78}
-FULL_FLOOR = 0.79             # measured 573/706 = 81.2 % (docs/LANGUAGE.md)
+# oracle perception: measured per construction on heldout/ at 4b7c63e (docs/LANGUAGE.md), floors 3 points under
+ORACLE_FLOORS = {'between': 0.86, 'counting': 0.91, 'distance': 0.89, 'groups': 0.65, 'middle': 0.74, 'negation': 0.83,
+                 'ordinal': 0.92, 'polite': 0.95, 'size': 0.88, 'support': 0.82, 'typos': 0.78, 'viewpoint': 0.86,
+                 'all': 0.85}
+FULL_FLOOR = 0.87             # measured 634/706 = 89.8 % at 4b7c63e (docs/LANGUAGE.md)
 
 
 def _checker():
@@ -26,7 +28,7 @@ def _checker():
     return mod.check
 
 
-@pytest.mark.parametrize("folder", ["heldout", "tune"])
+@pytest.mark.parametrize("folder", ["heldout", "tune", "tune2"])
 def test_corpus_is_well_formed(folder):
     problems = [p for p in _checker()(DATA / folder) if "gap" not in p and "objects" not in p]
     assert problems == []
