@@ -194,7 +194,7 @@ ordinal_from:
   lowest: ["from the bottom", "from the bottom of {the stack|the tower|the pile|it}", "counting from the bottom", "up from the bottom"]
   leftmost: ["from the {left|left side|left end|left hand side}", from left, "{counting|starting} from the left"]
   rightmost: ["from the {right|right side|right end|right hand side}", from right, "counting from the right", "starting from the right"]
-  foremost: ["from the {front|front side|near side|near end|robot|camera}", "{counting|starting|} from {you|the robot|the front}", "{nearest|closest} {to you|to the robot|}", from front]
+  foremost: ["from the {front|front side|near side|near end|robot|camera}", "{counting|starting|} from {you|the robot|the front}", "{nearest|closest} {to you|to the robot|you|the robot|}", from front]
   backmost: ["from the {back|rear|far side|far end|back side}", "{farthest|furthest} {from you|from the robot|}", from back]
   # Counted from the speaker's side (language.speaker): "the second cup from my left".
   speaker_leftmost: ["from my {left|left side|left end|left hand side}", "counting from my left", "starting from my left"]

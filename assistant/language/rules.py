@@ -133,6 +133,11 @@ class Grammar:
             if hit and self._count(hit[1]) and np.quantifier is None:
                 np.quantifier, np.count = hit[1], self._count(hit[1])
                 i += hit[2]
+            elif i < len(w) and w[i] in self.numbers and self.numbers[w[i]] > 1 and np.quantifier is None \
+                    and self.starts_np_core(w, i + 1):    # "the five blocks", "the 6 cups"
+                np.count = self.numbers[w[i]]
+                np.quantifier = str(np.count)
+                i += 1
         if i < len(w) and w[i] == "one" and match(w, i + 1, self.names):
             i += 1                                              # "one block": a number
         i = self._core(w, i, np)
