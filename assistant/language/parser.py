@@ -69,6 +69,20 @@ def task_lemma(word: str) -> str:
 _SURFACE_NOT_VERBS = {"the", "a", "an", "this", "that", "my", "your", "our", "off", "from", "on", "in", "onto", "to"}
 
 
+def _reference_section_words(lexicon: Lexicon) -> set[str]:
+    """Words of the wider reference sections ("top", "row", "between"): a typo is more likely one of these."""
+    words: set[str] = set()
+    for section in ("relations", "group_more", "layout", "layout_side", "support", "ordinals", "middle"):
+        try:
+            value = lexicon.table(section)
+            phrases = [p for ps in value.values() for p in ps]
+        except KeyError:
+            phrases = lexicon.list(section)
+        for phrase in phrases:
+            words.update(phrase.split())
+    return words
+
+
 class Parser:
     """The command parser for one lexicon and spaCy model (see module docstring)."""
 
@@ -90,7 +104,7 @@ class Parser:
         self.vocab = lexicon.vocabulary()
         self.np_words = lexicon.reference_words()
         self.ground_words = set(lexicon.list("ground"))
-        self.speller = Speller(self.vocab, preferred=self.np_words)
+        self.speller = Speller(self.vocab, preferred=self.np_words | _reference_section_words(lexicon))
         self.speaker_frame = set(lexicon.list("speaker_frame"))
 
     # -- entry point ---------------------------------------------------------------------------

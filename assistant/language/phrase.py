@@ -100,12 +100,16 @@ def _regions_as_layouts(groups: list[str], layouts: list, by: str | None) -> tup
     from perception.layout import LayoutRef
 
     axis = _AXIS.get((by or "").replace("speaker_", ""))
-    keep, extra = [], []
+    keep, layouts = [], list(layouts)
     for g in groups:
         if g in _ACROSS and _AXIS[g] != axis:
             kind, side = _ACROSS[g]
-            extra.append(LayoutRef(kind, side))
+            bare = [k for k, lay in enumerate(layouts) if lay.kind == kind and lay.side is None]
+            if bare:                                   # "in the row nearest you": that row's side
+                layouts[bare[0]] = LayoutRef(kind, side)
+            else:
+                layouts.append(LayoutRef(kind, side))
         else:
             keep.append(g)
-    return keep, layouts + extra
+    return keep, layouts
 

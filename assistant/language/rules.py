@@ -419,7 +419,8 @@ def _to_speaker_frame(np: NounPhrase | None) -> None:
 def _has_speaker(np: NounPhrase | None) -> bool:
     """True when a direction of the phrase (or of a landmark's) is in the speaker's frame."""
     while np is not None:
-        if np.speaker_groups or (np.ordinal_from or "").startswith("speaker_"):
+        if np.speaker_groups or (np.ordinal_from or "").startswith("speaker_") \
+                or any(getattr(lay, "speaker", False) for lay in np.layouts):
             return True
         if np.landmark2 is not None and _has_speaker(np.landmark2):
             return True

@@ -102,3 +102,45 @@ def test_rows_columns_groups_and_stacks():
                      height=[0.05, 0.1, 0.15, 0.05, 0.1])
     tall = layout.membership(LayoutRef("stack", "tall"), stacks, np.ones(5)) > 0.5
     assert list(tall) == [True, True, True, False, False]
+
+
+def test_support_words_loose_and_in_a_stack():
+    m = metrics([(0.0, 0.7), (0.0, 0.7), (0.2, 0.7)], height=[0.05, 0.10, 0.05])
+    g = geometry(m, bottom=[0.0, 0.05, 0.0])
+    sup = spatial.support_unary(m, g)
+    assert list(sup["in_stack"] > 0.5) == [True, True, False]       # both blocks of the stack
+    assert list(sup["stacked"] > 0.5) == [False, True, False]       # only the one resting on another
+    assert list(sup["loose"] > 0.5) == [False, False, True]         # the stack's bottom block is not loose
+
+
+def test_an_object_in_a_landmark_is_not_apart_from_it():
+    m = metrics([(0.2, 0.7), (0.2, 0.7), (0.0, 0.7)], height=[0.07, 0.05, 0.05], width=[0.15, 0.05, 0.05])
+    g = geometry(m, bottom=[0.0, 0.01, 0.0], container=[1, 0, 0])
+    sep = spatial.apart(m, g)
+    assert sep[1, 0] < 0.1 and sep[0, 1] < 0.1                      # the block in the box, the box round it
+    assert sep[2, 0] > 0.9                                          # the loose block beside the box
+
+
+def test_within_the_first_n():
+    m = metrics([(-0.2, 0.6), (0.0, 0.6), (0.2, 0.6), (-0.1, 0.9), (0.1, 0.9)])
+    inside = spatial.within_first("backmost", 2, m, RelationsConfig(), np.ones(5))
+    assert list(inside > 0.5) == [False, False, False, True, True]
+
+
+def test_lines_and_diagonals():
+    diagonal = [(-0.25, 0.53), (-0.14, 0.61), (-0.04, 0.68), (0.06, 0.75), (0.17, 0.83)]
+    off = [(0.18, 0.58), (-0.20, 0.85)]
+    m = metrics(diagonal + off)
+    ones = np.ones(7)
+    on = layout.membership(LayoutRef("diagonal"), m, ones) > 0.5
+    assert list(on) == [True] * 5 + [False] * 2
+    row = metrics([(-0.2, 0.6), (-0.1, 0.6), (0.0, 0.6), (0.1, 0.6), (0.05, 0.8)])
+    assert list(layout.membership(LayoutRef("line"), row, np.ones(5)) > 0.5) == [True] * 4 + [False]
+    assert not (layout.membership(LayoutRef("diagonal"), row, np.ones(5)) > 0.5).any()
+
+
+def test_a_speaker_side_is_mirrored_for_the_robot():
+    groups = metrics([(-0.25, 0.6), (-0.2, 0.7), (-0.25, 0.8), (0.2, 0.6), (0.25, 0.7)])
+    mine = LayoutRef("group", "left", speaker=True).in_robot_frame("across")
+    assert mine == LayoutRef("group", "right")
+    assert list(layout.membership(mine, groups, np.ones(5)) > 0.5) == [False, False, False, True, True]

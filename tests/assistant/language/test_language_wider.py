@@ -36,6 +36,27 @@ from assistant.language.errors import LanguageError
     ("would you mind handing me the mug on the right", "pick target=rightmost(mug)"),
     ("i'd like the yellow block", "pick target=yellow(block)"),
     ("bring me the mug", "pick target=mug"),
+    ("next, take the rightmost mug", "pick target=rightmost(mug)"),
+    ("go get the small blue block", "pick target=smallest(blue(block))"),
+    ("would you be so kind as to fetch the purple block", "pick target=purple(block)"),
+    ("the mugs that aren't red", "answer target=not_red(mug)[pl]"),
+    ("what's between the cup and the bottle", "answer target=object(between[bottle](cup))"),
+    ("the middle one of the three white cups", "answer target=middle(white(cup))"),
+    ("the block in the centre of the three at the back", "answer target=middle(first3_backmost(block))"),
+    ("not the blue cup, the other cup", "answer target=not_blue(other(cup))"),
+    ("not that green block, the other one", "answer target=other(green(block))"),
+    ("the group on my left", "answer target=my_left_group(object)[pl]"),
+    ("the second thing from my right in the front row", "answer target=2:speaker_rightmost(front_row(object))"),
+    ("the cup halfway down the left column", "answer target=middle(left_column(cup))"),
+    ("the loose block closest to the short stack", "answer target=loose(block(closest(short_stack(object))))"),
+    ("the two stacked blocks", "answer target=in_stack(block)[pl]"),
+    ("the third thing on the diagonal counting from the front", "answer target=3:foremost(diagonal(object))"),
+    ("the object in the back left corner", "answer target=leftmost(backmost(object))"),
+    ("the block at the far end of the column", "answer target=backmost(column(block))"),
+    ("the second block from the left at the front", "answer target=2:leftmost(front_row(block))"),
+    ("from my side, the leftmost block", "answer target=speaker_leftmost(block)"),
+    ("the last block of the back row, the one on your right", "answer target=1:rightmost(back_row(block))"),
+    ("whichever block is farthest from the mug", "answer target=block(farthest(mug))"),
 ])
 def test_wider_constructions(config, text, expect):
     assert parse(text, config=config).summary() == expect
@@ -52,6 +73,23 @@ def test_counts_and_definiteness(config):
 def test_speaker_viewpoint_is_marked(config):
     assert parse("the cup on my left", config=config).target.viewpoint == "speaker"
     assert parse("the cup on your left", config=config).target.viewpoint is None
+    assert parse("the group on my left", config=config).target.viewpoint == "speaker"
+    assert parse("from my side, the leftmost cup", config=config).target.viewpoint == "speaker"
+
+
+def test_a_leading_speaker_frame_leaves_what_is_said_of_the_robot():
+    ref = parse("from my side, the second block from the right in the row nearest you", config=config_()).target
+    assert ref.annotation == "2:speaker_rightmost(front_row(block))"
+
+
+def config_():
+    from robot.config import load_config
+    return load_config()
+
+
+def test_typos_prefer_a_doubled_letter_and_reference_words(config):
+    assert parse("the aple in the bowl", config=config).summary() == "answer target=apple(in(bowl))"
+    assert parse("the blcok on tpo of the red one", config=config).summary() == "answer target=block(on(red(object)))"
 
 
 def test_typos_are_read_and_reported(config):
