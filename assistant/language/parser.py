@@ -14,6 +14,7 @@ import re
 
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.lexicon import Lexicon, load_lexicon
+from assistant.language.openers import VOCATIVES, WHAT_IS, not_this_but_that, reference_section_words, strip_openers
 from assistant.language.rules import Grammar
 from assistant.language.spelling import Correction, Speller
 from assistant.language.tokens import CONTENT_POS, Tok, match, normalise, spacy_model, strip_phrases, tokenize
@@ -29,9 +30,6 @@ _NOT_TASKS = {"it", "this", "that", "do", "the", "a", "an", "you", "me", "them",
 _CRITERION_PREPS = {"by", "according to", "based on", "in terms of", "with respect to", "per"}
 _NOT_VERB_POS = {"PRON", "DET", "ADP", "SCONJ", "CCONJ", "AUX", "PART", "INTJ", "NUM", "PUNCT", "SYM"}
 _WH_WORDS = {"which", "what", "where", "who", "whom", "whose", "why", "when", "how"}
-_VOCATIVES = {"robot", "hey", "ok", "okay"}
-_OPENERS = {"next", "first", "finally", "lastly", "after that", "and next", "now then"}   # before a verb only
-_WHAT_IS = ("what is", "what are", "whatever is", "what s")                   # "what is in the box": its contents
 _RECIPIENTS = {"me", "us", "to me", "to us"}
 _CRITERION_DETS = {"the", "their", "its", "his", "her", "our"}
 
@@ -69,20 +67,6 @@ def task_lemma(word: str) -> str:
 _SURFACE_NOT_VERBS = {"the", "a", "an", "this", "that", "my", "your", "our", "off", "from", "on", "in", "onto", "to"}
 
 
-def _reference_section_words(lexicon: Lexicon) -> set[str]:
-    """Words of the wider reference sections ("top", "row", "between"): a typo is more likely one of these."""
-    words: set[str] = set()
-    for section in ("relations", "group_more", "layout", "layout_side", "support", "ordinals", "middle"):
-        try:
-            value = lexicon.table(section)
-            phrases = [p for ps in value.values() for p in ps]
-        except KeyError:
-            phrases = lexicon.list(section)
-        for phrase in phrases:
-            words.update(phrase.split())
-    return words
-
-
 class Parser:
     """The command parser for one lexicon and spaCy model (see module docstring)."""
 
@@ -104,7 +88,7 @@ class Parser:
         self.vocab = lexicon.vocabulary()
         self.np_words = lexicon.reference_words()
         self.ground_words = set(lexicon.list("ground"))
-        self.speller = Speller(self.vocab, preferred=self.np_words | _reference_section_words(lexicon))
+        self.speller = Speller(self.vocab, preferred=self.np_words | reference_section_words(lexicon))
         self.speaker_frame = set(lexicon.list("speaker_frame"))
 
     # -- entry point ---------------------------------------------------------------------------
@@ -124,10 +108,10 @@ class Parser:
 
     def _parse(self, norm: str, text: str) -> Command:
         words = norm.split()
-        while words and words[0] in _VOCATIVES:          # "robot, pick up ..." / "hey robot ..."
+        while words and words[0] in VOCATIVES:          # "robot, pick up ..." / "hey robot ..."
             words = words[1:]
         norm = " ".join(words)
-        kept_words = self._openers([words[i] for i in strip_phrases(words, self.fillers)])
+        kept_words = strip_openers([words[i] for i in strip_phrases(words, self.fillers)], self)
         kept = " ".join(kept_words)
         for candidate in dict.fromkeys((norm, kept)):
             cmd = self._utterance(candidate, text)
@@ -146,37 +130,6 @@ class Parser:
         if want and cmd.kind == "answer" and cmd.target is not None:
             return Command("pick", "pick up", target=cmd.target, text=text, references=cmd.references)
         return cmd
-
-    def _openers(self, w: list[str]) -> list[str]:
-        """Drop what opens a request and says nothing about it: a vocative, "next," / "first,"
-        before a verb, a leading robot-frame phrase ("from your side, ..."); "whichever block is
-        X" reads as "the block that is X"."""
-        while True:
-            if w and w[0] in _VOCATIVES:
-                w = w[1:]
-                continue
-            hit = match(w, 0, _OPENERS)
-            if hit and match(w, hit[2], self.verbs):
-                w = w[hit[2]:]
-                continue
-            hit = match(w, 0, self.g.ext.robot_frame, max_len=9)
-            if hit and len(w) > hit[2]:
-                w = w[hit[2]:]
-                continue
-            hit = match(w, 0, self.speaker_frame, max_len=9)
-            if hit and len(w) > hit[2]:                  # "from my side, the leftmost block"
-                w = w[hit[2]:]
-                self.g.speaker_frame = True
-                continue
-            break
-        if "whichever" in w:
-            k = w.index("whichever")
-            w = w[:k] + ["the"] + w[k + 1:]
-            for j in range(k + 1, len(w)):
-                if w[j] in ("is", "are"):
-                    w = w[:j] + ["that"] + w[j:]
-                    break
-        return w
 
     def _utterance(self, s: str, text: str) -> Command | None:
         for kind in ("cancel", "affirm", "deny"):
@@ -214,8 +167,8 @@ class Parser:
         if verb_hit is None:
             np = self.g.full_reference(w, 0, len(w)) or self.g.bare_group(w)
             if np is None and w[0] == "not":               # "not that mug, the other white one"
-                np = self._not_this_but_that(w)
-            what = match(w, 0, _WHAT_IS)
+                np = not_this_but_that(w, self.g)
+            what = match(w, 0, WHAT_IS)
             if np is None and what and len(w) > what[2]:        # "what's between the cup and the bowl"
                 w = ["the", "thing"] + w[what[2]:]
                 np = self.g.full_reference(w, 0, len(w))
@@ -247,29 +200,6 @@ class Parser:
             return self._task(toks, f"{w[0]} {w[n]}", n + 1, criterion, text)
         self._check_unknown(toks[n:], text)
         return self._action(toks, kind, verb, n, criterion, text)
-
-    def _not_this_but_that(self, w: list[str]):
-        """"not <X>[,] <Y>": Y, excluding what X describes (and of X's kind when Y names none)."""
-        for k in range(2, len(w)):
-            second = self.g.full_reference(w, k, len(w))
-            if second is None or second.anaphora:
-                continue
-            first = self.g.full_reference(w, 1, k)
-            if first is None or first.anaphora:
-                continue
-            nameless = second.head is None
-            if nameless:
-                second.head = first.head
-            if nameless and not (second.colors or second.shapes or second.materials):   # "..., the other one"
-                second.colors, second.shapes, second.materials = list(first.colors), list(first.shapes), \
-                    list(first.materials)
-                first.colors, first.shapes, first.materials = [], [], []
-            if first.colors or first.shapes or first.materials or first.groups or first.relation:
-                if self.g.ext.negate(first, second) is None:
-                    continue
-            second.start = 0
-            return second
-        return None
 
     def _is_task_verb(self, toks: list[Tok]) -> bool:
         """An unknown first word is a task word when a phrase follows or spaCy sees a verb.

@@ -24,6 +24,7 @@ from assistant.language.command import Destination, Reference
 from assistant.language.lexicon import Lexicon, plural
 from assistant.language.modifiers import Modifiers
 from assistant.language.phrase import NounPhrase
+from assistant.language.viewpoint import ROBOT_WORDS, has_speaker, to_speaker_frame
 from assistant.language.tokens import match
 from assistant.language.errors import LanguageError
 
@@ -285,7 +286,7 @@ class Grammar:
         group = match(w, i, self.group_phrases)
         if group and not (i + group[2] < len(w) and w[i + group[2]] == "of"):
             np.groups.append(group[1])
-            if _ROBOT_WORDS & set(group[0].split()):
+            if ROBOT_WORDS & set(group[0].split()):
                 np.robot_said.append(group[1])           # "nearest you": the robot's side whatever the frame
             return i + group[2]
         if predicate:                                   # "that is red", "which is the biggest one"
@@ -314,11 +315,11 @@ class Grammar:
         if np.anaphora:
             return Reference(text, np.anaphora, None, plural=np.plural, anaphora=True, quantifier=np.quantifier)
         if self.speaker_frame:
-            _to_speaker_frame(np)
+            to_speaker_frame(np)
         ann = Annotation(tuple(np.parts()))
         return Reference(text, str(ann), build_chain(ann), plural=np.plural or bool(np.count and np.count > 1),
                          quantifier=np.quantifier, count=np.count, definite=np.definite,
-                         viewpoint="speaker" if _has_speaker(np) else None)
+                         viewpoint="speaker" if has_speaker(np) else None)
 
     def full_reference(self, w: list[str], i: int, end: int) -> NounPhrase | None:
         """A noun phrase covering exactly w[i:end], or None."""
@@ -393,36 +394,3 @@ class Grammar:
             j += 1
         hit = match(w[:end], j, self.ground)
         return j + hit[2] if hit else None
-
-
-_SIDES = ("leftmost", "rightmost", "foremost", "backmost")
-_ROBOT_WORDS = {"you", "your", "yourself", "robot"}
-
-
-def _to_speaker_frame(np: NounPhrase | None) -> None:
-    """Every direction of the phrase and its landmarks said from the speaker's side."""
-    while np is not None:
-        keep = [g for g in np.robot_said if g in np.groups]          # "nearest you" stays the robot's
-        turned = [g for g in np.groups if g in _SIDES and g not in keep]
-        np.speaker_groups += turned
-        np.groups = [g for g in np.groups if g not in turned]
-        np.layouts = [type(lay)(lay.kind, lay.side, speaker=True)
-                      if lay.side in ("left", "right", "front", "back") and not lay.robot_said else lay
-                      for lay in np.layouts]
-        if np.ordinal_from in _SIDES:
-            np.ordinal_from = "speaker_" + np.ordinal_from
-        if np.landmark2 is not None:
-            _to_speaker_frame(np.landmark2)
-        np = np.landmark
-
-
-def _has_speaker(np: NounPhrase | None) -> bool:
-    """True when a direction of the phrase (or of a landmark's) is in the speaker's frame."""
-    while np is not None:
-        if np.speaker_groups or (np.ordinal_from or "").startswith("speaker_") \
-                or any(getattr(lay, "speaker", False) for lay in np.layouts):
-            return True
-        if np.landmark2 is not None and _has_speaker(np.landmark2):
-            return True
-        np = np.landmark
-    return False
