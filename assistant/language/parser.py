@@ -16,7 +16,7 @@ from assistant.language.command import Command, Destination, Reference
 from assistant.language.lexicon import Lexicon, load_lexicon
 from assistant.language.openers import VOCATIVES, WHAT_IS, not_this_but_that, reference_section_words, strip_openers
 from assistant.language.rules import Grammar
-from assistant.language.spelling import Correction, Speller
+from assistant.language.spelling import Speller
 from assistant.language.tokens import CONTENT_POS, Tok, match, normalise, spacy_model, strip_phrases, tokenize
 from assistant.language.errors import LanguageError
 

@@ -1,4 +1,4 @@
-"""On a 2-worker Dask cluster started here, `bench --quick` and a 4-setup generalisation give
+"""On a 2-worker Dask cluster started here, `bench --quick` and a one-setup-per-task-type generalisation give
 the 1-worker run's results bit for bit (the JSON without its timings)."""
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ def test_bench_quick_on_a_two_worker_cluster_equals_one_worker(scheduler, tmp_pa
 
 
 @pytest.mark.slow
-def test_a_four_setup_generalisation_on_a_two_worker_cluster_equals_one_worker(scheduler):
+def test_a_one_setup_per_type_generalisation_on_a_two_worker_cluster_equals_one_worker(scheduler):
     from tasks.settings import TasksConfig
     from robot.jobs import EngineOptions
     from tasks.generalisation import reproducible, run, symbolic_world
@@ -44,7 +44,7 @@ def test_a_four_setup_generalisation_on_a_two_worker_cluster_equals_one_worker(s
 
     one = once(EngineOptions(workers=1, progress=False))
     two = once(EngineOptions(scheduler=scheduler, progress=False))
-    assert len(one.outcomes) == 4 and all(o.ok for o in one.outcomes)
+    assert len(one.outcomes) == len(TASK_TYPES) and all(o.ok for o in one.outcomes)   # one setup per task type
     assert json.dumps(reproducible([one])) == json.dumps(reproducible([two]))
 
 
