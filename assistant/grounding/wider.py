@@ -156,7 +156,10 @@ def relation_matrix(node, scene: Scene, child_weights: np.ndarray, plural: bool 
     elif rel == "between":
         def make() -> np.ndarray:
             sep = spatial.apart(m, g).astype(np.float32)
-            return spatial.between(m, g) * sep[:, :, None] * sep[:, None, :]
+            out = spatial.between(m, g)           # (M, M, M) float32: scaled in place, no temporaries
+            out *= sep[:, :, None]
+            out *= sep[:, None, :]
+            return out
         mat = scene.cached("between", make)
     else:
         raise KeyError(rel)
