@@ -1,23 +1,14 @@
-"""Whole conversations: every scripted dialog here and every demo scenario must pass."""
+"""Whole conversations: every scripted dialog here and every demo scenario must pass (the task
+scripts run from test_task_dialogs.py; dialog_scripts.py holds the list, conftest.py the session)."""
 from __future__ import annotations
-
-from pathlib import Path
 
 import pytest
 
 from assistant.dialog.script import format_report, load_script, run_script
-from assistant.dialog.session import Session
 
-HERE = Path(__file__).parent
-DEMOS = HERE.parent.parent / "assistant" / "dialog" / "demos"
-SCRIPTS = sorted(HERE.glob("*.yaml")) + sorted(DEMOS.glob("figure*.yaml"))
+from dialog_scripts import ALL_SCRIPTS, TASK_SCRIPTS
 
-
-@pytest.fixture
-def session(config, tmp_path):
-    """A fresh session and empty task library per script (a script may teach what another expects to teach)."""
-    with Session(config, tasks_path=tmp_path / "tasks.yaml") as s:
-        yield s
+SCRIPTS = [p for p in ALL_SCRIPTS if p.stem not in TASK_SCRIPTS]
 
 
 @pytest.mark.slow
