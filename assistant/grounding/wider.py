@@ -2,8 +2,9 @@
 
 Per reference, in the order chain_tables applies them:
   1. restrictive factors that narrow the description: negations ``1 - p(cue)``, form
-     properties ("flat"), support ("on the floor", "empty"), layout membership ("in the back
-     row"), "other" (not the object meant before);
+     properties ("flat"), support ("on the floor", "empty"), "within the first n" ("of the three
+     at the back"), layout membership ("in the back row", "on the diagonal"), "other" (not the
+     object meant before);
   2. rank factors taken among the look-alikes of that description: ordinals ("the second from
      the left"), "middle", superlatives said in the speaker's frame ("on my left");
   3. a relation to landmark(s): support, containment, distance, comparatives, closest /
