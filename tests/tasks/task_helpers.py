@@ -23,6 +23,17 @@ def fig12a() -> SymbolicWorld:
                           box("bb", "brown", -0.14), box("wb", "white", 0.14)], seed=1)
 
 
+def contents(world: SymbolicWorld) -> dict[str, set[str]]:
+    """Container scene id -> the scene ids of the objects in it, from the world's percept."""
+    f = facts_from_percept(world.percept())
+    out: dict[str, set[str]] = {}
+    for k in f.keys():
+        loc = f.location(k)
+        if loc.kind == "in":
+            out.setdefault(f.get(loc.target).scene_id, set()).add(f.get(k).scene_id)
+    return out
+
+
 def key_of(facts: WorldFacts, scene_id: str) -> str:
     return next(k for k, o in facts.objects.items() if o.scene_id == scene_id)
 

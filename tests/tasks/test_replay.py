@@ -1,7 +1,7 @@
 """Planning and replay on new symbolic setups: assignment, ordering, impossible goals, verification."""
 from __future__ import annotations
 
-from task_helpers import block, box, fig12a, key_of, teach
+from task_helpers import block, box, contents, fig12a, key_of, teach
 from test_teaching import FIG12_STEPS
 
 from tasks.definition import ObjectFilter, TaskDefinition
@@ -22,24 +22,13 @@ def _replay(task, world, criterion=None, container=None):
     return p, execute(task, p, world.apply, world.percept)
 
 
-def _contents(world):
-    """container id -> set of colors inside, from the symbolic geometry."""
-    f = facts_from_percept(world.percept())
-    out = {}
-    for k in f.keys():
-        loc = f.location(k)
-        if loc.kind == "in":
-            out.setdefault(f.get(loc.target).scene_id, set()).add(f.get(k).scene_id)
-    return out
-
-
 def test_sort_replays_on_new_colors_with_three_of_one_color():
     w = SymbolicWorld([block("y1", "yellow", -0.25), block("y2", "yellow", -0.1), block("b1", "blue", 0.0),
                        block("y3", "yellow", 0.2), box("rb", "red", -0.15), box("kb", "black", 0.15)], seed=4)
     p, r = _replay(_sort_task(), w)
     assert not p.impossible and len(p.moves) == 4
     assert r.ok and r.replans == 0 and len(r.moves) == 4, r.sentence
-    c = _contents(w)
+    c = contents(w)
     assert sorted(map(sorted, c.values())) == [["b1"], ["y1", "y2", "y3"]]
 
 
@@ -49,7 +38,7 @@ def test_taught_mapping_kept_when_same_values_and_containers_appear():
                        box("wb", "white", -0.15), box("bb", "brown", 0.15)], seed=5)
     p, r = _replay(_sort_task(), w)
     assert r.ok
-    assert _contents(w) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
+    assert contents(w) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
     assert "the red blocks in the brown box" in p.sentence
 
 
@@ -57,7 +46,7 @@ def test_minimal_travel_assignment_for_new_containers():
     w = SymbolicWorld([block("r1", "red", -0.25), block("r2", "red", -0.15), block("g1", "green", 0.2),
                        box("pb", "pink", -0.18), box("ob", "orange", 0.18)], seed=6)
     _, r = _replay(_sort_task(), w)
-    assert r.ok and _contents(w) == {"pb": {"r1", "r2"}, "ob": {"g1"}}
+    assert r.ok and contents(w) == {"pb": {"r1", "r2"}, "ob": {"g1"}}
 
 
 def test_sort_by_shape_reuses_task_with_attribute_replaced():
@@ -67,7 +56,7 @@ def test_sort_by_shape_reuses_task_with_attribute_replaced():
     task = _sort_task()
     _, r = _replay(task, w, criterion="shape")
     assert r.ok, r.sentence
-    assert sorted(map(sorted, _contents(w).values())) == [["a", "c"], ["b", "d"]]
+    assert sorted(map(sorted, contents(w).values())) == [["a", "c"], ["b", "d"]]
     assert verify(task, w.percept(), "shape").ok and not verify(task, w.percept()).ok
 
 
@@ -90,7 +79,7 @@ def test_objects_already_in_place_are_skipped():
     w = SymbolicWorld([box("bb", "brown", -0.15), box("wb", "white", 0.15),
                        block("r1", "red", -0.15, 0.82, z0=0.01), block("r2", "red", 0.0), block("g1", "green", 0.2)])
     p, r = _replay(_sort_task(), w)
-    assert len(p.moves) == 2 and r.ok and _contents(w) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
+    assert len(p.moves) == 2 and r.ok and contents(w) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
 
 
 def test_what_is_stacked_on_an_object_moves_first():
@@ -122,7 +111,7 @@ def test_put_away_replays_with_another_container():
     w2 = SymbolicWorld([block("x", "blue", -0.2), block("y", "yellow", -0.05), block("z", "blue", 0.05),
                         box("bk", "black", 0.18, name="bucket")], seed=10)
     p, r = _replay(task, w2)
-    assert r.ok and _contents(w2) == {"bk": {"x", "y", "z"}} and "black bucket" in p.sentence
+    assert r.ok and contents(w2) == {"bk": {"x", "y", "z"}} and "black bucket" in p.sentence
     # two containers: the one named by the caller wins; otherwise one looking like the taught box
     w3 = SymbolicWorld([block("x", "blue", -0.2), box("bk", "black", 0.18, name="bucket"),
                         box("wb", "white", -0.1)], seed=11)
@@ -205,7 +194,7 @@ def test_quantified_objects_can_be_replaced_at_replay():
     w = SymbolicWorld(cups + [block("k", "green", 0.1, 0.52), box("bb", "brown", -0.15), box("wb", "white", 0.15)])
     p, r = _replay_objects(_sort_task(), w, ObjectFilter("cup"))
     assert r.ok and "the red cups" in p.sentence
-    assert sorted(map(sorted, _contents(w).values())) == [["u0", "u2"], ["u1"]]
+    assert sorted(map(sorted, contents(w).values())) == [["u0", "u2"], ["u1"]]
 
 
 def _replay_objects(task, world, objects):
@@ -225,7 +214,7 @@ def test_objects_vanishing_into_containers_are_remembered_and_said_so():
     w = Hiding([block("r1", "red", -0.2), block("g1", "green", 0.1), box("bb", "brown", -0.15), box("wb", "white", 0.15)])
     p, r = _replay(_sort_task(), w)
     assert r.ok and len(r.moves) == 2 and "2 of them I can't make out" in r.sentence, r.sentence
-    assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1"}, "wb": {"g1"}}
+    assert contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1"}, "wb": {"g1"}}
 
 
 def test_replay_keeps_a_bound_container_that_turns_unrecognisable():
@@ -245,7 +234,7 @@ def test_replay_keeps_a_bound_container_that_turns_unrecognisable():
                  box("bb", "brown", -0.15), box("wb", "white", 0.15)], seed=15)
     p, r = _replay(_sort_task(), w)
     assert r.ok and len(r.moves) == 3 and r.replans == 0, r.sentence
-    assert _contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
+    assert contents(SymbolicWorld(list(w.items.values()))) == {"bb": {"r1", "r2"}, "wb": {"g1"}}
 
 
 def test_a_misread_shape_does_not_make_sorting_by_shape_impossible():

@@ -3,7 +3,7 @@ criteria with nothing to split on, tasks made of tasks, "clear the table" replay
 from __future__ import annotations
 
 import pytest
-from task_helpers import block, box, fig12a, teach
+from task_helpers import block, box, contents, fig12a, teach
 from test_teaching import FIG12_STEPS
 
 from tasks.composite import compose, leaves, run_sequence
@@ -32,16 +32,6 @@ def _sized_world(sizes, seed=3):
                          + [box("bb", "brown", -0.14), box("wb", "white", 0.14)], seed=seed)
 
 
-def _ids_by_box(world):
-    f = facts_from_percept(world.percept())
-    out: dict[str, set[str]] = {}
-    for k in f.keys():
-        loc = f.location(k)
-        if loc.kind == "in":
-            out.setdefault(f.get(loc.target).scene_id, set()).add(f.get(k).scene_id)
-    return out
-
-
 def test_size_classes_split_at_the_widest_ratio_only_when_it_is_wide():
     assert split_width([0.03, 0.031, 0.065, 0.066]) == pytest.approx((0.031 * 0.065) ** 0.5)
     assert split_width([0.049, 0.05, 0.052]) is None                    # all about one size
@@ -59,7 +49,7 @@ def test_sort_by_size_after_a_colour_sort():
     assert not p.impossible and "the small blocks in" in p.sentence and "the large blocks in" in p.sentence
     r = execute(task, p, w.apply, w.percept)
     assert r.ok, r.sentence
-    groups = sorted(map(sorted, _ids_by_box(w).values()))
+    groups = sorted(map(sorted, contents(w).values()))
     assert groups == [["b0", "b3"], ["b1", "b2"]]
     assert verify(task, w.percept(), "size").ok
     assert describe(TaskDefinition("sort", "partition", ObjectFilter("block"), group_by="size")) == \
@@ -79,7 +69,7 @@ def test_sort_by_material():
     p, = [plan(task, facts_from_percept(w.percept()), "material")]
     r = execute(task, p, w.apply, w.percept)
     assert r.ok, r.sentence
-    assert sorted(map(sorted, _ids_by_box(w).values())) == [["f1"], ["p1", "p2"], ["w1"]]
+    assert sorted(map(sorted, contents(w).values())) == [["f1"], ["p1", "p2"], ["w1"]]
 
 
 @pytest.mark.parametrize("criterion, sizes, words", [
@@ -161,7 +151,7 @@ def test_a_composed_task_runs_its_steps_in_order():
     w = _tidy_world()
     r = run_sequence(tidy, get, w.apply, w.percept)
     assert r.ok and r.failed is None, r.sentence
-    assert _ids_by_box(w) == {"bb": {"r", "g"}}
+    assert contents(w) == {"bb": {"r", "g"}}
     assert [s.moves for s in r.reports] == [2, 1] and r.sentence.startswith("Done, tidy up in 2 steps: 1. put away")
 
 
@@ -194,4 +184,4 @@ def test_clear_the_table_taught_once_replays_on_other_objects():
     p = plan(task, facts_from_percept(new.percept()))
     r = execute(task, p, new.apply, new.percept)
     assert r.ok and len(r.moves) == 3, r.sentence
-    assert _ids_by_box(new) == {"wb": {"c", "t", "y"}}
+    assert contents(new) == {"wb": {"c", "t", "y"}}
