@@ -198,23 +198,20 @@ class Grammar:
     def _partitive(self, w: list[str], i: int, np: NounPhrase) -> int:
         """"the leftmost (one) of the red blocks", "the middle one of the three cups", "the second
         block of the four at the front": the rank words apply to the inner phrase's set."""
-        ranked = np.groups or np.middle or np.ordinal is not None
-        if not (i < len(w) and w[i] == "of" and ranked):
+        if not (np.groups or np.middle or np.ordinal is not None):
             return i
-        inner = self.reference(w, i + 1, len(w))
-        if inner is None or inner.anaphora or inner.relation and np.relation \
-                or np.head is not None and inner.head not in (None, np.head) \
-                or np.head is not None and not (inner.plural or inner.count):
-            return i
-        return self.merge_set(np, inner)
+        inner = self.partitive_set(w, i, np, set_only=np.head is not None)
+        return i if inner is None else self.merge_set(np, inner)
 
-    def partitive_set(self, w: list[str], i: int, np: NounPhrase) -> NounPhrase | None:
-        """The set "of the three at the back" names for a rank word at w[i] ("of"), or None."""
+    def partitive_set(self, w: list[str], i: int, np: NounPhrase, set_only: bool = True) -> NounPhrase | None:
+        """The set "of the three at the back" names for a rank word at w[i] ("of"), or None
+        (``set_only``: a singular inner phrase is no set; "the leftmost one of the red block" passes)."""
         if not (i < len(w) and w[i] == "of"):
             return None
         inner = self.reference(w, i + 1, len(w))
         if inner is None or inner.anaphora or inner.relation and np.relation \
-                or np.head is not None and inner.head not in (None, np.head) or not (inner.plural or inner.count):
+                or np.head is not None and inner.head not in (None, np.head) \
+                or set_only and not (inner.plural or inner.count):
             return None
         return inner
 
