@@ -66,18 +66,19 @@ def read_definition(text: str, lexicon, config) -> Definition | None:
         if m is None:
             continue
         word = task_lemma(m.group("word"))
-        pieces: list[str] = []
+        pieces: list[tuple[str, Command | None]] = []     # a piece, and its task command if already read
         for p in _pieces(m.group("body")):
-            if _read_step(p, lexicon, config) is None and " and " in p:
-                pieces += [q.strip() for q in p.split(" and ") if q.strip()]
+            read = _read_step(p, lexicon, config)
+            if read is None and " and " in p:
+                pieces += [(q.strip(), None) for q in p.split(" and ") if q.strip()]
             else:
-                pieces.append(p)
+                pieces.append((p, read))
         if not pieces:
             continue
         steps: list[TaskStep] = []
-        for i, piece in enumerate(pieces):
+        for i, (piece, read) in enumerate(pieces):
             try:
-                cmd = parse(piece, lexicon, config)
+                cmd = read or parse(piece, lexicon, config)
             except LanguageError as e:
                 if i == 0:
                     break
