@@ -37,7 +37,7 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
 
 perception:
   segmentation:
-    mode: fast               # paper: Open3D voxel grid + normals; fast: the same on the organised depth
+    mode: edges              # paper: Open3D voxel grid + normals; fast: the same on the organised depth
                              # image; edges: cut at depth steps and colour edges (keeps touching and
                              # close objects apart; costs 2.8 points on NL-INST-1, docs/PERCEPTION.md)
     voxel_size: 0.003        # m (paper: 3 mm)

@@ -27,6 +27,11 @@ CUT_STEP = 0.005         # m between tried cut heights
 MIN_P = 0.6              # both parts read as that kind at least this surely ...
 MIN_P_SAME = 0.9         # ... or this, when the whole already reads as that kind (a jar misread as a tall block)
 MAX_WIDTH = 0.09         # m: wider segments are not towers of small objects
+LEDGE_DL = 8.0           # L*: an image row this much lighter than the rows above and below it ...
+LEDGE_RATIO = 1.25       # ... and this many times as light, below the top face, is a lit ledge
+LEDGE_ROWS = 3           # rows either side the ledge row is compared with
+LEDGE_TOP = 0.85         # ... as light as this share of the top face at least (lit as it is) ...
+LEDGE_REACH = 0.006      # m: cuts are tried this far either side of a ledge's height
 Labeller = Callable[[list[SegmentView]], list[dict[str, dict[str, float]]]]
 
 
@@ -53,11 +58,51 @@ def _top(labels: dict[str, dict[str, float]]) -> tuple[str, float]:
     return name, labels["name"][name]
 
 
+def ledge_heights(view: SegmentView, width: int, z: np.ndarray, top: float) -> list[float]:
+    """Heights (``z``: the pixels' heights above the plane; ``top``: the segment's) of lit ledges:
+    image rows much lighter than the rows above and below them and about as light as the top
+    face, below it. The top face
+    of a block peeks out as a one- or two-pixel lit strip where a smaller block stands on it, in
+    the middle of the dark front faces; a single block's front face has none."""
+    from perception.cloud import rgb_to_lab
+
+    rows = view.pixels // width
+    r0 = int(rows.min())
+    n = int(rows.max()) - r0 + 1
+    k = LEDGE_ROWS
+    if n < 2 * k + 1:
+        return []
+    order = np.argsort(rows, kind="stable")
+    bounds = np.searchsorted(rows[order], np.arange(r0, r0 + n + 1))
+    light = rgb_to_lab(view.colors[order])[:, 0]
+    zs = z[order]
+    row_l = np.array([np.median(light[bounds[i]:bounds[i + 1]]) if bounds[i + 1] > bounds[i] else np.nan
+                      for i in range(n)])
+    row_z = np.array([np.median(zs[bounds[i]:bounds[i + 1]]) if bounds[i + 1] > bounds[i] else np.nan
+                      for i in range(n)])
+    lit = float(np.median(light[zs >= top - 0.01])) if np.any(zs >= top - 0.01) else np.inf
+    out = []
+    for i in range(k, n - k):
+        above, below = row_l[i - k:i], row_l[i + 1:i + 1 + k]
+        if np.isnan(row_l[i]) or np.isnan(above).all() or np.isnan(below).all():
+            continue
+        around = max(np.nanmedian(above), np.nanmedian(below))
+        if (row_l[i] - around >= LEDGE_DL and row_l[i] >= LEDGE_RATIO * around and row_l[i] >= LEDGE_TOP * lit
+                and MIN_PART <= row_z[i] <= top - MIN_PART):
+            out.append(float(row_z[i]))
+    return out
+
+
 def best_cut(obj: PerceivedObject, pixels: np.ndarray, geo: FrameGeometry, voxel: float, frame,
-             label: Labeller) -> Cut | None:
-    """The best cut of one implausibly tall segment, or None if no cut reads well."""
+             label: Labeller, near: list[float] | None = None) -> Cut | None:
+    """The best cut of one implausibly tall segment, or None if no cut reads well; with ``near``
+    (ledge heights), only cuts within ``LEDGE_REACH`` of them, both parts read as one kind at
+    ``MIN_P_SAME``."""
     z = transform(geo.points[pixels], geo.to_plane)[:, 2]
     heights = np.arange(MIN_PART, obj.height - MIN_PART + 1e-9, CUT_STEP)
+    if near:
+        heights = np.unique(np.concatenate([h + np.arange(-LEDGE_REACH, LEDGE_REACH + 1e-9, CUT_STEP / 2.5)
+                                            for h in near]))
     tried = []
     for h in heights:
         lower, upper = pixels[z < h], pixels[z >= h]
@@ -73,7 +118,7 @@ def best_cut(obj: PerceivedObject, pixels: np.ndarray, geo: FrameGeometry, voxel
     for i, (h, (lo, lv), (up, uv)) in enumerate(tried):
         la, lb = labels[2 * i], labels[2 * i + 1]
         (na, pa), (nb, pb) = _top(la), _top(lb)
-        need = MIN_P_SAME if na == _top(obj.labels)[0] else MIN_P
+        need = MIN_P_SAME if near or na == _top(obj.labels)[0] else MIN_P
         if na != nb or min(pa, pb) < need or not (plausible(lv, na, True) and plausible(uv, nb, True)):
             continue
         score = float(np.log(pa) + np.log(pb))
@@ -82,22 +127,37 @@ def best_cut(obj: PerceivedObject, pixels: np.ndarray, geo: FrameGeometry, voxel
     return best
 
 
+def _cut(obj: PerceivedObject, view: SegmentView, geo: FrameGeometry, voxel: float, frame,
+         label: Labeller) -> Cut | None:
+    """A too-tall segment's best cut anywhere; else (or for a plausible one) the best cut at a lit
+    ledge, where a smaller block stands on a bigger one of its colour."""
+    if obj.width > MAX_WIDTH:
+        return None
+    cut = None
+    if not plausible(view, _top(obj.labels)[0]):
+        cut = best_cut(obj, view.pixels, geo, voxel, frame, label)
+    if cut is None:
+        z = transform(geo.points[view.pixels], geo.to_plane)[:, 2]
+        ledges = ledge_heights(view, frame.depth.shape[1], z, obj.height)
+        cut = best_cut(obj, view.pixels, geo, voxel, frame, label, near=ledges) if ledges else None
+    return cut
+
+
 def split_towers(objects: list[PerceivedObject], views: list[SegmentView], geo: FrameGeometry,
-                 voxel: float, frame, label: Labeller) -> tuple[list[PerceivedObject], list[SegmentView]]:
-    """``objects`` (labelled) with each implausibly tall narrow one replaced by its best cut."""
+                 voxel: float, frame, label: Labeller, depth: int = 3) -> tuple[list[PerceivedObject], list[SegmentView]]:
+    """``objects`` (labelled) with each tower replaced by its cut, the parts cut again (up to
+    ``depth`` levels: a tower of four)."""
     out_o: list[PerceivedObject] = []
     out_v: list[SegmentView] = []
-    for obj, view in zip(objects, views):
-        name, _ = _top(obj.labels)
-        cut = None
-        if obj.width <= MAX_WIDTH and not plausible(view, name):
-            cut = best_cut(obj, view.pixels, geo, voxel, frame, label)
+    work = [(obj, view, depth) for obj, view in zip(objects, views)]
+    while work:
+        obj, view, left = work.pop(0)
+        cut = _cut(obj, view, geo, voxel, frame, label) if left > 0 else None
         if cut is None:
             out_o.append(obj)
             out_v.append(view)
             continue
         for part, part_view, labels in cut.parts:
             part.labels = labels
-            out_o.append(part)
-            out_v.append(part_view)
+            work.append((part, part_view, left - 1))
     return out_o, out_v

@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from perception.cloud import norm3
+from perception.cloud import gravity_aligned_transform, norm3, transform
 from perception.segmentation.common import SegmentationResult, colour_code, ms_since
 from perception.segmentation.fast import (MIN_PART_PIXELS, components, finish_segments, grid_edges, label_parts,
                                           support_stage)
@@ -37,6 +37,18 @@ LOW_PIECE_REACH = 0.03       # m: ... if that piece comes this close
 FRAGMENT_PIXELS = 80         # pieces this small (a glass rim cut off by dropouts) join a piece of
 FRAGMENT_REACH = 0.02        # their colour this close (m), or any piece if under CRUMB_REACH_PIXELS
 CRUMB_REACH_PIXELS = 50
+NESTED_SHARE = 0.6           # a piece this much inside another's footprint (and of its colour) is part of it
+FOOTPRINT_MARGIN = 0.005     # m: footprint rectangles grown by this (noise on the silhouette)
+CONTAINER_WALLS = 0.03       # m: a piece with this height spread can hold a low piece in its footprint
+MIN_NESTED_PIXELS = 10       # smaller pieces are the crumbs' business
+RIM_LEVEL = 0.01             # m: an open container's front and back rims agree in height this well ...
+RIM_DEPTH = 0.015            # ... and both halves lie mostly this far below the rim
+HALVES_X_SHARE = 0.7         # ... span the same left-right extent (this share of the narrower) ...
+HALVES_Y_GAP = 0.01          # m: ... meet front to back (glass loses rim pixels) ...
+GLASS_PIECE_PIXELS = 60      # pieces this big are also paired when their boxes come within ...
+GLASS_REACH = 0.015          # m (glass loses the pixels that would make them touch in the image)
+HALVES_ELONGATION = 1.5      # ... with footprints that meet front to back into one no longer than
+                             # this times its width (two cups one behind the other are twice as long)
 
 
 def _union(n: int, pairs: np.ndarray) -> np.ndarray:
@@ -78,6 +90,75 @@ def join_pieces(lab: np.ndarray, a: np.ndarray, b: np.ndarray, code: np.ndarray,
     return _union(n, join)[lab]
 
 
+def _rect(xy: np.ndarray) -> np.ndarray:
+    """(4,) x0, y0, x1, y1: the 2nd-98th percentile box of support-frame ``xy`` points, grown by
+    ``FOOTPRINT_MARGIN``."""
+    lo, hi = np.percentile(xy, [2, 98], axis=0)
+    return np.concatenate([lo - FOOTPRINT_MARGIN, hi + FOOTPRINT_MARGIN])
+
+
+def _inside_share(xy: np.ndarray, rect: np.ndarray) -> float:
+    """Fraction of ``xy`` points inside ``rect``."""
+    return float(np.mean((xy[:, 0] >= rect[0]) & (xy[:, 1] >= rect[1]) & (xy[:, 0] <= rect[2]) & (xy[:, 1] <= rect[3])))
+
+
+def _halves(qi: np.ndarray, qj: np.ndarray) -> bool:
+    """Two pieces (support-frame points) are the front and the back of one open container: rims
+    at one height, both mostly below it (the outer wall in front, the inner wall seen over the
+    front rim behind), the same left-right extent, and footprints that meet front to back into
+    one about as long as wide. A block seen behind another shows mostly its top."""
+    top_i, top_j = np.percentile(qi[:, 2], 95), np.percentile(qj[:, 2], 95)
+    if abs(top_i - top_j) > RIM_LEVEL:
+        return False
+    if np.median(qi[:, 2]) > top_i - RIM_DEPTH or np.median(qj[:, 2]) > top_j - RIM_DEPTH:
+        return False
+    ri, rj = _rect(qi[:, :2]), _rect(qj[:, :2])
+    x_overlap = min(ri[2], rj[2]) - max(ri[0], rj[0])
+    y_overlap = min(ri[3], rj[3]) - max(ri[1], rj[1])
+    union_x = max(ri[2], rj[2]) - min(ri[0], rj[0])
+    union_y = max(ri[3], rj[3]) - min(ri[1], rj[1])
+    return (x_overlap >= HALVES_X_SHARE * min(ri[2] - ri[0], rj[2] - rj[0]) and y_overlap >= -HALVES_Y_GAP
+            and union_y <= HALVES_ELONGATION * union_x)
+
+
+def join_nested(lab: np.ndarray, a: np.ndarray, b: np.ndarray, q: np.ndarray, code: np.ndarray,
+                delta: float) -> np.ndarray:
+    """Pieces that touch in the image across a depth step (``a``, ``b``: every kept neighbour
+    pair, and those bridged over dropouts), agree in colour, and are parts of one object: one's support-frame footprint lies mostly
+    inside the other's (a box's wall and its rim), or they are an open container's front and back
+    (``_halves``: a cup's outer wall and the inside seen over its front rim). Two same-coloured
+    blocks side by side or one behind the other have footprints apart, and stay two. ``q``: the
+    pieces' support-frame points (z = height above the plane)."""
+    n = int(lab.max()) + 1 if len(lab) else 0
+    if n < 2:
+        return lab
+    la, lb = lab[a], lab[b]
+    cross = la != lb
+    lo, hi = np.minimum(la[cross], lb[cross]), np.maximum(la[cross], lb[cross])
+    pairs, shared = np.unique(np.stack([lo, hi], 1), axis=0, return_counts=True)
+    touching = {(int(i), int(j)) for (i, j), k in zip(pairs, shared) if k >= MIN_SHARED_EDGES}
+    size = np.bincount(lab, minlength=n)
+    mean = piece_means(lab, code, size)
+    big = np.flatnonzero(size >= GLASS_PIECE_PIXELS)          # glass halves need not touch in the image
+    lo3 = np.full((n, 3), np.inf)
+    hi3 = np.full((n, 3), -np.inf)
+    np.minimum.at(lo3, lab, q)
+    np.maximum.at(hi3, lab, q)
+    near = np.all((lo3[big, None] - GLASS_REACH <= hi3[None, big]) & (lo3[None, big] - GLASS_REACH <= hi3[big, None]), -1)
+    close = {(int(big[i]), int(big[j])) for i, j in zip(*np.nonzero(np.triu(near, 1)))}
+    members: dict[int, np.ndarray] = {}
+    take = lambda k: members.setdefault(k, q[lab == k])        # noqa: E731
+    join = []
+    for i, j in sorted(touching | close):
+        small, large = (i, j) if size[i] <= size[j] else (j, i)
+        if size[small] < MIN_NESTED_PIXELS or norm3(mean[i] - mean[j]) >= delta:
+            continue
+        nested = (i, j) in touching and _inside_share(take(small)[:, :2], _rect(take(large)[:, :2])) >= NESTED_SHARE
+        if nested or _halves(take(i), take(j)):
+            join.append((i, j))
+    return _union(n, np.array(join))[lab] if join else lab
+
+
 def bridge_edges(keep: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Pixel pairs 2-4 apart along a row or column, both kept, with only pixels without a depth
     reading between them: glass and dark surfaces lose scattered pixels, which are not edges."""
@@ -99,11 +180,12 @@ def bridge_edges(keep: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.nd
     return np.concatenate(out_a), np.concatenate(out_b)
 
 
-def join_low_pieces(lab: np.ndarray, pts: np.ndarray, height: np.ndarray, pix: np.ndarray, width: int,
-                    code: np.ndarray, delta: float) -> np.ndarray:
+def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np.ndarray, pix: np.ndarray,
+                    width: int, code: np.ndarray, delta: float) -> np.ndarray:
     """Small pieces that stay within ``LOW_PIECE`` of the plane (a container's floor seen between
     its contents and walls) join the nearest piece within reach whose image box holds them (a
-    flat object beside another is not inside its box); fragments (``FRAGMENT_PIXELS``) join the
+    flat object beside another is not inside its box), or a piece with walls whose footprint
+    holds them (the middle of a box's floor, far from every wall); fragments (``FRAGMENT_PIXELS``) join the
     nearest piece of their colour within ``FRAGMENT_REACH``."""
     from scipy.spatial import cKDTree
 
@@ -126,11 +208,19 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, height: np.ndarray, pix: n
         others = ~np.isin(lab, low)      # a low piece joins a piece that is not low
         idx = np.flatnonzero(others)[:: max(1, int(others.sum()) // 20000)]
         tree = cKDTree(pts[idx])
+        bottom = np.full(n, np.inf)
+        np.minimum.at(bottom, lab, height)
+        lowset = set(int(k) for k in low)
+        holders = {int(t): _rect(xy[lab == t]) for t in np.argsort(-size)
+                   if int(t) not in lowset and size[t] >= FRAGMENT_PIXELS and top[t] - bottom[t] >= CONTAINER_WALLS}
         for k in low:
             d, j = tree.query(pts[lab == k][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
-            for t in np.unique(lab[idx[j[np.isfinite(d)]]]):
+            near = [int(t) for t in np.unique(lab[idx[j[np.isfinite(d)]]])]
+            # a floor patch far from the walls still lies in its container's footprint
+            far = [t for t, rect in holders.items() if t not in near and _inside_share(xy[lab == k], rect) >= 0.8]
+            for t in near + far:
                 if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all():
-                    join.append((k, int(t)))
+                    join.append((k, t))
                     break
     if len(tiny):
         mean = piece_means(lab, code, size)
@@ -174,7 +264,10 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         lab = components(len(flat_idx), np.concatenate([na[strong], nba[bridged]]),
                          np.concatenate([nb[strong], nbb[bridged]]))
         lab = join_pieces(lab, na[continuous], nb[continuous], code, cfg.split_color_delta)
-        lab = join_low_pieces(lab, pts, sup.height.reshape(-1)[flat_idx], flat_idx, sup.keep.shape[1], code,
+        q = transform(pts, gravity_aligned_transform(plane))
+        xy = q[:, :2]
+        lab = join_nested(lab, np.concatenate([na, nba]), np.concatenate([nb, nbb]), q, code, cfg.split_color_delta)
+        lab = join_low_pieces(lab, pts, xy, sup.height.reshape(-1)[flat_idx], flat_idx, sup.keep.shape[1], code,
                               cfg.split_color_delta)
         groups = label_parts(flat_idx, lab, MIN_PART_PIXELS)
         segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE,
