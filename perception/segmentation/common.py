@@ -285,6 +285,25 @@ def _separable_pieces(pix_small: np.ndarray, q_big: np.ndarray, points_flat: np.
     return out
 
 
+MIN_COHESION = 0.6        # a colour group split off is a region: this share of its pixels has 2+ of its 4
+                          # neighbours in it (texture speckle on one lit face, split by 2-means, has ~0.3)
+
+
+def cohesion(pix: np.ndarray, width: int) -> float:
+    """Share of the sorted flat pixel indices ``pix`` with at least two of their four image
+    neighbours in ``pix``."""
+    if len(pix) == 0:
+        return 0.0
+    cols = pix % width
+    hits = np.zeros(len(pix), np.int8)
+    for shift, ok in ((1, cols < width - 1), (-1, cols > 0), (width, None), (-width, None)):
+        q = pix + shift
+        at = np.clip(np.searchsorted(pix, q), 0, len(pix) - 1)
+        found = pix[at] == q
+        hits += found if ok is None else (found & ok)
+    return float(np.mean(hits >= 2))
+
+
 def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray, to_plane: np.ndarray,
                     delta: float, tolerance: float, min_fraction: float = 0.12, depth: int = 3) -> list[Segment]:
     """Split a cluster into differently coloured objects that are stacked or side by side.
@@ -297,7 +316,8 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     (black on white) also splits when their L* differ by ``ACHROMATIC_DL``, more than shading
     makes of one white object. When the other colour group as a whole is not separable, or too
     small to trust, its spatial pieces are judged one by one (a block in a box plus another
-    beside it; a block's face peeking out beside a box). Each colour
+    beside it; a block's face peeking out beside a box). Both groups must be image regions
+    (``cohesion``), not texture speckle on one face. Each colour
     group is then split into pieces farther than ``tolerance`` apart (see ``split_apart``).
     Recurses ``depth`` times. ``to_plane`` (4x4) maps camera points to the support frame
     (z = height above the plane).
@@ -325,8 +345,11 @@ def split_by_colour(seg: Segment, rgb_flat: np.ndarray, points_flat: np.ndarray,
     if separation < delta and not (inside or light_dark or close_stack):
         return [seg]
     full = np.argmin(((colour_code(rgb_flat[pix])[:, None, :] - centres[None]) ** 2).sum(-1), 1)
+    width = getattr(points_flat, "width", None)
     if (stacked or apart or inside) and not minority:
         groups = [pix[full == k] for k in range(2)]
+        if width is not None and min(cohesion(g, width) for g in groups) < MIN_COHESION:
+            return [seg]                     # one colour group is speckle over the other: one object
     else:
         pieces = _separable_pieces(pix[full == small], q[lab != small], points_flat, to_plane, tolerance, minority)
         if not pieces:

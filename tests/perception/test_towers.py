@@ -56,3 +56,29 @@ def test_objects_of_plausible_size_are_left_alone(tower_frame):
     lone = [(o, v) for o, v in zip(objects, views) if o.id == "lone"]
     out, _ = split_towers([lone[0][0]], [lone[0][1]], geo, voxel, frame, _by_size)
     assert [o.id for o in out] == ["lone"]
+
+
+LEDGE = {"surface": "ground", "objects": [
+    {"id": "base", "name": "block", "color": "orange", "shape": "cuboid", "size": [0.055, 0.055, 0.035], "at": [0.05, 0.6]},
+    {"id": "top", "name": "block", "color": "orange", "shape": "cuboid", "size": [0.04, 0.04, 0.035], "on": "base"}]}
+
+
+@pytest.mark.slow
+def test_a_plausible_one_colour_tower_is_cut_at_the_lit_ledge_of_its_lower_block(config):
+    """7 cm of orange reads as one plausible block; the bigger block's top face peeking out
+    between the two front faces is where it is cut."""
+    from robot.kinect import Kinect
+    from robot.scene import parse_scene
+    from robot.sim.scene import build_scene
+    from robot.world import World
+
+    with World(config) as world:
+        build_scene(world, parse_scene(LEDGE, "<ledge test>"))
+        frame = Kinect(world, config.camera).capture(np.random.default_rng(3))
+    cfg = config.perception.segmentation
+    objects, views, geo = build_objects(frame, segment(frame, cfg, np.random.default_rng(0)), cfg.voxel_size)
+    for o, labels in zip(objects, _by_size(views)):
+        o.labels = labels
+    assert len(objects) == 1 and plausible(views[0], "block")
+    out, _ = split_towers(objects, views, geo, cfg.voxel_size, frame, _by_size)
+    assert sorted(o.id for o in out) == ["base", "top"]
