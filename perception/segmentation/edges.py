@@ -183,9 +183,9 @@ def bridge_edges(keep: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.nd
 def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np.ndarray, pix: np.ndarray,
                     width: int, code: np.ndarray, delta: float) -> np.ndarray:
     """Small pieces that stay within ``LOW_PIECE`` of the plane (a container's floor seen between
-    its contents and walls) join the nearest piece within reach whose image box holds them (a
-    flat object beside another is not inside its box), or a piece with walls whose footprint
-    holds them (the middle of a box's floor, far from every wall); fragments (``FRAGMENT_PIXELS``) join the
+    its contents and walls) join the piece of the closest colour among those within reach whose
+    image box holds them (a flat object beside another is not inside its box) and those with
+    walls whose footprint holds them (the middle of a box's floor, far from every wall); fragments (``FRAGMENT_PIXELS``) join the
     nearest piece of their colour within ``FRAGMENT_REACH``."""
     from scipy.spatial import cKDTree
 
@@ -194,6 +194,7 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
     top = np.full(n, -np.inf)
     np.maximum.at(top, lab, height)
     low = np.flatnonzero((top < LOW_PIECE) & (size < LOW_PIECE_PIXELS))
+    mean = piece_means(lab, code, size)
     tiny = np.setdiff1d(np.flatnonzero(size < FRAGMENT_PIXELS), low)
     if len(low) + len(tiny) == 0 or len(low) == n:
         return lab
@@ -218,12 +219,10 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
             near = [int(t) for t in np.unique(lab[idx[j[np.isfinite(d)]]])]
             # a floor patch far from the walls still lies in its container's footprint
             far = [t for t, rect in holders.items() if t not in near and _inside_share(xy[lab == k], rect) >= 0.8]
-            for t in near + far:
-                if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all():
-                    join.append((k, t))
-                    break
+            hold = [t for t in near + far if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all()]
+            if hold:            # the floor between a box's contents is the box's colour, not theirs
+                join.append((k, min(hold, key=lambda t: float(norm3(mean[k] - mean[t])))))
     if len(tiny):
-        mean = piece_means(lab, code, size)
         whole_idx = np.flatnonzero(~np.isin(lab, low) & (size[lab] >= FRAGMENT_PIXELS))
         whole_tree = cKDTree(pts[whole_idx]) if len(whole_idx) else None
         for k in tiny:
