@@ -15,7 +15,8 @@ mostly it) or *missed* (its segment holds under half of it). Objects with fewer 
 output before classification, by purity; ``bench.failures.segmentation_report`` scores a classified
 Percept's masks by coverage for the benchmark's failure classes.
 
-``python -m bench.segmentation --scenes 200`` prints the table by gap and by group kind.
+``python -m bench.segmentation --scenes 200`` prints the table by gap and by group kind;
+``--objects`` scores what the robot ends up with (after classification, with towers cut).
 """
 from __future__ import annotations
 
@@ -175,10 +176,18 @@ def score_frame(frame, segments, ids: list[str], min_pixels: int) -> dict[str, s
     return out
 
 
+@dataclass
+class _Pixels:
+    """A perceived object's pixels, scored like a segment."""
+
+    pixels: np.ndarray
+
+
 def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, progress=None,
-        keep_frames: int = 0, start: int = 0) -> tuple[SegmentationReport, list]:
+        keep_frames: int = 0, start: int = 0, objects: bool = False) -> tuple[SegmentationReport, list]:
     """Build, render and segment gap scenes ``start`` .. ``start + n_scenes - 1``; the worst
-    ``keep_frames`` frames too."""
+    ``keep_frames`` frames too. With ``objects``, score the perceived objects instead of the
+    segmenter's output: after classification, with towers cut (``perception/towers.py``)."""
     from perception.segmentation import segment
     from robot.sim.kinect import Kinect
     from robot.sim.scene import build_scene
@@ -187,6 +196,11 @@ def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, p
     report = SegmentationReport()
     worst: list = []
     cfg = config.perception.segmentation
+    perceiver = None
+    if objects:
+        from perception.pipeline import Perceiver
+
+        perceiver = Perceiver(config, mode=mode)
     with World(config, gui=False) as world:
         cam = Kinect(world, config.camera)
         for done, i in enumerate(range(start, start + n_scenes)):
@@ -198,8 +212,13 @@ def run(n_scenes: int, config: Config, seed: int = 0, mode: str | None = None, p
                 report.skipped_scenes += 1
                 continue
             frame = cam.capture(world.rng)
-            result = segment(frame, cfg, np.random.default_rng([seed, i]), mode=mode)
-            outcome = score_frame(frame, result.segments, list(meta), cfg.min_cluster_points)
+            if perceiver is not None:
+                result = None
+                found = [_Pixels(np.flatnonzero(o.pixel_mask.reshape(-1))) for o in perceiver.perceive(frame).objects]
+            else:
+                result = segment(frame, cfg, np.random.default_rng([seed, i]), mode=mode)
+                found = result.segments
+            outcome = score_frame(frame, found, list(meta), cfg.min_cluster_points)
             report.hidden_objects += len(meta) - len(outcome)
             for oid, res in outcome.items():
                 report.scores.append(ObjectScore(i, oid, *meta[oid], res))
@@ -239,12 +258,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--start", type=int, default=0, help="first scene index (the constants were tuned on 0-39)")
     ap.add_argument("--mode", default=None, help="segmentation mode (default: the config's)")
     ap.add_argument("--out", type=Path, default=None, help="write table.md and the worst cases' overlays here")
+    ap.add_argument("--objects", action="store_true",
+                    help="score the perceived objects (after classification and tower cuts), not the segments")
     args = ap.parse_args(argv)
     from robot.log import ProgressBar
 
     config = load_config()
     report, worst = run(args.scenes, config, args.seed, args.mode, progress=ProgressBar("gap scenes"),
-                        keep_frames=3 if args.out else 0, start=args.start)
+                        keep_frames=3 if args.out else 0, start=args.start, objects=args.objects)
     text = table(report) + (f"\n\n{len(report.scores)} objects in {args.scenes - report.skipped_scenes} scenes "
                             f"({report.skipped_scenes} not built, {report.hidden_objects} hidden objects not counted)")
     print(text)
