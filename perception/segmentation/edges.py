@@ -47,6 +47,8 @@ HALVES_X_SHARE = 0.7         # ... span the same left-right extent (this share o
 HALVES_Y_GAP = 0.01          # m: ... meet front to back (glass loses rim pixels) ...
 GLASS_PIECE_PIXELS = 60      # pieces this big are also paired when their boxes come within ...
 GLASS_REACH = 0.015          # m (glass loses the pixels that would make them touch in the image)
+GLASS_DROPOUT = 0.05         # share of missing depth readings in a piece's image box that marks glass
+GLASS_JOIN_REACH = 0.02      # m: glass pieces of one colour this close are one object
 HALVES_ELONGATION = 1.5      # ... with footprints that meet front to back into one no longer than
                              # this times its width (two cups one behind the other are twice as long)
 
@@ -159,6 +161,38 @@ def join_nested(lab: np.ndarray, a: np.ndarray, b: np.ndarray, q: np.ndarray, co
     return _union(n, np.array(join))[lab] if join else lab
 
 
+def join_glass(lab: np.ndarray, pts: np.ndarray, pix: np.ndarray, valid: np.ndarray, code: np.ndarray,
+               delta: float) -> np.ndarray:
+    """Glass pieces (many missing depth readings in their image box: the sensor loses part of
+    glass) of one colour within ``GLASS_JOIN_REACH`` of each other join: dropouts and highlight
+    streaks cut a glass cup into pieces that touch nowhere in the image."""
+    from scipy.spatial import cKDTree
+
+    n = int(lab.max()) + 1 if len(lab) else 0
+    if n < 2:
+        return lab
+    h, w = valid.shape
+    rows, cols = pix // w, pix % w
+    r0, c0 = np.full(n, h), np.full(n, w)
+    r1, c1 = np.full(n, -1), np.full(n, -1)
+    np.minimum.at(r0, lab, rows)
+    np.minimum.at(c0, lab, cols)
+    np.maximum.at(r1, lab, rows)
+    np.maximum.at(c1, lab, cols)
+    holes = np.pad((~valid).astype(np.int64).cumsum(0).cumsum(1), ((1, 0), (1, 0)))
+    missing = holes[r1 + 1, c1 + 1] - holes[r0, c1 + 1] - holes[r1 + 1, c0] + holes[r0, c0]
+    size = np.bincount(lab, minlength=n)
+    glassy = np.flatnonzero((missing >= GLASS_DROPOUT * (r1 - r0 + 1) * (c1 - c0 + 1)) & (size >= MIN_NESTED_PIXELS))
+    if len(glassy) < 2:
+        return lab
+    mean = piece_means(lab, code, size)
+    trees = {int(k): cKDTree(pts[lab == k]) for k in glassy}
+    join = [(i, j) for x, i in enumerate(glassy) for j in glassy[x + 1:]
+            if norm3(mean[i] - mean[j]) < delta
+            and trees[int(i)].sparse_distance_matrix(trees[int(j)], GLASS_JOIN_REACH).nnz > 0]
+    return _union(n, np.array(join))[lab] if join else lab
+
+
 def bridge_edges(keep: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Pixel pairs 2-4 apart along a row or column, both kept, with only pixels without a depth
     reading between them: glass and dark surfaces lose scattered pixels, which are not edges."""
@@ -240,7 +274,7 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
 
 def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConfig,
                   rng: np.random.Generator) -> SegmentationResult:
-    sup = support_stage(depth, intr, cfg, rng)
+    sup = support_stage(depth, intr, cfg, rng, fill_dropouts=True)
     t1 = time.perf_counter()
     cloud, plane = sup.cloud, sup.plane
     flat_idx, node = sup.flat_idx, sup.node
@@ -266,6 +300,7 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         q = transform(pts, gravity_aligned_transform(plane))
         xy = q[:, :2]
         lab = join_nested(lab, np.concatenate([na, nba]), np.concatenate([nb, nbb]), q, code, cfg.split_color_delta)
+        lab = join_glass(lab, pts, flat_idx, sup.valid, code, cfg.split_color_delta)
         lab = join_low_pieces(lab, pts, xy, sup.height.reshape(-1)[flat_idx], flat_idx, sup.keep.shape[1], code,
                               cfg.split_color_delta)
         groups = label_parts(flat_idx, lab, MIN_PART_PIXELS)

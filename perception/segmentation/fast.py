@@ -23,6 +23,9 @@ from perception.segmentation.contents import split_contents
 from perception.settings import SegmentationConfig
 
 NORMAL_STRIDE = 4          # px per normal-grid cell
+DROPOUT_FILL = 4           # a pixel without depth with this many off-plane pixels around it counts as
+                           # one for the opening (glass loses 15 % of its readings, scattered: eroding
+                           # at every dropout took half of a glass cup's pixels)
 MIN_PART_PIXELS = 12       # image-connected parts smaller than this are noise
 
 
@@ -40,8 +43,10 @@ class Support:
     node: np.ndarray            # (H*W,) each pixel's node number, -1 where not kept
 
 
-def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.random.Generator) -> Support:
-    """Gravity from block normals, the support plane (``cfg.support``), the off-plane pixels."""
+def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.random.Generator,
+                  fill_dropouts: bool = False) -> Support:
+    """Gravity from block normals, the support plane (``cfg.support``), the off-plane pixels;
+    with ``fill_dropouts`` (edges mode), scattered missing readings do not erode the opening."""
     t0 = time.perf_counter()
     h, w = depth.shape
     cloud = OrganisedCloud(depth, intr)
@@ -56,11 +61,19 @@ def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.rand
     areas = point_areas(cand, up, NORMAL_STRIDE, intr.fx) if cfg.support == "highest" else None
     plane = fit_support_plane(cand, up, cfg.plane_distance, areas=areas)
     height = cloud.heights(plane).reshape(h, w)
-    keep = open3x3(valid & (height > cfg.plane_distance) & (height < cfg.max_object_height))
+    cand = valid & (height > cfg.plane_distance) & (height < cfg.max_object_height)
+    keep = open3x3(cand | (~valid & (box3x3_count(cand) >= DROPOUT_FILL)) if fill_dropouts else cand) & cand
     flat_idx = np.flatnonzero(keep)
     node = np.full(keep.size, -1, np.int64)
     node[flat_idx] = np.arange(len(flat_idx))
     return Support(cloud, plane, keep, valid, height, ms_since(t0), flat_idx, node)
+
+
+def box3x3_count(mask: np.ndarray) -> np.ndarray:
+    """How many of each pixel's 3x3 neighbourhood (itself included) are set in ``mask``."""
+    m = np.pad(mask.astype(np.uint8), 1)
+    h, w = mask.shape
+    return sum(m[i:i + h, j:j + w] for i in range(3) for j in range(3))
 
 
 def grid_edges(keep: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
