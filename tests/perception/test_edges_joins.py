@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from perception.segmentation.common import cohesion
-from perception.segmentation.edges import _halves, join_low_pieces, join_nested
+from perception.segmentation.edges import _halves, join_glass, join_low_pieces, join_nested
+from perception.segmentation.fast import box3x3_count
 from perception.towers import ledge_heights
 
 R, H, Y = 0.035, 0.08, 0.70          # a cup: radius, height, centre ahead of the camera (m)
@@ -90,6 +91,37 @@ def test_a_floor_patch_in_the_middle_of_a_box_joins_the_box_and_a_flat_thing_bes
     assert out[n] == out[0] and out[-1] != out[0]
 
 
+def _two_pieces(gap: float, holes: bool) -> tuple[np.ndarray, ...]:
+    """Two 10 x 10 px pieces side by side in a 20 x 40 image, ``gap`` m apart in 3-D, with every
+    fifth pixel of their boxes lacking depth when ``holes`` (glass)."""
+    width = 40
+    pix = np.array([r * width + c for c0 in (5, 20) for r in range(5, 15) for c in range(c0, c0 + 10)])
+    lab = np.repeat([0, 1], 100)
+    x = np.where(lab == 0, (pix % width - 5) * 0.002, 0.018 + gap + (pix % width - 20) * 0.002)
+    pts = np.stack([x, (pix // width) * 0.002, np.full(len(pix), 1.3)], 1)
+    valid = np.ones((20, width), bool)
+    if holes:
+        valid.reshape(-1)[pix[::5]] = False
+    return lab, pts, pix, valid
+
+
+def test_glass_pieces_of_one_colour_join_across_dropouts_and_others_do_not():
+    code = np.zeros((200, 3))
+    lab, pts, pix, valid = _two_pieces(0.015, holes=True)
+    assert len(np.unique(join_glass(lab, pts, pix, valid, code, 20.0))) == 1
+    lab, pts, pix, valid = _two_pieces(0.015, holes=False)          # two blocks 1.5 cm apart
+    assert len(np.unique(join_glass(lab, pts, pix, valid, code, 20.0))) == 2
+    lab, pts, pix, valid = _two_pieces(0.04, holes=True)            # two glasses 4 cm apart
+    assert len(np.unique(join_glass(lab, pts, pix, valid, code, 20.0))) == 2
+
+
+def test_box3x3_count_counts_the_neighbourhood():
+    mask = np.zeros((4, 4), bool)
+    mask[1, 1] = mask[1, 2] = True
+    counts = box3x3_count(mask)
+    assert counts[1, 1] == 2 and counts[0, 0] == 1 and counts[3, 3] == 0 and counts[2, 3] == 1
+
+
 def test_cohesion_tells_a_region_from_speckle():
     width = 50
     region = np.array([r * width + c for r in range(10, 20) for c in range(10, 20)])
@@ -120,11 +152,12 @@ def test_a_lit_row_between_dark_front_faces_is_a_ledge_and_none_is_found_without
     assert ledge_heights(view, 100, z, 0.08) == []
 
 
-@pytest.mark.parametrize("scene", ["rbt04_02", "rbt04_19", "rbt06_15", "rbt04_15"])
+@pytest.mark.parametrize("scene", ["rbt04_02", "rbt04_19", "rbt06_15", "rbt04_15", "rbt08_02", "rbt08_05"])
 def test_benchmark_scenes_whose_box_cup_or_speckled_block_came_apart_segment_exactly(config, scene):
     """A white box (floor patches far from its walls, lit rim vs shaded walls), pink cups (outer
     wall vs the inside seen over the rim) and a light-blue block (texture speckle on its lit top)
-    were two or more segments each in edges mode; every object is exactly one now."""
+    were two or more segments each in edges mode, and glass cups lost half their pixels to the
+    opening at their depth dropouts; every object is exactly one now."""
     from bench.dataset import load_dataset
     from bench.segmentation import score_frame
     from perception.segmentation import segment
