@@ -120,7 +120,8 @@ def ensure_models(config: Config, quick: bool) -> tuple[Any, Path]:
 
 def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry], frames_per_mode: int,
                       models: Any) -> list[dict]:
-    """Perception per frame in the paper (Open3D) and fast segmentation modes, same frames."""
+    """Perception per frame in the paper (Open3D), fast (the paper's clustering on the image) and
+    edges segmentation modes, same frames."""
     from perception.pipeline import benchmark_frames
     from robot.sim.kinect import Kinect
     from robot.sim.scene import build_scene
@@ -132,7 +133,7 @@ def perception_timing(config: Config, dataset: Dataset, scenes: list[SceneEntry]
         with World(config, seed=entry.seed) as world:
             build_scene(world, dataset.load_spec(entry))
             frames.append(Kinect(world, config.camera).capture(np.random.default_rng(entry.seed)))
-    rows = benchmark_frames(frames, modes=("paper", "fast"), config=config, models=models)
+    rows = benchmark_frames(frames, modes=("paper", "fast", "edges"), config=config, models=models)
     return [_plain(r) for r in rows]
 
 
