@@ -10,6 +10,7 @@ own bottom, like any object resting on another).
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -58,39 +59,51 @@ def _top(labels: dict[str, dict[str, float]]) -> tuple[str, float]:
     return name, labels["name"][name]
 
 
+def _row_medians(rows: np.ndarray, values: np.ndarray, n: int) -> np.ndarray:
+    """(n,) median of ``values`` per row index 0..n-1 (NaN for empty rows), as np.median."""
+    order = np.lexsort((values, rows))
+    v, r = values[order], rows[order]
+    counts = np.bincount(r, minlength=n)
+    start = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    out = np.full(n, np.nan)
+    has = counts > 0
+    lo = start[has] + (counts[has] - 1) // 2
+    hi = start[has] + counts[has] // 2
+    out[has] = 0.5 * (v[lo] + v[hi])
+    return out
+
+
 def ledge_heights(view: SegmentView, width: int, z: np.ndarray, top: float) -> list[float]:
     """Heights (``z``: the pixels' heights above the plane; ``top``: the segment's) of lit ledges:
     image rows much lighter than the rows above and below them and about as light as the top
-    face, below it. The top face
-    of a block peeks out as a one- or two-pixel lit strip where a smaller block stands on it, in
-    the middle of the dark front faces; a single block's front face has none."""
+    face, below it. The top face of a block peeks out as a one- or two-pixel lit strip where a
+    smaller block stands on it, in the middle of the dark front faces; a single block's front
+    face has none."""
+    from numpy.lib.stride_tricks import sliding_window_view
+
     from perception.cloud import rgb_to_lab
 
+    if top < 2 * MIN_PART:
+        return []
     rows = view.pixels // width
     r0 = int(rows.min())
     n = int(rows.max()) - r0 + 1
     k = LEDGE_ROWS
     if n < 2 * k + 1:
         return []
-    order = np.argsort(rows, kind="stable")
-    bounds = np.searchsorted(rows[order], np.arange(r0, r0 + n + 1))
-    light = rgb_to_lab(view.colors[order])[:, 0]
-    zs = z[order]
-    row_l = np.array([np.median(light[bounds[i]:bounds[i + 1]]) if bounds[i + 1] > bounds[i] else np.nan
-                      for i in range(n)])
-    row_z = np.array([np.median(zs[bounds[i]:bounds[i + 1]]) if bounds[i + 1] > bounds[i] else np.nan
-                      for i in range(n)])
-    lit = float(np.median(light[zs >= top - 0.01])) if np.any(zs >= top - 0.01) else np.inf
-    out = []
-    for i in range(k, n - k):
-        above, below = row_l[i - k:i], row_l[i + 1:i + 1 + k]
-        if np.isnan(row_l[i]) or np.isnan(above).all() or np.isnan(below).all():
-            continue
-        around = max(np.nanmedian(above), np.nanmedian(below))
-        if (row_l[i] - around >= LEDGE_DL and row_l[i] >= LEDGE_RATIO * around and row_l[i] >= LEDGE_TOP * lit
-                and MIN_PART <= row_z[i] <= top - MIN_PART):
-            out.append(float(row_z[i]))
-    return out
+    light = rgb_to_lab(view.colors)[:, 0]
+    row_l = _row_medians(rows - r0, light, n)
+    row_z = _row_medians(rows - r0, np.asarray(z, np.float64), n)
+    lit = float(np.median(light[z >= top - 0.01])) if np.any(z >= top - 0.01) else np.inf
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)        # all-NaN windows: rows with no pixels
+        window = np.nanmedian(sliding_window_view(row_l, k), axis=1)     # window[j]: rows j .. j+k-1
+        mid = np.arange(k, n - k)
+        around = np.maximum(window[mid - k], window[mid + 1])
+        here, height = row_l[mid], row_z[mid]
+        ok = ((here - around >= LEDGE_DL) & (here >= LEDGE_RATIO * around) & (here >= LEDGE_TOP * lit)
+              & (height >= MIN_PART) & (height <= top - MIN_PART))
+    return [float(h) for h in height[ok]]
 
 
 def best_cut(obj: PerceivedObject, pixels: np.ndarray, geo: FrameGeometry, voxel: float, frame,

@@ -219,8 +219,8 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
     """Small pieces that stay within ``LOW_PIECE`` of the plane (a container's floor seen between
     its contents and walls) join the piece of the closest colour among those within reach whose
     image box holds them (a flat object beside another is not inside its box) and those with
-    walls whose footprint holds them (the middle of a box's floor, far from every wall); fragments (``FRAGMENT_PIXELS``) join the
-    nearest piece of their colour within ``FRAGMENT_REACH``."""
+    walls whose footprint holds them (the middle of a box's floor, far from every wall);
+    fragments (``FRAGMENT_PIXELS``) join the nearest piece of their colour within ``FRAGMENT_REACH``."""
     from scipy.spatial import cKDTree
 
     n = int(lab.max()) + 1 if len(lab) else 0
@@ -233,6 +233,8 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
     if len(low) + len(tiny) == 0 or len(low) == n:
         return lab
     join = []
+    order = np.argsort(lab, kind="stable")
+    members = np.split(order, np.cumsum(size)[:-1])      # members[k]: piece k's node indices
     if len(low):
         rows, cols = pix // width, pix % width
         box = np.stack([np.full(n, 1 << 30), np.full(n, 1 << 30), np.full(n, -1), np.full(n, -1)], 1)
@@ -246,23 +248,24 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
         bottom = np.full(n, np.inf)
         np.minimum.at(bottom, lab, height)
         lowset = set(int(k) for k in low)
-        holders = {int(t): _rect(xy[lab == t]) for t in np.argsort(-size)
+        holders = {int(t): _rect(xy[members[t]]) for t in np.argsort(-size)
                    if int(t) not in lowset and size[t] >= FRAGMENT_PIXELS and top[t] - bottom[t] >= CONTAINER_WALLS}
         for k in low:
-            d, j = tree.query(pts[lab == k][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
-            near = [int(t) for t in np.unique(lab[idx[j[np.isfinite(d)]]])]
+            holds = lambda t: bool((box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all())  # noqa: E731
+            d, j = tree.query(pts[members[k]][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
+            near = [int(t) for t in np.unique(lab[idx[j[np.isfinite(d)]]]) if holds(int(t))]
             # a floor patch far from the walls still lies in its container's footprint
-            far = [t for t, rect in holders.items() if t not in near and _inside_share(xy[lab == k], rect) >= 0.8]
-            hold = [t for t in near + far if (box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all()]
-            if hold:            # the floor between a box's contents is the box's colour, not theirs
-                join.append((k, min(hold, key=lambda t: float(norm3(mean[k] - mean[t])))))
+            far = [t for t, rect in holders.items()
+                   if t not in near and holds(t) and _inside_share(xy[members[k]], rect) >= 0.8]
+            if near or far:     # the floor between a box's contents is the box's colour, not theirs
+                join.append((k, min(near + far, key=lambda t: float(norm3(mean[k] - mean[t])))))
     if len(tiny):
         whole_idx = np.flatnonzero(~np.isin(lab, low) & (size[lab] >= FRAGMENT_PIXELS))
         whole_tree = cKDTree(pts[whole_idx]) if len(whole_idx) else None
         for k in tiny:
             if whole_tree is None:
                 break
-            d, j = whole_tree.query(pts[lab == k], k=1, distance_upper_bound=FRAGMENT_REACH)
+            d, j = whole_tree.query(pts[members[k]], k=1, distance_upper_bound=FRAGMENT_REACH)
             ok = np.isfinite(d)
             if not ok.any():
                 continue
