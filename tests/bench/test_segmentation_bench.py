@@ -54,13 +54,14 @@ def test_score_frame_exact_merged_split_missed_and_hidden():
 def test_edges_mode_beats_the_papers_clustering_on_close_objects(config):
     """Eight gap scenes (none of the 40 the constants were tuned on) through pybullet: edges keeps
     close objects apart where fast (the paper's 5 cm clustering) merges them. Floors sit near the
-    200-scene figures (docs/PERCEPTION.md: edges 82.6 % exact)."""
+    200-scene figures (docs/PERCEPTION.md: segments, before the tower cuts, 85.0 % exact) and these
+    eight scenes' (80.6 %, fast 50.7 %)."""
     from bench.segmentation import run
 
     edges, _ = run(8, config, start=120, mode="edges")
     fast, _ = run(8, config, start=120, mode="fast")
     assert len(edges.scores) >= 50
-    assert edges.rate() >= 0.75
-    assert edges.rate() >= fast.rate() + 0.15
+    assert edges.rate() >= 0.78
+    assert edges.rate() >= fast.rate() + 0.25
     rows = [s for s in edges.scores if s.kind.startswith("row")]
     assert sum(s.outcome == "exact" for s in rows) >= 0.8 * len(rows)
