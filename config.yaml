@@ -31,7 +31,11 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
   disparity_step: 0.125
   render_near: 0.2           # m, renderer clip planes (depth outside near..far above reads 0)
   render_far: 8.0
-  shadows: true              # TinyRenderer shadow map (about doubles render time)
+  shadows: true              # TinyRenderer's shadow-map look: lit surfaces at 0.8 of their direct light
+  render: fast               # fast: no shadow-map pass (its factor folded into the light) and the floor
+                             # rendered once per camera and light, objects laid over it by depth; full:
+                             # one TinyRenderer pass with the shadow map, as before (docs/PERCEPTION.md,
+                             # "Capture time")
   light_direction: [0.4, -0.5, 1.0]
   glass_dropout: 0.15        # fraction of glass pixels without a depth reading (real Kinects lose them)
 

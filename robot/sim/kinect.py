@@ -10,9 +10,14 @@ maps optical-frame points to the world (= base) frame.
 Depth noise follows Khoshelham & Elberink (2012): Gaussian axial noise with
 sigma_z = 1.425e-3 z^2 m, then the disparity d = f b / z is quantised to 1/8 px with the 7.5 cm
 baseline; readings outside [near, far] are 0 (no reading), as on the real sensor.
+
+The TinyRenderer passes (``camera.render``: ``fast``, the objects over a floor rendered once per
+camera and light with the shadow map's factor folded into the light, or ``full``, one pass with
+the shadow map) are robot/sim/background.py.
 """
 from __future__ import annotations
 
+import time
 
 import numpy as np
 import pybullet as p
@@ -20,6 +25,7 @@ import pybullet as p
 from robot.rgbd import Frame, Intrinsics
 from robot.config import CameraConfig
 from robot.errors import SimulationError
+from robot.sim.background import RawImage, View, render_over_floor, render_pass
 
 
 def look_at_pose(eye: np.ndarray, target: np.ndarray, up: np.ndarray | None = None) -> np.ndarray:
@@ -64,20 +70,40 @@ def view_matrix(camera_to_base: np.ndarray) -> list[float]:
 
 
 def depth_buffer_to_metres(buf: np.ndarray, near: float, far: float) -> np.ndarray:
-    """pybullet's non-linear depth buffer (0..1) to metric optical-axis depth."""
-    return (far * near / (far - (far - near) * buf)).astype(np.float32)
+    """pybullet's non-linear depth buffer (0..1) to metric optical-axis depth (computed in float64)."""
+    b = np.asarray(buf, np.float64)
+    return (far * near / (far - (far - near) * b)).astype(np.float32)
 
 
 def apply_kinect_noise(depth: np.ndarray, cam: CameraConfig, rng: np.random.Generator) -> np.ndarray:
-    """Axial Gaussian noise sigma = coeff z^2, then disparity quantised to ``disparity_step`` px."""
-    out = np.zeros(depth.shape, np.float32)
+    """Axial Gaussian noise sigma = coeff z^2, then disparity quantised to ``disparity_step`` px.
+
+    One standard normal per valid pixel in row-major order, float32 throughout; computed in place
+    on one work array (the same values as the plain expression, at a third of its time).
+    """
     valid = depth > 0
-    z = depth[valid].astype(np.float32)
-    noisy = z + rng.standard_normal(z.shape, dtype=np.float32) * np.float32(cam.depth_sigma_coeff) * z * z
+    every = bool(valid.all())
+    z = depth.astype(np.float32) if every else depth[valid].astype(np.float32)
+    work = rng.standard_normal(z.shape, dtype=np.float32)
+    work *= np.float32(cam.depth_sigma_coeff)
+    work *= z
+    work *= z
+    work += z                                            # noisy depth
     fb = np.float32(cam.fx * cam.baseline)
     step = np.float32(cam.disparity_step)
-    disparity = np.round(fb / np.maximum(noisy, np.float32(1e-3)) / step) * step
-    out[valid] = np.where(disparity > 0, fb / np.maximum(disparity, np.float32(1e-6)), np.float32(0.0))
+    np.maximum(work, np.float32(1e-3), out=work)
+    np.divide(fb, work, out=work)
+    work /= step
+    np.round(work, out=work)
+    work *= step                                         # quantised disparity
+    positive = work > 0
+    np.maximum(work, np.float32(1e-6), out=work)
+    np.divide(fb, work, out=work)
+    work[~positive] = 0.0
+    if every:
+        return work
+    out = np.zeros(depth.shape, np.float32)
+    out[valid] = work
     return out
 
 
@@ -95,6 +121,8 @@ class Kinect:
         self.camera_to_base = look_at_pose(np.array(self.cam.mount_xyz), np.array(self.cam.look_at))
         self._view = view_matrix(self.camera_to_base)
         self._proj = projection_matrix(self.intrinsics, self.cam.render_near, self.cam.render_far)
+        self._pass = View(self.intrinsics.width, self.intrinsics.height, tuple(self._view), tuple(self._proj),
+                          tuple(float(x) for x in self.cam.light_direction), bool(self.cam.shadows))
 
     def project(self, points_world: np.ndarray) -> np.ndarray:
         """(N, 3) world points -> (N, 3) pixel u, v and optical depth z."""
@@ -106,22 +134,12 @@ class Kinect:
 
     def capture(self, rng: np.random.Generator | None = None, noise: bool | None = None) -> Frame:
         """Render one RGB-D frame; noise is seeded from ``rng`` (default: the world's rng)."""
-        import time
-
         cam, k = self.cam, self.intrinsics
         t0 = time.perf_counter()
-        _, _, rgba, buf, seg = p.getCameraImage(
-            k.width, k.height, self._view, self._proj,
-            shadow=1 if cam.shadows else 0, lightDirection=list(cam.light_direction),
-            lightColor=[1.0, 1.0, 1.0], lightDistance=4.0,
-            lightAmbientCoeff=0.55, lightDiffuseCoeff=0.55, lightSpecularCoeff=0.45,
-            renderer=p.ER_TINY_RENDERER, physicsClientId=self.world.client)
+        raw = self._render()
         render_ms = (time.perf_counter() - t0) * 1000.0
-        rgb = np.asarray(rgba, dtype=np.uint8).reshape(k.height, k.width, 4)[:, :, :3].copy()
-        depth = depth_buffer_to_metres(np.asarray(buf, np.float64).reshape(k.height, k.width),
-                                       cam.render_near, cam.render_far)
-        seg = np.asarray(seg, dtype=np.int64).reshape(k.height, k.width)
-        seg = np.where(seg < 0, -1, seg & ((1 << 24) - 1)).astype(np.int32)
+        depth = depth_buffer_to_metres(raw.depth_buffer, cam.render_near, cam.render_far)
+        seg = raw.seg
         rng = self.world.rng if rng is None else rng
         if (cam.noise if noise is None else noise):
             depth = apply_kinect_noise(depth, cam, rng)
@@ -129,7 +147,16 @@ class Kinect:
         depth[(depth < cam.near) | (depth > cam.far)] = 0.0
         objects = getattr(self.world, "objects", {}) or {}
         body_ids = {int(uid): sid for sid, uid in objects.items()}
-        return Frame(rgb, depth, k, self.camera_to_base.copy(), seg, body_ids, render_ms)
+        return Frame(np.ascontiguousarray(raw.rgb), depth, k, self.camera_to_base.copy(), seg, body_ids, render_ms)
+
+    def _render(self) -> RawImage:
+        """``camera.render``: fast (no shadow-map pass, the floor from its memo) or full (one pass,
+        TinyRenderer's shadow map); a GUI world or one without a floor body renders in one pass."""
+        w = self.world
+        floor = getattr(w, "floor", None)
+        if self.cam.render == "fast" and floor is not None and not getattr(w, "gui", False):
+            return render_over_floor(w.client, floor, self._pass)
+        return render_pass(w.client, self._pass, shadow_map=self.cam.render == "full")
 
     def preview(self, k: Intrinsics) -> np.ndarray:
         """A quick colour image (no depth, no noise) at other intrinsics ``k`` from the same pose:
@@ -145,7 +172,10 @@ class Kinect:
         glass = [int(u) for u in getattr(self.world, "glass_bodies", ())]
         if not glass or self.cam.glass_dropout <= 0:
             return depth
-        mask = np.isin(seg, glass) & (rng.random(depth.shape) < self.cam.glass_dropout)
+        draw = rng.random(depth.shape)              # one draw per pixel, glass or not (a stable stream)
+        on_glass = seg == glass[0]
+        for uid in glass[1:]:
+            on_glass |= seg == uid
         depth = depth.copy()
-        depth[mask] = 0.0
+        depth[on_glass & (draw < self.cam.glass_dropout)] = 0.0
         return depth

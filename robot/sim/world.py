@@ -9,6 +9,17 @@ import pybullet as p
 from robot.config import Config
 from robot.errors import SimulationError
 
+FLOOR_HALF_EXTENTS = (3.0, 3.0, 0.01)     # m, a slab whose top is z = 0
+FLOOR_RGBA = (0.62, 0.60, 0.56, 1.0)
+
+
+def make_floor(client: int, half_extents=FLOOR_HALF_EXTENTS, rgba=FLOOR_RGBA) -> int:
+    """The floor slab (top at z = 0) on ``client``; also what robot.sim.background renders on its own."""
+    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=list(half_extents), physicsClientId=client)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=list(half_extents), rgbaColor=list(rgba),
+                              specularColor=[0.05, 0.05, 0.05], physicsClientId=client)
+    return p.createMultiBody(0, col, vis, basePosition=[0, 0, -half_extents[2]], physicsClientId=client)
+
 
 class World:
     """Owns one physics client. Pass ``world.client`` to every pybullet call.
@@ -29,13 +40,7 @@ class World:
         p.setTimeStep(config.world.time_step, physicsClientId=self.client)
         p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=self.client)
         self.sim_time = 0.0
-        self.floor = self._make_floor()
-
-    def _make_floor(self) -> int:
-        col = p.createCollisionShape(p.GEOM_BOX, halfExtents=[3, 3, 0.01], physicsClientId=self.client)
-        vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[3, 3, 0.01], rgbaColor=[0.62, 0.60, 0.56, 1],
-                                  specularColor=[0.05, 0.05, 0.05], physicsClientId=self.client)
-        return p.createMultiBody(0, col, vis, basePosition=[0, 0, -0.01], physicsClientId=self.client)
+        self.floor = make_floor(self.client)
 
     def step(self, n: int = 1) -> None:
         for _ in range(n):
