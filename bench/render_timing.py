@@ -27,8 +27,8 @@ import yaml
 from bench.errors import BenchError
 from robot.config import Config, load_config
 
-DEFAULT_BASELINE = ("shadows=true",)
-DEFAULT_CANDIDATE = ("shadows=false",)
+DEFAULT_BASELINE = ("render=full",)          # one TinyRenderer pass with its shadow map (before)
+DEFAULT_CANDIDATE = ("render=fast",)         # the memoised floor, no shadow-map pass (config default)
 
 
 @dataclass
