@@ -31,11 +31,10 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
   disparity_step: 0.125
   render_near: 0.2           # m, renderer clip planes (depth outside near..far above reads 0)
   render_far: 8.0
-  shadows: true              # TinyRenderer's shadow-map look: lit surfaces at 0.8 of their direct light
-  render: fast               # fast: no shadow-map pass (its factor folded into the light) and the floor
-                             # rendered once per camera and light, objects laid over it by depth; full:
-                             # one TinyRenderer pass with the shadow map, as before (docs/PERCEPTION.md,
-                             # "Capture time")
+  shadows: true              # TinyRenderer's shadow map (at this light it dims every lit surface to 0.8
+                             # of its direct light; docs/PERCEPTION.md, "Capture time")
+  render: fast               # fast: the floor rendered once per camera and light, the rest each frame
+                             # over it; full: one pass of everything. The same pixels (docs/PERCEPTION.md).
   light_direction: [0.4, -0.5, 1.0]
   glass_dropout: 0.15        # fraction of glass pixels without a depth reading (real Kinects lose them)
 

@@ -11,17 +11,20 @@ candidate's frames are from the baseline's: the attribute classifiers are traine
 views, so a faster renderer that changes pixels has to prove itself on the benchmark too.
 
 A setting is the config's camera section with ``KEY=VALUE`` overrides (validated as config.yaml
-is): ``--baseline renderer=tiny --candidate renderer=fast``.
+is): ``--baseline render=full --candidate render=fast`` (the defaults). ``--stages`` adds where a
+capture's time goes: TinyRenderer passes of parts of the scene and the NumPy steps after them.
 """
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
+import pybullet as p
 import yaml
 
 from bench.errors import BenchError
@@ -107,6 +110,81 @@ def time_settings(configs: dict[str, Config], n_scenes: int, subset: int = 10) -
     return [times[label] for label in labels], diffs
 
 
+def _ms(fn: Callable[[], Any]) -> tuple[Any, float]:
+    t0 = time.perf_counter()
+    out = fn()
+    return out, (time.perf_counter() - t0) * 1e3
+
+
+def stage_times(config: Config, n_scenes: int, subset: int = 10) -> dict[str, list[float]]:
+    """Where a capture's time goes, per scene: TinyRenderer passes of parts of the scene and the
+    NumPy steps after them (``--stages``); one measurement of each per scene."""
+    from bench.dataset import load_dataset
+    from perception.training import sample_camera
+    from robot.sim import background as bg
+    from robot.sim.kinect import Kinect, apply_kinect_noise, depth_buffer_to_metres
+    from robot.sim.scene import build_scene
+    from robot.sim.world import PARKED, World
+
+    dataset = load_dataset(config)
+    out: dict[str, list[float]] = {}
+
+    def add(name: str, ms: float) -> None:
+        out.setdefault(name, []).append(ms)
+
+    def moved(world: Any, bodies: dict[int, tuple], fn: Callable[[], Any]) -> tuple[Any, float]:
+        """Time ``fn`` with ``bodies`` (uid -> position) moved there, then put them back."""
+        c = world.client
+        home = {u: p.getBasePositionAndOrientation(u, physicsClientId=c)[0] for u in bodies}
+        for u, xyz in bodies.items():
+            p.resetBasePositionAndOrientation(u, list(xyz), [0, 0, 0, 1], physicsClientId=c)
+        try:
+            return _ms(fn)
+        finally:
+            for u, xyz in home.items():
+                p.resetBasePositionAndOrientation(u, list(xyz), [0, 0, 0, 1], physicsClientId=c)
+
+    for entry in [e for e in dataset.scenes if e.subset == subset][:n_scenes]:
+        with World(config, seed=entry.seed) as world:
+            build_scene(world, dataset.load_spec(entry))
+            kin, c, cam = Kinect(world, config.camera), world.client, config.camera
+            v, floor, square = kin._pass, world.floor_visual, world.shadow_floor
+            add("one pass of everything (render: full)", _ms(lambda: bg.render_pass(c, v))[1])
+            add("one pass of everything without the shadow map",
+                _ms(lambda: bg.render_pass(c, dataclasses.replace(v, shadows=False)))[1])
+            client, ms = _ms(lambda: p.connect(p.DIRECT))
+            add("a private pybullet client: connect", ms)
+            p.disconnect(client)
+            spec = bg.floor_spec(c, floor)
+            add("the floor alone in a private client (a memo miss)",
+                _ms(lambda: bg.floor_background.__wrapped__(v, spec))[1])
+            back = bg.floor_background(v, spec)
+            add("all but the floor, no floor in the shadow map", moved(world, {floor: PARKED}, lambda: bg.render_pass(c, v))[1])
+            front, ms = moved(world, {floor: PARKED, square: (0, 0, 0)}, lambda: bg.render_pass(c, v))
+            add("all but the floor, the square under the workspace in the shadow map (render: fast)", ms)
+            raw, ms = _ms(lambda: bg.composite(front, back, floor))
+            add("composite over the memoised floor", ms)
+            depth, ms = _ms(lambda: depth_buffer_to_metres(raw.depth_buffer, cam.render_near, cam.render_far))
+            add("depth buffer to metres", ms)
+            noisy, ms = _ms(lambda: apply_kinect_noise(depth, cam, np.random.default_rng(entry.seed)))
+            add("Kinect depth noise", ms)
+            add("glass dropout", _ms(lambda: kin._glass_dropout(noisy, raw.seg, np.random.default_rng(0)))[1])
+            view = sample_camera(config, np.random.default_rng(entry.seed), "train")   # a new camera: a memo miss
+            for mode in ("full", "fast"):
+                tk = Kinect(world, dataclasses.replace(view, render=mode))
+                add(f"a training view's capture (new camera and light), render: {mode}",
+                    _ms(lambda: tk.capture(np.random.default_rng(1)))[1])
+    return out
+
+
+def stages_report(stages: dict[str, list[float]]) -> str:
+    """The ``--stages`` table (markdown): median and p90 ms of each stage over the scenes."""
+    lines = ["| stage | median ms | p90 ms | scenes |", "| --- | ---: | ---: | ---: |"]
+    for name, ms in stages.items():
+        lines.append(f"| {name} | {np.median(ms):.1f} | {np.percentile(ms, 90):.1f} | {len(ms)} |")
+    return "\n".join(lines)
+
+
 def report(times: list[SettingTimes], diffs: list[FrameDiff], settings: dict[str, dict]) -> str:
     """The run's table (markdown) and the ratio line."""
     base, cand = (t.summary() for t in times)
@@ -132,6 +210,8 @@ def main(argv: list[str] | None = None) -> int:
                     help=f"camera overrides of the baseline (default: {' '.join(DEFAULT_BASELINE)})")
     ap.add_argument("--candidate", nargs="*", default=list(DEFAULT_CANDIDATE), metavar="KEY=VALUE",
                     help=f"camera overrides of the candidate (default: {' '.join(DEFAULT_CANDIDATE)})")
+    ap.add_argument("--stages", action="store_true",
+                    help="also time the parts of a capture (passes of parts of the scene, the NumPy steps)")
     ap.add_argument("--config", default=None)
     args = ap.parse_args(argv)
     if args.scenes < 1:
@@ -140,6 +220,9 @@ def main(argv: list[str] | None = None) -> int:
     configs = {label: setting_config(args.config, over) for label, over in settings.items()}
     times, diffs = time_settings(configs, args.scenes)
     print(report(times, diffs, settings))
+    if args.stages:
+        print()
+        print(stages_report(stage_times(setting_config(args.config, {}), args.scenes)))
     return 0
 
 

@@ -43,7 +43,8 @@ CODE_FILES = ("perception/cloud.py", "perception/fastnp.py", "perception/texture
               "perception/segmentation/fast.py", "perception/segmentation/edges.py",
               "perception/segmentation/contents.py", "robot/catalogue.py", "robot/materials.py",
               "robot/textures.py", "robot/geometry.py", "robot/meshes.py", "robot/rgbd.py", "robot/sim/kinect.py",
-              "robot/sim/world.py", "robot/sim/objects.py", "robot/sim/render.py")
+              "robot/sim/world.py", "robot/sim/objects.py", "robot/sim/render.py",
+              "robot/sim/background.py")
 
 
 @dataclass
@@ -98,7 +99,8 @@ class AttributeModels:
         """Hash of what determines the models: config sections, catalogue and code sources."""
         h = hashlib.sha256()
         parts = {"version": MODEL_VERSION, "quick": quick, "seed": config.seed,
-                 "camera": dataclasses.asdict(config.camera),
+                 "camera": {k: v for k, v in dataclasses.asdict(config.camera).items()
+                            if k != "render"},          # fast and full draw the same pixels (a test holds it)
                  "segmentation": dataclasses.asdict(config.perception.segmentation),
                  "attributes": {k: v for k, v in dataclasses.asdict(config.perception.attributes).items()
                                 if k not in ("cache_dir", "default_models")}}

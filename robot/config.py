@@ -63,8 +63,8 @@ class CameraConfig:
     disparity_step: float = 0.125        # px
     render_near: float = 0.2             # m, OpenGL clip planes of the renderer (not the valid range)
     render_far: float = 8.0
-    shadows: bool = True                 # TinyRenderer's shadow-map look (every lit surface at 0.8)
-    render: Literal["fast", "full"] = "fast"   # fast: no shadow-map pass, the floor rendered once (robot/sim/background.py)
+    shadows: bool = True                 # TinyRenderer's shadow map
+    render: Literal["fast", "full"] = "fast"   # fast: the floor drawn once per view (robot/sim/background.py); full: one pass
     light_direction: list[float] = field(default_factory=lambda: [0.4, -0.5, 1.0])
     glass_dropout: float = 0.15          # fraction of glass pixels with no depth reading
 

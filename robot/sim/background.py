@@ -1,21 +1,21 @@
 """TinyRenderer passes of the simulated Kinect, and the floor behind its frames rendered once.
 
-Why (docs/PERCEPTION.md, "Capture time"): of a 640x480 capture, TinyRenderer spent about a third
-on its shadow map and almost half on shading the 6 x 6 m floor, which fills every pixel the
-objects leave and does not change while the camera and the light stay put.
+Why (docs/PERCEPTION.md, "Capture time"): in one 640x480 pass TinyRenderer spends most of its
+time on the 6 x 6 m floor, which fills every pixel the objects leave, twice: shading it, and
+drawing it into the shadow map (it scans every triangle's bounding box, and the floor's covers
+the whole image and the whole shadow map). The floor does not change while the camera and the
+light stay put, so ``render_over_floor`` draws it once per camera and light (``floor_background``,
+alone in a private client, memoised by everything the pass depends on: a pure function) and
+draws the rest each frame without it, laid over that background by depth.
 
-* Shadows. At the Kinect's light (4 m from the origin) pybullet's shadow map darkens every
-  surface it covers to ``SHADOW_FACTOR`` of its diffuse and specular light and casts no visible
-  shadow: its depth comparison puts a surface in its own shadow (measured: one floor colour over
-  the whole frame, with or without objects in front of the light). ``render_pass`` without the
-  shadow map folds that factor into the light's coefficients instead, which draws the same
-  floor, depth and segmentation; the only pixels that change are object pixels whose shadow-map
-  texel holds something farther away (streaks along edges towards the light, 2-3 % of the
-  object pixels), which the shadow map had left undarkened.
-* The floor. ``floor_background`` renders the world's floor alone in a private client, memoised
-  by everything the pass depends on (a pure function: a cached background equals a fresh one);
-  ``render_over_floor`` hides the floor, renders the rest and lays it over that background by
-  depth. It equals the one-pass render pixel for pixel (tests/robot/test_render_fast.py).
+The objects' own pixels need the floor in the shadow map where it lies within a few centimetres
+of them (TinyRenderer's depth test has a 5 cm bias; farther floor and no floor look the same), so
+the world's ``shadow_floor``, an invisible square under the workspace, stands in for the floor in
+that pass: TinyRenderer draws alpha-0 bodies into the shadow map only. The floor and the square
+are moved, never removed: they are visual-only bodies, out of the physics.
+
+The frame equals the one-pass frame pixel for pixel (colour, depth and segmentation; held by
+tests/robot/test_render_fast.py on benchmark scenes, training views and the dialog's world).
 """
 from __future__ import annotations
 
@@ -29,7 +29,6 @@ from robot.errors import SimulationError
 
 AMBIENT, DIFFUSE, SPECULAR = 0.55, 0.55, 0.45   # TinyRenderer light coefficients of every capture
 LIGHT_DISTANCE = 4.0                            # m, where the shadow map's light camera stands
-SHADOW_FACTOR = 0.8                             # TinyRenderer's share of diffuse + specular in shadow
 SEG_OBJECT_BITS = (1 << 24) - 1                 # pybullet packs the link index above the body uid
 
 
@@ -44,6 +43,11 @@ class View:
     light_direction: tuple[float, ...]
     shadows: bool
 
+    def looks_down(self) -> bool:
+        """Camera and light both point down: a body parked high above is behind both."""
+        forward_z = -self.view[10]          # world z of the GL camera's -z axis (row 2 of R, column-major)
+        return forward_z < 0 and self.light_direction[2] > 0
+
 
 @dataclass(frozen=True)
 class RawImage:
@@ -56,7 +60,7 @@ class RawImage:
 
 @dataclass(frozen=True)
 class FloorSpec:
-    """A floor slab as pybullet reports it: enough to build the same one in another client."""
+    """A box floor as pybullet reports it: enough to build the same one in another client."""
 
     half_extents: tuple[float, ...]
     rgba: tuple[float, ...]
@@ -64,18 +68,14 @@ class FloorSpec:
     orientation: tuple[float, ...]
 
 
-def render_pass(client: int, v: View, shadow_map: bool) -> RawImage:
-    """One TinyRenderer ``getCameraImage`` of every visible body on ``client``.
-
-    With ``v.shadows`` and ``shadow_map`` TinyRenderer draws its shadow map (about a third of the
-    time); without ``shadow_map`` the shadow factor is folded into the diffuse and specular light.
-    """
-    fold = SHADOW_FACTOR if v.shadows and not shadow_map else 1.0
+def render_pass(client: int, v: View) -> RawImage:
+    """One TinyRenderer ``getCameraImage`` of every visible body on ``client`` (with the shadow
+    map when ``v.shadows``)."""
     _, _, rgba, buf, seg = p.getCameraImage(
         v.width, v.height, list(v.view), list(v.proj),
-        shadow=1 if v.shadows and shadow_map else 0, lightDirection=list(v.light_direction),
+        shadow=1 if v.shadows else 0, lightDirection=list(v.light_direction),
         lightColor=[1.0, 1.0, 1.0], lightDistance=LIGHT_DISTANCE, lightAmbientCoeff=AMBIENT,
-        lightDiffuseCoeff=DIFFUSE * fold, lightSpecularCoeff=SPECULAR * fold,
+        lightDiffuseCoeff=DIFFUSE, lightSpecularCoeff=SPECULAR,
         renderer=p.ER_TINY_RENDERER, physicsClientId=client)
     h, w = v.height, v.width
     rgb = np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3]
@@ -95,22 +95,24 @@ def floor_spec(client: int, uid: int) -> FloorSpec | None:
 
 @functools.lru_cache(maxsize=4)
 def floor_background(v: View, floor: FloorSpec) -> RawImage:
-    """The floor alone through view ``v``, rendered in a client of its own (memoised; read-only)."""
-    from robot.sim.world import make_floor
+    """The floor alone through view ``v``, rendered in a client of its own (memoised; read-only;
+    segmentation 0 on the floor, -1 elsewhere)."""
+    from robot.sim.world import make_floor_visual
 
     client = p.connect(p.DIRECT)
     if client < 0:
         raise SimulationError("could not start a pybullet client for the floor background")
     try:
-        uid = make_floor(client, floor.half_extents, floor.rgba)
+        uid = make_floor_visual(client, floor.half_extents, floor.rgba)
         p.resetBasePositionAndOrientation(uid, list(floor.position), list(floor.orientation), physicsClientId=client)
-        img = render_pass(client, v, shadow_map=False)
+        img = render_pass(client, v)
     finally:
         p.disconnect(client)
-    seg = np.where(img.seg == uid, np.int32(0), np.int32(-1))      # 0: floor, whoever's uid it has
-    for a in (img.rgb, img.depth_buffer, seg):
+    seg = np.where(img.seg == uid, np.int32(0), np.int32(-1))
+    rgb = np.ascontiguousarray(img.rgb)
+    for a in (rgb, img.depth_buffer, seg):
         a.setflags(write=False)
-    return RawImage(img.rgb, img.depth_buffer, seg)
+    return RawImage(rgb, img.depth_buffer, seg)
 
 
 def composite(front: RawImage, back: RawImage, floor_uid: int) -> RawImage:
@@ -118,23 +120,29 @@ def composite(front: RawImage, back: RawImage, floor_uid: int) -> RawImage:
     one pass where the floor is drawn first (an object wins a depth tie)."""
     wins = front.seg >= 0
     wins &= front.depth_buffer <= back.depth_buffer
-    rgb, depth = back.rgb.copy(), back.depth_buffer.copy()     # objects cover a few % of the pixels:
+    rows, cols = np.nonzero(wins)                               # objects cover a few % of the pixels:
+    rgb, depth = back.rgb.copy(), back.depth_buffer.copy()     # copy the floor, then write them
     seg = np.where(back.seg == 0, np.int32(floor_uid), np.int32(-1))
-    rgb[wins] = front.rgb[wins]                                 # copy the floor, then write them
-    depth[wins] = front.depth_buffer[wins]
-    seg[wins] = front.seg[wins]
+    rgb[rows, cols] = front.rgb[rows, cols]
+    depth[rows, cols] = front.depth_buffer[rows, cols]
+    seg[rows, cols] = front.seg[rows, cols]
     return RawImage(rgb, depth, seg)
 
 
-def render_over_floor(client: int, floor_uid: int, v: View) -> RawImage:
-    """The frame of ``render_pass(client, v, shadow_map=False)``, with the floor from the memo."""
-    spec = floor_spec(client, floor_uid)
-    if spec is None or spec.rgba[3] == 0:
-        return render_pass(client, v, shadow_map=False)
+def render_over_floor(client: int, floor_visual: int, shadow_floor: int, v: View) -> RawImage | None:
+    """The one-pass frame through ``v``, the floor from the memo; None where that does not apply
+    (a floor that is not one box, a camera or light that does not point down)."""
+    spec = floor_spec(client, floor_visual)
+    if spec is None or not v.looks_down():
+        return None
     back = floor_background(v, spec)
-    p.changeVisualShape(floor_uid, -1, rgbaColor=[*spec.rgba[:3], 0.0], physicsClientId=client)   # TinyRenderer skips it
+    parked, _ = p.getBasePositionAndOrientation(shadow_floor, physicsClientId=client)
+    p.resetBasePositionAndOrientation(floor_visual, list(parked), list(spec.orientation), physicsClientId=client)
+    p.resetBasePositionAndOrientation(shadow_floor, [0, 0, 0], [0, 0, 0, 1], physicsClientId=client)
     try:
-        front = render_pass(client, v, shadow_map=False)
+        front = render_pass(client, v)
     finally:
-        p.changeVisualShape(floor_uid, -1, rgbaColor=list(spec.rgba), physicsClientId=client)
-    return composite(front, back, floor_uid)
+        p.resetBasePositionAndOrientation(shadow_floor, list(parked), [0, 0, 0, 1], physicsClientId=client)
+        p.resetBasePositionAndOrientation(floor_visual, list(spec.position), list(spec.orientation),
+                                          physicsClientId=client)
+    return composite(front, back, floor_visual)

@@ -12,8 +12,8 @@ sigma_z = 1.425e-3 z^2 m, then the disparity d = f b / z is quantised to 1/8 px 
 baseline; readings outside [near, far] are 0 (no reading), as on the real sensor.
 
 The TinyRenderer passes (``camera.render``: ``fast``, the objects over a floor rendered once per
-camera and light with the shadow map's factor folded into the light, or ``full``, one pass with
-the shadow map) are robot/sim/background.py.
+camera and light, or ``full``, one pass of everything; the same pixels) are
+robot/sim/background.py.
 """
 from __future__ import annotations
 
@@ -150,13 +150,18 @@ class Kinect:
         return Frame(np.ascontiguousarray(raw.rgb), depth, k, self.camera_to_base.copy(), seg, body_ids, render_ms)
 
     def _render(self) -> RawImage:
-        """``camera.render``: fast (no shadow-map pass, the floor from its memo) or full (one pass,
-        TinyRenderer's shadow map); a GUI world or one without a floor body renders in one pass."""
+        """``camera.render``: fast (the floor from its memo, robot/sim/background.py) or full (one
+        pass); the same pixels either way. A GUI world renders in one pass (no moving floor)."""
         w = self.world
-        floor = getattr(w, "floor", None)
-        if self.cam.render == "fast" and floor is not None and not getattr(w, "gui", False):
-            return render_over_floor(w.client, floor, self._pass)
-        return render_pass(w.client, self._pass, shadow_map=self.cam.render == "full")
+        floor, drawn = getattr(w, "floor", None), getattr(w, "floor_visual", None)
+        raw = None
+        if self.cam.render == "fast" and drawn is not None and not getattr(w, "gui", False):
+            raw = render_over_floor(w.client, drawn, w.shadow_floor, self._pass)
+        if raw is None:
+            raw = render_pass(w.client, self._pass)
+        if drawn is not None:
+            raw.seg[raw.seg == drawn] = floor                 # the floor's pixels are the floor body's
+        return raw
 
     def preview(self, k: Intrinsics) -> np.ndarray:
         """A quick colour image (no depth, no noise) at other intrinsics ``k`` from the same pose:

@@ -2,6 +2,8 @@
 captured by the simulated Kinect."""
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pybullet as p
 
@@ -23,7 +25,9 @@ class FrameRenderer:
         for s in specs:
             uid = spawn_object(self.world, s.name, s.color, s.material, s.shape, s.size, (s.x, s.y, s.z), s.yaw)
             uids[uid] = s
-        frame = Kinect(self.world, cam).capture(rng)
+        # A new camera and light every view: nothing for the fast render to reuse, so one pass
+        # (the same pixels, robot/sim/background.py).
+        frame = Kinect(self.world, dataclasses.replace(cam, render="full")).capture(rng)
         for uid in uids:
             p.removeBody(uid, physicsClientId=self.world.client)
         glass = getattr(self.world, "glass_bodies", None)

@@ -11,18 +11,44 @@ from robot.errors import SimulationError
 
 FLOOR_HALF_EXTENTS = (3.0, 3.0, 0.01)     # m, a slab whose top is z = 0
 FLOOR_RGBA = (0.62, 0.60, 0.56, 1.0)
+SHADOW_FLOOR_XY = ((-1.0, 1.0), (-0.2, 1.6))   # m, the floor under every object the Kinect can see
+PARKED = (0.0, 0.0, 1000.0)               # m, behind every downward camera and every light from above
 
 
-def make_floor(client: int, half_extents=FLOOR_HALF_EXTENTS, rgba=FLOOR_RGBA) -> int:
-    """The floor slab (top at z = 0) on ``client``; also what robot.sim.background renders on its own."""
+def make_floor(client: int, half_extents=FLOOR_HALF_EXTENTS) -> int:
+    """The floor's collision slab (top at z = 0). What is drawn of it is ``make_floor_visual``; its
+    own visual is a millimetre of nothing out of every view (pybullet draws a body without a
+    visual shape as its collision shape)."""
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=list(half_extents), physicsClientId=client)
+    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.001] * 3, rgbaColor=[1, 1, 1, 0],
+                              visualFramePosition=list(PARKED), physicsClientId=client)
+    return p.createMultiBody(0, col, vis, basePosition=[0, 0, -half_extents[2]], physicsClientId=client)
+
+
+def make_floor_visual(client: int, half_extents=FLOOR_HALF_EXTENTS, rgba=FLOOR_RGBA) -> int:
+    """The floor as the renderers see it: a visual-only body, so the Kinect's fast render can move
+    it out of a pass without touching the physics (robot/sim/background.py)."""
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=list(half_extents), rgbaColor=list(rgba),
                               specularColor=[0.05, 0.05, 0.05], physicsClientId=client)
-    return p.createMultiBody(0, col, vis, basePosition=[0, 0, -half_extents[2]], physicsClientId=client)
+    return p.createMultiBody(0, -1, vis, basePosition=[0, 0, -half_extents[2]], physicsClientId=client)
+
+
+def make_shadow_floor(client: int, xy=SHADOW_FLOOR_XY) -> int:
+    """An invisible (alpha 0) square of the floor's top, parked out of every pass: the fast render
+    puts it in place so TinyRenderer's shadow map holds the floor under the objects (it draws
+    alpha-0 bodies into the shadow map only) at a fraction of the whole floor's cost."""
+    (x0, x1), (y0, y1) = xy
+    verts = [[x0, y0, 0.0], [x1, y0, 0.0], [x1, y1, 0.0], [x0, y1, 0.0]]
+    vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=[0, 1, 2, 0, 2, 3], normals=[[0, 0, 1]] * 4,
+                              uvs=[[0, 0], [1, 0], [1, 1], [0, 1]], rgbaColor=[1, 1, 1, 0], physicsClientId=client)
+    return p.createMultiBody(0, -1, vis, basePosition=list(PARKED), physicsClientId=client)
 
 
 class World:
     """Owns one physics client. Pass ``world.client`` to every pybullet call.
+
+    The floor is three bodies: ``floor`` (collision), ``floor_visual`` (what is drawn; the Kinect
+    reports its pixels as ``floor``) and ``shadow_floor`` (robot/sim/background.py).
 
     No module uses pybullet's implicit default client; several worlds can coexist.
     """
@@ -40,7 +66,9 @@ class World:
         p.setTimeStep(config.world.time_step, physicsClientId=self.client)
         p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=self.client)
         self.sim_time = 0.0
-        self.floor = make_floor(self.client)
+        self.floor = make_floor(self.client)                   # collision only
+        self.floor_visual = make_floor_visual(self.client)     # what the renderers draw of it
+        self.shadow_floor = make_shadow_floor(self.client)
 
     def step(self, n: int = 1) -> None:
         for _ in range(n):

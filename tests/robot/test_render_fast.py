@@ -1,5 +1,5 @@
-"""The fast Kinect render (robot/sim/background.py): the same frame as one TinyRenderer pass
-without the shadow map, and the frame of the full pass except for the shadow map's streaks."""
+"""The fast Kinect render (robot/sim/background.py): the one-pass frame pixel for pixel, the
+floor rendered once per view, the physics untouched."""
 from __future__ import annotations
 
 import dataclasses
@@ -9,73 +9,109 @@ import pybullet as p
 import pytest
 
 from robot.config import ConfigError, load_config
-from robot.sim.background import floor_background, floor_spec, render_pass
+from robot.sim.background import floor_background, floor_spec, render_over_floor
 from robot.sim.kinect import Kinect
 from robot.sim.objects import spawn_object
+from robot.sim.world import PARKED
 
 
 def _scene(world) -> dict[str, int]:
-    """A few catalogue objects, glass among them, and a block sunk 2 cm into the floor (the floor
-    must hide its bottom in the composite as it does in one pass)."""
+    """A 10 cm table with a mug and a glass jar on it, a bowl on the floor beside it and a block
+    sunk 2 cm into the floor (the floor must hide its bottom in the composite as in one pass)."""
+    from robot.sim.scene import _table
+
     c = world.client
-    ids = {"mug": spawn_object(world, "mug", "red", position=(-0.15, 0.65, 0.0)),
-           "jar": spawn_object(world, "jar", "transparent", "glass", position=(0.12, 0.78, 0.0)),
-           "bowl": spawn_object(world, "bowl", "blue", position=(0.02, 0.55, 0.0))}
+    ids = {"table": _table(world, 0.1),
+           "mug": spawn_object(world, "mug", "red", position=(-0.15, 0.65, 0.1)),
+           "jar": spawn_object(world, "jar", "transparent", "glass", position=(0.12, 0.78, 0.1)),
+           "bowl": spawn_object(world, "bowl", "blue", position=(-0.6, 0.5, 0.0))}
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=[0.03] * 3, physicsClientId=c)
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=[0.03] * 3, rgbaColor=[0.2, 0.7, 0.2, 1], physicsClientId=c)
-    ids["sunk"] = p.createMultiBody(0, col, vis, basePosition=[0.2, 0.6, 0.01], physicsClientId=c)
+    ids["sunk"] = p.createMultiBody(0, col, vis, basePosition=[0.55, 0.6, 0.01], physicsClientId=c)
     world.objects = ids
     return ids
 
 
-def _camera(config, render: str):
-    return dataclasses.replace(config.camera, render=render)
+def _frames(world, camera, seed: int = 3):
+    """(fast, full) frames of ``world`` through ``camera``, the fast one with the floor memoised."""
+    fast = Kinect(world, dataclasses.replace(camera, render="fast"))
+    fast.capture(noise=False)
+    full = Kinect(world, dataclasses.replace(camera, render="full"))
+    return fast.capture(rng=np.random.default_rng(seed)), full.capture(rng=np.random.default_rng(seed))
 
 
-def test_fast_frame_equals_one_pass_without_the_shadow_map(world, config):
+def _assert_same(a, b) -> None:
+    assert np.array_equal(a.rgb, b.rgb)
+    assert np.array_equal(a.depth, b.depth)
+    assert np.array_equal(a.segmentation, b.segmentation)
+
+
+def test_fast_frame_equals_the_one_pass_frame(world, config):
     ids = _scene(world)
-    kin = Kinect(world, _camera(config, "fast"))
-    kin.capture(noise=False)                                         # the floor is memoised from here on
-    fast, one = kin._render(), render_pass(world.client, kin._pass, shadow_map=False)
-    assert np.array_equal(fast.rgb, one.rgb)
-    assert np.array_equal(fast.depth_buffer, one.depth_buffer) and np.array_equal(fast.seg, one.seg)
-    assert set(np.unique(fast.seg)) == {world.floor, *ids.values()}
-    frame = kin.capture(rng=np.random.default_rng(3))
-    assert frame.rgb.flags.c_contiguous and frame.rgb.shape == (480, 640, 3)
+    fast, full = _frames(world, config.camera)
+    _assert_same(fast, full)
+    assert set(np.unique(fast.segmentation)) == {world.floor, *ids.values()}
+    assert fast.rgb.flags.c_contiguous and fast.rgb.shape == (480, 640, 3)
+    assert (fast.depth[fast.segmentation == ids["jar"]] == 0).any()       # glass dropout as before
 
 
-def test_the_floor_is_rendered_once_per_view_and_restored(world, config):
+def test_fast_equals_full_for_a_training_view_and_without_shadows(world, config):
+    from perception.training import sample_camera
+
     _scene(world)
-    kin = Kinect(world, _camera(config, "fast"))
+    view = sample_camera(config, np.random.default_rng(11), "train")
+    _assert_same(*_frames(world, view))
+    _assert_same(*_frames(world, dataclasses.replace(config.camera, shadows=False)))
+
+
+@pytest.mark.slow
+def test_fast_equals_full_in_the_dialog_world(config):
+    from robot.scene import load_scene
+    from robot.sim.body import sim_body
+
+    body = sim_body(config, load_scene(config.resolve("scenes/ten_objects.yaml")))
+    try:
+        _assert_same(*_frames(body.workcell, config.camera))
+    finally:
+        body.close()
+
+
+def test_the_floor_is_rendered_once_per_view_and_put_back(world, config):
+    _scene(world)
+    kin = Kinect(world, config.camera)
     kin.capture(noise=False)
     before = floor_background.cache_info().hits
-    again = kin.capture(noise=False)
+    kin.capture(noise=False)
     assert floor_background.cache_info().hits == before + 1
-    spec = floor_spec(world.client, world.floor)
-    assert spec is not None and spec.rgba[3] == 1.0                  # visible again after the capture
+    spec = floor_spec(world.client, world.floor_visual)
+    assert spec.position == pytest.approx((0, 0, -0.01)) and spec.rgba[3] == 1.0
+    assert p.getBasePositionAndOrientation(world.shadow_floor, physicsClientId=world.client)[0] == PARKED
     assert not floor_background(kin._pass, spec).rgb.flags.writeable
-    assert (again.segmentation == world.floor).mean() > 0.8
 
 
-def test_fast_and_full_frames_differ_only_by_the_shadow_map_streaks(world, config):
-    """The shadow map darkens every surface to 0.8 of its direct light (the fast render's folded
-    factor) except where its texel holds something farther: a few % of the object pixels."""
-    ids = _scene(world)
-    fast = Kinect(world, _camera(config, "fast")).capture(rng=np.random.default_rng(5))
-    full = Kinect(world, _camera(config, "full")).capture(rng=np.random.default_rng(5))
-    assert np.array_equal(fast.depth, full.depth) and np.array_equal(fast.segmentation, full.segmentation)
-    floor = full.segmentation == world.floor
-    assert np.array_equal(fast.rgb[floor], full.rgb[floor])
-    objects = np.isin(full.segmentation, list(ids.values()))
-    differ = np.abs(fast.rgb.astype(int) - full.rgb).max(axis=-1) > 0
-    assert differ[objects].mean() < 0.06 and not differ[~objects].any()
+def test_fast_captures_leave_the_physics_alone(config):
+    """Objects dropped on the floor end where they end without captures in between."""
+    from robot.sim.world import World
+
+    ends = []
+    for capture in (False, True):
+        with World(config, seed=4) as world:
+            uids = [spawn_object(world, "mug", "red", position=(-0.1, 0.7, 0.05)),
+                    spawn_object(world, "box", "blue", position=(0.1, 0.65, 0.08))]
+            kin = Kinect(world, config.camera)
+            for _ in range(12):
+                world.step(20)
+                if capture:
+                    kin.capture(noise=False)
+            ends.append([p.getBasePositionAndOrientation(u, physicsClientId=world.client) for u in uids])
+    assert ends[0] == ends[1]
 
 
-def test_without_shadows_fast_equals_full(world, config):
+def test_a_camera_looking_up_renders_in_one_pass(world, config):
     _scene(world)
-    cams = [dataclasses.replace(config.camera, render=r, shadows=False) for r in ("fast", "full")]
-    a, b = (Kinect(world, c).capture(rng=np.random.default_rng(1)) for c in cams)
-    assert np.array_equal(a.rgb, b.rgb) and np.array_equal(a.depth, b.depth)
+    up = Kinect(world, dataclasses.replace(config.camera, mount_xyz=[0.0, 0.0, 0.3], look_at=[0.0, 0.7, 1.0]))
+    assert render_over_floor(world.client, world.floor_visual, world.shadow_floor, up._pass) is None
+    assert up.capture(noise=False).rgb.shape == (480, 640, 3)
 
 
 def test_render_key_is_validated(tmp_path):
