@@ -114,6 +114,18 @@ def test_a_camera_looking_up_renders_in_one_pass(world, config):
     assert up.capture(noise=False).rgb.shape == (480, 640, 3)
 
 
+def test_the_shadow_map_casts_no_visible_shadow_at_the_kinects_light(world, config):
+    """What docs/PERCEPTION.md says of ``camera.shadows``: at the configured light TinyRenderer's
+    shadow map dims the floor (and every lit surface) to 0.8 of its direct light and draws no
+    shadow of the objects on it: one floor colour, darker than without the shadow map."""
+    _scene(world)
+    on = Kinect(world, dataclasses.replace(config.camera, render="full")).capture(noise=False)
+    off = Kinect(world, dataclasses.replace(config.camera, render="full", shadows=False)).capture(noise=False)
+    floor = on.segmentation == world.floor
+    colours = np.unique(on.rgb[floor], axis=0)
+    assert len(colours) == 1 and np.all(colours[0] < np.unique(off.rgb[floor], axis=0)[0])
+
+
 def test_render_key_is_validated(tmp_path):
     f = tmp_path / "c.yaml"
     f.write_text("camera:\n  render: egl\n")
