@@ -81,7 +81,8 @@ def compare_frames(a: Any, b: Any) -> FrameDiff:
                      float((a.segmentation != b.segmentation).mean()), float((a.depth != b.depth).mean()))
 
 
-def time_settings(configs: dict[str, Config], n_scenes: int, subset: int = 10) -> tuple[list[SettingTimes], list[FrameDiff]]:
+def time_settings(configs: dict[str, Config], n_scenes: int,
+                  subset: int = 10) -> tuple[list[SettingTimes], list[FrameDiff]]:
     """Capture each of the first ``n_scenes`` scenes of ``subset`` objects once per setting."""
     from bench.dataset import load_dataset
     from robot.sim.kinect import Kinect
@@ -154,12 +155,15 @@ def stage_times(config: Config, n_scenes: int, subset: int = 10) -> dict[str, li
                 _ms(lambda: bg.render_pass(c, dataclasses.replace(v, shadows=False)))[1])
             client, ms = _ms(lambda: p.connect(p.DIRECT))
             add("a private pybullet client: connect", ms)
+            add("an empty frame (nothing to draw: the fixed cost of a getCameraImage)",
+                _ms(lambda: bg.render_pass(client, v))[1])
             p.disconnect(client)
             spec = bg.floor_spec(c, floor)
             add("the floor alone in a private client (a memo miss)",
                 _ms(lambda: bg.floor_background.__wrapped__(v, spec))[1])
             back = bg.floor_background(v, spec)
-            add("all but the floor, no floor in the shadow map", moved(world, {floor: PARKED}, lambda: bg.render_pass(c, v))[1])
+            add("all but the floor, no floor in the shadow map",
+                moved(world, {floor: PARKED}, lambda: bg.render_pass(c, v))[1])
             front, ms = moved(world, {floor: PARKED, square: (0, 0, 0)}, lambda: bg.render_pass(c, v))
             add("all but the floor, the square under the workspace in the shadow map (render: fast)", ms)
             raw, ms = _ms(lambda: bg.composite(front, back, floor))
@@ -192,10 +196,13 @@ def report(times: list[SettingTimes], diffs: list[FrameDiff], settings: dict[str
              "| --- | --- | ---: | ---: | ---: | ---: |"]
     for t, s in zip(times, (base, cand)):
         over = ", ".join(f"{k}={v}" for k, v in settings[t.label].items()) or "(config as is)"
-        lines.append(f"| {t.label} | {over} | {s['median']:.1f} | {s['p90']:.1f} | {s['render_median']:.1f} | {s['n']} |")
+        lines.append(f"| {t.label} | {over} | {s['median']:.1f} | {s['p90']:.1f} | {s['render_median']:.1f} "
+                     f"| {s['n']} |")
     lines.append("")
     lines.append(f"candidate / baseline capture median: {cand['median'] / base['median']:.3f} "
                  f"(p90 {cand['p90'] / base['p90']:.3f})")
+    lines.append(f"first candidate capture (nothing memoised yet in this process): {times[1].capture_ms[0]:.1f} ms")
+    lines.append(f"pybullet returns NumPy arrays (isNumpyEnabled): {bool(p.isNumpyEnabled())}")
     lines.append(f"candidate frames vs baseline: colour differs on {100 * np.mean([d.rgb for d in diffs]):.3f} % "
                  f"of pixels (largest channel step {max(d.rgb_max for d in diffs)}), segmentation on "
                  f"{100 * np.mean([d.segmentation for d in diffs]):.3f} %, depth on "
