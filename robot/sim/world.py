@@ -30,7 +30,8 @@ def make_floor_visual(client: int, half_extents=FLOOR_HALF_EXTENTS, rgba=FLOOR_R
     it out of a pass without touching the physics (robot/sim/background.py)."""
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=list(half_extents), rgbaColor=list(rgba),
                               specularColor=[0.05, 0.05, 0.05], physicsClientId=client)
-    return p.createMultiBody(0, -1, vis, basePosition=[0, 0, -half_extents[2]], physicsClientId=client)
+    return _out_of_physics(client, p.createMultiBody(0, -1, vis, basePosition=[0, 0, -half_extents[2]],
+                                                     physicsClientId=client))
 
 
 def make_shadow_floor(client: int, xy=SHADOW_FLOOR_XY) -> int:
@@ -41,7 +42,15 @@ def make_shadow_floor(client: int, xy=SHADOW_FLOOR_XY) -> int:
     verts = [[x0, y0, 0.0], [x1, y0, 0.0], [x1, y1, 0.0], [x0, y1, 0.0]]
     vis = p.createVisualShape(p.GEOM_MESH, vertices=verts, indices=[0, 1, 2, 0, 2, 3], normals=[[0, 0, 1]] * 4,
                               uvs=[[0, 0], [1, 0], [1, 1], [0, 1]], rgbaColor=[1, 1, 1, 0], physicsClientId=client)
-    return p.createMultiBody(0, -1, vis, basePosition=list(PARKED), physicsClientId=client)
+    return _out_of_physics(client, p.createMultiBody(0, -1, vis, basePosition=list(PARKED), physicsClientId=client))
+
+
+def _out_of_physics(client: int, uid: int) -> int:
+    """Collision group and mask 0: the body is in no broadphase pair. (pybullet gives a
+    visual-only body an empty collider; where it overlaps another body, the extra pair alone
+    changes the contact order, and an arm's motion drifts by millimetres.)"""
+    p.setCollisionFilterGroupMask(uid, -1, 0, 0, physicsClientId=client)
+    return uid
 
 
 class World:
