@@ -20,21 +20,26 @@ def _by_size(views):
              "color": {"yellow": 1.0}, "shape": {"cuboid": 1.0}, "material": {"wood": 1.0}} for v in views]
 
 
-@pytest.fixture(scope="module")
-def tower_frame(config):
+def _perceived(config, scene: dict, name: str):
+    """Render ``scene``, segment it and label its objects with ``_by_size``."""
     from robot.kinect import Kinect
     from robot.scene import parse_scene
     from robot.sim.scene import build_scene
     from robot.world import World
 
     with World(config) as world:
-        build_scene(world, parse_scene(STACK, "<tower test>"))
+        build_scene(world, parse_scene(scene, name))
         frame = Kinect(world, config.camera).capture(np.random.default_rng(3))
     cfg = config.perception.segmentation
     objects, views, geo = build_objects(frame, segment(frame, cfg, np.random.default_rng(0)), cfg.voxel_size)
     for o, labels in zip(objects, _by_size(views)):
         o.labels = labels
     return frame, objects, views, geo, cfg.voxel_size
+
+
+@pytest.fixture(scope="module")
+def tower_frame(config):
+    return _perceived(config, STACK, "<tower test>")
 
 
 @pytest.mark.slow
@@ -67,18 +72,7 @@ LEDGE = {"surface": "ground", "objects": [
 def test_a_plausible_one_colour_tower_is_cut_at_the_lit_ledge_of_its_lower_block(config):
     """7 cm of orange reads as one plausible block; the bigger block's top face peeking out
     between the two front faces is where it is cut."""
-    from robot.kinect import Kinect
-    from robot.scene import parse_scene
-    from robot.sim.scene import build_scene
-    from robot.world import World
-
-    with World(config) as world:
-        build_scene(world, parse_scene(LEDGE, "<ledge test>"))
-        frame = Kinect(world, config.camera).capture(np.random.default_rng(3))
-    cfg = config.perception.segmentation
-    objects, views, geo = build_objects(frame, segment(frame, cfg, np.random.default_rng(0)), cfg.voxel_size)
-    for o, labels in zip(objects, _by_size(views)):
-        o.labels = labels
+    frame, objects, views, geo, voxel = _perceived(config, LEDGE, "<ledge test>")
     assert len(objects) == 1 and plausible(views[0], "block")
-    out, _ = split_towers(objects, views, geo, cfg.voxel_size, frame, _by_size)
+    out, _ = split_towers(objects, views, geo, voxel, frame, _by_size)
     assert sorted(o.id for o in out) == ["base", "top"]
