@@ -10,10 +10,13 @@ one object. Here the organised depth image is cut where a person sees a boundary
 The pieces the colour edges leave are joined again when they touch without a depth step and their
 mean colours agree (texture, highlights and shading fragment one object; two touching objects of
 different colours stay apart), and crumbs too small to be an object join the neighbour they touch
-or the nearest whole piece within 2 cm (glass loses pixels and rims). Nothing else is merged
-across a depth step: two same-coloured blocks a few millimetres apart show the floor between
-them, and that is the boundary. The colour split, tower and contents stages follow as
-in the fast mode. Mode ``edges`` in ``perception.segmentation.mode``.
+or the nearest whole piece within 2 cm. Across a depth step, only pieces that one object's own
+shape explains are joined: one inside the other's footprint (a box's wall and rim), an open
+container's front and back (a cup's outer wall and the inside seen over its rim), glass pieces
+(the sensor loses part of glass) and floor patches inside a container. Two same-coloured blocks a
+few millimetres apart show the floor between them, and that is the boundary. The colour split,
+tower and contents stages follow as in the fast mode. Mode ``edges`` in
+``perception.segmentation.mode``.
 """
 from __future__ import annotations
 
@@ -45,12 +48,12 @@ RIM_LEVEL = 0.01             # m: an open container's front and back rims agree 
 RIM_DEPTH = 0.015            # ... and both halves lie mostly this far below the rim
 HALVES_X_SHARE = 0.7         # ... span the same left-right extent (this share of the narrower) ...
 HALVES_Y_GAP = 0.01          # m: ... meet front to back (glass loses rim pixels) ...
-GLASS_PIECE_PIXELS = 60      # pieces this big are also paired when their boxes come within ...
+HALVES_ELONGATION = 1.5      # ... into one footprint no longer than this times its width (two cups
+                             # one behind the other are twice as long)
+GLASS_PIECE_PIXELS = 60      # halves this big are also paired when their boxes come within ...
 GLASS_REACH = 0.015          # m (glass loses the pixels that would make them touch in the image)
 GLASS_DROPOUT = 0.05         # share of missing depth readings in a piece's image box that marks glass
 GLASS_JOIN_REACH = 0.02      # m: glass pieces of one colour this close are one object
-HALVES_ELONGATION = 1.5      # ... with footprints that meet front to back into one no longer than
-                             # this times its width (two cups one behind the other are twice as long)
 
 
 def _union(n: int, pairs: np.ndarray) -> np.ndarray:
@@ -126,9 +129,10 @@ def _halves(qi: np.ndarray, qj: np.ndarray) -> bool:
 def join_nested(lab: np.ndarray, a: np.ndarray, b: np.ndarray, q: np.ndarray, code: np.ndarray,
                 delta: float) -> np.ndarray:
     """Pieces that touch in the image across a depth step (``a``, ``b``: every kept neighbour
-    pair, and those bridged over dropouts), agree in colour, and are parts of one object: one's support-frame footprint lies mostly
-    inside the other's (a box's wall and its rim), or they are an open container's front and back
-    (``_halves``: a cup's outer wall and the inside seen over its front rim). Two same-coloured
+    pair, and those bridged over dropouts), agree in colour, and are parts of one object: one's
+    support-frame footprint lies mostly inside the other's (a box's wall and its rim), or they are
+    an open container's front and back (``_halves``: a cup's outer wall and the inside seen over
+    its front rim). Two same-coloured
     blocks side by side or one behind the other have footprints apart, and stay two. ``q``: the
     pieces' support-frame points (z = height above the plane)."""
     n = int(lab.max()) + 1 if len(lab) else 0
@@ -149,7 +153,12 @@ def join_nested(lab: np.ndarray, a: np.ndarray, b: np.ndarray, q: np.ndarray, co
     near = np.all((lo3[big, None] - GLASS_REACH <= hi3[None, big]) & (lo3[None, big] - GLASS_REACH <= hi3[big, None]), -1)
     close = {(int(big[i]), int(big[j])) for i, j in zip(*np.nonzero(np.triu(near, 1)))}
     members: dict[int, np.ndarray] = {}
-    take = lambda k: members.setdefault(k, q[lab == k])        # noqa: E731
+
+    def take(k: int) -> np.ndarray:
+        if k not in members:
+            members[k] = q[lab == k]
+        return members[k]
+
     join = []
     for i, j in sorted(touching | close):
         small, large = (i, j) if size[i] <= size[j] else (j, i)
