@@ -1,4 +1,5 @@
-"""Towers of one colour, split where the catalogue says no single object could be that size.
+"""Towers of one colour, cut where the catalogue says no single object could be that size, or
+where a lit ledge shows one block standing on a bigger one.
 
 Two same-coloured blocks stacked are one segment (the colour split has nothing to go on) and the
 classifiers, which never saw a 10 cm block, call it an orange or a bag. But the robot knows the
@@ -6,7 +7,9 @@ sizes its object kinds come in (``robot.catalogue``): when a segment is taller t
 of the kind it is read as could be, ``split_towers`` tries cutting it at each height in turn
 and keeps the cut whose lower and upper parts both read confidently as one kind of plausible size,
 more confidently when the whole already read as that kind (the upper part is measured from its
-own bottom, like any object resting on another).
+own bottom, like any object resting on another). A tower of plausible height is cut only at a
+lit ledge (``ledge_heights``): the lower block's top face peeking out between two front faces.
+Parts are cut again, so a tower of three comes apart.
 """
 from __future__ import annotations
 
