@@ -79,7 +79,7 @@ def apply_kinect_noise(depth: np.ndarray, cam: CameraConfig, rng: np.random.Gene
     """Axial Gaussian noise sigma = coeff z^2, then disparity quantised to ``disparity_step`` px.
 
     One standard normal per valid pixel in row-major order, float32 throughout; computed in place
-    on one work array (the same values as the plain expression, at a third of its time).
+    on one work array, in the same order of operations as the plain expression (the same values).
     """
     valid = depth > 0
     every = bool(valid.all())
