@@ -69,6 +69,13 @@ perception:
     size_ratio: 1.2          # improved: sizes within this ratio are soft ties for superlatives
   attributes:
     regularization_c: 1.0    # inverse L2 strength of the logistic regressions
+    classifier:              # per kind: logistic (the paper's) | mlp (temperature-calibrated, perception/mlp.py)
+      name: logistic
+      color: logistic
+      shape: logistic
+      material: mlp
+    mlp_hidden: 128          # hidden units of an mlp classifier
+    mlp_alpha: 1.0           # its L2 penalty
     train_views: 360         # rendered training frames for `robot-assistant train`
     quick_views: 40          # frames for `train --quick` (tests)
     cache_dir: .cache/models

@@ -1,9 +1,12 @@
-"""Attribute classifiers (paper §4.3): one L2-regularised logistic regression per kind.
+"""Attribute classifiers (paper §4.3): one classifier per kind, by default the paper's L2 logistic regression.
 
-``AttributeModels`` holds a standardise → multinomial logistic regression pipeline for each
-of name, color, shape and material (scikit-learn's lbfgs on the same L2 objective LIBLINEAR
-solves), trained on rendered catalogue objects (perception/training.py). Probabilities are
-floored at ``PROBABILITY_FLOOR`` and renormalised so that Eq. 3's products never hit zero.
+``AttributeModels`` holds a model for each of name, color, shape and material, trained on
+rendered catalogue objects (perception/training.py): a standardise → multinomial logistic
+regression pipeline (scikit-learn's lbfgs on the same L2 objective LIBLINEAR solves), or,
+where ``perception.attributes.classifier.<kind>`` says ``mlp``, a small MLP with
+temperature-scaled probabilities (perception/mlp.py; the default for material, where it
+measured better). Probabilities are floored at ``PROBABILITY_FLOOR`` and renormalised so that
+Eq. 3's products never hit zero.
 
 ``report`` is measured on held-out views (new camera height, unseen instances and (name, colour)
 combinations) by models fitted on the training views only; the deployed models are then refit
@@ -30,15 +33,19 @@ from sklearn.metrics import confusion_matrix, log_loss
 from sklearn.pipeline import Pipeline, make_pipeline
 from sklearn.preprocessing import StandardScaler
 
-from perception.records import ATTRIBUTE_KINDS
-from robot.config import REPO_ROOT, Config
 from perception.errors import ModelError
+from perception.mlp import TemperedMLP
+from perception.records import ATTRIBUTE_KINDS
+from perception.surface import SURFACE_FEATURES
+from robot.config import REPO_ROOT, Config
 
 PROBABILITY_FLOOR = 1e-3
 MAX_ITER = 400                 # lbfgs iterations (converges to tol 1e-4 on standardised features)
+SURFACE_KINDS = ("material",)  # kinds whose models read the texel-noise features
 TEST_FRACTION = 0.25           # held-out frames per training frame
-MODEL_VERSION = 1
-CODE_FILES = ("perception/cloud.py", "perception/fastnp.py", "perception/texture.py", "perception/objects.py", "perception/features.py",
+MODEL_VERSION = 2             # 2: per-kind classifier choice (logistic | mlp), texel-noise features
+CODE_FILES = ("perception/cloud.py", "perception/fastnp.py", "perception/texture.py", "perception/surface.py",
+              "perception/objects.py", "perception/features.py", "perception/mlp.py",
               "perception/training.py", "perception/attributes.py", "perception/segmentation/common.py",
               "perception/segmentation/fast.py", "perception/segmentation/edges.py",
               "perception/segmentation/contents.py", "robot/catalogue.py", "robot/materials.py",
@@ -61,11 +68,12 @@ class KindReport:
 class AttributeModels:
     """The four trained classifiers plus their held-out report."""
 
-    models: dict[str, Pipeline]
+    models: dict[str, Pipeline | TemperedMLP]
     key: str
     quick: bool
     report: dict[str, KindReport] = field(default_factory=dict)
     stats: dict[str, float] = field(default_factory=dict)
+    columns: dict[str, int] = field(default_factory=dict)   # kind -> leading feature columns it reads (absent: all)
 
     def classes(self, kind: str) -> list[str]:
         return list(self.models[kind].classes_)
@@ -75,7 +83,8 @@ class AttributeModels:
         X = np.atleast_2d(np.asarray(X, np.float64))
         out = {}
         for kind, m in self.models.items():
-            p = np.maximum(softmax_proba(m, X), PROBABILITY_FLOOR)
+            cols = self.columns.get(kind)
+            p = np.maximum(softmax_proba(m, X if cols is None else X[:, :cols]), PROBABILITY_FLOOR)
             out[kind] = p / p.sum(1, keepdims=True)
         return out
 
@@ -144,10 +153,12 @@ class AttributeModels:
         return models
 
 
-def softmax_proba(model: Pipeline, X: np.ndarray) -> np.ndarray:
+def softmax_proba(model, X: np.ndarray) -> np.ndarray:
     """``model.predict_proba(X)`` for a standardise → multinomial logistic regression pipeline,
     by the same arithmetic without scikit-learn's per-call validation (about 2 ms a call);
-    any other model goes through scikit-learn."""
+    a TemperedMLP computes its own in NumPy; any other model goes through scikit-learn."""
+    if isinstance(model, TemperedMLP):
+        return model.predict_proba(X)
     steps = [s for _, s in model.steps] if isinstance(model, Pipeline) else []
     if (len(steps) != 2 or type(steps[0]) is not StandardScaler or type(steps[1]) is not LogisticRegression
             or len(steps[1].classes_) <= 2 or X.shape[1] != steps[1].coef_.shape[1]):
@@ -165,20 +176,39 @@ def softmax_proba(model: Pipeline, X: np.ndarray) -> np.ndarray:
     return scores
 
 
-def fit_kind(X: np.ndarray, y: np.ndarray, c: float) -> Pipeline:
-    """Standardise → multinomial L2 logistic regression."""
-    model = make_pipeline(StandardScaler(), LogisticRegression(C=c, max_iter=MAX_ITER, tol=1e-4))
-    model.fit(X, y)
-    return model
+def fit_kind(X: np.ndarray, y: np.ndarray, c: float, model: str = "logistic", hidden: int = 128,
+             alpha: float = 1.0, seed: int = 0):
+    """``logistic``: standardise → multinomial L2 logistic regression (inverse strength ``c``);
+    ``mlp``: perception.mlp.TemperedMLP with ``hidden`` units and penalty ``alpha``."""
+    if model == "mlp":
+        return TemperedMLP(hidden, alpha, seed).fit(X, y)
+    if model != "logistic":
+        raise ModelError(f"unknown attribute classifier {model!r}; use logistic or mlp")
+    pipe = make_pipeline(StandardScaler(), LogisticRegression(C=c, max_iter=MAX_ITER, tol=1e-4))
+    pipe.fit(X, y)
+    return pipe
 
 
-def fit_all(data, c: float, workers: int | None = None) -> dict[str, Pipeline]:
-    """One model per kind; the four fits run in parallel processes (same result as serial)."""
+def feature_columns(n_features: int) -> dict[str, int]:
+    """Leading feature columns each kind reads: the texel-noise group (perception/surface.py,
+    the last columns) only feeds ``SURFACE_KINDS``; on the held-out views it cost shape's
+    logistic regression 1.5 points and did nothing for name and colour."""
+    return {k: n_features - SURFACE_FEATURES for k in ATTRIBUTE_KINDS if k not in SURFACE_KINDS}
+
+
+def fit_all(data, config: Config, workers: int | None = None) -> tuple[dict, dict[str, int]]:
+    """One model per kind as ``perception.attributes`` chooses, and the columns each reads; the
+    four fits run in parallel processes (same result as serial)."""
     from joblib import Parallel, delayed
 
+    cfg = config.perception.attributes
+    cols = feature_columns(data.X.shape[1])
     n = max(1, min(workers or os.cpu_count() or 1, len(ATTRIBUTE_KINDS)))
-    fitted = Parallel(n_jobs=n)(delayed(fit_kind)(data.X, data.labels[k], c) for k in ATTRIBUTE_KINDS)
-    return dict(zip(ATTRIBUTE_KINDS, fitted))
+    fitted = Parallel(n_jobs=n)(
+        delayed(fit_kind)(data.X[:, :cols.get(k, data.X.shape[1])], data.labels[k], cfg.regularization_c,
+                          getattr(cfg.classifier, k), cfg.mlp_hidden, cfg.mlp_alpha, config.seed)
+        for k in ATTRIBUTE_KINDS)
+    return dict(zip(ATTRIBUTE_KINDS, fitted)), cols
 
 
 def expected_calibration_error(p_max: np.ndarray, correct: np.ndarray, bins: int = 10) -> float:
@@ -228,11 +258,11 @@ def train(config: Config, quick: bool = False, progress: bool = True, workers: i
     t_render = time.perf_counter() - t0
     if len(tr.X) == 0:
         raise ModelError("no training objects were segmented; check the camera and segmentation config")
-    models = fit_all(tr, cfg.regularization_c, workers)
-    am = AttributeModels(models=models, key=AttributeModels.cache_key(config, quick), quick=quick)
+    models, cols = fit_all(tr, config, workers)
+    am = AttributeModels(models=models, key=AttributeModels.cache_key(config, quick), quick=quick, columns=cols)
     am.report = evaluate(am, te.X, te.labels) if len(te.X) else {}
     if len(te.X):                  # deploy models refit on every rendered view (report stays held-out)
-        am.models = fit_all(LabelledSet.concat([tr, te]), cfg.regularization_c, workers)
+        am.models, am.columns = fit_all(LabelledSet.concat([tr, te]), config, workers)
     am.stats = {"train_objects": float(len(tr.X)), "test_objects": float(len(te.X)),
                 "train_frames": float(n_train), "test_frames": float(n_test),
                 "missed_objects": float(tr.missed + te.missed), "render_s": t_render,

@@ -1,13 +1,15 @@
 """Attribute features of one segmented object, from its RGB-D crop and support-frame points.
 
 Our replacement of the paper's 28,000-D hierarchical-matching-pursuit codes (§4.3): a compact
-hand-designed vector (146 values; all objects of a frame are featurised together, ~1.5 ms per
-object) in four groups:
+hand-designed vector (202 values; all objects of a frame are featurised together) in five groups:
 
 * colour: CIELAB statistics, a hue x chroma histogram, a lightness histogram, HSV moments and
   the colour of the well-lit top (perceptual spaces, so shading moves L* more than hue);
 * texture and specularity: gradient energy, fine-scale residual, local variance, highlight
   fraction and strength, holes in the silhouette (glass loses depth readings);
+* texel noise (perception/surface.py): histograms of each pixel's residual against its four
+  neighbours in unclipped channels and in chromaticity, which is where the renderer's
+  materials differ (plastic's fine noise, paper's fibres, fruit skin's pores, smooth glaze);
 * 3-D shape: sizes and their ratios, footprint fill, column fill, PCA eigenvalue ratios,
   height histogram, folded height profiles along the footprint axes, radial profile (open
   tops of containers, domes of fruit), normal-tilt histogram (flat tops vs curved sides);
@@ -22,7 +24,8 @@ import numpy as np
 from perception import fastnp
 from perception.cloud import cross3, norm3, rgb_to_lab, rgb_to_sv
 from perception.objects import SegmentView
-from perception.texture import texture_batch
+from perception.surface import surface_batch
+from perception.texture import Atlas, texture_batch
 
 HUE_BINS = 12
 CHROMA_EDGES = (8.0, 25.0)
@@ -184,13 +187,16 @@ def frame_features(views: list[SegmentView], image_shape: tuple[int, int], voxel
     the same as that object's ``object_features``)."""
     if not views:
         return np.zeros((0, 0))
-    tex = texture_batch([v.rgb_crop for v in views], [v.mask_crop for v in views])
+    crops, masks = [v.rgb_crop for v in views], [v.mask_crop for v in views]
+    atlas = Atlas(crops, masks)                        # one atlas for both image-texture groups
+    tex = texture_batch(crops, masks, atlas)
+    surf = surface_batch(crops, masks, atlas)
     steps = [max(1, len(v.pixels) // MAX_POINTS) for v in views]
     locs = [v.local[::k] for v, k in zip(views, steps)]
     col = colour_batch([v.colors[::k] for v, k in zip(views, steps)], [p[:, 2] for p in locs],
                        np.array([v.height for v in views]))
     shape = shape_batch(views, locs, image_shape, voxel)
-    return np.nan_to_num(np.hstack([col, tex, shape]).astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
+    return np.nan_to_num(np.hstack([col, tex, shape, surf]).astype(np.float64), nan=0.0, posinf=0.0, neginf=0.0)
 
 
 def object_features(view: SegmentView, image_shape: tuple[int, int], voxel: float) -> np.ndarray:

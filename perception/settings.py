@@ -44,9 +44,26 @@ class RelationsConfig:
     size_ratio: float = 1.2              # improved: sizes within this ratio are (soft) ties for superlatives
 
 
+ClassifierType = Literal["logistic", "mlp"]
+
+
+@dataclass(frozen=True)
+class ClassifierChoice:
+    """The model of each attribute kind: the paper's L2 logistic regression, or a small MLP with
+    temperature-scaled probabilities (perception/mlp.py), where it measured better on held-out views."""
+
+    name: ClassifierType = "logistic"
+    color: ClassifierType = "logistic"
+    shape: ClassifierType = "logistic"
+    material: ClassifierType = "mlp"
+
+
 @dataclass(frozen=True)
 class AttributesConfig:
     regularization_c: float = 1.0
+    classifier: ClassifierChoice = field(default_factory=ClassifierChoice)
+    mlp_hidden: int = 128                # units of the MLP's hidden layer
+    mlp_alpha: float = 1.0               # the MLP's L2 penalty
     train_views: int = 360               # rendered training frames (full train)
     quick_views: int = 40                # rendered frames for `train --quick`
     cache_dir: str = ".cache/models"

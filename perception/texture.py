@@ -79,13 +79,13 @@ def _erode_inside(mask: np.ndarray, outside: np.ndarray) -> np.ndarray:
     return out & mask
 
 
-def texture_batch(crops: list[np.ndarray], masks: list[np.ndarray]) -> np.ndarray:
+def texture_batch(crops: list[np.ndarray], masks: list[np.ndarray], atlas: Atlas | None = None) -> np.ndarray:
     """(N, 27) texture features of N objects' RGB crops and masks (inner pixels only, so the
-    silhouette edge is not counted as texture)."""
+    silhouette edge is not counted as texture); ``atlas``: these crops' atlas, if built already."""
     n = len(masks)
     if n == 0:
         return np.zeros((0, TEXTURE_FEATURES))
-    at = Atlas(crops, masks)
+    at = atlas if atlas is not None else Atlas(crops, masks)
     lab = rgb_to_lab(at.rgb)
     L = lab[..., 0]
     inner = _erode_inside(at.mask, at.obj < 0)
