@@ -77,92 +77,97 @@ def _present(ids: np.ndarray, n: int) -> tuple[np.ndarray, Groups | None]:
     return have, Groups(remap[ids], len(have))
 
 
-class _Refresh:
-    """Edge-replicated four-neighbour means on an atlas (every crop as if alone)."""
-
-    def __init__(self, at: Atlas) -> None:
-        self.at = at
-
-    def __call__(self, x: np.ndarray) -> np.ndarray:
-        p = x.copy()
-        flat = p.reshape((-1,) + p.shape[2:])
-        flat[self.at.ring_dst] = flat[self.at.ring_src]
-        out = np.zeros_like(p)
-        out[1:-1, 1:-1] = (p[:-2, 1:-1] + p[2:, 1:-1] + p[1:-1, :-2] + p[1:-1, 2:]) / 4.0
-        return out
-
-
 def surface_batch(crops: list[np.ndarray], masks: list[np.ndarray], atlas: Atlas | None = None) -> np.ndarray:
-    """(N, SURFACE_FEATURES) texel-noise features of N objects' RGB crops and masks."""
+    """(N, SURFACE_FEATURES) texel-noise features of N objects' RGB crops and masks.
+
+    Only the used pixels and their four neighbours are read (flat offsets into the atlas,
+    whose rings repeat each crop's edge), one plane per channel: NumPy's reductions over a
+    last axis of three are slow."""
     n = len(masks)
     if n == 0:
         return np.zeros((0, SURFACE_FEATURES))
     at = atlas if atlas is not None else Atlas(crops, masks)
-    m4 = _Refresh(at)
-    x = at.rgb.astype(np.float64)
-    obj = at.obj
-    inner = erode4(at.mask)
+    obj = at.obj.reshape(-1)
+    inner = erode4(at.mask).reshape(-1)
+    mask = at.mask.reshape(-1)
     few = np.bincount(obj[inner], minlength=n) < MIN_INNER
-    use = inner | (at.mask & few[np.maximum(obj, 0)])
+    use = inner | (mask & few[np.maximum(obj, 0)])
+    pix = np.flatnonzero(use)
+    ids = obj[pix]
+    order = np.argsort(ids, kind="stable")
+    pix, ids = pix[order], ids[order]
+    n_use = np.maximum(np.bincount(ids, minlength=n), 1)
+    w = at.shape[1]
+    nbr = np.stack([pix - w, pix + w, pix - 1, pix + 1])            # up, down, left, right
+    flat = at.rgb.reshape(-1, 3)
+    planes = []
+    for c in range(3):
+        p = flat[:, c].astype(np.float64)
+        p[at.ring_dst] = p[at.ring_src]                              # each crop's edge repeated
+        planes.append(p)
+    x = [p[pix] for p in planes]                                     # (K,) per channel
+    xn = [p[nbr] for p in planes]                                    # (4, K) per channel
+    nb = [(v[0] + v[1] + v[2] + v[3]) / 4.0 for v in xn]
+    unclipped = [v <= CLIPPED for v in x]
+    unclipped_n = [(v <= CLIPPED).all(0) for v in xn]
 
-    # brightest usable channel, relative and level residuals
-    ok = (x >= DARK) & (x <= CLIPPED)
-    okn = m4(ok.astype(np.float64)) > 0.999
-    nb = m4(x)
-    lev = np.where(ok & okn & use[..., None], nb, -1.0)
-    ch = lev.argmax(-1)
-    sel = lev.max(-1) > 0
-    frac_ok = np.bincount(obj[sel], minlength=n) / np.maximum(np.bincount(obj[use], minlength=n), 1)
-    pix = np.flatnonzero(sel.reshape(-1))
-    pix = pix[np.argsort(obj.reshape(-1)[pix], kind="stable")]
-    ids = obj.reshape(-1)[pix]
-    k = ch.reshape(-1)[pix]
-    base = nb.reshape(-1, 3)[pix, k]
-    r = x.reshape(-1, 3)[pix, k] - base
+    # brightest usable channel (itself and its four neighbours unclipped, not dark): residuals
+    best_lev = np.full(len(pix), -1.0)
+    best_x = np.zeros(len(pix))
+    for c in range(3):
+        good = (x[c] >= DARK) & unclipped[c] & ((xn[c] >= DARK) & (xn[c] <= CLIPPED)).all(0)
+        better = good & (nb[c] > best_lev)
+        best_lev = np.where(better, nb[c], best_lev)
+        best_x = np.where(better, x[c], best_x)
+    sel = best_lev > 0
+    sid = ids[sel]
+    frac_ok = np.bincount(sid, minlength=n) / n_use
+    base = best_lev[sel]
+    r = best_x[sel] - base
     rel = r / base
-    h_rel = group_histogram(ids, rel, REL_EDGES, n)
-    h_lev = group_histogram(ids, np.abs(r), LEVEL_EDGES, n)
+    h_rel = group_histogram(sid, rel, REL_EDGES, n)
+    h_lev = group_histogram(sid, np.abs(r), LEVEL_EDGES, n)
     quant = np.zeros((n, 5))
     quant[:, :4] = np.log(1e-3)
-    have, g = _present(ids, n)
+    have, g = _present(sid, n)
     if g is not None:
         q = g.percentiles(np.abs(rel), [25, 50, 75, 90])
         quant[have, :4] = np.log(q + 1e-3)
         quant[have, 4] = np.log1p(g.median(base))
 
     # chromaticity residuals and spread
-    s = x.sum(-1)
-    chrom = x / np.maximum(s, 1.0)[..., None]
-    cres = np.abs(chrom - m4(chrom)).max(-1)
-    bright = use & (s > BRIGHT_SUM) & ~(x > CLIPPED).any(-1)
-    pix = np.flatnonzero(bright.reshape(-1))
-    pix = pix[np.argsort(obj.reshape(-1)[pix], kind="stable")]
-    ids = obj.reshape(-1)[pix]
-    h_chr = group_histogram(ids, cres.reshape(-1)[pix], CHROMA_EDGES, n)
+    total = x[0] + x[1] + x[2]
+    total_n = xn[0] + xn[1] + xn[2]
+    chrom = [v / np.maximum(total, 1.0) for v in x]
+    cres = np.zeros(len(pix))
+    for c in range(3):
+        cn = xn[c] / np.maximum(total_n, 1.0)
+        np.maximum(cres, np.abs(chrom[c] - (cn[0] + cn[1] + cn[2] + cn[3]) / 4.0), out=cres)
+    all_unclipped = unclipped[0] & unclipped[1] & unclipped[2]
+    bright = (total > BRIGHT_SUM) & all_unclipped
+    sid = ids[bright]
+    h_chr = group_histogram(sid, cres[bright], CHROMA_EDGES, n)
     spread = np.zeros((n, 4))
-    have, g = _present(ids, n)
+    have, g = _present(sid, n)
     if g is not None:
-        c = chrom.reshape(-1, 3)[pix]
-        dom_k = g.mean(c).argmax(1)
-        dom = c[np.arange(len(c)), dom_k[g.ids]]
+        cb = np.column_stack([ch[bright] for ch in chrom])
+        dom_k = g.mean(cb).argmax(1)
+        dom = cb[np.arange(len(cb)), dom_k[g.ids]]
         p = g.percentiles(dom, [1, 10, 50, 90, 99])
-        spread[have] = np.column_stack([g.std(c).max(1), p[:, 3] - p[:, 1], p[:, 4] - p[:, 2], p[:, 2] - p[:, 0]])
+        spread[have] = np.column_stack([g.std(cb).max(1), p[:, 3] - p[:, 1], p[:, 4] - p[:, 2], p[:, 2] - p[:, 0]])
 
-    # the channel sum where no channel clips
-    ok = ((x >= SUM_DARK) & (x <= CLIPPED)).all(-1)
-    okn = m4(ok.astype(np.float64)) > 0.999
-    nbs = m4(s)
-    sel = ok & okn & use
-    pix = np.flatnonzero(sel.reshape(-1))
-    pix = pix[np.argsort(obj.reshape(-1)[pix], kind="stable")]
-    ids = obj.reshape(-1)[pix]
-    base = nbs.reshape(-1)[pix]
-    r = s.reshape(-1)[pix] - base
-    h_srel = group_histogram(ids, r / np.maximum(base, 1.0), REL_EDGES, n)
-    h_slev = group_histogram(ids, np.abs(r), SUM_LEVEL_EDGES, n)
+    # the channel sum where no channel clips or is black, here and at the four neighbours
+    ok = all_unclipped & (x[0] >= SUM_DARK) & (x[1] >= SUM_DARK) & (x[2] >= SUM_DARK)
+    ok &= unclipped_n[0] & unclipped_n[1] & unclipped_n[2]
+    ok &= ((xn[0] >= SUM_DARK) & (xn[1] >= SUM_DARK) & (xn[2] >= SUM_DARK)).all(0)
+    sid = ids[ok]
+    base = ((total_n[0] + total_n[1] + total_n[2] + total_n[3]) / 4.0)[ok]
+    r = total[ok] - base
+    h_srel = group_histogram(sid, r / np.maximum(base, 1.0), REL_EDGES, n)
+    h_slev = group_histogram(sid, np.abs(r), SUM_LEVEL_EDGES, n)
     sum_stats = np.zeros((n, 2))
-    sum_stats[:, 0] = np.bincount(ids, minlength=n) / np.maximum(np.bincount(obj[use], minlength=n), 1)
-    have, g = _present(ids, n)
+    sum_stats[:, 0] = np.bincount(sid, minlength=n) / n_use
+    have, g = _present(sid, n)
     if g is not None:
         sum_stats[have, 1] = np.log1p(g.median(base))
     return np.column_stack([h_rel, h_lev, quant[:, :4], quant[:, 4], frac_ok, h_chr, spread,
