@@ -67,3 +67,29 @@ def write_plots(results: dict[str, Any], out: Path) -> list[Path]:
     plot_cues(results, paths[0])
     plot_accuracy(results, paths[1])
     return paths
+
+
+def plot_reliability(reports: dict[str, dict[str, Any]], path: Path) -> None:
+    """Reliability diagrams of attribute classifiers: one panel per kind, one line per labelled
+    report (label -> {kind: perception.attributes.KindReport}); accuracy against the mean top
+    probability of each confidence bin, marker area by count, the diagonal is perfect calibration."""
+    kinds = list(next(iter(reports.values())))
+    fig, axes = plt.subplots(1, len(kinds), figsize=(3.4 * len(kinds), 3.4), sharey=True)
+    for ax, kind in zip(np.atleast_1d(axes), kinds):
+        ax.plot([0, 1], [0, 1], color="0.6", ls=":", lw=1)
+        for label, rep in reports.items():
+            r = rep[kind]
+            conf, acc, n = (np.array(v, float) for v in zip(*r.reliability)) if r.reliability else ([], [], [])
+            line, = ax.plot(conf, acc, marker="", lw=1.2,
+                            label=f"{label}: {100 * r.accuracy:.1f} %, ECE {r.ece:.3f}")
+            ax.scatter(conf, acc, s=8 + 120 * np.sqrt(np.asarray(n) / max(r.n_test, 1)), color=line.get_color())
+        ax.set_title(kind, fontsize=10)
+        ax.set_xlim(0, 1.02)
+        ax.set_ylim(0, 1.02)
+        ax.set_xlabel("mean top probability")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    np.atleast_1d(axes)[0].set_ylabel("fraction correct")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

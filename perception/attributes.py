@@ -62,6 +62,7 @@ class KindReport:
     ece: float                                     # expected calibration error, 10 bins
     n_test: int
     confusions: list[tuple[str, str, int]]        # (true, predicted, count), largest first
+    reliability: list[tuple[float, float, int]] = field(default_factory=list)   # per confidence bin: mean p, accuracy, count
 
 
 @dataclass
@@ -211,15 +212,19 @@ def fit_all(data, config: Config, workers: int | None = None) -> tuple[dict, dic
     return dict(zip(ATTRIBUTE_KINDS, fitted)), cols
 
 
-def expected_calibration_error(p_max: np.ndarray, correct: np.ndarray, bins: int = 10) -> float:
+def reliability_bins(p_max: np.ndarray, correct: np.ndarray, bins: int = 10) -> list[tuple[float, float, int]]:
+    """The reliability diagram: for each non-empty confidence bin of width 1/``bins``, the mean
+    top probability, the fraction of those predictions that were right, and their count."""
     edges = np.linspace(0, 1, bins + 1)
     k = np.clip(np.digitize(p_max, edges) - 1, 0, bins - 1)
-    ece = 0.0
-    for b in range(bins):
-        m = k == b
-        if m.any():
-            ece += m.mean() * abs(correct[m].mean() - p_max[m].mean())
-    return float(ece)
+    return [(float(p_max[k == b].mean()), float(correct[k == b].mean()), int((k == b).sum()))
+            for b in range(bins) if (k == b).any()]
+
+
+def expected_calibration_error(p_max: np.ndarray, correct: np.ndarray, bins: int = 10) -> float:
+    """Count-weighted mean |accuracy - confidence| over the reliability bins."""
+    n = max(len(p_max), 1)
+    return float(sum(c / n * abs(acc - conf) for conf, acc, c in reliability_bins(p_max, correct, bins)))
 
 
 def evaluate(models: AttributeModels, X: np.ndarray, labels: dict[str, np.ndarray]) -> dict[str, KindReport]:
@@ -239,7 +244,7 @@ def evaluate(models: AttributeModels, X: np.ndarray, labels: dict[str, np.ndarra
         conf.sort(key=lambda t: -t[2])
         out[kind] = KindReport(accuracy=float((pred == y).mean()), log_loss=float(ll),
                                ece=expected_calibration_error(p.max(1), pred == y), n_test=int(len(y)),
-                               confusions=conf[:8])
+                               confusions=conf[:8], reliability=reliability_bins(p.max(1), pred == y))
     return out
 
 
