@@ -4,7 +4,10 @@ A word the lexicon lacks is read as a lexicon word when (1) it is within a small
 of it (Damerau: insertions, deletions, substitutions and swaps; 1 for words up to 5 letters, 2
 for longer ones), and (2) it is not an ordinary English word itself: its frequency (wordfreq's
 Zipf scale) is below ``ENGLISH_ZIPF`` and at least ``MARGIN`` below the lexicon word's. So
-"fox" stays an unknown word rather than becoming "box". A short word without a vowel ("rd")
+"fox" stays an unknown word rather than becoming "box". A rare English word (below
+``RARE_ZIPF``) one edit from a lexicon word at least ``RARE_MARGIN`` more frequent is read as
+that word too ("bowel" -> bowl, "blu" -> blue, "cpu" -> cup): said to a table-top robot it is far
+more likely the common word mistyped, and the reply says how it was read. A short word without a vowel ("rd")
 is no English word whatever its frequency (abbreviations). When two different lexicon words fit
 equally well, the robot asks which one was meant.
 """
@@ -18,6 +21,8 @@ from assistant.language.errors import LanguageError
 FUNCTION_ZIPF = 6.0     # "are", "the", "of": never the word a typo is read as
 ENGLISH_ZIPF = 3.2      # a word this frequent is English in its own right ("sorting"), not a typo
 MARGIN = 1.0            # the lexicon word must be this much more frequent than the typo
+RARE_ZIPF = 4.0        # below this, an English word one edit from a much commoner lexicon word...
+RARE_MARGIN = 1.0      # ...this much commoner ("ping" 3.8 stays, pink 4.5 is too close) is read as it
 TIE_ZIPF = 0.5          # equally close candidates this close in frequency: ask
 
 
@@ -64,6 +69,11 @@ def _dropped_double(typo: str, word: str) -> bool:
         word[k] == word[k + 1] and word[:k] + word[k + 1:] == typo for k in range(len(word) - 1))
 
 
+def _single(word: str) -> str:
+    """``word`` with each doubled letter written once ("apple" -> "aple")."""
+    return "".join(c for k, c in enumerate(word) if k == 0 or c != word[k - 1])
+
+
 def _plural_pair(a: str, b: str) -> bool:
     return a + "s" == b or b + "s" == a or a + "es" == b or b + "es" == a
 
@@ -84,18 +94,26 @@ class Speller:
         own = zipf(word)
         if len(word) <= 3 and not set(word) & set("aeiouy"):
             own = 0.0                                    # "rd", "blk": an abbreviation, not a word
-        if own >= ENGLISH_ZIPF:
+        if own >= RARE_ZIPF:
             return []
         limit = 1 if len(word) <= 5 else 2
+        if own >= ENGLISH_ZIPF:                          # a rare English word: one edit, far commoner word
+            return self._near(word, own, 1, RARE_MARGIN)
         swapped = [f for f in self.function_words if sorted(f) == sorted(word) and distance(word, f, 1) == 1]
         if swapped:                                      # "teh": two letters swapped in "the"
             return [(1, -zipf(swapped[0]), swapped[0])]
+        return self._near(word, own, limit, MARGIN)
+
+    def _near(self, word: str, own: float, limit: int, margin: float) -> list[tuple[float, float, str]]:
+        """Lexicon words within ``limit`` edits of ``word`` and ``margin`` commoner, best first."""
         out = []
         for t in self.targets:
             if abs(len(t) - len(word)) > limit or (len(word) <= 3 and t[0] != word[0]):
                 continue
             d = distance(word, t, limit)
-            if d <= limit and zipf(t) - own >= MARGIN:
+            if d > limit and limit == 1 and distance(word, _single(t), 1) <= 1:
+                d = 1.5                                  # "apel": a doubled letter dropped and a swap
+            if d <= limit + 0.5 and zipf(t) - own >= margin:
                 out.append((d - 0.5 * _dropped_double(word, t) - 0.25 * (t in self.preferred), -zipf(t), t))
         return sorted(out)
 

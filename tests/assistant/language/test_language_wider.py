@@ -109,6 +109,16 @@ def test_speller_rules():
     assert sp.correct(["the"])[0] == ["the"]
 
 
+def test_rare_english_words_one_edit_from_a_much_commoner_word_are_typos():
+    sp = Speller({"block", "box", "blue", "bowl", "cup", "apple", "pink"})
+    fixed, fixes = sp.correct(["blu", "bowel", "cpu", "apel"])
+    assert fixed == ["blue", "bowl", "cup", "apple"]
+    assert [f.sentence() for f in fixes][0] == "I read 'blu' as 'blue'."
+    assert sp.correct(["ping"])[0] == ["ping"]             # pink is not commoner enough
+    assert sp.correct(["fox"])[0] == ["fox"]               # an ordinary word stays itself
+    assert sp.correct(["apes"])[0] == ["apes"]             # two edits from "apple": no
+
+
 def test_a_cue_that_cannot_attach_is_refused(config):
     with pytest.raises(LanguageError):
         parse("pick up the green block that is glorp", config=config)
