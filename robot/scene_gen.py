@@ -72,23 +72,42 @@ def random_scene(n: int, seed: int, names: Sequence[str] | None = None, colors: 
             raise SceneError(f"random_scene: no catalogue name takes the shapes {list(shapes)}")
     drawn: list[ObjectSpec] = []
     for k in range(n):
-        name = _pick(rng, pool)
-        if NAMES[name].container and sum(NAMES[o.name].container for o in drawn) >= max_containers:
-            others = [nm for nm in pool if not NAMES[nm].container]
-            name = _pick(rng, others) if others else name
-        entry = NAMES[name]
-        shape_opts = [s for s in entry.shapes if not shapes or s in shapes]
-        shape = entry.default_shape if (not shapes and rng.random() < 0.6) else _pick(rng, shape_opts)
-        color_opts = [c for c in entry.typical_colors if not colors or c in colors] or list(colors or COLORS)
-        color = _pick(rng, color_opts)
-        mat_opts = [m for m in entry.typical_materials if not materials or m in materials] or list(materials or MATERIALS)
-        material = _pick(rng, mat_opts)
-        if color == "transparent" and not materials:
-            material = "glass" if "glass" in entry.typical_materials else material
-        size = random_size(name, shape, rng)
-        yaw = round(float(rng.uniform(-90.0, 90.0)), 1)
-        drawn.append(ObjectSpec(f"o{k + 1}", name, color, material, shape, size, (0.0, 0.0), None, yaw))
-    # biggest footprints first; on a dead end start the layout again (seeded, bounded)
+        drawn.append(draw_object(rng, f"o{k + 1}", pool, drawn, colors, shapes, materials, max_containers))
+    objects = layout(drawn, rng, min_gap, max_tries, restarts, f"random_scene(n={n}, seed={seed})")
+    spec = SceneSpec(surface, 0.4, objects, f"<random_scene n={n} seed={seed}>")
+    validate_layout(spec)
+    return spec
+
+
+def draw_object(rng: np.random.Generator, oid: str, pool: Sequence[str], drawn: Sequence[ObjectSpec],
+                colors: Sequence[str] | None = None, shapes: Sequence[str] | None = None,
+                materials: Sequence[str] | None = None, max_containers: int = 2) -> ObjectSpec:
+    """One random catalogue object (not yet placed: ``at`` is (0, 0)); at most ``max_containers``
+    open containers among ``drawn`` and it when other names remain."""
+    name = _pick(rng, pool)
+    if NAMES[name].container and sum(NAMES[o.name].container for o in drawn) >= max_containers:
+        others = [nm for nm in pool if not NAMES[nm].container]
+        name = _pick(rng, others) if others else name
+    entry = NAMES[name]
+    shape_opts = [s for s in entry.shapes if not shapes or s in shapes]
+    shape = entry.default_shape if (not shapes and rng.random() < 0.6) else _pick(rng, shape_opts)
+    color_opts = [c for c in entry.typical_colors if not colors or c in colors] or list(colors or COLORS)
+    color = _pick(rng, color_opts)
+    mat_opts = [m for m in entry.typical_materials if not materials or m in materials] or list(materials or MATERIALS)
+    material = _pick(rng, mat_opts)
+    if color == "transparent" and not materials:
+        material = "glass" if "glass" in entry.typical_materials else material
+    size = random_size(name, shape, rng)
+    yaw = round(float(rng.uniform(-90.0, 90.0)), 1)
+    return ObjectSpec(oid, name, color, material, shape, size, (0.0, 0.0), None, yaw)
+
+
+def layout(drawn: Sequence[ObjectSpec], rng: np.random.Generator, min_gap: float, max_tries: int = 150,
+           restarts: int = 12, what: str = "random_scene") -> list[ObjectSpec]:
+    """``drawn`` placed in the workspace (same order), ``min_gap`` between any two footprints:
+    biggest footprints first, ``max_tries`` positions each; a dead end starts the layout again,
+    at most ``restarts`` times, then SceneError."""
+    n = len(drawn)
     order = sorted(range(n), key=lambda i: -drawn[i].size[0] * drawn[i].size[1])
     for _attempt in range(restarts):
         placed: dict[int, ObjectSpec] = {}
@@ -108,11 +127,6 @@ def random_scene(n: int, seed: int, names: Sequence[str] | None = None, colors: 
             else:
                 break
         if len(placed) == n:
-            break
-    else:
-        raise SceneError(f"random_scene(n={n}, seed={seed}): no room for {n} objects with "
-                         f"{min_gap * 100:g} cm between footprints; ask for fewer or smaller objects")
-    objects = [placed[i] for i in range(n)]
-    spec = SceneSpec(surface, 0.4, objects, f"<random_scene n={n} seed={seed}>")
-    validate_layout(spec)
-    return spec
+            return [placed[i] for i in range(n)]
+    raise SceneError(f"{what}: no room for {n} objects with {min_gap * 100:g} cm between footprints "
+                     f"({restarts} layouts of {max_tries} tries per object); ask for fewer or smaller objects")
