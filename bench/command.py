@@ -1,5 +1,6 @@
-"""`robot-assistant bench [--quick] [--out DIR] [--workers N] [--scheduler ADDRESS] [--scale S|L]`: the
-RBT-SCENE-sim / NL-INST-sim benchmark, one job per scene on the engine (robot.jobs).
+"""`robot-assistant bench [--quick] [--out DIR] [--workers N] [--scheduler ADDRESS] [--scale S|L]
+[--subsets NAMES]`: the RBT-SCENE-sim / NL-INST-sim benchmark and its cluttered RBT-SCENE-sim-20
+subset, one job per scene on the engine (robot.jobs).
 
 Accuracy per subset and instruction type against the paper, cue frequencies, attribute accuracy,
 timing tables and solver scaling, written to ``--out`` (results.json, results.md, PNG plots).
@@ -31,24 +32,37 @@ def add_arguments(s: argparse.ArgumentParser) -> None:
                    help="S: the 100 stored scenes (default); L: 1,000 generated scenes of 2-20 objects")
     s.add_argument("--per-subset", type=int, default=None, metavar="N",
                    help="only the first N scenes of every subset (a sample of a scale)")
+    s.add_argument("--subsets", default=None, metavar="NAMES",
+                   help="comma-separated sets to run: RBT-SCENE-sim (the 100 stored, or --scale L), "
+                        "RBT-SCENE-sim-20 (60 cluttered scenes); default both")
     s.add_argument("--no-extra-timing", action="store_true",
                    help="skip the timing-only sections (sequential re-timing, perception modes, solvers)")
 
 
 def run(args: argparse.Namespace, config: Config) -> int:
     from bench.evaluate import HEADLINE
-    from bench.runner import run_bench
+    from bench.runner import SETS, run_bench
 
     out = Path(args.out)
+    subsets = tuple(x.strip() for x in args.subsets.split(",") if x.strip()) if args.subsets else SETS
     results = run_bench(config, out, quick=bool(args.quick), workers=args.workers, scheduler=args.scheduler,
-                        scale=args.scale, per_subset=args.per_subset, extra_timing=not args.no_extra_timing)
-    acc = results["summary"]["accuracy"][HEADLINE]
-    t = results["summary"]["timing"]["per_frame"]
+                        scale=args.scale, per_subset=args.per_subset, extra_timing=not args.no_extra_timing,
+                        subsets=subsets)
     e = results["meta"]["engine"]
-    print(f"{results['meta']['instructions']} instructions over {results['meta']['scenes']} scenes in "
-          f"{results['meta']['wall_s']} s ({e['workers']} worker(s), {e['engine']}); accuracy ({HEADLINE}) type 1/2/3: "
-          f"{acc['1']['all']} / {acc['2']['all']} / {acc['3']['all']} % (paper 92.17 / 89.42 / 87.33); "
-          f"per frame median {t['median']} ms; report: {out / 'results.md'}")
+    print(f"{results['meta']['wall_s']} s ({e['workers']} worker(s), {e['engine']}); report: {out / 'results.md'}")
+    if results["scenes"]:
+        acc = results["summary"]["accuracy"][HEADLINE]
+        t = results["summary"]["timing"]["per_frame"]
+        print(f"{results['meta']['instructions']} instructions over {results['meta']['scenes']} scenes; "
+              f"accuracy ({HEADLINE}) type 1/2/3: {acc['1']['all']} / {acc['2']['all']} / {acc['3']['all']} % "
+              f"(paper 92.17 / 89.42 / 87.33); per frame median {t['median']} ms")
+    clutter = results.get("clutter")
+    if clutter:
+        acc = clutter["summary"]["accuracy"][HEADLINE]
+        per = ", ".join(f"{n}: {v['median']}" for n, v in clutter["per_frame_by_subset"].items())
+        print(f"{clutter['name']}: {clutter['instructions']} instructions over {len(clutter['scenes'])} scenes; "
+              f"accuracy ({HEADLINE}) type 1/2/3: {acc['1']['all']} / {acc['2']['all']} / {acc['3']['all']} %, "
+              f"all {acc['all']} %; in-run per frame median ms by objects {per}")
     return 0
 
 

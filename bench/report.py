@@ -171,7 +171,54 @@ def write_markdown(results: dict[str, Any], path: Path) -> None:
     seg = s["segmentation"]
     lines += ["## Segmentation", "", f"{seg['objects']} true objects, {seg['segments']} segments; missed "
               f"{seg['missed']}, merged groups {seg['merged']}, split {seg['split']}.", ""]
+    if not results["scenes"]:                     # only RBT-SCENE-sim-20 ran: its rows, without empty tables
+        lines = lines[:lines.index("## Target-detection accuracy (paper §5.3, Fig. 9)")]
+    lines += clutter_lines(results.get("clutter"))
     path.write_text("\n".join(lines) + "\n")
+
+
+def clutter_lines(clutter: dict[str, Any] | None) -> list[str]:
+    """The RBT-SCENE-sim-20 rows (``results["clutter"]``, bench.clutter_report); none when it did not run."""
+    if not clutter:
+        return []
+    s, name = clutter["summary"], clutter["name"]
+    out = [f"## {name} (clutter: 12, 16, 20 objects, gaps down to 1 cm, stacks, contents)", "",
+           f"{len(clutter['scenes'])} scenes, {clutter['instructions']} instructions; reported on their own, "
+           "not part of the RBT-SCENE-sim figures.", "",
+           "| condition | NL-INST-1 | NL-INST-2 | NL-INST-3 | all |", "|---|---|---|---|---|"]
+    for cond in CONDITIONS:
+        a = s["accuracy"][cond]
+        label = f"**{cond}**" if cond == HEADLINE else cond
+        out.append(f"| {label} | {_fmt(a['1']['all'])} | {_fmt(a['2']['all'])} | {_fmt(a['3']['all'])} | "
+                   f"{_fmt(a['all'])} |")
+    out += ["", f"### {name} per object count ({HEADLINE})", "",
+            "| objects | " + " | ".join(LEVEL_NAMES[lv] for lv in (1, 2, 3)) + " | in run: per frame median ms |",
+            "|---|---|---|---|---|"]
+    a = s["accuracy"][HEADLINE]
+    for n in s["subsets"]:
+        t = clutter["per_frame_by_subset"].get(str(n), {})
+        out.append(f"| {n} | " + " | ".join(_fmt(a[str(lv)]["subsets"][str(n)]) for lv in (1, 2, 3))
+                   + f" | {_fmt(t.get('median'))} |")
+    seq = clutter.get("timing_sequential")
+    n_obj = seq.get("subset", 20) if isinstance(seq, dict) else 20
+    out += ["", f"### {name}: per frame, sequential, {n_obj}-object scenes", ""]
+    if isinstance(seq, dict) and "stages" in seq:
+        out += [f"{seq['frames']} frames.", "", "| stage | median ms | p90 ms | CPU median ms | n |",
+                "|---|---|---|---|---|"]
+        for key, row in seq["stages"].items():
+            out.append(f"| {key} | {_fmt(row['median'])} | {_fmt(row['p90'])} | {_fmt(row['cpu_median'])} | "
+                       f"{row['n']} |")
+        out += ["", "Per frame = perception (segmentation + attributes) + mean parse + mean grounding per "
+                "instruction, one frame at a time in the runner's process; capture excluded."]
+    else:
+        out.append("not measured: " + (str(seq.get("error", "no rows")) if isinstance(seq, dict) else
+                                       "skipped (--no-extra-timing)"))
+    seg = s["segmentation"]
+    f = s["failures"][HEADLINE]
+    out += ["", f"Segmentation: {seg['objects']} true objects, {seg['segments']} segments; missed {seg['missed']}, "
+            f"merged groups {seg['merged']}, split {seg['split']}. {HEADLINE}: {f['total']} wrong"
+            + (" (" + ", ".join(f"{cls} {n}" for cls, n in f["classes"][:6]) + ")" if f["classes"] else "") + ".", ""]
+    return out
 
 
 def _attribute_lines(att: Any) -> list[str]:

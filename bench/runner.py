@@ -9,6 +9,9 @@ perception-mode timing (paper vs fast), the solver scaling rows and the attribut
 held-out accuracy, and writes ``results.json``, ``results.md`` and the PNG plots to ``out``.
 ``scale="L"``: 1,000 generated scenes (100 each of 2, 4, ..., 20 objects; the first 20 of each
 subset up to 10 objects are the stored scenes), generated inside the jobs from their seeds.
+``subsets``: which sets run, RBT-SCENE-sim (the stored 100, or the 1,000 of ``--scale L``) and
+RBT-SCENE-sim-20 (bench.clutter: 60 cluttered stored scenes, reported on their own under
+``results["clutter"]``, bench.clutter_report); both by default.
 """
 from __future__ import annotations
 
@@ -30,6 +33,9 @@ from robot.config import Config
 from robot.jobs import EngineOptions, RunStats, WorkerSetup, check_scheduler, run_jobs
 
 SCALES = ("S", "L")
+MAIN_SET = "RBT-SCENE-sim"
+CLUTTER_SET = "RBT-SCENE-sim-20"
+SETS = (MAIN_SET, CLUTTER_SET)
 L_SUBSETS = tuple(range(2, 21, 2))      # objects per scene at --scale L
 L_PER_SUBSET = 100                      # scenes per subset: 1,000 scenes, 36,000 instructions
 
@@ -208,10 +214,12 @@ def engine_for(config: Config, workers: int | None, scheduler: str | None, jobs:
 
 def run_bench(config: Config, out: Path, quick: bool = False, workers: int | None = None,
               progress: bool = True, scheduler: str | None = None, scale: str = "S",
-              per_subset: int | None = None, extra_timing: bool = True) -> dict[str, Any]:
+              per_subset: int | None = None, extra_timing: bool = True,
+              subsets: tuple[str, ...] = SETS) -> dict[str, Any]:
     """The whole benchmark; returns the results dictionary also written to ``out/results.json``.
     ``per_subset``: only the first scenes of every subset; ``extra_timing=False`` skips the
-    timing-only sections (sequential re-timing, perception modes, solvers)."""
+    timing-only sections (sequential re-timing, perception modes, solvers); ``subsets``: the
+    sets of SETS to run."""
     from bench.plots import write_plots
     from bench.report import summarise, write_markdown
 
@@ -219,25 +227,37 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
         raise BenchError(f"bench --scale {scale}: unknown scale; use one of {', '.join(SCALES)}")
     if quick and scale != "S":
         raise BenchError("bench --quick runs the stored scenes only; drop --quick or --scale")
+    unknown = [name for name in subsets if name not in SETS]
+    if unknown or not subsets:
+        raise BenchError(f"bench --subsets {','.join(subsets)}: unknown or no set; use one or more of {', '.join(SETS)}")
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
+    main_set = MAIN_SET in subsets
     dataset = load_dataset(config)
     selection = select(dataset, config, quick)
-    if scale == "L":
+    if not main_set:
+        selection, jobs = BenchSelection([], selection.writers), []
+    elif scale == "L":
         jobs = generated_jobs(per_subset)
     else:
         if per_subset is not None:
             selection = BenchSelection(timing_scenes_of(selection.scenes, per_subset), selection.writers)
         jobs = stored_jobs(dataset, selection)
-    engine = engine_for(config, workers, scheduler, len(jobs), progress)
+    clutter_data, clutter_jobs = _clutter_jobs(config, quick, per_subset) if CLUTTER_SET in subsets else (None, [])
+    engine = engine_for(config, workers, scheduler, len(jobs) + len(clutter_jobs), progress)
     check_scheduler(engine)                 # before the models are trained or loaded
     models, models_path = ensure_models(config, quick)
     models_s = time.perf_counter() - t0
-    scenes, stats = evaluate_scenes(config, jobs, models, engine)
+    scenes, stats = evaluate_scenes(config, jobs + clutter_jobs, models, engine)
+    scenes, clutter_scenes = scenes[:len(jobs)], scenes[len(jobs):]
     eval_s = time.perf_counter() - t0 - models_s
     extra_t0 = time.perf_counter()
-    sequential = perception_rows = solver_rows = None
-    if extra_timing:
+    sequential = perception_rows = solver_rows = clutter_seq = None
+    if extra_timing and clutter_data is not None:
+        from bench.clutter_report import sequential as clutter_sequential
+
+        clutter_seq = _guard(lambda: clutter_sequential(config, clutter_data, models, quick, selection.writers))
+    if extra_timing and main_set:
         sequential = _guard(lambda: sequential_pass(config, dataset, selection, models, quick))
         perception_rows = _guard(lambda: perception_timing(config, dataset, selection.scenes[-3:] if quick else
                                                            [e for e in selection.scenes if e.subset == 10][:10],
@@ -246,7 +266,8 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
     results: dict[str, Any] = {
         "schema": 1,                     # results.json format version (assistant/commands/output.py SCHEMA)
         "meta": {"date": datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC"), "machine": machine(),
-                 "quick": quick, "scale": scale, "workers": stats.workers, "engine": _plain(stats),
+                 "quick": quick, "scale": scale, "subsets": list(subsets), "workers": stats.workers,
+                 "engine": _plain(stats),
                  "scenes": len(scenes),
                  "instructions": sum(len(s.instructions) for s in scenes), "writers": selection.writers,
                  "models_s": round(models_s, 1), "evaluation_s": round(eval_s, 1), "extra_timing_s": None, "wall_s": None,
@@ -256,14 +277,33 @@ def run_bench(config: Config, out: Path, quick: bool = False, workers: int | Non
         "perception_modes": perception_rows,
         "timing_sequential": sequential,
         "solvers": solver_rows,
+        "clutter": _clutter_section(clutter_scenes, clutter_seq) if clutter_data is not None else None,
     }
     results["meta"]["extra_timing_s"] = round(time.perf_counter() - extra_t0, 1)
     results["summary"] = summarise(results)
     results["meta"]["wall_s"] = round(time.perf_counter() - t0, 1)
     (out / "results.json").write_text(json.dumps(results, indent=1))
-    write_plots(results, out)
+    if main_set:
+        write_plots(results, out)
     write_markdown(results, out / "results.md")
     return results
+
+
+def _clutter_jobs(config: Config, quick: bool, per_subset: int | None) -> tuple[Dataset, list[SceneJob]]:
+    """The stored RBT-SCENE-sim-20 scenes as jobs (the same --quick / --per-subset sample rules)."""
+    from bench.clutter import load as load_clutter
+
+    data = load_clutter(config)
+    selection = select(data, config, quick)
+    if per_subset is not None:
+        selection = BenchSelection(timing_scenes_of(selection.scenes, per_subset), selection.writers)
+    return data, stored_jobs(data, selection)
+
+
+def _clutter_section(scenes: list[SceneResult], sequential: Any) -> dict[str, Any]:
+    from bench.clutter_report import section
+
+    return section([_plain(s) for s in scenes], sequential)
 
 
 def timing_scenes_of(scenes: list[SceneEntry], per_subset: int) -> list[SceneEntry]:
@@ -282,7 +322,7 @@ def _guard(fn):
 
 
 TIMING_SECTIONS = ("meta", "timing_sequential", "perception_modes", "solvers")
-TIMING_KEYS = ("timing_ms", "parse_ms", "ground_ms", "timing")
+TIMING_KEYS = ("timing_ms", "parse_ms", "ground_ms", "timing", "timing_sequential", "per_frame_by_subset")
 
 
 def reproducible(results: dict[str, Any]) -> dict[str, Any]:

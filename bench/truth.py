@@ -222,22 +222,31 @@ def objects_from_states(states: dict[str, Any]) -> list[TrueObject]:
     return sorted(out, key=lambda o: o.id)
 
 
-def objects_from_spec(spec: Any) -> list[TrueObject]:
-    """From a ``robot.scene.SceneSpec`` (all objects on the ground, as RBT-SCENE has).
+def objects_from_spec(spec: Any, stacked: bool = False) -> list[TrueObject]:
+    """From a ``robot.scene.SceneSpec`` (all objects on the ground, as RBT-SCENE has; with
+    ``stacked``, as RBT-SCENE-sim-20 has, objects ``on`` others or in containers too, at their
+    spawn x, y from ``robot.scene.placements``; height stays the object's own, as in
+    ``objects_from_states``).
 
     Missing material, shape and size take the catalogue defaults (``ObjectSpec.resolved``).
     """
     out = []
+    poses = None
+    if stacked:
+        from robot.scene import placements
+
+        poses = placements(spec)
     for o in spec.objects:
-        if getattr(o, "at", None) is None:
+        if getattr(o, "at", None) is None and poses is None:
             raise ValueError(f"benchmark scenes keep every object on the ground; object {o.id} is stacked")
+        at = o.at if poses is None else poses[o.id].position[:2]
         material, shape, size = o.resolved()
         size = [float(v) for v in size]
         yaw = math.radians(float(getattr(o, "yaw_deg", 0.0) or 0.0))
         c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
         ext_x, ext_y = c * size[0] + s * size[1], s * size[0] + c * size[1]
         out.append(TrueObject(id=o.id, name=o.name, color=o.color, shape=shape, material=material,
-                              x=float(o.at[0]), y=float(o.at[1]), height=size[2], width=max(ext_x, ext_y),
+                              x=float(at[0]), y=float(at[1]), height=size[2], width=max(ext_x, ext_y),
                               volume=size[0] * size[1] * size[2]))
     return out
 
