@@ -163,7 +163,7 @@ criterion:
   material: [material, materials]
   size: [size, sizes]
 # Words that carry no meaning for the robot and are skipped anywhere.
-fillers: [please, kindly, uh, um, uhm, er, erm, hmm, ah, for me, for us, directly, immediately, exactly, right now, now, then, just, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", "the very", whole, entire, "all right", alright]
+fillers: [please, kindly, uh, um, uhm, er, erm, hmm, ah, for me, for us, directly, immediately, exactly, right now, now, then, just, ok, okay, hey, again, too, also, very, carefully, gently, quickly, slowly, "{can|could|would|will} you", "i {want|would like|need} you to", "go ahead and", "try to", "and then", "so", "well", "bit", "a bit", whole, entire, "all right", alright]
 
 # Whole-utterance forms of the dialog (checked before the command grammar).
 cancel: [cancel, forget it, forget about it, never mind, nevermind, stop, abort, stop teaching, cancel that, cancel it, forget that, quit teaching]

@@ -22,6 +22,7 @@ LANDMARK_RELATIONS = ("on", "under", "in", "contains", "near", "far", "closest",
 _PREPS = {"in", "of", "from", "on", "at", "within", "along", "across", "inside", "down", "up", "through"}
 _SURFACE_NOUNS = {"floor", "ground", "table"}     # "the floor block": standing on the surface
 _SUPPORT_PREMODS = {"loose": "loose", "free": "loose", "stacked": "in_stack"}   # before the head ("the stacked blocks")
+BARE_SIDES = {"front": "front", "back": "back", "rear": "back", "left": "left", "right": "right"}  # "the middle of the front"
 PLACE_RELATIONS = ("on", "in", "near", "under")   # worded like destinations ("put it on / in / next to X")
 _IT = {"in it", "inside it", "inside", "in there", "on it", "on top", "on top of it", "in them", "on them"}
 
@@ -200,6 +201,17 @@ class Modifiers:
             inner = self.g.partitive_set(w, j, np)          # "in the centre of the three at the back"
             if inner is not None:
                 return self.g.merge_set(np, inner)
+            return self._middle_of_side(w, j + 1, np, j)
+        return j
+
+    def _middle_of_side(self, w: list[str], k: int, np: NounPhrase, j: int) -> int:
+        """"in the middle of the front": the middle of the row at that side (of the group at the
+        left or right), as "in the middle of the front row" says it; else the phrase ends at ``j``."""
+        k += 1 if k < len(w) and w[k] in self.g.determiners else 0
+        if k < len(w) and w[k] in BARE_SIDES and not match(w, k + 1, self.layout):
+            side = BARE_SIDES[w[k]]
+            np.layouts.append(LayoutRef("row" if side in ("front", "back") else "group", side))
+            return k + 1
         return j
 
     def _layout(self, w: list[str], i: int, np: NounPhrase, bare: bool) -> int | None:

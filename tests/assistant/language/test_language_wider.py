@@ -119,6 +119,13 @@ def test_rare_english_words_one_edit_from_a_much_commoner_word_are_typos():
     assert sp.correct(["apes"])[0] == ["apes"]             # two edits from "apple": no
 
 
+def test_middle_of_a_side_and_the_very_middle(config):
+    assert parse("the thing in the middle of the front", config=config).summary() == "answer target=middle(front_row(object))"
+    assert parse("the block in the middle of the left", config=config).summary() == "answer target=middle(left_group(block))"
+    assert parse("grab the block in the very middle of the grid", config=config).summary() == "pick target=middle(group(block))"
+    assert parse("the very last block", config=config).summary() == "answer target=-1:(block)"
+
+
 def test_a_cue_that_cannot_attach_is_refused(config):
     with pytest.raises(LanguageError):
         parse("pick up the green block that is glorp", config=config)
