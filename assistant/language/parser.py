@@ -169,8 +169,8 @@ class Parser:
             if np is None and w[0] == "not":               # "not that mug, the other white one"
                 np = not_this_but_that(w, self.g)
             what = match(w, 0, WHAT_IS)
-            if np is None and what and len(w) > what[2]:        # "what's between the cup and the bowl"
-                w = ["the", "thing"] + w[what[2]:]
+            if np is None and what and len(w) > what[2]:        # "what's between the cup and the bowl": all that fit
+                w = ["the", "things"] + w[what[2]:]
                 np = self.g.full_reference(w, 0, len(w))
             if np is not None:
                 ref = self.g.to_reference(w, np)

@@ -40,7 +40,7 @@ from assistant.language.errors import LanguageError
     ("go get the small blue block", "pick target=smallest(blue(block))"),
     ("would you be so kind as to fetch the purple block", "pick target=purple(block)"),
     ("the mugs that aren't red", "answer target=not_red(mug)[pl]"),
-    ("what's between the cup and the bottle", "answer target=object(between[bottle](cup))"),
+    ("what's between the cup and the bottle", "answer target=object(between[bottle](cup))[pl]"),   # what: all that fit
     ("the middle one of the three white cups", "answer target=middle(white(cup))"),
     ("the block in the centre of the three at the back", "answer target=middle(first3_backmost(block))"),
     ("not the blue cup, the other cup", "answer target=not_blue(other(cup))"),
