@@ -51,12 +51,33 @@ def strip_openers(w: list[str], parser: Any) -> list[str]:
             parser.g.speaker_frame = True
             continue
         break
+    w = split_superlative(w)
     if "whichever" in w:
         k = w.index("whichever")
         w = w[:k] + ["the"] + w[k + 1:]
         for j in range(k + 1, len(w)):
             if w[j] in ("is", "are"):
                 w = w[:j] + ["that"] + w[j:]
+                break
+    return w
+
+
+DISTANCE_SUPERLATIVES = {"nearest", "closest", "farthest", "furthest"}
+
+
+def split_superlative(w: list[str]) -> list[str]:
+    """"the closest red block to the cup" reads as "the red block closest to the cup": a distance
+    superlative before the noun whose landmark follows it ("to X", "from X") moves next to it, and
+    "the closest to the cup" is "the one closest to the cup"."""
+    for k in range(1, len(w) - 2):
+        if w[k] not in DISTANCE_SUPERLATIVES or w[k - 1] != "the":
+            continue
+        if w[k + 1] in ("to", "from") and (k < 2 or w[k - 2] not in ("is", "are")):
+            return w[:k] + ["one"] + w[k:]                  # "the closest to the cup": the one closest
+        for m in range(k + 2, min(k + 5, len(w) - 1)):
+            if w[m] in ("to", "from"):
+                return w[:k] + w[k + 1:m] + [w[k]] + w[m:]
+            if w[m] in ("of", "in", "on", "that", "which", "and"):
                 break
     return w
 

@@ -126,6 +126,14 @@ def test_middle_of_a_side_and_the_very_middle(config):
     assert parse("the very last block", config=config).summary() == "answer target=-1:(block)"
 
 
+def test_a_distance_superlative_before_the_noun(config):
+    assert parse("get me the nearest thing to the tape", config=config).summary() == "pick target=object(closest(tape))"
+    assert parse("the closest red block to the bowl", config=config).summary() == "answer target=red(block(closest(bowl)))"
+    assert parse("the farthest block from the cup", config=config).summary() == "answer target=block(farthest(cup))"
+    assert parse("the closest to the cup", config=config).summary() == "answer target=object(closest(cup))"
+    assert parse("the nearest block to you", config=config).summary() == "answer target=foremost(block)"
+
+
 def test_a_cue_that_cannot_attach_is_refused(config):
     with pytest.raises(LanguageError):
         parse("pick up the green block that is glorp", config=config)
