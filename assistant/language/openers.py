@@ -51,7 +51,7 @@ def strip_openers(w: list[str], parser: Any) -> list[str]:
             parser.g.speaker_frame = True
             continue
         break
-    w = split_superlative(w)
+    w = split_superlative(pairs(w))
     if "whichever" in w:
         k = w.index("whichever")
         w = w[:k] + ["the"] + w[k + 1:]
@@ -60,6 +60,19 @@ def strip_openers(w: list[str], parser: Any) -> list[str]:
                 w = w[:j] + ["that"] + w[j:]
                 break
     return w
+
+
+def pairs(w: list[str]) -> list[str]:
+    """"the red pair" is "the two red ones", "a pair of cups" / "the pair of cups" is "two cups"."""
+    if "pair" not in w:
+        return w
+    k = w.index("pair")
+    j = max((i for i in range(k) if w[i] in ("a", "the", "that", "this")), default=None)
+    if j is None:
+        return w
+    if k + 1 < len(w) and w[k + 1] == "of":                 # "the white pair of mugs": the two white mugs
+        return w[:j] + ([] if w[j] == "a" else [w[j]]) + ["two"] + w[j + 1:k] + w[k + 2:]
+    return w[:j + 1] + ["two"] + w[j + 1:k] + ["ones"] + w[k + 1:]
 
 
 DISTANCE_SUPERLATIVES = {"nearest", "closest", "farthest", "furthest"}

@@ -134,6 +134,14 @@ def test_a_distance_superlative_before_the_noun(config):
     assert parse("the nearest block to you", config=config).summary() == "answer target=foremost(block)"
 
 
+def test_a_pair_is_two(config):
+    from assistant.language.openers import pairs
+    assert pairs("the red pair".split()) == "the two red ones".split()
+    assert pairs("a pair of cups".split()) == "two cups".split()
+    assert pairs("the white pair of mugs".split()) == "the two white mugs".split()
+    assert parse("pick up the red pair", config=config).summary() == "pick target=red(object)[pl]"
+
+
 def test_a_cue_that_cannot_attach_is_refused(config):
     with pytest.raises(LanguageError):
         parse("pick up the green block that is glorp", config=config)
