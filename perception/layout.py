@@ -117,8 +117,9 @@ def _line_through(xy: np.ndarray, pool: list[int], a: int, b: int) -> tuple[list
 
 
 def _line_clusters(xy: np.ndarray, diagonal: bool) -> list[np.ndarray]:
-    """Straight lines of at least three centres, longest first and taken greedily; a diagonal
-    leans 20-70 degrees from the robot's x axis. Points on no line are singletons."""
+    """Straight lines of at least three centres, longest first and taken greedily (of equal
+    length, the one nearest an axis); a diagonal leans 20-70 degrees from the robot's x axis, a
+    line any way ("the line" of things set out diagonally). Points on no line are singletons."""
     pool = list(range(len(xy)))
     lines: list[np.ndarray] = []
     while len(pool) >= 3:
@@ -126,7 +127,7 @@ def _line_clusters(xy: np.ndarray, diagonal: bool) -> list[np.ndarray]:
         for ia, a in enumerate(pool):
             for b in pool[ia + 1:]:
                 run, angle = _line_through(xy, pool, a, b)
-                if diagonal != (DIAGONAL[0] <= angle <= DIAGONAL[1]) or len(run) < 3:
+                if (diagonal and not DIAGONAL[0] <= angle <= DIAGONAL[1]) or len(run) < 3:
                     continue
                 score = (len(run), -min(angle, 90.0 - angle) if not diagonal else 0.0)
                 if not best or score > best[0]:

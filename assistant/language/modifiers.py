@@ -284,7 +284,16 @@ class Modifiers:
             sub = self.g.reference(w, i + hit[2], len(w))
             if sub is None or sub.anaphora:
                 return None
-            return self.negate(sub, np)
+            end = self.negate(sub, np)
+            while end is not None and end < len(w) and w[end] == "and":     # "except the cup and the mug"
+                more = self.g.reference(w, end + 1, len(w))
+                if more is None or more.anaphora or more.relation is not None:
+                    break
+                got = self.negate(more, np)
+                if got is None:
+                    break
+                end = got
+            return end
         hit = match(w, i, self.neg_predicate)
         if not hit:
             return None

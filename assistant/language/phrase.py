@@ -72,11 +72,11 @@ class NounPhrase:
         out += [ordinal] if ordinal is not None else []
         out += [Part("middle", "middle")] if self.middle else []
         out += [Part("speaker", g) for g in dict.fromkeys(self.speaker_groups)]
-        out += [Part("layout", lay.label(), args=(lay,)) for lay in layouts]
+        out += [Part("not", "not", args=tuple(n)) for n in self.negations]   # after the layout: the line's
+        out += [Part("layout", lay.label(), args=(lay,)) for lay in layouts]       # objects but the cup
         out += [Part("first", f"{n}:{g}") for n, g in self.firsts]
         out += [Part("property", p) for p in dict.fromkeys(self.props)]
         out += [Part("support", s) for s in dict.fromkeys(self.support)]
-        out += [Part("not", "not", args=tuple(n)) for n in self.negations]
         out += [Part("other", "other")] if self.other else []
         out += [Part("color", c) for c in dict.fromkeys(self.colors)]
         out += [Part("shape", s) for s in dict.fromkeys(self.shapes)]

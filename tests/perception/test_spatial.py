@@ -137,6 +137,8 @@ def test_lines_and_diagonals():
     row = metrics([(-0.2, 0.6), (-0.1, 0.6), (0.0, 0.6), (0.1, 0.6), (0.05, 0.8)])
     assert list(layout.membership(LayoutRef("line"), row, np.ones(5)) > 0.5) == [True] * 4 + [False]
     assert not (layout.membership(LayoutRef("diagonal"), row, np.ones(5)) > 0.5).any()
+    # things set out diagonally are "the line" too
+    assert list(layout.membership(LayoutRef("line"), m, ones) > 0.5) == [True] * 5 + [False] * 2
 
 
 def test_a_speaker_side_is_mirrored_for_the_robot():
