@@ -123,6 +123,10 @@ def ranks(node, scene: Scene, weights: np.ndarray) -> list[tuple[str, str, np.nd
         elif group.startswith("speaker_"):          # "the second cup from my left"
             group = robot_group(group[len("speaker_"):], scene.speaker)
         out.append(("ordinal", f"{k}:{group}", spatial.ordinal_rank(group, k, scene.metrics, cfg, weights)))
+    if "medium" in node.props:                       # "the medium-sized green block": middle by size
+        m = scene.metrics
+        bulk = m.bulk if m.bulk is not None else m.volume
+        out.append(("middle", "medium", spatial.middle(m, cfg, weights, axis=np.log(np.maximum(bulk, 1e-9)))))
     if node.middle:
         vertical = any(lay.kind == "stack" for lay in node.layouts)
         axis = scene.geometry.top if vertical else None       # the middle block of a tower

@@ -282,7 +282,8 @@ numbers:
   "10": [ten, "10"]
 # Size and form words that compare an object with its look-alikes (not shapes).
 properties:
-  flat: [flat, squat, "flat one"]   # "flattest" stays the superlative lowest (the benchmark writers use it so)
+  flat: [flat, squat, "flat one"]
+  medium: [medium, "medium sized", "medium size", "mid sized", "average sized", "normal sized"]   # the middle size of its look-alikes   # "flattest" stays the superlative lowest (the benchmark writers use it so)
 # More binary relations: support, containment, distance, comparatives, closest/farthest.
 relations:
   "on": ["on top of", "on", "off", "off the top of", "from the top of", "off of", "sitting on", "resting on", "stacked on", "stacked on top of", "lying on", "standing on", "placed on", "atop", "upon", "onto", "over", "on the top of", "above"]

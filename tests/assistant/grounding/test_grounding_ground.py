@@ -158,3 +158,16 @@ def test_describe_by_attribute_and_answer_parsed(config, lexicon):
         assert answer.target_id == want, text
     answer = resolve_answer(parse("the green one", lexicon, config).target, cands, row, lexicon, config)
     assert answer.target is None and "green" in answer.reason          # the green block was not asked about
+
+
+def test_medium_is_the_middle_size_of_the_look_alikes(config, lexicon):
+    from assistant.language.parser import parse
+    scene = Percept(objects=[
+        labelled(0, "big", -0.20, 0.70, "block", "green", size=0.065),
+        labelled(1, "medium", -0.05, 0.70, "block", "green", size=0.05),
+        labelled(2, "small", 0.10, 0.70, "block", "green", size=0.03),
+        labelled(3, "red", 0.25, 0.70, "block", "red", size=0.04),
+    ])
+    chain = parse("the medium-sized green block", lexicon, config).target.chain
+    g = ground_chain(chain, scene, lexicon, with_mode(config, "improved"))
+    assert g.target_id == "medium" and not g.ambiguous
