@@ -24,6 +24,7 @@ from assistant.dialog.naming import Layout, short_name
 from assistant.dialog.pending import Pending
 from assistant.dialog.resolve import Resolver
 from assistant.language.command import Command
+from assistant.language.errors import LanguageError
 from assistant.language.intents import Intent, parse_intent
 from assistant.language.questions import Question, looks_like_question, parse_question
 from assistant.language.tokens import normalise
@@ -111,7 +112,10 @@ class Conversation:
             out = dm.words.handle(text, dm)
             if out is not None:
                 return out
-        intent = parse_intent(text, dm.lexicon, dm.config)
+        try:
+            intent = parse_intent(text, dm.lexicon, dm.config)
+        except LanguageError:                    # a typo only the question words resolve ("what colr is it")
+            intent = None
         if intent is not None and not (intent.act == "other" and (dm.pending is not None or self.last is None)):
             return self._intent(intent)
         q = parse_question(text, dm.lexicon, dm.config)

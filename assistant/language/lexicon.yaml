@@ -351,13 +351,16 @@ questions:
   compare: ["{does|do} <x> {stand|look|seem|appear} <cmp> than <y>", "{does|do} <x> {stand|sit} <cmp> {to|from} <y>", "is <x> <cmp> than <y>", "are <x> <cmp> than <y>", "is <x> <cmp> <y>", "{which|what} is <cmp> <x> or <y>", "{which|what} one is <cmp> <x> or <y>", "{which|what} is <cmp> than the other <x> or <y>"]
   check: ["{does|do} <y> have <x> on {it|top|top of it}", "is there <x> on <y>", "is <x> <rel> <y>", "are <x> <rel> <y>", "does <y> contain <x>", "does <y> have <x> in it"]
   where: ["where {has|have} <x> been {put|placed|left|moved}", "<x> where is it", "where is <x> {kept|placed|sitting|standing|lying}", "where are <x> {kept|placed}", "where is <x>", "where are <x>", "where <x> is", "where <x> are", "where can i find <x>", "where did you put <x>", "where is <x> now", "where is <x> right now", "where is <x> located", "where do you see <x>", "can you tell me where <x> is", "where would i find <x>", "where has <x> gone", "show me where <x> is", "wheres <x>"]
+  between: ["what {is|sits|lies|stands|is sitting|is lying|is standing|is placed|do you see|can you see|is there} {between|in between|right between} <y> and <x>", "{which|what} {objects|things|items|ones|object|thing|item} {is|are} {between|in between} <y> and <x>", "is there {anything|something} {between|in between} <y> and <x>", "anything between <y> and <x>"]
+  same: ["{does|do} <x> have the same <attr> as <y>", "{is|are} <x> {of|} the same <attr> as <y>", "{is|are} <x> and <y> {of|} the same <attr>", "{do|does} <x> and <y> have the same <attr>", "{is|are} <x> and <y> {of|in} the same <attr>"]
   abilities: ["what {can|could} you do with <x>", "can you {move|pick up|grab} things"]
 # Phrases that introduce a question without changing it ("could you tell me what is ...").
 question_prefixes: ["{could|can|would|will} you {please|} tell me", "{could|can|would|will} you {please|} say", "do you {happen to|} know", "i {want|would like|d like} to know", "i {wonder|am wondering|was wondering}", "tell me", "please tell me", "let me know", "quick question", "question", "so", "ok so", "okay so", "and", "also", "hey", "robot", "please", "um", "uh", "well", "then", "now", "ok", "okay", "just"]
 # Relation words in questions, "<rel>" (what is to the left of the bowl?), and comparatives, "<cmp>".
+# "my left" is the speaker's, who faces the robot across the table: the robot's right.
 question_relations:
-  left: ["to the left of", "left of", "on the left of", "to the left side of", "on the left side of", "at the left of"]
-  right: ["to the right of", "right of", "on the right of", "to the right side of", "on the right side of", "at the right of"]
+  left: ["to the left of", "left of", "on the left of", "to the left side of", "on the left side of", "at the left of", "{to|on|at} my right {side|} of", "my right of"]
+  right: ["to the right of", "right of", "on the right of", "to the right side of", "on the right side of", "at the right of", "{to|on|at} my left {side|} of", "my left of"]
   in_front_of: ["in front of", "before", "in front", "closer to you than"]
   behind: [behind, "in back of", "at the back of", "back of", "beyond", "further away than"]
   near: ["next to", beside, besides, "by", near, "close to", "near to", "nearby", "alongside", "adjacent to", "right next to", "right by", "around", "touching"]

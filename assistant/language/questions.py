@@ -6,7 +6,9 @@ wording is one line there). A wording is a sequence of literal words and slots: 
 wherever a description does), ``<rel>`` a relation word (``question_relations``), ``<cmp>`` a
 comparative (``question_comparatives``). Every match of every wording is tried, most literal
 words first, and the first whose descriptions all parse wins; a sentence no wording reads is
-not a question (``parse_question`` returns None) and goes on to the command grammar.
+not a question (``parse_question`` returns None) and goes on to the command grammar. A slot
+that names a stack as a whole ("the tower of three", "towers": stack_phrase.py) is read as
+that too (``Question.stacks``); the answerers then ask about the stack, not its members.
 """
 from __future__ import annotations
 
@@ -15,9 +17,12 @@ from dataclasses import dataclass, field
 from assistant.language.command import Reference
 from assistant.language.lexicon import Lexicon
 from assistant.language.tokens import normalise
-from assistant.language.wordings import FREE_SLOTS, DescriptionSlots, bindings, compile_wordings, strip_prefixes
+from assistant.language.spelling import Speller
+from assistant.language.stack_phrase import StackPhrase, read_stack_phrase
+from assistant.language.wordings import FREE_SLOTS, DescriptionSlots, Wording, bindings, compile_wordings, strip_prefixes
 
 CONSTRAINED = {"<rel>": "question_relations", "<cmp>": "question_comparatives", "<attr>": "question_attributes"}
+QUESTION_ENDS = ("please", "robot", "right now", "now", "at the moment", "currently", "then", "thanks")
 QUESTION_STARTS = {"what", "which", "where", "who", "how", "is", "are", "does", "do", "did", "can", "could",
                    "whats", "wheres", "has", "have", "will", "would", "am", "tell", "describe", "list", "count"}
 
@@ -34,6 +39,7 @@ class Question:
     comparative: str | None = None      # a question_comparatives key ("bigger", "closer_speaker")
     attribute: str | None = None        # a question_attributes key ("color"): "the same colour as"
     wording: str = ""                   # the lexicon wording that matched
+    stacks: dict[str, StackPhrase] = field(default_factory=dict)   # "x" / "y" naming a stack as a whole
     corrections: list = field(default_factory=list)
 
     @property
@@ -47,29 +53,42 @@ class QuestionReader:
 
     def __init__(self, lexicon: Lexicon, parser) -> None:
         self.parser = parser
+        self.lexicon = lexicon
         self.tables = {slot: {p: k for k, ps in lexicon.table(sec).items() for p in ps}
                        for slot, sec in CONSTRAINED.items()}
         self.prefixes = lexicon.list("question_prefixes")
         self.wordings = compile_wordings(lexicon.table("questions"), set(CONSTRAINED))
+        self.speller = question_speller(parser.speller, self.wordings, self.tables)
 
     def read(self, text: str) -> Question | None:
         """The question ``text`` asks, or None if it is not one of the question wordings."""
-        words, fixes = self.parser.speller.correct(normalise(text).split())
-        words = strip_prefixes(words, self.prefixes, ("please", "robot", "now", "then", "thanks"))
+        words, fixes = self.speller.correct(normalise(text).split())
+        words = strip_prefixes(words, self.prefixes, QUESTION_ENDS)
         if not words:
             return None
         slots = DescriptionSlots(self.parser)
         for w in self.wordings:
             for binding in bindings(w.parts, words, self.tables):
                 refs = {s: slots.reference(binding[s]) for s in FREE_SLOTS if s in binding}
-                if any(r is None for r in refs.values()):
+                stacks = {s.strip("<>"): st for s in refs
+                          if (st := read_stack_phrase(binding[s], self.lexicon)) is not None}
+                if any(r is None and s.strip("<>") not in stacks for s, r in refs.items()):
                     continue
-                return Question(w.key, text, x=refs.get("<x>"), y=refs.get("<y>"),
+                return Question(w.key, text, x=refs.get("<x>"), y=refs.get("<y>"), stacks=stacks,
                                 relation=self.tables["<rel>"].get(binding.get("<rel>", "")),
                                 comparative=self.tables["<cmp>"].get(binding.get("<cmp>", "")),
                                 attribute=self.tables["<attr>"].get(binding.get("<attr>", "")),
                                 wording=w.text, corrections=fixes)
         return None
+
+
+def question_speller(speller: Speller, wordings: list[Wording], tables: dict[str, dict[str, str]]) -> Speller:
+    """The parser's speller, with the question wordings' own words preferred too: in a question
+    "colr" is "color" (a word questions are made of), not "col" (a word of descriptions) that is
+    as near."""
+    words = {w for wd in wordings for w in wd.parts if not w.startswith("<")}
+    words |= {w for table in tables.values() for phrase in table for w in phrase.split()}
+    return Speller(speller.vocab, preferred=speller.preferred | words)
 
 
 def looks_like_question(text: str) -> bool:

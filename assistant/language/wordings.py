@@ -72,8 +72,9 @@ def bindings(parts: tuple[str, ...], words: list[str], tables: dict[str, dict[st
 
 
 def strip_prefixes(words: list[str], prefixes: list[str], suffixes: tuple[str, ...] = ()) -> list[str]:
-    """Drop leading ``prefixes`` (longest first, repeatedly) and trailing ``suffixes`` words,
-    never emptying the utterance."""
+    """Drop leading ``prefixes`` (longest first, repeatedly) and trailing ``suffixes`` (words or
+    phrases, longest first: "right now" goes whole, not leaving "right"), never emptying the
+    utterance."""
     split = [p.split() for p in sorted(prefixes, key=len, reverse=True)]
     changed = True
     while changed and words:
@@ -82,8 +83,14 @@ def strip_prefixes(words: list[str], prefixes: list[str], suffixes: tuple[str, .
             if words[:len(p)] == p and len(words) > len(p):
                 words, changed = words[len(p):], True
                 break
-    while len(words) > 1 and words[-1] in suffixes:
-        words = words[:-1]
+    ends = [e.split() for e in sorted(suffixes, key=lambda e: len(e.split()), reverse=True)]
+    changed = True
+    while changed:
+        changed = False
+        for e in ends:
+            if len(words) > len(e) and words[-len(e):] == e:
+                words, changed = words[:-len(e)], True
+                break
     return words
 
 

@@ -23,6 +23,7 @@ QUESTIONS = {
     "relation": "what is to the left of the bowl", "attribute": "what colour is the cup",
     "compare": "is the red block bigger than the blue one", "check": "is the cup to the left of the box",
     "where": "where is the cup", "abilities": "what can you do with the red block",
+    "between": "what is between the cup and the box", "same": "is the cup the same colour as the bowl",
 }
 # One or more samples per conversation act (``conversation`` section).
 INTENTS = {
