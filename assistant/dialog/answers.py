@@ -7,98 +7,26 @@ about), so a benchmark can score it without reading the sentence.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from typing import Callable
 
 import numpy as np
 
-from assistant.dialog.naming import Layout, hedge, listing, short_name, top
-from assistant.dialog.resolve import Resolver, head_words, means_held
-from assistant.grounding.ground import ground_plural
-from assistant.language.command import Reference
+from assistant.dialog.answer_context import Answer, AnswerContext, capitalised, names, with_article
+from assistant.dialog.naming import hedge, short_name, top
+from assistant.dialog.resolve import head_words, means_held
 from assistant.language.questions import Question
 from perception.records import PerceivedObject, Percept
 from perception.relations import binary_predicate, bounding_volume
 from perception.spatial import between as between_tensor
-from assistant.grounding.errors import GroundingError
+
+__all__ = ["ANSWERERS", "Answer", "AnswerContext", "answer_question", "attribute_kind"]
 
 ATTRIBUTE_WORDS = {"colour": "color", "color": "color", "shape": "shape", "made": "material", "material": "material",
                    "size": "size", "big": "size", "kind": "name", "type": "name", "sort": "name", "called": "name"}
 _BINARY = ("left", "right", "in_front_of", "behind")
 NEXT_TO = 0.10         # m: an edge gap up to this is "next to" (else the nearest object is)
 
-
-@dataclass
-class Answer:
-    """What the robot says to a question, and what it claims (for scoring and the browser view)."""
-
-    form: str
-    sentence: str
-    objects: list[PerceivedObject] = field(default_factory=list)   # the objects the answer names
-    about: PerceivedObject | None = None    # where / which box / the winner of a comparison
-    yes: bool | None = None
-    count: int | None = None
-    value: str | None = None                # an attribute word ("red", "block", "big")
-    refused: bool = False                   # the question is about something not seen
-    question: str | None = None             # asked back (which one?)
-    candidates: list[PerceivedObject] = field(default_factory=list)
-
-
-@dataclass
-class AnswerContext:
-    percept: Percept
-    resolver: Resolver
-    held: PerceivedObject | None = None
-    held_name: str | None = None
-    last_place: np.ndarray | None = None
-    previous: int | None = None
-    fixed: dict[str, PerceivedObject] = field(default_factory=dict)   # a which-one already answered
-    abilities: Callable[[], str] | None = None
-    _layout: Layout | None = None
-
-    @property
-    def layout(self) -> Layout:
-        if self._layout is None:
-            self._layout = Layout(self.percept, self.resolver.config.perception.relations)
-        return self._layout
-
-    def one(self, slot: str, ref: Reference | None) -> PerceivedObject | Answer:
-        """The single object ``ref`` means, or an Answer asking which / saying it is not there."""
-        if slot in self.fixed:
-            return self.fixed[slot]
-        r = self.resolver.resolve(ref, self.percept, self.last_place, previous=self.previous)
-        if r.question:
-            return Answer("", r.question, question=r.question, candidates=r.candidates)
-        if not r.ok:
-            return Answer("", r.refusal or f"I don't see {_a(head_words(ref))}.", refused=True)
-        return r.objects[0]
-
-    def many(self, ref: Reference | None, exclude: set[int] = frozenset()) -> list[PerceivedObject]:
-        """Every object ``ref`` fits ("red blocks", "anything", "a cup on the box"); [] if none."""
-        if ref is None:
-            return [o for o in self.percept.objects if o.segment not in exclude]
-        as_set = replace(ref, plural=True, count=ref.count if (ref.count or 0) > 1 else None, definite=False)
-        try:
-            objs = ground_plural(as_set, self.percept, self.resolver.lexicon, self.resolver.config,
-                                 previous=self.previous)
-        except GroundingError:
-            return []
-        return [o for o in objs if o.segment not in exclude]
-
-    def name(self, obj: PerceivedObject, known_box: PerceivedObject | None = None) -> str:
-        return self.layout.refer(obj, known_box=known_box)
-
-
-def _a(words: str) -> str:
-    return ("an " if words[:1] in "aeiou" else "a ") + words
-
-
-def _names(ctx: AnswerContext, objs: list[PerceivedObject], known_box: PerceivedObject | None = None) -> str:
-    return listing([ctx.name(o, known_box) for o in objs])
-
-
-def _cap(s: str) -> str:
-    return s[:1].upper() + s[1:]
 
 
 def _related(ctx: AnswerContext, relation: str, land: PerceivedObject, pool: list[PerceivedObject]) -> list[PerceivedObject]:
@@ -152,7 +80,7 @@ def see(q: Question, ctx: AnswerContext) -> Answer:
     objs = list(ctx.percept.objects)
     if not objs:
         return Answer(q.form, "I don't see anything on the table.", objects=[], count=0)
-    return Answer(q.form, f"I see {len(objs)} object{'s' if len(objs) != 1 else ''}: {_names(ctx, objs)}.",
+    return Answer(q.form, f"I see {len(objs)} object{'s' if len(objs) != 1 else ''}: {names(ctx, objs)}.",
                   objects=objs, count=len(objs))
 
 
@@ -180,11 +108,11 @@ def contents(q: Question, ctx: AnswerContext) -> Answer:
     on = ctx.layout.on_it(box)
     name = ctx.name(box)
     if inside:
-        return Answer(q.form, f"In {name} I see {_names(ctx, inside, box)}.", objects=inside, about=box,
+        return Answer(q.form, f"In {name} I see {names(ctx, inside, box)}.", objects=inside, about=box,
                       count=len(inside))
     if on:
-        return Answer(q.form, f"Nothing is in {name}; on it is {_names(ctx, on)}.", objects=[], about=box, count=0)
-    return Answer(q.form, f"{_cap(name)} is empty." if _container(box) else
+        return Answer(q.form, f"Nothing is in {name}; on it is {names(ctx, on)}.", objects=[], about=box, count=0)
+    return Answer(q.form, f"{capitalised(name)} is empty." if _container(box) else
                   f"Nothing; {name} is not a container.", objects=[], about=box, count=0)
 
 
@@ -198,7 +126,7 @@ def exists_in(q: Question, ctx: AnswerContext) -> Answer:
     rel = "on" if on_words else "in"
     yes = bool(found) != negate
     name = ctx.name(box)
-    said = (f"there is {_names(ctx, found, box)} {rel} {name}" if found else f"there is nothing {rel} {name}")
+    said = (f"there is {names(ctx, found, box)} {rel} {name}" if found else f"there is nothing {rel} {name}")
     return Answer(q.form, f"{'Yes' if yes else 'No'}, {said}.", objects=found, yes=yes, about=box, count=len(found))
 
 
@@ -206,8 +134,8 @@ def exists(q: Question, ctx: AnswerContext) -> Answer:
     found = ctx.many(q.x)
     what = head_words(q.x) if q.x is not None else "object"
     if not found:
-        return Answer(q.form, f"No, I don't see {_a(what)}.", yes=False, count=0)
-    return Answer(q.form, f"Yes: {_names(ctx, found)}.", objects=found, yes=True, count=len(found))
+        return Answer(q.form, f"No, I don't see {with_article(what)}.", yes=False, count=0)
+    return Answer(q.form, f"Yes: {names(ctx, found)}.", objects=found, yes=True, count=len(found))
 
 
 def on_top(q: Question, ctx: AnswerContext) -> Answer:
@@ -218,7 +146,7 @@ def on_top(q: Question, ctx: AnswerContext) -> Answer:
     name = ctx.name(base)
     if not found:
         return Answer(q.form, f"Nothing is on {name}.", objects=[], about=base, count=0)
-    return Answer(q.form, f"On {name} is {_names(ctx, found)}.", objects=found, about=base, count=len(found))
+    return Answer(q.form, f"On {name} is {names(ctx, found)}.", objects=found, about=base, count=len(found))
 
 
 def under(q: Question, ctx: AnswerContext) -> Answer:
@@ -229,7 +157,7 @@ def under(q: Question, ctx: AnswerContext) -> Answer:
     name = ctx.name(obj)
     if below is None:
         return Answer(q.form, f"Nothing; {name} stands on the table.", objects=[], about=obj)
-    return Answer(q.form, f"{_cap(name)} is on {ctx.name(below)}.", objects=[below], about=below)
+    return Answer(q.form, f"{capitalised(name)} is on {ctx.name(below)}.", objects=[below], about=below)
 
 
 def relation(q: Question, ctx: AnswerContext) -> Answer:
@@ -240,7 +168,7 @@ def relation(q: Question, ctx: AnswerContext) -> Answer:
     phrase = f"{_phrase(q.relation or 'near')} {ctx.name(land)}"
     if not found:
         return Answer(q.form, f"I see nothing {phrase}.", objects=[], about=land, count=0)
-    return Answer(q.form, f"{_cap(phrase)} I see {_names(ctx, found)}.", objects=found, about=land, count=len(found))
+    return Answer(q.form, f"{capitalised(phrase)} I see {names(ctx, found)}.", objects=found, about=land, count=len(found))
 
 
 def which_container(q: Question, ctx: AnswerContext) -> Answer:
@@ -251,8 +179,8 @@ def which_container(q: Question, ctx: AnswerContext) -> Answer:
     name = ctx.name(obj, box)
     if box is None:
         spot, _ = ctx.layout.where(obj)
-        return Answer(q.form, f"{_cap(name)} is not in anything; it is {spot}.", objects=[], about=None)
-    return Answer(q.form, f"{_cap(ctx.name(obj, box))} is in {ctx.name(box)}.", objects=[box], about=box)
+        return Answer(q.form, f"{capitalised(name)} is not in anything; it is {spot}.", objects=[], about=None)
+    return Answer(q.form, f"{capitalised(ctx.name(obj, box))} is in {ctx.name(box)}.", objects=[box], about=box)
 
 
 def where(q: Question, ctx: AnswerContext) -> Answer:
@@ -261,32 +189,32 @@ def where(q: Question, ctx: AnswerContext) -> Answer:
         if not objs:
             return Answer(q.form, f"I don't see any {_plural(head_words(q.x))}.", refused=True)
         parts = [f"{ctx.name(o)} is {ctx.layout.where(o)[0]}" for o in objs]
-        return Answer(q.form, _cap("; ".join(parts)) + ".", objects=objs, about=objs[0])
+        return Answer(q.form, capitalised("; ".join(parts)) + ".", objects=objs, about=objs[0])
     obj = ctx.one("x", q.x)
     if isinstance(obj, Answer):
         return replace(obj, form=q.form)
     spot, land = ctx.layout.where(obj)
-    return Answer(q.form, f"{_cap(ctx.name(obj))} is {spot}.", objects=[obj], about=obj)
+    return Answer(q.form, f"{capitalised(ctx.name(obj))} is {spot}.", objects=[obj], about=obj)
 
 
 def attribute(q: Question, ctx: AnswerContext) -> Answer:
-    kind = next((ATTRIBUTE_WORDS[w] for w in q.wording.split() if w in ATTRIBUTE_WORDS), "name")
+    kind = attribute_kind(q.wording)
     obj = ctx.one("x", q.x)
     if isinstance(obj, Answer):
         return replace(obj, form=q.form)
     name = ctx.name(obj)
     if kind == "size":
         value = _size_word(obj, ctx.percept)
-        return Answer(q.form, f"{_cap(name)} is {value} (about {obj.width * 100:.0f} cm across, "
+        return Answer(q.form, f"{capitalised(name)} is {value} (about {obj.width * 100:.0f} cm across, "
                               f"{obj.height * 100:.0f} cm high).", value=value, about=obj)
     label, p = top(obj, kind)
     if label is None:
         return Answer(q.form, f"I can't tell the {kind} of {name}.", about=obj)
     sure = "" if p >= 0.6 else "probably "
     if kind == "name":
-        return Answer(q.form, f"It is {sure}{_a(label)}{'' if sure else hedge(obj)}.", value=label, about=obj)
+        return Answer(q.form, f"It is {sure}{with_article(label)}{'' if sure else hedge(obj)}.", value=label, about=obj)
     word = {"color": "", "shape": "", "material": "made of "}[kind]
-    return Answer(q.form, f"{_cap(name)} is {sure}{word}{label}.", value=label, about=obj)
+    return Answer(q.form, f"{capitalised(name)} is {sure}{word}{label}.", value=label, about=obj)
 
 
 _MEASURES = {"bigger": ("bulk", 1), "smaller": ("bulk", -1), "taller": ("height", 1), "shorter": ("height", -1),
@@ -311,7 +239,7 @@ def compare(q: Question, ctx: AnswerContext) -> Answer:
     winner = a if yes else b
     na, nb = ctx.name(a), ctx.name(b)
     if q.wording.startswith(("which", "what")):
-        return Answer(q.form, f"{_cap(ctx.name(winner))} is {_SAID[cmp]}.", about=winner, objects=[winner])
+        return Answer(q.form, f"{capitalised(ctx.name(winner))} is {_SAID[cmp]}.", about=winner, objects=[winner])
     return Answer(q.form, f"{'Yes' if yes else 'No'}, {na} is {'' if yes else 'not '}{_SAID[cmp]} than {nb}.",
                   yes=yes, about=winner)
 
@@ -324,7 +252,7 @@ def check(q: Question, ctx: AnswerContext) -> Answer:
     rel = q.relation or ("on" if "on" in q.words else "in" if {"contain", "in"} & q.words else "near")
     if q.x is not None and not q.x.definite:
         found = _related(ctx, rel, b, ctx.many(q.x))
-        said = (f"Yes, {_names(ctx, found)} {'is' if len(found) == 1 else 'are'} {_phrase(rel)} {ctx.name(b)}."
+        said = (f"Yes, {names(ctx, found)} {'is' if len(found) == 1 else 'are'} {_phrase(rel)} {ctx.name(b)}."
                 if found else f"No, I see no {head_words(q.x)} {_phrase(rel)} {ctx.name(b)}.")
         return Answer(q.form, said, yes=bool(found), objects=found, about=b)
     a = ctx.one("x", q.x)
@@ -347,7 +275,7 @@ def same(q: Question, ctx: AnswerContext) -> Answer:
     yes = la is not None and la == lb
     word = {"color": "colour", "name": "kind"}.get(kind, kind)
     if kind == "name":
-        said = f"Yes, both are {_plural(str(la))}." if yes else f"No: one is {_a(str(la))}, the other {_a(str(lb))}."
+        said = f"Yes, both are {_plural(str(la))}." if yes else f"No: one is {with_article(str(la))}, the other {with_article(str(lb))}."
     else:
         said = f"Yes, both are {la}." if yes else f"No: {ctx.name(a)} is {la} and {ctx.name(b)} is {lb}."
     return Answer(q.form, said, yes=yes, value=word)
@@ -363,10 +291,10 @@ def between(q: Question, ctx: AnswerContext) -> Answer:
     t = between_tensor(lay.metrics, lay.geometry)
     ia, ib = lay.index[a.segment], lay.index[b.segment]
     found = [o for i, o in enumerate(lay.objects) if i not in (ia, ib) and t[i, ia, ib] > 0.5 and lay.loose(o)]
-    names = f"{ctx.name(a)} and {ctx.name(b)}"
+    pair = f"{ctx.name(a)} and {ctx.name(b)}"
     if not found:
-        return Answer(q.form, f"I see nothing between {names}.", objects=[], yes=False, count=0)
-    return Answer(q.form, f"Between {names} I see {_names(ctx, found)}.", objects=found, yes=True, count=len(found))
+        return Answer(q.form, f"I see nothing between {pair}.", objects=[], yes=False, count=0)
+    return Answer(q.form, f"Between {pair} I see {names(ctx, found)}.", objects=found, yes=True, count=len(found))
 
 
 def abilities(q: Question, ctx: AnswerContext) -> Answer:
@@ -387,12 +315,23 @@ def answer_question(q: Question, ctx: AnswerContext) -> Answer:
         fn = ANSWERERS[q.form]
     except KeyError:
         raise LookupError(f"question form '{q.form}' in the lexicon has no answerer in ANSWERERS") from None
-    out = fn(q, ctx)
+    out = None
+    if q.stacks:                                 # "the tower of three": the stack as a whole
+        from assistant.dialog.stack_answers import answer_stacks
+        out = answer_stacks(q, ctx)
+    out = out or fn(q, ctx)
     out.form = q.form
     return out
 
 
 # ------------------------------------------------------------------ helpers
+def attribute_kind(wording: str) -> str:
+    """Which attribute a wording asks: its most specific attribute word ("what kind of shape"
+    asks the shape, not the kind), "name" when it has none ("what is the white thing?")."""
+    kinds = [ATTRIBUTE_WORDS[w] for w in wording.split() if w in ATTRIBUTE_WORDS]
+    return next((k for k in kinds if k != "name"), "name")
+
+
 def _container(obj: PerceivedObject) -> bool:
     from skills.rules import is_container
     return is_container(obj)

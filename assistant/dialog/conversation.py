@@ -299,8 +299,8 @@ class Conversation:
         ctx = ctx or self.context()
         ans = answer_question(q, ctx)
         if ans.question:
-            slot = "x" if q.x is not None and "x" not in ctx.fixed and q.form not in ("contents", "exists_in",
-                                                                                     "on_top", "under", "relation") else "y"
+            slot = ans.asked_slot or ("x" if q.x is not None and "x" not in ctx.fixed and q.form not in (
+                "contents", "exists_in", "on_top", "under", "relation") else "y")
             self.asked = AskedBack(q, slot, ans.candidates, ctx.percept)
         notes = " ".join(c.sentence() for c in q.corrections)
         return TurnOutcome(reply=(notes + " " + ans.sentence).strip(), answer=ans,

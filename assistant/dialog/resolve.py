@@ -14,6 +14,7 @@ from assistant.grounding.errors import GroundingError
 from skills.geometry import stacked_on
 
 ANAPHORA_RADIUS = 0.08   # m: "it" is the perceived object nearest where we last put something
+POOR_FIT = 0.4           # a description word covering its object's labels below this fits it poorly
 
 
 @dataclass
@@ -124,6 +125,30 @@ class Resolver:
         if best is None:
             return Resolved(refusal="I can't see the object I moved last any more; please name it.")
         return Resolved(objects=[best])
+
+
+def misfit(ref: Reference | None, obj: PerceivedObject, lexicon) -> str | None:
+    """The word of ``ref``'s own description (its colour or name) that ``obj`` is believed not to
+    be, or None. A word fits poorly when it covers the object's labels below ``POOR_FIT`` and the
+    object's likeliest label is one it does not cover (>= 0.5): grounding takes a neighbour
+    colour as a last resort ("the brown block" -> the orange one), but a question about the
+    brown block, when the only candidate is orange, presupposes what is not there."""
+    if ref is None or ref.chain is None or ref.plural:
+        return None
+    from assistant.grounding.likelihood import attribute_likelihood, node_words
+
+    node = ref.chain.target_node
+    for kind in ("color", "name"):
+        words = node_words(node, kind)
+        probs = obj.labels.get(kind) or {}
+        if not words or not probs:
+            continue
+        fit = float(attribute_likelihood([obj], kind, words, lexicon)[0])
+        best = max(probs, key=probs.get)
+        covers = max((lexicon.label_weights(kind, w).get(best, 0.0) for w in words), default=0.0)
+        if fit < POOR_FIT and covers < 0.5:
+            return words[0]
+    return None
 
 
 def means_held(resolver: Resolver, ref: Reference, held: PerceivedObject | None, percept: Percept) -> bool:

@@ -34,9 +34,9 @@ name:
   fruit:
     words: [fruit, piece of fruit, pieces of fruit]
     covers: {apple: 1.0, banana: 1.0, orange: 1.0, pear: 1.0}
-  container:
+  container:   # the open containers of the catalogue; a cup or a jar is one only loosely
     words: [container, receptacle, vessel]
-    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 1.0, mug: 1.0, jar: 1.0, bottle: 1.0}
+    covers: {box: 1.0, bowl: 1.0, bucket: 1.0, cup: 0.4, mug: 0.4, jar: 0.4, bottle: 0.4}
 
 color:
   red: {words: [red, scarlet, crimson, bright red, dark red, maroon, cherry red], covers: {red: 1.0, pink: 0.2, orange: 0.2}}
