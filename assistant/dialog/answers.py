@@ -38,12 +38,13 @@ def _related(ctx: AnswerContext, relation: str, land: PerceivedObject, pool: lis
         values = lay.on[:, j]
     elif relation == "under":
         values = lay.on[j, :]
-    elif relation == "near":                 # within NEXT_TO, else the nearest one
+    elif relation in ("near", "nearest"):     # within NEXT_TO, else (and for "nearest") the nearest one
         objs = lay.objects
         free = np.array([lay.loose(o) for o in objs], float)
         gap = np.maximum(0.0, np.linalg.norm(lay.xy - lay.xy[j], axis=1) - _radius(objs) - _radius([land])[0])
         gap = np.where((free > 0) & (np.arange(len(objs)) != j), gap, np.inf)
-        values = (gap <= max(NEXT_TO, float(gap.min(initial=np.inf)) + 0.005)).astype(float)
+        nearest = float(gap.min(initial=np.inf))
+        values = (np.isfinite(gap) & (gap <= (nearest if relation == "nearest" else max(NEXT_TO, nearest + 0.005)))).astype(float)
     elif relation in _BINARY:
         crisp = binary_predicate(lay.metrics, lay.config)[relation]
         values = crisp[:, j].astype(float) * np.array([lay.loose(o) for o in lay.objects])
@@ -339,7 +340,7 @@ def _container(obj: PerceivedObject) -> bool:
 
 def _phrase(relation: str) -> str:
     return {"left": "to the left of", "right": "to the right of", "in_front_of": "in front of", "behind": "behind",
-            "near": "next to", "between": "between", "on": "on", "in": "in", "under": "under"}.get(relation, relation)
+            "near": "next to", "nearest": "nearest to", "between": "between", "on": "on", "in": "in", "under": "under"}.get(relation, relation)
 
 
 def _plural(words: str) -> str:

@@ -60,6 +60,9 @@ class QuestionReader:
         self.wordings = compile_wordings(lexicon.table("questions"), set(CONSTRAINED))
         self.speller = question_speller(parser.speller, self.wordings, self.tables)
 
+    def _splits_relation(self, parts: tuple[str, ...], binding: dict[str, str]) -> bool:
+        return _relation_split(parts, binding, self.tables["<rel>"])
+
     def read(self, text: str) -> Question | None:
         """The question ``text`` asks, or None if it is not one of the question wordings."""
         words, fixes = self.speller.correct(normalise(text).split())
@@ -69,6 +72,8 @@ class QuestionReader:
         slots = DescriptionSlots(self.parser)
         for w in self.wordings:
             for binding in bindings(w.parts, words, self.tables):
+                if self._splits_relation(w.parts, binding):
+                    continue
                 refs = {s: slots.reference(binding[s]) for s in FREE_SLOTS if s in binding}
                 stacks = {s.strip("<>"): st for s in refs
                           if (st := read_stack_phrase(binding[s], self.lexicon)) is not None}
@@ -80,6 +85,19 @@ class QuestionReader:
                                 attribute=self.tables["<attr>"].get(binding.get("<attr>", "")),
                                 wording=w.text, corrections=fixes)
         return None
+
+
+def _relation_split(parts: tuple[str, ...], binding: dict[str, str], relations: dict[str, str]) -> bool:
+    """True when a description slot starts with the rest of a relation phrase begun by the word
+    before it ("what is in | front of the can", "what is on | the left of the cup"): the speaker
+    said the relation, so a wording reading it as "in <y>" misreads the sentence."""
+    for k, part in enumerate(parts[1:], 1):
+        if part not in binding or parts[k - 1].startswith("<"):
+            continue
+        words = binding[part].split()
+        if any(" ".join([parts[k - 1]] + words[:n]) in relations for n in range(1, min(4, len(words)))):
+            return True
+    return False
 
 
 def question_speller(speller: Speller, wordings: list[Wording], tables: dict[str, dict[str, str]]) -> Speller:

@@ -101,3 +101,8 @@ def test_a_description_its_object_is_not(config, ask, towers):
 def test_containers_are_the_open_ones(ask):
     """A cup is a container only loosely: "how many containers" counts the bowl, not the cup."""
     assert ids(ask("how many containers can you see?")) == ["o7"]
+
+
+def test_nearest_is_one_object(ask):
+    assert ids(ask("which object is closest to the black block")) == ["o3"]
+    assert ids(ask("what is nearest to the orange block?")) == ["o7"]       # edge to edge: the wide bowl

@@ -74,3 +74,29 @@ def test_stack_slots_in_questions(config):
     q = parse_question("what is between the tower of three and the tower of two", config=config)
     assert q is not None and q.form == "between" and q.stacks == {"y": StackPhrase(3), "x": StackPhrase(2)}
     assert parse_question("what is on the green block?", config=config).stacks == {}
+
+
+@pytest.mark.parametrize("text,form,rel", [
+    ("what is in front of the can?", "relation", "in_front_of"),         # not "in | front of the can"
+    ("what is on the left of the cup", "relation", "left"),
+    ("what is in the box", "contents", None),
+    ("which object is closest to the cup", "relation", "nearest"),
+    ("what is the closest thing to the box", "relation", "nearest"),
+    ("what is directly behind the bottle", "relation", "behind"),
+])
+def test_a_relation_is_not_split_into_a_description(config, text, form, rel):
+    q = parse_question(text, config=config)
+    assert q is not None and (q.form, q.relation) == (form, rel)
+
+
+@pytest.mark.parametrize("text,form", [
+    ("what objects are lying around", "see"), ("tell me what you see", "see"),
+    ("what are all the objects", "see"), ("which things can you see", "see"),
+    ("what holds the apple", "which_container"), ("the pear is in which container", "which_container"),
+    ("which bowl has the apple in it", "which_container"), ("in what is the apple", "which_container"),
+    ("what is at the top of the tower", "on_top"), ("what is the top of the stack", "on_top"),
+    ("what material is the box made of", "attribute"),
+])
+def test_more_wordings(config, text, form):
+    q = parse_question(text, config=config)
+    assert q is not None and q.form == form
