@@ -62,10 +62,14 @@ def _radius(objs) -> np.ndarray:
 
 # ------------------------------------------------------------------ the answerers, one per form
 def holding(q: Question, ctx: AnswerContext) -> Answer:
+    """"What are you holding?" / "are you holding anything?" (yes = holding something) / "is your
+    hand empty?" (yes = holding nothing: the question asks the opposite)."""
+    empty = "empty" in q.words
     if ctx.held is None:
-        return Answer(q.form, "Nothing; my hand is empty.", yes=False)
+        return Answer(q.form, "Yes, my hand is empty." if empty else "Nothing; my hand is empty.", yes=empty)
     name = ctx.held_name or f"the {short_name(ctx.held)}"
-    return Answer(q.form, f"I'm holding {name}.", objects=[ctx.held], yes=True, about=ctx.held)
+    return Answer(q.form, f"{'No, ' if empty else ''}I'm holding {name}.", objects=[ctx.held], yes=not empty,
+                  about=ctx.held)
 
 
 def holding_check(q: Question, ctx: AnswerContext) -> Answer:

@@ -8,7 +8,9 @@ comparative (``question_comparatives``). Every match of every wording is tried, 
 words first, and the first whose descriptions all parse wins; a sentence no wording reads is
 not a question (``parse_question`` returns None) and goes on to the command grammar. A slot
 that names a stack as a whole ("the tower of three", "towers": stack_phrase.py) is read as
-that too (``Question.stacks``); the answerers then ask about the stack, not its members.
+that too (``Question.stacks``); the answerers then ask about the stack, not its members. A
+leading or trailing "from my side" turns the relation and a left/right comparative to the
+speaker's, who faces the robot ("what is behind the tape from my side" = in front of it).
 """
 from __future__ import annotations
 
@@ -23,6 +25,8 @@ from assistant.language.wordings import FREE_SLOTS, DescriptionSlots, Wording, b
 
 CONSTRAINED = {"<rel>": "question_relations", "<cmp>": "question_comparatives", "<attr>": "question_attributes"}
 QUESTION_ENDS = ("please", "robot", "right now", "now", "at the moment", "currently", "then", "thanks")
+MIRRORED = {"left": "right", "right": "left", "in_front_of": "behind", "behind": "in_front_of",
+            "leftward": "rightward", "rightward": "leftward"}
 QUESTION_STARTS = {"what", "which", "where", "who", "how", "is", "are", "does", "do", "did", "can", "could",
                    "whats", "wheres", "has", "have", "will", "would", "am", "tell", "describe", "list", "count"}
 
@@ -57,8 +61,21 @@ class QuestionReader:
         self.tables = {slot: {p: k for k, ps in lexicon.table(sec).items() for p in ps}
                        for slot, sec in CONSTRAINED.items()}
         self.prefixes = lexicon.list("question_prefixes")
+        self.speaker_frame, self.robot_frame = lexicon.list("speaker_frame"), lexicon.list("robot_frame")
         self.wordings = compile_wordings(lexicon.table("questions"), set(CONSTRAINED))
         self.speller = question_speller(parser.speller, self.wordings, self.tables)
+
+    def _viewpoint(self, words: list[str]) -> tuple[list[str], bool]:
+        """The words without a leading or trailing "from my side" / "from where you are", and
+        whether the directions are the speaker's."""
+        for frame, speaker in ((self.speaker_frame, True), (self.robot_frame, False)):
+            for phrase in sorted(frame, key=len, reverse=True):
+                p = phrase.split()
+                if len(words) > len(p) and words[-len(p):] == p:
+                    return words[:-len(p)], speaker
+                if len(words) > len(p) and words[:len(p)] == p:
+                    return words[len(p):], speaker
+        return words, False
 
     def _splits_relation(self, parts: tuple[str, ...], binding: dict[str, str]) -> bool:
         return _relation_split(parts, binding, self.tables["<rel>"])
@@ -67,6 +84,7 @@ class QuestionReader:
         """The question ``text`` asks, or None if it is not one of the question wordings."""
         words, fixes = self.speller.correct(normalise(text).split())
         words = strip_prefixes(words, self.prefixes, QUESTION_ENDS)
+        words, speaker = self._viewpoint(words)
         if not words:
             return None
         slots = DescriptionSlots(self.parser)
@@ -79,9 +97,12 @@ class QuestionReader:
                           if (st := read_stack_phrase(binding[s], self.lexicon)) is not None}
                 if any(r is None and s.strip("<>") not in stacks for s, r in refs.items()):
                     continue
+                relation = self.tables["<rel>"].get(binding.get("<rel>", ""))
+                comparative = self.tables["<cmp>"].get(binding.get("<cmp>", ""))
+                if speaker:                      # the speaker faces the robot: left and right, front and back swap
+                    relation, comparative = MIRRORED.get(relation, relation), MIRRORED.get(comparative, comparative)
                 return Question(w.key, text, x=refs.get("<x>"), y=refs.get("<y>"), stacks=stacks,
-                                relation=self.tables["<rel>"].get(binding.get("<rel>", "")),
-                                comparative=self.tables["<cmp>"].get(binding.get("<cmp>", "")),
+                                relation=relation, comparative=comparative,
                                 attribute=self.tables["<attr>"].get(binding.get("<attr>", "")),
                                 wording=w.text, corrections=fixes)
         return None

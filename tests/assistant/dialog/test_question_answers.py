@@ -106,3 +106,14 @@ def test_containers_are_the_open_ones(ask):
 def test_nearest_is_one_object(ask):
     assert ids(ask("which object is closest to the black block")) == ["o3"]
     assert ids(ask("what is nearest to the orange block?")) == ["o7"]       # edge to edge: the wide bowl
+
+
+def test_is_your_hand_empty_asks_the_opposite(config, towers):
+    resolver = Resolver(config, load_lexicon(config))
+
+    def run(text, held=None):
+        return answer_question(parse_question(text, config=config), AnswerContext(towers, resolver, held=held))
+    assert run("is your hand empty?").yes is True
+    assert run("is your hand empty?", held=towers.objects[5]).yes is False
+    assert run("are you holding anything?").yes is False
+    assert run("are you holding anything?", held=towers.objects[5]).yes is True

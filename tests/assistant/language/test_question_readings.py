@@ -100,3 +100,30 @@ def test_a_relation_is_not_split_into_a_description(config, text, form, rel):
 def test_more_wordings(config, text, form):
     q = parse_question(text, config=config)
     assert q is not None and q.form == form
+
+
+@pytest.mark.parametrize("text,rel", [("what is behind the tape from my side", "in_front_of"),
+                                      ("what's in front of the bucket from where i'm standing", "behind"),
+                                      ("is the cup to the left of the box from my point of view", "right"),
+                                      ("what is to the left of the cup from where you are", "left"),
+                                      ("what is behind the tape", "behind")])
+def test_from_my_side_turns_the_relation(config, text, rel):
+    q = parse_question(text, config=config)
+    assert q is not None and q.relation == rel
+
+
+@pytest.mark.parametrize("text,form", [
+    ("what have you got in your hand", "holding"), ("is there something in your gripper", "holding"),
+    ("what is the robot holding", "holding"), ("tell me what you are holding", "holding"),
+    ("is your gripper empty", "holding"), ("do you have the apple", "holding_check"),
+    ("how many blocks are there altogether", "count"), ("how many objects do you see in total", "count"),
+    ("do you see a mug anywhere", "exists")])
+def test_holding_count_exists_wordings(config, text, form):
+    q = parse_question(text, config=config)
+    assert q is not None and q.form == form
+
+
+def test_abilities_wordings(config):
+    from assistant.language.intents import parse_intent
+    for text in ("what kinds of things can you do", "what can you help me with"):
+        assert parse_intent(text, config=config).act == "abilities", text
