@@ -239,7 +239,7 @@ def compare(q: Question, ctx: AnswerContext) -> Answer:
             return replace(side, form=q.form)
     cmp = q.comparative or "bigger"
     metric, sign = _MEASURES[cmp]
-    va, vb = (sign * _measure(o, metric) for o in (a, b))
+    va, vb = (sign * (own_height(ctx.layout, o) if metric == "height" else _measure(o, metric)) for o in (a, b))
     yes = va > vb
     winner = a if yes else b
     na, nb = ctx.name(a), ctx.name(b)
@@ -351,6 +351,13 @@ def _plural(words: str) -> str:
     from assistant.language.lexicon import plural
     head, _, last = words.rpartition(" ")
     return (head + " " + plural(last)).strip() if last and not last.endswith("s") else words
+
+
+def own_height(layout, obj: PerceivedObject) -> float:
+    """How tall the object itself is: its top above the table, less the top of what it stands on
+    ("is the top block taller than the cup?" compares the blocks' own heights, not the tower's)."""
+    under = layout.support_of(obj)
+    return float(obj.height) - (float(under.height) if under is not None else 0.0)
 
 
 def _measure(obj: PerceivedObject, metric: str) -> float:

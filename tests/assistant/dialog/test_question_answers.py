@@ -117,3 +117,9 @@ def test_is_your_hand_empty_asks_the_opposite(config, towers):
     assert run("is your hand empty?", held=towers.objects[5]).yes is False
     assert run("are you holding anything?").yes is False
     assert run("are you holding anything?", held=towers.objects[5]).yes is True
+
+
+def test_taller_compares_the_objects_own_heights(ask):
+    """The yellow block tops the tower of three (15 cm up) but is 5 cm tall itself: the 9 cm cup is taller."""
+    assert ask("is the yellow block taller than the cup?").yes is False
+    assert ask("is the cup taller than the yellow block?").yes is True
