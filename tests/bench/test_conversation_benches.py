@@ -15,7 +15,7 @@ import pytest
 from bench.questions import load_questions, score_questions
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "questions"
-ORACLE_FLOOR = 0.79           # measured 185/227 = 81.5 % at 21c7ae6 (docs/DIALOG.md)
+ORACLE_FLOOR = 0.86           # measured 202/227 = 89.0 % at a95ab1c (docs/DIALOG.md)
 
 
 @pytest.mark.parametrize("folder", ["heldout", "tune"])
