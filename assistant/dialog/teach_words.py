@@ -5,6 +5,7 @@ must not be "corrected" into a known one). A new name or colour is a ``TaughtLab
 the perceived labels of the objects it was shown on; each teaching adds an exemplar, saves the
 user lexicon file and rebuilds the dialog's lexicon, so the word works in the next turn, in
 other scenes and in later sessions. A word the lexicon already knows is never re-taught.
+Property words ("objects like this are wobbly") are teach_properties.py's turns.
 """
 from __future__ import annotations
 
@@ -12,9 +13,10 @@ from typing import TYPE_CHECKING
 
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.naming import Layout
+from assistant.dialog.teach_properties import FORMS as PROPERTY_FORMS, PropertyDesk, in_view
 from assistant.language.lexicon import extended_lexicon
 from assistant.language.tokens import normalise
-from assistant.language.user_words import UserWords, UserWordsError
+from assistant.language.user_words import PROPERTY, UserWords, UserWordsError
 from assistant.language.wordings import DescriptionSlots, bindings, compile_wordings, strip_prefixes
 from perception.records import PerceivedObject
 
@@ -47,6 +49,9 @@ class WordDesk:
         if self._known_for is not lex:
             self._wordings = compile_wordings(lex.table("teach_words"), {"<k>"})
             self._known = {w: k for k in ("name", "color", "shape", "material") for w in lex.surface.get(k, {})}
+            own = lex.reference_words() | {p for sec in ("properties", "support") for ps in lex.table(sec).values()
+                                           for p in ps} | set(self._known)
+            self._properties = PropertyDesk(self.words, own)
             self._known_for = lex
         words = strip_prefixes(normalise(text).split(), PREFIXES, ("please", "robot", "thanks"))
         if not words or not self._wordings:
@@ -68,8 +73,10 @@ class WordDesk:
 
     def _act(self, form: str, word: str | None, known: str | None, ref, dm: "DialogManager") -> TurnOutcome | None:
         taught = word in self.words.labels
+        if form in PROPERTY_FORMS:
+            return self._properties.act(form, word, ref, dm, self._objects, self._saved) if word else None
         if form == "query":
-            return self._read_back(word) if word and self.words.known(word) else None
+            return self._read_back(word, dm) if word and self.words.known(word) else None
         if form == "forget":
             if not word or not self.words.known(word):
                 if word and word in self._known:
@@ -78,7 +85,7 @@ class WordDesk:
             self.words.forget(word)
             return self._saved(dm, f"OK, I forgot the word '{word}'.")
         if form in ("check_held", "check_ref"):
-            if not taught:
+            if not taught or self.words.kind_of(word) == PROPERTY:
                 return None
             obj = self._object(form, ref, dm)
             if isinstance(obj, TurnOutcome):
@@ -115,6 +122,17 @@ class WordDesk:
         more = (" Show me one or two more, so I know what they have in common." if n < 3 else "")
         return self._saved(dm, f"OK, that is {what}; I have seen {n} example{'s' if n != 1 else ''}.{more}")
 
+    def _objects(self, held: bool, ref, dm: "DialogManager") -> list[PerceivedObject] | TurnOutcome:
+        """Every object meant: the held one (or the one named last), or all a plural description picks."""
+        if held or ref is None or not ref.plural:
+            obj = self._object("check_held" if held else "check_ref", ref, dm)
+            return obj if isinstance(obj, TurnOutcome) else [obj]
+        r = dm.resolver.resolve(ref, dm.body.perceive(), dm.last_place, previous=None)
+        if not r.ok:
+            return TurnOutcome(reply=r.question or r.refusal or "I can't find them.")
+        dm.last_target = r.objects[0]
+        return list(r.objects)
+
     def _object(self, form: str, ref, dm: "DialogManager") -> PerceivedObject | TurnOutcome:
         if form == "check_held":
             obj = dm.body.held or dm.last_target
@@ -139,7 +157,7 @@ class WordDesk:
         dm.set_lexicon(self.lexicon_for(dm.config))
         return TurnOutcome(reply=sentence)
 
-    def _read_back(self, word: str) -> TurnOutcome:
+    def _read_back(self, word: str, dm: "DialogManager") -> TurnOutcome:
         if word in self.words.synonyms:
             kind, label = self.words.synonyms[word]
             return TurnOutcome(reply=f"You taught me that '{word}' means {label} (a {kind} word).")
@@ -156,5 +174,9 @@ class WordDesk:
                     tops.append(lab)
         look = " ".join(tops) or "nothing in particular"
         n = len(t.exemplars)
+        if t.kind == PROPERTY:
+            return TurnOutcome(reply=f"'{word}' is a property you taught me on {n} object{'s' if n != 1 else ''}; "
+                                     f"to me {'it looks' if n == 1 else 'what they share looks'} like: {look}."
+                                     f"{in_view(word, dm)}")
         return TurnOutcome(reply=f"A {word} is a {'name' if t.kind == 'name' else 'colour'} you taught me on {n} "
                                  f"object{'s' if n != 1 else ''}; to me they look like: {look}.")

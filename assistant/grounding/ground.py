@@ -171,8 +171,9 @@ def _nothing(chain, reason: str, t0: float, solver: str, kind: str, posterior=No
 
 
 def describe_node(node, with_group: bool = False) -> str:
-    """Words of one reference, e.g. "purple object", "leftmost red block"."""
+    """Words of one reference, e.g. "purple object", "leftmost red block", "wobbly block"."""
     words: list[str] = list(node.most) if with_group else []
+    words += list(getattr(node, "props", None) or [])      # "flat", a taught "wobbly"
     for kind in ("color", "material", "shape"):
         words += node_words(node, kind)
     names = node_words(node, "name")

@@ -2,9 +2,10 @@
 
 Per reference, in the order chain_tables applies them:
   1. restrictive factors that narrow the description: negations ``1 - p(cue)``, form
-     properties ("flat"), support ("on the floor", "empty"), "within the first n" ("of the three
-     at the back"), layout membership ("in the back row", "on the diagonal"), "other" (not the
-     object meant before);
+     properties ("flat"; a taught property word such as "wobbly" is its recognised likelihood),
+     support ("on the floor", "empty"), "within the first n" ("of the three at the back"),
+     layout membership ("in the back row", "on the diagonal"), "other" (not the object meant
+     before);
   2. rank factors taken among the look-alikes of that description: ordinals ("the second from
      the left"), "middle", superlatives said in the speaker's frame ("on my left");
   3. a relation to landmark(s): support, containment, distance, comparatives, closest /
@@ -86,6 +87,8 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
     for prop in node.props:
         if prop == "flat":
             out.append(("property", prop, spatial.flatness(scene.metrics, scene.geometry)))
+        else:                            # a taught property word: its recognised likelihood (user_words.py)
+            out.append(("property", prop, taught_property(scene.objects, prop)))
     for s in node.support:
         negated = s.startswith("not_")
         values = scene.support(s[4:] if negated else s)
@@ -107,6 +110,12 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
                                             for o in scene.objects])
         out.append(("other", "other", values))
     return out
+
+
+def taught_property(objects: Sequence[PerceivedObject], word: str) -> np.ndarray:
+    """(M,) p(word | obj) of a property word the user taught: the likelihood the user lexicon
+    added to each object's labels of kind "property" (0 for an object it was not added to)."""
+    return np.array([float(o.labels.get("property", {}).get(word, 0.0)) for o in objects])
 
 
 def ranks(node, scene: Scene, weights: np.ndarray) -> list[tuple[str, str, np.ndarray]]:

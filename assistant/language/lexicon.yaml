@@ -385,14 +385,22 @@ question_comparatives:
   rightward: ["more to the right", "further right", "{farther|further} to the right", "more right"]
 # Teaching words (read on the words as typed, before spelling correction): "<w>" is one new word,
 # "<k>" a word the lexicon knows, "<x>" a description. "this" is the held object (or the one
-# named last).
+# named last). property_*: a new property word, an adjective ("objects like this are wobbly",
+# then "the wobbly block"); the *_more forms ("this one is wobbly too") and the checks only take
+# a property word already taught, so "that is great" or "the box is empty" stay what they were.
 teach_words:
   name_held: ["this is {a|an} <w>", "this is called {a|an} <w>", "this {thing|object|one} is {a|an} <w>", "this {thing|object|one} is called {a|an} <w>", "that is {a|an} <w>", "that is called {a|an} <w>", "{i|we} call this {a|an} <w>", "call this {a|an} <w>", "this is what {i|we} call {a|an} <w>", "what you are holding is {a|an} <w>", "you are holding {a|an} <w>"]
   name_ref: ["<x> is called {a|an} <w>", "call <x> {a|an} <w>", "<x> is {a|an} <w>", "<x> is named {a|an} <w>", "{i|we} call <x> {a|an} <w>", "<x> {are|is} what {i|we} call {a|an} <w>"]
   synonym: ["{a|an} <w> is {a|an} <k>", "<w> means <k>", "<w> is another word for <k>", "say <w> for <k>", "<w> is the same as <k>", "{a|an} <w> is the same as {a|an} <k>", "when i say <w> i mean <k>"]
   color_held: ["call this {colour|color} <w>", "this {colour|color} is {called|} <w>", "this is the {colour|color} <w>", "the {colour|color} of this is {called|} <w>"]
   color_ref: ["call the {colour|color} of <x> <w>", "the {colour|color} of <x> is {called|} <w>"]
-  forget: ["forget the word <w>", "forget the name <w>", "forget the {colour|color} <w>", "unlearn <w>", "forget what <w> means", "forget <w>"]
-  query: ["what is {a|an} <w>", "what does <w> mean", "what is <w>", "what are <w>", "tell me what {a|an} <w> is", "what do you know about <w>"]
+  forget: ["forget the word <w>", "forget the name <w>", "forget the {property|adjective} <w>", "forget the {colour|color} <w>", "unlearn <w>", "forget what <w> means", "forget <w>"]
+  query: ["what is {a|an} <w>", "what does <w> mean", "what is <w>", "what are <w>", "tell me what {a|an} <w> is", "what do you know about <w>", "{which|what} {objects|things|ones} are <w>", "which {one|thing|object} is <w>"]
   check_held: ["is this {also|too|} {a|an} <w> {too|}", "is that {also|} {a|an} <w>", "is this one {also|} {a|an} <w>"]
   check_ref: ["is <x> {also|} {a|an} <w>", "is <x> {a|an} <w> too"]
+  property_held: ["{objects|things} like this {one|} are <w>", "{objects|things} like this {one|} are called <w>", "{objects|things} like {this|that|it} are <w>", "{objects|things} like what you are holding are <w>"]
+  property_ref: ["{objects|things} like <x> are <w>", "{objects|things} like <x> are called <w>", "<x> {is|are} <w>"]
+  property_more_held: ["{this|that} {one|thing|object|} is <w> {too|as well}", "{this|that} {one|thing|object|} is also <w>", "{this|that} {one|} is <w>"]
+  property_more_ref: ["<x> {is|are} <w> {too|as well}", "<x> {is|are} also <w>"]
+  check_property_held: ["is {this|that} {one|thing|object|} <w>", "is {this|that} {one|} <w> too", "is {this|that} {one|} also <w>", "is what you are holding <w>"]
+  check_property_ref: ["{is|are} <x> <w>", "{is|are} <x> <w> too", "{is|are} <x> also <w>"]

@@ -296,6 +296,7 @@ class Grammar:
                 np.shapes += sub.shapes
                 np.materials += sub.materials
                 np.groups += sub.groups
+                np.props += sub.props                   # "that is flat", "that is wobbly"
                 return k
         return None
 

@@ -1,12 +1,16 @@
 """Words taught in conversation: the user lexicon file, and the lexicon it extends.
 
-Three kinds of entry (docs/CONTRACTS.md, "User lexicon"):
+Four kinds of entry (docs/CONTRACTS.md, "User lexicon"):
 * ``names``: a new name label ("widget") backed by its exemplars, each the perceived attribute
   distributions of one object it was taught on; recognised later by ``recognise``;
 * ``colors``: a new colour word ("teal") backed by the colour distributions of its exemplars;
+* ``properties``: a new property word, an adjective ("wobbly": "the wobbly block", "the block that
+  is wobbly"), backed by its exemplars like a name; recognised into the labels of kind
+  ``property`` (``PROPERTY``), which grounding reads as a soft factor (grounding/wider.py);
 * ``synonyms``: a new word for a label the lexicon knows ("crimson" -> color red).
 
-The file is YAML with ``version``, the three sections and a closing ``count``; it is written
+The file is YAML with ``version``, the sections and a closing ``count`` (a file written before
+``properties`` existed has no such section and loads unchanged); it is written
 atomically under its lock (robot/files.py), and a file that cannot be read is moved aside with a
 warning and the robot starts with no taught words, like the task library.
 """
@@ -29,6 +33,8 @@ SHARPNESS = 2.0          # exemplar similarity ** SHARPNESS is the label's likel
 NAME_COLOUR_WEIGHT = 0.5 # a taught name is what a thing is: its exemplars' colour counts half
                          # (three red apples: a green apple is still one, a red one more so)
 MAX_EXEMPLARS = 20
+PROPERTY = "property"    # the label kind a taught property word's likelihood is recognised into
+SECTIONS = (("name", "names"), ("color", "colors"), (PROPERTY, "properties"))   # kind -> file section
 FIX = "fix the file by hand or delete it (the robot then forgets its taught words)"
 
 
@@ -41,10 +47,10 @@ Dist = dict[str, dict[str, float]]     # kind -> label -> p (an exemplar's perce
 
 @dataclass
 class TaughtLabel:
-    """A new label (a name or a colour) and the objects it was shown on."""
+    """A new label (a name, a colour or a property) and the objects it was shown on."""
 
     word: str
-    kind: str                                   # "name" | "color"
+    kind: str                                   # "name" | "color" | "property"
     exemplars: list[Dist] = field(default_factory=list)
 
     def to_dict(self) -> dict:
@@ -56,7 +62,8 @@ class TaughtLabel:
         distribution is compared with the exemplars' mean (Bhattacharyya coefficient ``bc``), and
         the kind counts as much as the exemplars agree on it (``w``: the share of exemplar pairs
         with the same top label): ``prod_k (w_k bc_k + 1 - w_k)``. Three red tapes make colour
-        count; a red, a green and a yellow apple leave it out. For a name, colour counts half."""
+        count; a red, a green and a yellow apple leave it out. For a name, colour counts half; a
+        property counts every kind fully (a red can and a red block: "wobbly" is the red of them)."""
         kinds = ("color",) if self.kind == "color" else ATTRIBUTE_KINDS
         score = 1.0
         for k in kinds:
@@ -107,7 +114,7 @@ class UserWords:
         if "count" not in data:
             raise UserWordsError(f"{p}: the file ends before its closing 'count:' line (truncated?); {FIX}")
         try:
-            for kind, section in (("name", "names"), ("color", "colors")):
+            for kind, section in SECTIONS:
                 for word, entry in (data.get(section) or {}).items():
                     ex = [{str(k): {str(lab): float(v) for lab, v in d.items()} for k, d in e.items()}
                           for e in entry["exemplars"]]
@@ -135,11 +142,11 @@ class UserWords:
                                                                    else "the file is gone.")
 
     def to_yaml(self) -> str:
-        data = {"version": VERSION,
-                "names": {w: t.to_dict() for w, t in sorted(self.labels.items()) if t.kind == "name"},
-                "colors": {w: t.to_dict() for w, t in sorted(self.labels.items()) if t.kind == "color"},
-                "synonyms": {w: {"kind": k, "label": lab} for w, (k, lab) in sorted(self.synonyms.items())},
-                "count": len(self.labels) + len(self.synonyms)}
+        data: dict = {"version": VERSION}
+        for kind, section in SECTIONS:
+            data[section] = {w: t.to_dict() for w, t in sorted(self.labels.items()) if t.kind == kind}
+        data.update({"synonyms": {w: {"kind": k, "label": lab} for w, (k, lab) in sorted(self.synonyms.items())},
+                     "count": len(self.labels) + len(self.synonyms)})
         return yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
 
     def save(self) -> None:
@@ -155,6 +162,9 @@ class UserWords:
 
     # ---------------------------------------------------------------- teaching
     def teach(self, word: str, kind: str, obj: PerceivedObject) -> TaughtLabel:
+        """Add ``obj``'s perceived labels as one more exemplar of ``word`` (a new word if unknown)."""
+        if kind not in {k for k, _ in SECTIONS}:
+            raise UserWordsError(f"cannot teach a {kind!r} word: the kinds are {[k for k, _ in SECTIONS]}")
         label = self.labels.get(word) or TaughtLabel(word, kind)
         if label.kind != kind:
             raise UserWordsError(f"'{word}' is already a taught {label.kind} word; forget it first")
@@ -170,6 +180,11 @@ class UserWords:
     def forget(self, word: str) -> bool:
         return self.labels.pop(word, None) is not None or self.synonyms.pop(word, None) is not None
 
+    def kind_of(self, word: str) -> str | None:
+        """The kind of a taught label ("name", "color", "property"), None for a synonym or unknown."""
+        t = self.labels.get(word)
+        return t.kind if t is not None else None
+
     def known(self, word: str) -> bool:
         return word in self.labels or word in self.synonyms
 
@@ -184,6 +199,9 @@ class UserWords:
         """The base lexicon data (as read from YAML) with the taught words added."""
         out = copy.deepcopy(data)
         for w, t in self.labels.items():
+            if t.kind == PROPERTY:           # a pre-modifier and predicate, like "flat" (modifiers.py)
+                out["properties"] = {**(out.get("properties") or {}), w: [w]}
+                continue
             out[t.kind][w] = {"words": [w]}
             out["labels"][t.kind] = list(out["labels"][t.kind]) + [w]
         for w, (kind, label) in self.synonyms.items():
