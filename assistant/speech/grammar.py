@@ -158,6 +158,10 @@ def _rules(lex: Lexicon, task_words: tuple[str, ...], vocabulary: str = "full",
     # Referring expressions: attributes and group words before the head, a group phrase after
     # it, a binary relation to a landmark (itself possibly related to one more landmark).
     r["premod"] = "<color> | <shape> | <material> | <group_word>"
+    taught_props = [p for k, ps in lex.table("properties").items() if k in keep for p in ps]
+    if taught_props:                     # a taught property word ("the wobbly block"); "flat" stays out
+        r["property"] = _alt(taught_props)
+        r["premod"] += " | <property>"
     r["head"] = "<name> | <nameless>"
     r["ref0"] = "[<quant>] [<det>] [<premod> ([and] <premod>)*] <head> [[<relative>] <group_phrase>]"
     r["ref1"] = "<ref0> [[<relative>] <binary> <ref0>]"

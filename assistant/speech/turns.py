@@ -41,7 +41,7 @@ _TEACHING: dict[int, tuple] = {}
 
 # Forms that teach a word (a word the lexicon knows is refused unless the user taught it); the
 # others (read back, forget, "is this a ...") are about a taught word only.
-TEACHING_FORMS = ("name_held", "name_ref", "synonym", "color_held", "color_ref")
+TEACHING_FORMS = ("name_held", "name_ref", "synonym", "color_held", "color_ref", "property_held", "property_ref")
 
 
 def teaching_frame(text: str, lex: Lexicon, config: Config, taught: frozenset[str] = frozenset()) -> str | None:

@@ -35,12 +35,16 @@ INTENTS = {
 }
 COMPOUNDS = ["pick up the red block and put it on the green block", "pick up the cup then put it in the box",
              "pick up the apple and then put it down", "put the red block and the blue block in the box"]
-# Teaching forms (``teach_words``) with taught words: the name widget, the colour amber, ruby = red.
+# Teaching forms (``teach_words``) with taught words: the name widget, the colour amber, ruby = red,
+# the property wobbly.
 TEACHING = ["this is a widget", "the block on the left is called a widget", "call this colour amber",
             "ruby means red", "what is a widget", "what does ruby mean", "forget the word widget",
-            "forget ruby", "is this also a widget", "is the cup on the left a widget"]
+            "forget ruby", "is this also a widget", "is the cup on the left a widget",
+            "objects like this are wobbly", "the red block is wobbly", "this one is wobbly too",
+            "is the cup wobbly", "what is wobbly", "forget the word wobbly"]
 USES = ["pick up the widget", "how many widgets are there", "put the ruby block in the box",
-        "is the amber cup bigger than the widget", "where is the widget"]
+        "is the amber cup bigger than the widget", "where is the widget", "pick up the wobbly block",
+        "put the wobbly cup in the box"]
 
 
 @pytest.fixture(scope="module")
@@ -53,6 +57,7 @@ def taught() -> UserWords:
     words.labels["widget"] = TaughtLabel("widget", "name", [{"name": {"block": 0.9}, "color": {"red": 0.9}}])
     words.labels["amber"] = TaughtLabel("amber", "color", [{"color": {"orange": 0.8}}])
     words.synonyms["ruby"] = ("color", "red")
+    words.labels["wobbly"] = TaughtLabel("wobbly", "property", [{"color": {"red": 0.9}}])
     return words
 
 
@@ -84,11 +89,11 @@ def test_compound_commands_are_in_the_grammar(grammar):
 def test_teaching_forms_need_a_taught_word(config, grammar):
     assert not any(grammar.accepts(t) for t in TEACHING)        # no taught words: nothing to say them with
     with_words = command_grammar(config, words=taught())
-    assert with_words.taught == ("amber", "ruby", "widget")
+    assert with_words.taught == ("amber", "ruby", "widget", "wobbly")
     for text in TEACHING + USES:
         assert with_words.accepts(text), text
-    assert {"widget", "widgets", "amber", "ruby"} <= with_words.words
-    assert not {"widget", "amber", "ruby"} & grammar.words      # core vocabulary: not in the lexicon's
+    assert {"widget", "widgets", "amber", "ruby", "wobbly"} <= with_words.words
+    assert not {"widget", "amber", "ruby", "wobbly"} & grammar.words      # core vocabulary: not in the lexicon's
 
 
 def test_a_forgotten_word_leaves_the_grammar(config):
