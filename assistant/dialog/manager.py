@@ -96,6 +96,8 @@ class DialogManager:
         self.last_referent = None
         self.last_target = None
         self.talk.reset()
+        if self.words is not None:
+            self.words.asking = None             # "is ... also a widget?" was about the old scene
 
     # ------------------------------------------------------------------ entry point
     def handle(self, text: str) -> TurnOutcome:
@@ -219,6 +221,10 @@ class DialogManager:
                 if not r.ok:
                     return TurnOutcome(reply=r.refusal or "I can't find that.")
                 targets = r.objects
+                ask = self.words is not None and len(targets) == 1 and \
+                    self.words.confirm(cmd, target, targets[0], percept, chosen, self)   # "also a widget?"
+                if ask:
+                    return ask
                 self.last_referent = np.asarray(targets[0].centroid, float)
                 if r.label and len(targets) == 1:
                     self.said[targets[0].segment] = r.label

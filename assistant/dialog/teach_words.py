@@ -5,12 +5,14 @@ must not be "corrected" into a known one). A new name or colour is a ``TaughtLab
 the perceived labels of the objects it was shown on; each teaching adds an exemplar, saves the
 user lexicon file and rebuilds the dialog's lexicon, so the word works in the next turn, in
 other scenes and in later sessions. A word the lexicon already knows is never re-taught.
-Property words ("objects like this are wobbly") are teach_properties.py's turns.
+Property words ("objects like this are wobbly") are teach_properties.py's turns; "is the green
+block also a keystone?", asked before acting on a weak fit of a taught name, is also_name.py's.
 """
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from assistant.dialog import also_name
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.naming import Layout
 from assistant.dialog.teach_properties import FORMS as PROPERTY_FORMS, PropertyDesk, in_view
@@ -35,6 +37,7 @@ class WordDesk:
         self.words = words
         self._wordings = None
         self._known_for = None
+        self.asking: also_name.UnsureName | None = None    # "is the green block also a keystone?"
 
     def lexicon_for(self, config):
         return extended_lexicon(config, self.words)
@@ -44,7 +47,17 @@ class WordDesk:
         self.words.recognise(objects)
 
     # ------------------------------------------------------------------ turns
+    def confirm(self, cmd, ref, obj: PerceivedObject, percept, chosen, dm: "DialogManager") -> TurnOutcome | None:
+        """Ask "is <obj> also a <word>?" instead of acting when a taught name fits ``obj`` only weakly."""
+        self.asking = also_name.ask(self.words, cmd, ref, obj, percept, chosen, dm.config.grounding.min_cue_probability)
+        return None if self.asking is None else TurnOutcome(reply=also_name.question(self.asking))
+
     def handle(self, text: str, dm: "DialogManager") -> TurnOutcome | None:
+        if self.asking is not None:                 # the answer to "is ... also a keystone?", or not
+            asking, self.asking = self.asking, None
+            kind = also_name.reading(text, dm)
+            if kind is not None:
+                return also_name.answer(asking, kind, dm, self.words, self._saved)
         lex = dm.lexicon
         if self._known_for is not lex:
             self._wordings = compile_wordings(lex.table("teach_words"), {"<k>"})
