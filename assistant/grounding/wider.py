@@ -87,7 +87,7 @@ def restrictive(node, scene: Scene, attribute, head_weights: np.ndarray) -> list
     for prop in node.props:
         if prop == "flat":
             out.append(("property", prop, spatial.flatness(scene.metrics, scene.geometry)))
-        else:                            # a taught property word: its recognised likelihood (user_words.py)
+        elif prop != "medium":           # a taught word: its recognised likelihood (medium: a rank, ranks())
             out.append(("property", prop, taught_property(scene.objects, prop)))
     for s in node.support:
         negated = s.startswith("not_")

@@ -97,7 +97,7 @@ def test_forgetting(config):
     dm.handle("the red can is wobbly")
     assert "forgot the word 'wobbly'" in dm.handle("forget the property wobbly").reply
     assert "don't know the word 'wobbly'" in dm.handle("pick up the wobbly block").reply
-    assert dm.lexicon.table("properties").keys() == {"flat"}
+    assert "wobbly" not in dm.lexicon.table("properties") and "flat" in dm.lexicon.table("properties")
 
 
 def test_nothing_fits_is_said_with_the_property(config):
