@@ -14,11 +14,11 @@ import pytest
 from bench.language import score_corpus
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "language"
-# oracle perception: measured per construction on heldout/ at f700584 (docs/LANGUAGE.md), floors 3 points under
-ORACLE_FLOORS = {'between': 0.86, 'counting': 0.93, 'distance': 0.89, 'groups': 0.65, 'middle': 0.76, 'negation': 0.83,
-                 'ordinal': 0.92, 'polite': 0.95, 'size': 0.88, 'support': 0.82, 'typos': 0.78, 'viewpoint': 0.86,
-                 'all': 0.85}
-FULL_FLOOR = 0.87             # measured 636/706 = 90.1 % at f700584 (docs/LANGUAGE.md)
+# oracle perception: measured per construction on heldout/ at 7f1a6fe (docs/LANGUAGE.md), floors 3 points under
+ORACLE_FLOORS = {'between': 0.86, 'counting': 0.94, 'distance': 0.89, 'groups': 0.65, 'middle': 0.80, 'negation': 0.83,
+                 'ordinal': 0.92, 'polite': 0.95, 'size': 0.88, 'support': 0.82, 'typos': 0.86, 'viewpoint': 0.86,
+                 'all': 0.86}
+FULL_FLOOR = 0.88             # measured 643/706 = 91.1 % at 7f1a6fe (docs/LANGUAGE.md)
 
 
 def _checker():
