@@ -21,9 +21,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from bench.dataset import (Dataset, Instruction, SceneEntry, _rng, cue_violations, load_dataset, scene_seed,
+from bench.dataset import (Dataset, Instruction, SceneEntry, _rng, instruction_problems, load_dataset, scene_seed,
                            write, write_for)
-from bench.truth import TrueObject, margins_from_config, objects_from_spec, picks_out
+from bench.truth import TrueObject, margins_from_config, objects_from_spec
 from bench.writers import WRITERS, Style
 from robot.config import Config, load_config
 from robot.errors import SceneError
@@ -172,11 +172,9 @@ def check(dataset: Dataset, config: Config) -> list[str]:
         if len(ins) != 3 * len(WRITERS):
             problems.append(f"{entry.id}: {len(ins)} instructions, want {3 * len(WRITERS)}")
         for i in ins:
-            if not picks_out(i.ref, target, objects, m):
-                problems.append(f"{i.id}: '{i.text}' does not pick out {entry.target} uniquely")
+            problems.extend(instruction_problems(i, target, objects, m))
             if any(set(node.most) & set(HEIGHT_WORDS) for node in i.ref.nodes()):
                 problems.append(f"{i.id}: '{i.text}' uses a height superlative")
-            problems.extend(f"{i.id}: {p}" for p in cue_violations(i))
     return problems
 
 

@@ -251,10 +251,15 @@ def check(dataset: Dataset, config: Config) -> list[str]:
         objects = objects_from_spec(dataset.load_spec(entry))
         target = next(o for o in objects if o.id == entry.target)
         for ins in dataset.for_scene(entry.id):
-            if not picks_out(ins.ref, target, objects, m):
-                problems.append(f"{ins.id}: '{ins.text}' does not pick out {entry.target} uniquely")
-            problems.extend(f"{ins.id}: {p}" for p in cue_violations(ins))
+            problems.extend(instruction_problems(ins, target, objects, m))
     return problems
+
+
+def instruction_problems(ins: Instruction, target: TrueObject, objects: list[TrueObject], m: TruthMargins) -> list[str]:
+    """What is wrong with one stored instruction: it does not pick out its target uniquely among
+    ``objects`` (margins ``m``), or it breaks its type's cue restrictions."""
+    out = [] if picks_out(ins.ref, target, objects, m) else [f"{ins.id}: '{ins.text}' does not pick out {target.id} uniquely"]
+    return out + [f"{ins.id}: {p}" for p in cue_violations(ins)]
 
 
 def main(argv: list[str] | None = None) -> int:
