@@ -111,7 +111,7 @@ class Speller:
             if abs(len(t) - len(word)) > limit or (len(word) <= 3 and t[0] != word[0]):
                 continue
             d = distance(word, t, limit)
-            if d > limit and limit == 1 and distance(word, _single(t), 1) <= 1:
+            if d > limit and limit == 1 and len(t) == len(word) + 1 and distance(word, _single(t), 1) <= 1:
                 d = 1.5                                  # "apel": a doubled letter dropped and a swap
             if d <= limit + 0.5 and zipf(t) - own >= margin:
                 out.append((d - 0.5 * _dropped_double(word, t) - 0.25 * (t in self.preferred), -zipf(t), t))

@@ -15,8 +15,8 @@ turns:
     expect: {unchanged: true, reply: "(?i)^yes\\b"}
   - say: pick up the wobbly block
     expect: {holding: r1, reply: "(?i)wobbly block"}
-  - say: put it in the white box
-    expect: {holding: null, in: [r1, b1]}
+  - say: put it down
+    expect: {holding: null, on_ground: r1}
   - say: what is wobbly?
     expect: {unchanged: true, reply: "(?i)property you taught me on 2 objects.*\\bred\\b.*here, .*red block"}
   - say: the green can is big

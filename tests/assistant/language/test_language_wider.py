@@ -117,6 +117,7 @@ def test_rare_english_words_one_edit_from_a_much_commoner_word_are_typos():
     assert sp.correct(["ping"])[0] == ["ping"]             # pink is not commoner enough
     assert sp.correct(["fox"])[0] == ["fox"]               # an ordinary word stays itself
     assert sp.correct(["apes"])[0] == ["apes"]             # two edits from "apple": no
+    assert Speller({"floor"}).correct(["florp"])[0] == ["florp"]   # two edits, no doubled letter dropped
 
 
 def test_middle_of_a_side_and_the_very_middle(config):
