@@ -7,8 +7,10 @@ Zipf scale) is below ``ENGLISH_ZIPF`` and at least ``MARGIN`` below the lexicon 
 "fox" stays an unknown word rather than becoming "box". A rare English word (below
 ``RARE_ZIPF``) one edit from a lexicon word at least ``RARE_MARGIN`` more frequent is read as
 that word too ("bowel" -> bowl, "blu" -> blue, "cpu" -> cup): said to a table-top robot it is far
-more likely the common word mistyped, and the reply says how it was read. A short word without a vowel ("rd")
-is no English word whatever its frequency (abbreviations). When two different lexicon words fit
+more likely the common word mistyped, and the reply says how it was read. A short word may also
+be one letter shorter than a lexicon word with a doubled letter and one edit from it once that
+double is written once ("apel" -> apple). A short word without a vowel ("rd") is no English word
+whatever its frequency (abbreviations). When two different lexicon words fit
 equally well, the robot asks which one was meant.
 """
 from __future__ import annotations
