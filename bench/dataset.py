@@ -276,12 +276,16 @@ def main(argv: list[str] | None = None) -> int:
         write(scenes, instructions, root)
         print(f"wrote {len(scenes)} scenes and {len(instructions)} instructions to {root}")
     if args.check or not args.regenerate:
-        problems = check(load_dataset(config, root), config)
-        for p in problems[:50]:
-            print(p, file=sys.stderr)
-        print(f"{len(problems)} problem(s)")
-        return 1 if problems else 0
+        return report_problems(check(load_dataset(config, root), config))
     return 0
+
+
+def report_problems(problems: list[str], shown: int = 50) -> int:
+    """Print a data check's problems (the first ``shown`` on stderr, the count on stdout); the exit code."""
+    for p in problems[:shown]:
+        print(p, file=sys.stderr)
+    print(f"{len(problems)} problem(s)")
+    return 1 if problems else 0
 
 
 if __name__ == "__main__":
