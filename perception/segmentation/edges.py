@@ -25,7 +25,7 @@ import time
 import numpy as np
 
 from perception.cloud import gravity_aligned_transform, norm3, transform
-from perception.segmentation.common import SegmentationResult, colour_code, ms_since
+from perception.segmentation.common import Segment, SegmentationResult, colour_code, ms_since
 from perception.segmentation.fast import (MIN_PART_PIXELS, components, finish_segments, grid_edges, label_parts,
                                           support_stage)
 from perception.settings import SegmentationConfig
@@ -54,6 +54,9 @@ GLASS_PIECE_PIXELS = 60      # halves this big are also paired when their boxes 
 GLASS_REACH = 0.015          # m (glass loses the pixels that would make them touch in the image)
 GLASS_DROPOUT = 0.05         # share of missing depth readings in a piece's image box that marks glass
 GLASS_JOIN_REACH = 0.02      # m: glass pieces of one colour this close are one object
+PATCH_TOP = 0.025            # m: a segment no higher than this (the lowest catalogue object, a tape,
+PATCH_PIXELS = 200           # is 1.5 cm tall but five times this size) and this small, of its
+PATCH_SHARE = 0.8            # container's colour and this much inside its footprint, is its floor
 
 
 def _union(n: int, pairs: np.ndarray) -> np.ndarray:
@@ -284,6 +287,34 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
     return _union(n, np.array(join)).take(lab) if join else lab
 
 
+def absorb_floor_patches(segments: list[Segment], rgb: np.ndarray, cloud, to_plane: np.ndarray,
+                         delta: float) -> list[Segment]:
+    """A container's floor seen between its contents and its walls can come out of the colour
+    split as a segment of its own (crumbs joined to the block beside them, then split off again,
+    or a patch a millimetre over ``LOW_PIECE``). A small, low segment of a container's colour lying
+    in that container's footprint (a segment with walls) is its floor and goes back to it."""
+    if len(segments) < 2:
+        return segments
+    q = [transform(cloud[s.pixels], to_plane) for s in segments]
+    means = [colour_code(rgb.reshape(-1, 3)[s.pixels]).mean(0) for s in segments]
+    spread = [float(np.percentile(x[:, 2], 98) - np.percentile(x[:, 2], 2)) for x in q]
+    holders = [i for i, x in enumerate(q) if spread[i] >= CONTAINER_WALLS and len(x) >= LOW_PIECE_PIXELS]
+    into: dict[int, int] = {}
+    for i, x in enumerate(q):
+        if len(x) >= PATCH_PIXELS or np.percentile(x[:, 2], 98) > PATCH_TOP:
+            continue
+        fits = [t for t in holders if t != i and norm3(means[i] - means[t]) < delta
+                and _inside_share(x[:, :2], _rect(q[t][:, :2])) >= PATCH_SHARE]
+        if fits:
+            into[i] = min(fits, key=lambda t: float(norm3(means[i] - means[t])))
+    if not into:
+        return segments
+    pix = {i: [s.pixels] for i, s in enumerate(segments) if i not in into}
+    for i, t in into.items():
+        pix[t].append(segments[i].pixels)
+    return [Segment(np.sort(np.concatenate(v))) for _, v in sorted(pix.items())]
+
+
 def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationConfig,
                   rng: np.random.Generator) -> SegmentationResult:
     sup = support_stage(depth, intr, cfg, rng, fill_dropouts=True)
@@ -318,5 +349,6 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         groups = label_parts(flat_idx, lab, MIN_PART_PIXELS)
         segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE,
                                    absorb_below=FRAGMENT_PIXELS)
+        segments = absorb_floor_patches(segments, rgb, cloud, gravity_aligned_transform(plane), cfg.split_color_delta)
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
                               timing_ms={"plane": sup.ms, "clusters": ms_since(t1)})

@@ -175,3 +175,36 @@ def test_benchmark_scenes_whose_box_cup_or_speckled_block_came_apart_segment_exa
     res = segment(frame, cfg, np.random.default_rng(entry.seed), mode="edges")
     outcome = score_frame(frame, res.segments, [o.id for o in spec.objects], cfg.min_cluster_points)
     assert set(outcome.values()) == {"exact"}, outcome
+
+
+def _box_and_contents(rng: np.random.Generator) -> tuple[list, np.ndarray, np.ndarray]:
+    """Segments over a flat cloud (identity support frame): a white 16 cm box (walls 7 cm),
+    a red block in it, a small white floor patch between them, and a small white patch on the
+    table outside the box."""
+    from perception.segmentation.common import Segment
+
+    wall = np.vstack([np.stack([rng.uniform(-0.08, 0.08, 300), np.full(300, y), rng.uniform(0, 0.07, 300)], 1)
+                      for y in (0.62, 0.78)] +
+                     [np.stack([np.full(300, x), rng.uniform(0.62, 0.78, 300), rng.uniform(0, 0.07, 300)], 1)
+                      for x in (-0.08, 0.08)])
+    block = np.stack([rng.uniform(-0.02, 0.03, 300), rng.uniform(0.68, 0.73, 300), rng.uniform(0.0, 0.05, 300)], 1)
+    patch = np.stack([rng.uniform(0.035, 0.05, 60), rng.uniform(0.69, 0.72, 60), rng.uniform(0.004, 0.012, 60)], 1)
+    outside = patch + np.array([0.2, 0.0, 0.0])
+    parts = [wall, block, patch, outside]
+    cloud = np.vstack(parts)
+    rgb = np.vstack([np.full((len(wall), 3), 200), np.tile([170, 25, 30], (len(block), 1)),
+                     np.full((len(patch), 3), 250), np.full((len(outside), 3), 250)]).astype(np.uint8)
+    start = np.cumsum([0] + [len(p) for p in parts])
+    segments = [Segment(np.arange(start[k], start[k + 1])) for k in range(len(parts))]
+    return segments, rgb.reshape(-1, 1, 3), cloud
+
+
+def test_a_containers_floor_patch_goes_back_to_it_but_nothing_else_does():
+    from perception.segmentation.edges import absorb_floor_patches
+
+    segments, rgb, cloud = _box_and_contents(np.random.default_rng(4))
+    out = absorb_floor_patches(segments, rgb, cloud, np.eye(4), delta=20.0)
+    sizes = sorted(len(s.pixels) for s in out)
+    assert sizes == [60, 300, 1260], sizes          # box + its floor patch; the block; the patch outside
+    red = segments[1].pixels
+    assert any(np.array_equal(s.pixels, red) for s in out)
