@@ -103,6 +103,16 @@ def resting(arm, body: int | None) -> bool:
     return arm.support_force(body) > SUPPORT_FORCE
 
 
+def _carried(arm, body: int | None) -> bool:
+    """The released object still touches a pad after the hand rose: it is coming up with it."""
+    touch = arm.grasp_report()
+    return body is not None and (body in touch.left or body in touch.right)
+
+
+def _clause_name(name: str) -> str:
+    return name[:1].upper() + name[1:]
+
+
 def finger_clearance(spot: Spot, yaw: float, opening: float, thickness: float) -> float:
     """Distance from the two finger centres (fingers ``thickness`` thick, jaws ``opening`` apart
     along ``yaw``) to the nearest point the spot must keep clear of (inf if none). Fingers pressed
@@ -347,6 +357,14 @@ class PutDown(Skill):
             if body in touch.left or body in touch.right:   # touches it (pinched against a wall by
                 arm.open_gripper()                  # one finger, it would be carried up)
             run_up(arm, plan, reached)
+            if _carried(arm, body):                 # wedged on a pad as the hand rose: take it back
+                reached = run_down(arm, plan, lambda: resting(arm, body), context.faults, self.stage)
+                arm.open_gripper()                  # down, open fully, rise again
+                run_up(arm, plan, reached)
+                if _carried(arm, body):
+                    arm.home()
+                    return SkillResult(Status.FAILURE, f"{_clause_name(name)} stuck to my fingers as I let go of it "
+                                       f"{spot.phrase}.", body=body)
             arm.home()
             arm.open_gripper()
             if not settle_quietly(world, body):
