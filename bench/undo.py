@@ -91,7 +91,7 @@ def run(config: Config, sequences: int = 50, seed: int = 0, progress=None) -> Un
             said_why = False
             for _ in range(made):
                 reply = s.handle("undo").reply
-                said_why |= any(w in reply for w in ("couldn't", "can't", "not where it was"))
+                said_why |= any(w in reply for w in ("couldn't", "can't", "not where it was", "from its old spot"))
             end = {k: np.asarray(v.position, float) for k, v in s.true_state().items()}
             worst = max(float(np.linalg.norm(end[k][:2] - start[k][:2])) for k in start)
             out.worst_cm.append(100 * worst)

@@ -19,7 +19,9 @@ from assistant.dialog.naming import short_name
 from perception.records import PerceivedObject, Percept
 
 FIND_RADIUS = 0.07        # m: the moved object is looked for this close to where it was put
-RESTORED = 0.03           # m: after an undo the object must stand this close to its old spot
+RESTORED = 0.03           # m: after an undo the object must stand this close to its old spot ...
+PLACED = 0.01             # m: ... and farther than this is said (an apple rolls as it is set down;
+                          # perception puts a loose object's centre within a few millimetres)
 
 
 @dataclass
@@ -157,9 +159,12 @@ class History:
                 tail = "" if with_back is None or with_back.ok else " It is still in my hand."
                 return False, res.sentence + tail
             after = body.perceive()
-        near = [o for o in after.objects if np.linalg.norm(o.centroid[:2] - rec.origin[:2]) < RESTORED]
-        if not near:
+        off = min((float(np.linalg.norm(o.centroid[:2] - rec.origin[:2])) for o in after.objects), default=np.inf)
+        if off >= RESTORED:
             return False, "I set it down, but I can't see it on its old spot."
+        if off > PLACED:
+            return True, (f"{rec.name} stands {100 * off:.1f} cm from its old spot "
+                          "(it may have rolled or slid as I set it down)")
         missing = [look for look, xy in rec.before
                    if not any(_alike(short_name(o), look) and np.linalg.norm(o.centroid[:2] - xy) < RESTORED
                               for o in after.objects)]
