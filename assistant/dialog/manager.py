@@ -15,7 +15,7 @@ import numpy as np
 
 from assistant.dialog.expect import TurnOutcome
 from assistant.dialog.pending import Pending
-from assistant.dialog.resolve import Resolved, Resolver, head_words, means_held, name_of, said_label
+from assistant.dialog.resolve import Resolved, Resolver, head_words, means_held, misfit, name_of, said_label
 from assistant.language.command import Command, Destination, Reference
 from assistant.language.parser import parse
 from perception.records import PerceivedObject, Percept
@@ -259,7 +259,9 @@ class DialogManager:
             r = self.resolver.resolve(ref, percept, self.last_place, exclude=exclude)
             if r.question:
                 return self._ask(cmd, "landmark", r, percept, chosen)
-            if not r.ok and exclude:                 # "put the box in the box": only itself fits
+            # "put the box in the box": only itself fits; or the best of the rest is a poor fit
+            # (one red block: the orange one is no second "red block", only a last resort)
+            if exclude and (not r.ok or misfit(ref, r.objects[0], self.resolver.lexicon)):
                 alone = self.resolver.resolve(ref, percept, self.last_place)
                 if alone.ok and alone.objects[0].segment in exclude:
                     it = name_of(alone.objects[0], self.said)

@@ -9,6 +9,7 @@ from assistant.grounding.describe import clarification_question, resolve_answer
 from assistant.grounding.ground import Grounding, describe_node, ground_chain, ground_plural
 from assistant.language.command import Reference
 from perception.records import PerceivedObject, Percept
+from robot.catalogue import NAMES
 from robot.config import Config
 from assistant.grounding.errors import GroundingError
 from skills.geometry import stacked_on
@@ -93,6 +94,11 @@ class Resolver:
             if len(objs) > 1:
                 q = clarification_question(head_words(ref), objs, percept, self.config)
                 return Resolved(question=q, candidates=objs, grounding=g)
+        word = misfit(ref, g.target, self.lexicon, kinds=("name",))
+        if word is not None and set(_covers(self.lexicon, "name", word)) <= set(NAMES):
+            # the best of what is there is no block: say so, don't take it (a taught name that fits
+            # weakly is asked about instead: assistant/dialog/also_name.py)
+            return Resolved(refusal=f"I see no {word}; the closest is {name_of(g.target)}.", grounding=g)
         return Resolved(objects=[g.target], grounding=g, label=said_label(ref))
 
     def answer(self, ref: Reference, candidates: list[PerceivedObject], percept: Percept) -> Resolved:
@@ -127,7 +133,16 @@ class Resolver:
         return Resolved(objects=[best])
 
 
-def misfit(ref: Reference | None, obj: PerceivedObject, lexicon) -> str | None:
+def _covers(lexicon, kind: str, word: str) -> dict[str, float]:
+    """The classifier labels ``word`` covers; none for a word the lexicon holds otherwise (taught)."""
+    try:
+        return lexicon.label_weights(kind, word)
+    except (KeyError, AttributeError):
+        return {}
+
+
+def misfit(ref: Reference | None, obj: PerceivedObject, lexicon,
+           kinds: tuple[str, ...] = ("color", "name")) -> str | None:
     """The word of ``ref``'s own description (its colour or name) that ``obj`` is believed not to
     be, or None. A word fits poorly when it covers the object's labels below ``POOR_FIT`` and the
     object's likeliest label is one it does not cover (>= 0.5): grounding takes a neighbour
@@ -138,11 +153,11 @@ def misfit(ref: Reference | None, obj: PerceivedObject, lexicon) -> str | None:
     from assistant.grounding.likelihood import attribute_likelihood, node_words
 
     node = ref.chain.target_node
-    for kind in ("color", "name"):
+    for kind in kinds:
         words = node_words(node, kind)
         probs = obj.labels.get(kind) or {}
-        if not words or not probs:
-            continue
+        if not words or not probs or not all(set(_covers(lexicon, kind, w)) & set(probs) for w in words):
+            continue            # a taught name is no label of the classifiers: its own likelihood decides
         fit = float(attribute_likelihood([obj], kind, words, lexicon)[0])
         best = max(probs, key=probs.get)
         covers = max((lexicon.label_weights(kind, w).get(best, 0.0) for w in words), default=0.0)

@@ -141,3 +141,26 @@ def test_a_reload_forgets_what_was_held(config, lexicon):
     body.held = None                                                # a new scene: empty hand
     dm.reset()
     assert "not holding anything" in dm.handle("put it on the red block on the left").reply
+
+
+def test_the_one_red_block_is_not_put_on_itself_by_way_of_a_poor_fit(config, lexicon):
+    """One red block and an orange one (a little red): "on the red block" is the red block itself,
+    not the orange block as the best of the rest."""
+    orange = obj(1, 0.2, 0.7, "orange")
+    orange.labels["color"] = {"orange": 0.9, "red": 0.1}
+    m, body = manager(config, lexicon, [obj(0, -0.2, 0.7, "red"), orange, obj(2, 0.0, 0.6, "green")])
+    reply = m.handle("put the red block on the red block").reply
+    assert reply == "I can't put the red block on itself.", reply
+    assert body.calls == []
+    assert m.handle("put the red block on the orange block").reply.startswith("OK")
+
+
+def test_a_name_no_object_has_is_said_and_the_closest_not_taken(config, lexicon):
+    """A can read as a can (0.85) and a little as a block (0.15) is not "the block"."""
+    can = obj(0, -0.2, 0.7, "blue", name="can")
+    can.labels["name"] = {"can": 0.85, "block": 0.15}
+    m, body = manager(config, lexicon, [can, obj(1, 0.2, 0.7, "white", name="box", h=0.07)])
+    reply = m.handle("pick up the block").reply
+    assert reply == "I see no block; the closest is the blue can.", reply
+    assert body.calls == []
+    assert m.handle("pick up the can").reply.startswith("OK")

@@ -18,13 +18,7 @@ from robot.scene import load_scene
 from robot.scene_gen import random_scene
 
 ROOT = Path(__file__).resolve().parents[3]
-# Known fault, left out of the soak until it is fixed (see the fourth session's closing note): in
-# two_towers.yaml (a green-red-yellow tower beside an orange block), with `fast` segmentation "put
-# the red block on the red block" is carried out (the tower's top and the orange block are both
-# taken for red blocks) although the percept the refusal was written from shows one red block.
-KNOWN_FAULTS = {"two_towers.yaml"}
-SHIPPED = [f for f in sorted((ROOT / "scenes").glob("*.yaml")) + sorted((ROOT / "tests" / "dialogs" / "scenes").glob("*.yaml"))
-           if f.name not in KNOWN_FAULTS]
+SHIPPED = sorted((ROOT / "scenes").glob("*.yaml")) + sorted((ROOT / "tests" / "dialogs" / "scenes").glob("*.yaml"))
 PER_SCENE = 9           # refusals with an empty hand per scene
 HOLDING = 5             # refusals while holding, in the scenes where a pick is made
 
