@@ -64,7 +64,9 @@ def test_ambiguity_is_a_question_and_a_click_answers_it(served):
         frames = [m for m in r.seen if m["type"] == "frame"]
         assert turn["ref"] == "click" and turn["grounded"] == "r2" and turn["holding"] == "r2"
         assert turn["question"] is None and service.session.holding() == "r2"
-        assert len(frames) >= 10 and turn["fps"] >= 5.0           # streamed while the arm moved
+        # streamed while the arm moved (a pick takes 1-3 s of wall time; 6 fps is the cap, and renders
+        # slow down when the test workers share the two cores)
+        assert len(frames) >= 5 and turn["fps"] >= 3.0
         r.idle()
         ws.send_json({"type": "answer", "segment": right["segment"]})   # no question open now
         assert "no question is open" in r.until("error")["message"]
