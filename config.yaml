@@ -40,7 +40,7 @@ camera:                      # Kinect v1 model, mounted on top of the mobile bas
 
 perception:
   segmentation:
-    mode: fast               # edges: cut the organised depth image at depth steps and colour edges
+    mode: edges              # edges: cut the organised depth image at depth steps and colour edges
                              # (touching and close objects stay apart; docs/PERCEPTION.md); fast: the
                              # paper's 5 cm clustering on the image; paper: Open3D voxel grid + normals
     voxel_size: 0.003        # m (paper: 3 mm)

@@ -11,7 +11,7 @@ from typing import Literal
 
 @dataclass(frozen=True)
 class SegmentationConfig:
-    mode: Literal["paper", "fast", "edges"] = "fast"
+    mode: Literal["paper", "fast", "edges"] = "edges"
     voxel_size: float = 0.003
     cluster_tolerance: float = 0.05
     normal_radius: float = 0.02
