@@ -206,7 +206,7 @@ middle: [middle, center, centre, central, midmost, centermost, centremost, halfw
 negation:
   prefix: [non, not]
   conjunction: [nor]
-  predicate: [not, "is not", "are not", "that is not", "which is not", "that are not", "that is neither", "is neither", neither, isnt, "that does not have", "which does not have"]
+  predicate: [not, "is not", "are not", "that is not", "which is not", "that are not", "that is neither", "is neither", neither, isnt, "that does not have", "which does not have", "does not have", without, "with no", "that has no", "which has no", "having no", "that does not contain", "which does not contain", "that does not hold", "which does not hold"]
   except: [except, "except for", "but not", but, "other than", "apart from", "aside from", excluding, besides, "not including", "save for", "instead of", "rather than", "anything but"]
 other: [other, another, "the remaining", remaining, "the other one", "the other ones", else]
 # Rows, columns and groups found in the perceived layout.
@@ -304,10 +304,10 @@ relations:
 # Surfaces a reference can stand on ("the block on the floor": on the support plane, not stacked).
 # Containers that hold nothing: "the empty box".
 support:
-  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}"]
+  on_surface: ["on the {ground|floor|table|tabletop|table top|surface|bare floor}", "{off|from|off of} the {ground|floor|table|tabletop|table top|surface}", "{directly|right|sitting|standing|lying|placed} on the {ground|floor|table}"]
   loose: ["by itself", "on its own", "alone", "loose", "free", "not in a stack", "not stacked", "standing alone", "all alone"]
   in_stack: ["in a {stack|tower|pile}", "part of a {stack|tower|pile}", "in one of the stacks", "stacked up"]
-  empty: [empty, "with nothing in it", "that is empty", "which is empty", "that has nothing in it", "with nothing inside", vacant, unused]
+  empty: [empty, "with nothing in it", "without anything {in it|inside|inside it}", "that does not have anything in it", "with no objects in it", "that is empty", "which is empty", "that has nothing in it", "with nothing inside", vacant, unused]
   clear: ["with nothing on {it|top|top of it}", "that has nothing on {it|top}", "with nothing stacked on {it|top}", uncovered, "not covered", "free on top", "with its top free"]
   stacked: ["on top", "on a stack", "on top of a stack", "on a tower", "on another block", "on another one", "on top of another", "on top of something"]
   full: [full, filled, "with something in it", "that has something in it", "occupied", "loaded"]

@@ -24,6 +24,7 @@ _SURFACE_NOUNS = {"floor", "ground", "table"}     # "the floor block": standing 
 _SUPPORT_PREMODS = {"loose": "loose", "free": "loose", "stacked": "in_stack"}   # before the head ("the stacked blocks")
 BARE_SIDES = {"front": "front", "back": "back", "rear": "back", "left": "left", "right": "right"}  # "the middle of the front"
 PLACE_RELATIONS = ("on", "in", "near", "under")   # worded like destinations ("put it on / in / next to X")
+_HAVE_NOT = {"have", "without", "no", "contain", "hold"}   # a negation ending so: what is not in it
 _IT = {"in it", "inside it", "inside", "in there", "on it", "on top", "on top of it", "in them", "on them"}
 
 
@@ -300,6 +301,12 @@ class Modifiers:
         j = i + hit[2]
         if j < len(w) and w[j] in self.g.determiners and not match(w, j, self.g.modifiers):
             j += 1
+        if hit[0].split()[-1] in _HAVE_NOT:                  # "without a red block in it", "that has no cup"
+            probe = type(np)(start=j)
+            got = self._landmarks(w, j, "contains", probe)
+            if got is not None and np.relation is None:
+                np.relation, np.landmark, np.relation_negated = probe.relation, probe.landmark, True
+                return got
         sup = match(w, j, self.support)
         if sup:
             np.support.append("not_" + sup[1])
