@@ -157,10 +157,14 @@ def soft_rank_matrix(values: np.ndarray, tau: float, weights: np.ndarray) -> np.
     return out
 
 
+CLOSER_TAU = 0.16          # log distance: 20 % closer is plainly closer, 6 % a toss-up (asked about)
+
+
 def closest(m: ObjectMetrics, weights: np.ndarray, farthest_: bool = False) -> np.ndarray:
-    """``[i, j]``: i is the closest (farthest) of the look-alikes to j."""
-    d = _xy_distance(m)
-    return soft_rank_matrix(d if farthest_ else -d, 0.01, weights)
+    """``[i, j]``: i is the closest (farthest) of the look-alikes to j. Judged on log distance, as
+    people judge it: 16 vs 17 cm is as close a call as 1.6 vs 1.7 cm."""
+    d = np.log(np.maximum(_xy_distance(m), 1e-3))
+    return soft_rank_matrix(d if farthest_ else -d, CLOSER_TAU, weights)
 
 
 def _measure(name: str, m: ObjectMetrics, g: Geometry) -> tuple[np.ndarray, float]:

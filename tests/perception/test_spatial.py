@@ -87,6 +87,14 @@ def test_near_far_closest_comparative_flat():
     assert flat[2] > 0.9 and flat[0] < 0.1
 
 
+def test_closest_is_judged_on_relative_distance():
+    """16 vs 17 cm from a landmark is a toss-up (as 1.6 vs 1.7 cm would be); 10 vs 20 cm is not."""
+    close_call = spatial.closest(metrics([(0.0, 0.7), (0.16, 0.7), (0.0, 0.87)]), np.ones(3))[:, 0]
+    assert close_call[2] > 0.6 * close_call[1]
+    plain = spatial.closest(metrics([(0.0, 0.7), (0.10, 0.7), (0.0, 0.90)]), np.ones(3))[:, 0]
+    assert plain[1] > 0.8 and plain[2] < 0.2
+
+
 def test_rows_columns_groups_and_stacks():
     front = [(-0.2, 0.6), (0.0, 0.6), (0.2, 0.6)]
     back = [(-0.1, 0.8), (0.1, 0.8)]
