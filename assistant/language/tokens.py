@@ -23,6 +23,7 @@ _CONTRACTIONS = [
     (r"\b(\w+)'re\b", r"\1 are"), (r"\b(\w+)'ve\b", r"\1 have"), (r"\b(\w+)'ll\b", r"\1 will"),
     (r"\b(i|you|we|they|he|she)'d\b", r"\1 would"),
 ]
+_WH_IS = r"^((?:so |and |ok |okay )?(?:what|which|where|who|how)(?: [a-z]+){0,2})'s\b"   # 's = is
 CONTENT_POS = {"NOUN", "PROPN", "ADJ", "X", "VERB", "NUM", "INTJ"}
 
 
@@ -55,6 +56,7 @@ def normalise(text: str) -> str:
     s = text.lower().replace("\u2019", "'").replace("\u2018", "'")
     for pat, rep in _CONTRACTIONS:
         s = re.sub(pat, rep, s)
+    s = re.sub(_WH_IS, r"\1 is", s)                     # "which one's closer", "what colour's the tape"
     s = re.sub(r"(\w)'s\b", r"\1", s)                    # possessive "robot's" -> "robot"
     s = s.replace("-", " ").replace("_", " ")
     s = re.sub(r"[^a-z0-9' ]+", " ", s).replace("'", " ")

@@ -24,6 +24,17 @@ QUESTIONS = [
     ("what can you see?", "see", None, None, None),
     ("could you tell me what's in the box", "contents", None, "box", None),
     ("is the block on the left to the right of the cup", "check", "leftmost(block)", "cup", "right"),
+    ("what colour's the tape", "attribute", "tape", None, None),                  # 's after a wh-phrase is "is"
+    ("which container's the yellow block in", "which_container", "yellow(block)", None, None),
+    ("could you list everything you see", "see", None, None, None),
+    ("what's on the counter?", "see", None, None, None),
+    ("how many containers are there on the floor", "count", "container", None, None),
+    ("how many bits of fruit are there?", "count", "fruit", None, None),
+    ("what's that in your hand?", "holding", None, None, None),
+    ("would you call the black mug big or small", "attribute", "black(mug)", None, None),
+    ("the blue triangle, what's it made out of?", "attribute", "blue(triangular(object))", None, None),
+    ("where's the purple block gone", "where", "purple(block)", None, None),
+    ("which block is on top of the dark green block", "on_top", None, "dark green(block)", None),
 ]
 
 
