@@ -24,10 +24,11 @@ import time
 
 import numpy as np
 
+from perception import fastnp
 from perception.cloud import gravity_aligned_transform, norm3, transform
 from perception.segmentation.common import Segment, SegmentationResult, colour_code, ms_since
-from perception.segmentation.fast import (MIN_PART_PIXELS, components, finish_segments, grid_edges, label_parts,
-                                          support_stage)
+from perception.segmentation.fast import (MIN_PART_PIXELS, Pieces, components, finish_segments, grid_edges,
+                                          label_parts, support_stage)
 from perception.settings import SegmentationConfig
 
 CRUMB_PIXELS = 40            # pieces smaller than this join the neighbour they share most edges with
@@ -101,7 +102,7 @@ def join_pieces(lab: np.ndarray, a: np.ndarray, b: np.ndarray, code: np.ndarray,
 def _rect(xy: np.ndarray) -> np.ndarray:
     """(4,) x0, y0, x1, y1: the 2nd-98th percentile box of support-frame ``xy`` points, grown by
     ``FOOTPRINT_MARGIN``."""
-    lo, hi = np.percentile(xy, [2, 98], axis=0)
+    lo, hi = fastnp.percentile(xy, [2, 98])
     return np.concatenate([lo - FOOTPRINT_MARGIN, hi + FOOTPRINT_MARGIN])
 
 
@@ -115,10 +116,11 @@ def _halves(qi: np.ndarray, qj: np.ndarray) -> bool:
     at one height, both mostly below it (the outer wall in front, the inner wall seen over the
     front rim behind), the same left-right extent, and footprints that meet front to back into
     one about as long as wide. A block seen behind another shows mostly its top."""
-    top_i, top_j = np.percentile(qi[:, 2], 95), np.percentile(qj[:, 2], 95)
+    zi, zj = np.sort(qi[:, 2]), np.sort(qj[:, 2])
+    top_i, top_j = fastnp.percentile_sorted(zi, 95), fastnp.percentile_sorted(zj, 95)
     if abs(top_i - top_j) > RIM_LEVEL:
         return False
-    if np.median(qi[:, 2]) > top_i - RIM_DEPTH or np.median(qj[:, 2]) > top_j - RIM_DEPTH:
+    if fastnp.median_sorted(zi) > top_i - RIM_DEPTH or fastnp.median_sorted(zj) > top_j - RIM_DEPTH:
         return False
     ri, rj = _rect(qi[:, :2]), _rect(qj[:, :2])
     x_overlap = min(ri[2], rj[2]) - max(ri[0], rj[0])
@@ -145,21 +147,19 @@ def join_nested(lab: np.ndarray, a: np.ndarray, b: np.ndarray, q: np.ndarray, co
     cross = la != lb
     lo, hi = np.minimum(la[cross], lb[cross]), np.maximum(la[cross], lb[cross])
     pairs, shared = np.unique(np.stack([lo, hi], 1), axis=0, return_counts=True)
-    touching = {(int(i), int(j)) for (i, j), k in zip(pairs, shared) if k >= MIN_SHARED_EDGES}
-    size = np.bincount(lab, minlength=n)
+    touching = {(int(i), int(j)) for (i, j) in pairs[shared >= MIN_SHARED_EDGES].tolist()}
+    pieces = Pieces(lab)
+    size = pieces.size
     mean = piece_means(lab, code, size)
     big = np.flatnonzero(size >= GLASS_PIECE_PIXELS)          # glass halves need not touch in the image
-    lo3 = np.full((n, 3), np.inf)
-    hi3 = np.full((n, 3), -np.inf)
-    np.minimum.at(lo3, lab, q)
-    np.maximum.at(hi3, lab, q)
+    lo3, hi3 = pieces.min(q), pieces.max(q)
     near = np.all((lo3[big, None] - GLASS_REACH <= hi3[None, big]) & (lo3[None, big] - GLASS_REACH <= hi3[big, None]), -1)
     close = {(int(big[i]), int(big[j])) for i, j in zip(*np.nonzero(np.triu(near, 1)))}
     members: dict[int, np.ndarray] = {}
 
     def take(k: int) -> np.ndarray:
         if k not in members:
-            members[k] = q[lab == k]
+            members[k] = q[pieces.members(k)]
         return members[k]
 
     join = []
@@ -180,29 +180,31 @@ def join_glass(lab: np.ndarray, pts: np.ndarray, pix: np.ndarray, valid: np.ndar
     streaks cut a glass cup into pieces that touch nowhere in the image."""
     from scipy.spatial import cKDTree
 
-    n = int(lab.max()) + 1 if len(lab) else 0
-    if n < 2:
+    pieces = Pieces(lab)
+    if pieces.n < 2:
         return lab
-    h, w = valid.shape
-    rows, cols = pix // w, pix % w
-    r0, c0 = np.full(n, h), np.full(n, w)
-    r1, c1 = np.full(n, -1), np.full(n, -1)
-    np.minimum.at(r0, lab, rows)
-    np.minimum.at(c0, lab, cols)
-    np.maximum.at(r1, lab, rows)
-    np.maximum.at(c1, lab, cols)
-    holes = np.pad((~valid).astype(np.int64).cumsum(0).cumsum(1), ((1, 0), (1, 0)))
-    missing = holes[r1 + 1, c1 + 1] - holes[r0, c1 + 1] - holes[r1 + 1, c0] + holes[r0, c0]
-    size = np.bincount(lab, minlength=n)
-    glassy = np.flatnonzero((missing >= GLASS_DROPOUT * (r1 - r0 + 1) * (c1 - c0 + 1)) & (size >= MIN_NESTED_PIXELS))
+    size = pieces.size
+    cand = np.flatnonzero(size >= MIN_NESTED_PIXELS)
+    r0, c0, r1, c1 = image_boxes(pieces, pix, valid.shape[1])[cand].T
+    hole = ~valid                   # missing readings counted in the candidates' boxes only
+    missing = np.array([np.count_nonzero(hole[a:b + 1, c:d + 1])
+                        for a, c, b, d in zip(r0.tolist(), c0.tolist(), r1.tolist(), c1.tolist())], np.int64)
+    glassy = cand[missing >= GLASS_DROPOUT * (r1 - r0 + 1) * (c1 - c0 + 1)]
     if len(glassy) < 2:
         return lab
     mean = piece_means(lab, code, size)
-    trees = {int(k): cKDTree(pts[lab == k]) for k in glassy}
+    trees = {int(k): cKDTree(pts[pieces.members(k)]) for k in glassy}
     join = [(i, j) for x, i in enumerate(glassy) for j in glassy[x + 1:]
             if norm3(mean[i] - mean[j]) < delta
             and trees[int(i)].sparse_distance_matrix(trees[int(j)], GLASS_JOIN_REACH).nnz > 0]
     return _union(n, np.array(join))[lab] if join else lab
+
+
+def image_boxes(pieces: Pieces, pix: np.ndarray, width: int) -> np.ndarray:
+    """(n, 4) int row0, col0, row1, col1 (inclusive) image box of each piece (``pix``: the nodes'
+    flat pixel indices)."""
+    rows, cols = pix // width, pix % width
+    return np.stack([pieces.min(rows), pieces.min(cols), pieces.max(rows), pieces.max(cols)], 1)
 
 
 def bridge_edges(keep: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -233,58 +235,80 @@ def join_low_pieces(lab: np.ndarray, pts: np.ndarray, xy: np.ndarray, height: np
     image box holds them (a flat object beside another is not inside its box) and those with
     walls whose footprint holds them (the middle of a box's floor, far from every wall);
     fragments (``FRAGMENT_PIXELS``) join the nearest piece of their colour within ``FRAGMENT_REACH``."""
-    from scipy.spatial import cKDTree
 
-    n = int(lab.max()) + 1 if len(lab) else 0
-    size = np.bincount(lab, minlength=n)
-    top = np.full(n, -np.inf)
-    np.maximum.at(top, lab, height)
+    pieces = Pieces(lab)
+    n, size = pieces.n, pieces.size
+    top = pieces.max(height).astype(np.float64)
     low = np.flatnonzero((top < LOW_PIECE) & (size < LOW_PIECE_PIXELS))
     mean = piece_means(lab, code, size)
     tiny = np.setdiff1d(np.flatnonzero(size < FRAGMENT_PIXELS), low)
     if len(low) + len(tiny) == 0 or len(low) == n:
         return lab
     join = []
-    order = np.argsort(lab, kind="stable")
-    members = np.split(order, np.cumsum(size)[:-1])      # members[k]: piece k's node indices
+    is_low = np.zeros(n, bool)
+    is_low[low] = True
     if len(low):
-        rows, cols = pix // width, pix % width
-        box = np.stack([np.full(n, 1 << 30), np.full(n, 1 << 30), np.full(n, -1), np.full(n, -1)], 1)
-        np.minimum.at(box[:, 0], lab, rows)
-        np.minimum.at(box[:, 1], lab, cols)
-        np.maximum.at(box[:, 2], lab, rows)
-        np.maximum.at(box[:, 3], lab, cols)
-        others = ~np.isin(lab, low)      # a low piece joins a piece that is not low
+        box = image_boxes(pieces, pix, width)
+        others = ~is_low[lab]            # a low piece joins a piece that is not low
         idx = np.flatnonzero(others)[:: max(1, int(others.sum()) // 20000)]
-        tree = cKDTree(pts[idx])
-        bottom = np.full(n, np.inf)
-        np.minimum.at(bottom, lab, height)
-        lowset = set(int(k) for k in low)
-        holders = {int(t): _rect(xy[members[t]]) for t in np.argsort(-size)
-                   if int(t) not in lowset and size[t] >= FRAGMENT_PIXELS and top[t] - bottom[t] >= CONTAINER_WALLS}
-        for k in low:
-            holds = lambda t: bool((box[t, :2] <= box[k, :2]).all() and (box[t, 2:] >= box[k, 2:]).all())  # noqa: E731
-            d, j = tree.query(pts[members[k]][::4], k=1, distance_upper_bound=LOW_PIECE_REACH)
-            near = [int(t) for t in np.unique(lab[idx[j[np.isfinite(d)]]]) if holds(int(t))]
+        bottom = pieces.min(height).astype(np.float64)
+        holders = {int(t): _rect(xy[pieces.members(t)]) for t in np.argsort(-size)
+                   if not is_low[t] and size[t] >= FRAGMENT_PIXELS and top[t] - bottom[t] >= CONTAINER_WALLS}
+        hits = _nearest(pts, idx, [pieces.members(k)[::4] for k in low], LOW_PIECE_REACH)
+        for k, (d, j) in zip(low.tolist(), hits):
+            holds = (box[:, :2] <= box[k, :2]).all(1) & (box[:, 2:] >= box[k, 2:]).all(1)
+            near = [t for t in np.unique(lab[j[np.isfinite(d)]]).tolist() if holds[t]]
             # a floor patch far from the walls still lies in its container's footprint
             far = [t for t, rect in holders.items()
-                   if t not in near and holds(t) and _inside_share(xy[members[k]], rect) >= 0.8]
+                   if t not in near and holds[t] and _inside_share(xy[pieces.members(k)], rect) >= 0.8]
             if near or far:     # the floor between a box's contents is the box's colour, not theirs
                 join.append((k, min(near + far, key=lambda t: float(norm3(mean[k] - mean[t])))))
-    if len(tiny):
-        whole_idx = np.flatnonzero(~np.isin(lab, low) & (size[lab] >= FRAGMENT_PIXELS))
-        whole_tree = cKDTree(pts[whole_idx]) if len(whole_idx) else None
-        for k in tiny:
-            if whole_tree is None:
-                break
-            d, j = whole_tree.query(pts[members[k]], k=1, distance_upper_bound=FRAGMENT_REACH)
+    whole_idx = np.flatnonzero(~is_low[lab] & (size[lab] >= FRAGMENT_PIXELS)) if len(tiny) else []
+    if len(whole_idx):
+        hits = _nearest(pts, whole_idx, [pieces.members(k) for k in tiny], FRAGMENT_REACH)
+        for k, (d, j) in zip(tiny.tolist(), hits):
             ok = np.isfinite(d)
             if not ok.any():
                 continue
-            t = int(lab[whole_idx[j[ok][np.argmin(d[ok])]]])
+            t = int(lab[j[ok][np.argmin(d[ok])]])
             if size[k] < CRUMB_REACH_PIXELS or norm3(mean[k] - mean[t]) < delta:
                 join.append((k, t))
     return _union(n, np.array(join)).take(lab) if join else lab
+
+
+def _nearest(pts: np.ndarray, targets: np.ndarray, groups: list[np.ndarray],
+             reach: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per group of node indices, each point's distance to its nearest ``targets`` node within
+    ``reach`` and that node (``inf`` and -1 if none): one k-d tree query for all groups, on a
+    tree of only the targets in grid cells next to the queries' (building one of all of them
+    took longer than the queries)."""
+    from scipy.spatial import cKDTree
+
+    query = pts[np.concatenate(groups)]
+    sub = targets[_near_cells(pts[targets], query, 1.5 * reach)]
+    d = np.full(len(query), np.inf)
+    j = np.full(len(query), -1, np.int64)
+    if len(sub):
+        d, at = cKDTree(pts[sub]).query(query, k=1, distance_upper_bound=reach)
+        found = np.isfinite(d)
+        j[found] = sub[at[found]]
+    cuts = np.cumsum([len(g) for g in groups])[:-1]
+    return list(zip(np.split(d, cuts), np.split(j, cuts)))
+
+
+def _near_cells(points: np.ndarray, query: np.ndarray, cell: float) -> np.ndarray:
+    """Mask of ``points`` in a ``cell``-sized cube of a grid that holds a ``query`` point or
+    touches one that does: with ``cell`` > the reach (rounding), every point within reach of a
+    query is among them."""
+    def key(c: np.ndarray) -> np.ndarray:
+        return (c[:, 0] << 42) + (c[:, 1] << 21) + c[:, 2]
+
+    def cells(p: np.ndarray) -> np.ndarray:
+        return np.floor(np.asarray(p, np.float64) / cell).astype(np.int64) + (1 << 20)
+
+    around = key(np.stack(np.meshgrid(*[np.arange(-1, 2)] * 3, indexing="ij"), -1).reshape(-1, 3))
+    occupied = np.unique(key(cells(query)))          # the key is linear in the cell
+    return np.isin(key(cells(points)), (occupied[:, None] + around[None]).reshape(-1))
 
 
 def absorb_floor_patches(segments: list[Segment], rgb: np.ndarray, cloud, to_plane: np.ndarray,

@@ -92,12 +92,35 @@ def components(n: int, r: np.ndarray, c: np.ndarray) -> np.ndarray:
     return connected_components(graph, directed=False)[1]
 
 
+class Pieces:
+    """Nodes grouped by a dense label (every label 0..n-1 has a node): one stable sort, then each
+    piece's members and exact per-piece minima and maxima by ``reduceat`` (``ufunc.at`` is ~10x
+    slower, and masks ``lab == k`` per piece cost a pass over all nodes each)."""
+
+    def __init__(self, lab: np.ndarray) -> None:
+        self.n = int(lab.max()) + 1 if len(lab) else 0
+        self.size = np.bincount(lab, minlength=self.n)
+        self.order = np.argsort(lab, kind="stable")
+        self.start = np.cumsum(self.size) - self.size
+
+    def members(self, k: int) -> np.ndarray:
+        """Node indices of piece ``k`` in ascending order (``np.flatnonzero(lab == k)``)."""
+        s = int(self.start[k])
+        return self.order[s:s + int(self.size[k])]
+
+    def min(self, values: np.ndarray) -> np.ndarray:
+        """(n, ...) per-piece minimum of the nodes' ``values`` (in their dtype)."""
+        return np.minimum.reduceat(values[self.order], self.start, axis=0)
+
+    def max(self, values: np.ndarray) -> np.ndarray:
+        """(n, ...) per-piece maximum of the nodes' ``values``."""
+        return np.maximum.reduceat(values[self.order], self.start, axis=0)
+
+
 def label_parts(flat_idx: np.ndarray, lab: np.ndarray, min_pixels: int) -> list[np.ndarray]:
     """Pixel sets (flat indices) of the labels with at least ``min_pixels`` nodes."""
-    counts = np.bincount(lab)
-    order = np.argsort(lab, kind="stable")
-    bounds = np.concatenate([[0], np.cumsum(counts)])
-    return [flat_idx[order[bounds[k]:bounds[k + 1]]] for k in range(len(counts)) if counts[k] >= min_pixels]
+    pieces = Pieces(lab)
+    return [flat_idx[pieces.members(k)] for k in np.flatnonzero(pieces.size >= min_pixels)]
 
 
 def finish_segments(groups: list[np.ndarray], rgb: np.ndarray, cloud, plane: np.ndarray,
