@@ -57,8 +57,15 @@ def percentile_sorted(s: np.ndarray, q) -> np.ndarray:
 
 
 def percentile(x: np.ndarray, q) -> np.ndarray:
-    """``np.percentile(x, q, axis=0)`` for small arrays (one sort, no dispatch layers)."""
-    return percentile_sorted(sort0(x), q)
+    """``np.percentile(x, q, axis=0)`` without dispatch layers: each column partitioned at the
+    ranks the percentiles read (``percentile_sorted`` reads nothing else), not sorted."""
+    n = x.shape[0]
+    if n == 0:
+        return percentile_sorted(x, q)
+    ranks = sorted({i for v in ([q] if isinstance(q, (int, float)) else q) for i in _index(n, float(v))[:2]})
+    if x.ndim == 1:
+        return percentile_sorted(np.partition(x, ranks), q)
+    return percentile_sorted(np.partition(np.ascontiguousarray(x.T), ranks, axis=1).T, q)
 
 
 def median_sorted(s: np.ndarray) -> np.ndarray:

@@ -25,20 +25,17 @@ MAX_CONTENT = 0.5        # a content's footprint at most this share of the conta
 MIN_CONTENT_SHARE = 0.03  # of the cluster's points, at least
 PIECE_GAP = 0.015        # m between points of one content piece (pieces this far apart are two)
 ANGLES = np.deg2rad(np.arange(0.0, 90.0, 5.0))
+ROTATIONS = [np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]]) for a in ANGLES]
+ALL_ROTATIONS = np.concatenate(ROTATIONS, 1)         # (2, 2 * angles): one product for every angle
 
 
 def _axes(xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Centre and 2x2 rotation of the smallest-area bounding rectangle over 5-degree steps."""
-    best = None
-    for a in ANGLES:
-        r = np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
-        q = xy @ r
-        lo, hi = fastnp.percentile(q, [1, 99])
-        area = float(np.prod(hi - lo))
-        if best is None or area < best[0]:
-            best = (area, r, (lo + hi) / 2)
-    _, r, centre_q = best
-    return centre_q @ r.T, r
+    lo, hi = (v.reshape(-1, 2) for v in fastnp.percentile(xy @ ALL_ROTATIONS, [1, 99]))
+    ext = hi - lo
+    k = int(np.argmin(ext[:, 0] * ext[:, 1]))        # the first smallest, as a strict-< scan
+    r = ROTATIONS[k]
+    return (lo[k] + hi[k]) / 2 @ r.T, r
 
 
 def _candidates(local: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float] | None:

@@ -197,7 +197,7 @@ def join_glass(lab: np.ndarray, pts: np.ndarray, pix: np.ndarray, valid: np.ndar
     join = [(i, j) for x, i in enumerate(glassy) for j in glassy[x + 1:]
             if norm3(mean[i] - mean[j]) < delta
             and trees[int(i)].sparse_distance_matrix(trees[int(j)], GLASS_JOIN_REACH).nnz > 0]
-    return _union(n, np.array(join))[lab] if join else lab
+    return _union(pieces.n, np.array(join))[lab] if join else lab
 
 
 def image_boxes(pieces: Pieces, pix: np.ndarray, width: int) -> np.ndarray:
