@@ -321,14 +321,23 @@ def absorb_floor_patches(segments: list[Segment], rgb: np.ndarray, cloud, to_pla
         return segments
     q = [transform(cloud[s.pixels], to_plane) for s in segments]
     means = [colour_code(rgb.reshape(-1, 3)[s.pixels]).mean(0) for s in segments]
-    spread = [float(np.percentile(x[:, 2], 98) - np.percentile(x[:, 2], 2)) for x in q]
+    zs = [np.sort(x[:, 2]) for x in q]
+    top = [fastnp.percentile_sorted(z, 98) for z in zs]
+    spread = [float(t - fastnp.percentile_sorted(z, 2)) for t, z in zip(top, zs)]
     holders = [i for i, x in enumerate(q) if spread[i] >= CONTAINER_WALLS and len(x) >= LOW_PIECE_PIXELS]
+    rects: dict[int, np.ndarray] = {}
+
+    def rect(t: int) -> np.ndarray:
+        if t not in rects:
+            rects[t] = _rect(q[t][:, :2])
+        return rects[t]
+
     into: dict[int, int] = {}
     for i, x in enumerate(q):
-        if len(x) >= PATCH_PIXELS or np.percentile(x[:, 2], 98) > PATCH_TOP:
+        if len(x) >= PATCH_PIXELS or top[i] > PATCH_TOP:
             continue
         fits = [t for t in holders if t != i and norm3(means[i] - means[t]) < delta
-                and _inside_share(x[:, :2], _rect(q[t][:, :2])) >= PATCH_SHARE]
+                and _inside_share(x[:, :2], rect(t)) >= PATCH_SHARE]
         if fits:
             into[i] = min(fits, key=lambda t: float(norm3(means[i] - means[t])))
     if not into:
