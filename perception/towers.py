@@ -13,7 +13,6 @@ Parts are cut again, so a tower of three comes apart.
 """
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -76,14 +75,26 @@ def _row_medians(rows: np.ndarray, values: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
+def window_nanmedians(x: np.ndarray, k: int) -> np.ndarray:
+    """``np.nanmedian(sliding_window_view(x, k), axis=1)`` without its warnings (NaN for a window
+    of NaNs) or its masked-array machinery (~50x slower for short windows): the same mean of the
+    two middle values of each sorted window, NaNs sorted last."""
+    from numpy.lib.stride_tricks import sliding_window_view
+
+    w = np.sort(sliding_window_view(x, k), axis=1)
+    count = k - np.isnan(w).sum(1)
+    hi = count // 2
+    lo = np.maximum(np.where(count % 2 == 1, hi, hi - 1), 0)
+    rows = np.arange(len(w))
+    return (w[rows, lo] + w[rows, hi]) / 2.0
+
+
 def ledge_heights(view: SegmentView, width: int, z: np.ndarray, top: float) -> list[float]:
     """Heights (``z``: the pixels' heights above the plane; ``top``: the segment's) of lit ledges:
     image rows much lighter than the rows above and below them and about as light as the top
     face, below it. The top face of a block peeks out as a one- or two-pixel lit strip where a
     smaller block stands on it, in the middle of the dark front faces; a single block's front
     face has none."""
-    from numpy.lib.stride_tricks import sliding_window_view
-
     from perception.cloud import rgb_to_lab
 
     if top < 2 * MIN_PART:
@@ -98,9 +109,8 @@ def ledge_heights(view: SegmentView, width: int, z: np.ndarray, top: float) -> l
     row_l = _row_medians(rows - r0, light, n)
     row_z = _row_medians(rows - r0, np.asarray(z, np.float64), n)
     lit = float(np.median(light[z >= top - 0.01])) if np.any(z >= top - 0.01) else np.inf
-    with np.errstate(all="ignore"), warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)        # all-NaN windows: rows with no pixels
-        window = np.nanmedian(sliding_window_view(row_l, k), axis=1)     # window[j]: rows j .. j+k-1
+    with np.errstate(all="ignore"):
+        window = window_nanmedians(row_l, k)        # window[j]: rows j .. j+k-1 (NaN: rows with no pixels)
         mid = np.arange(k, n - k)
         around = np.maximum(window[mid - k], window[mid + 1])
         here, height = row_l[mid], row_z[mid]
