@@ -85,7 +85,8 @@ def block_points(depth: np.ndarray, valid: np.ndarray, intr, stride: int) -> tup
     hh, ww = h // stride, w // stride
     d = np.where(valid, depth.astype(np.float32, copy=False), np.float32(0))[: hh * stride, : ww * stride]
     v = valid[: hh * stride, : ww * stride].view(np.uint8).reshape(hh, stride, ww, stride)
-    count = v.sum(axis=1, dtype=np.int64).sum(axis=-1)        # integer counts: any order is exact
+    # integer counts: any order is exact (uint8 holds up to 255 per block)
+    count = (_block_sum(v) if stride * stride < 256 else v.sum(axis=(1, 3), dtype=np.int64)).astype(np.int64)
     mean = _block_sum(d.reshape(hh, stride, ww, stride)) / np.maximum(count, 1)
     off = (stride - 1) / 2.0
     us = (np.arange(ww, dtype=np.float32) * stride + off - np.float32(intr.cx)) / np.float32(intr.fx)
@@ -141,7 +142,7 @@ def grid_normals(grid: np.ndarray, ok: np.ndarray, offset: int = 2,
             & (np.abs(dx[..., 2]) < max_jump) & (np.abs(dy[..., 2]) < max_jump) & (norm > 1e-12))
     cr = cr / np.maximum(norm, 1e-12)[..., None]
     flip = dot3(cr, c) > 0                            # orient towards the camera (origin)
-    cr[flip] *= -1
+    cr *= np.where(flip, -1, 1).astype(cr.dtype)[..., None]     # as cr[flip] *= -1, without boolean indexing
     n[o:-o, o:-o] = cr
     nok[o:-o, o:-o] = good
     return n, nok

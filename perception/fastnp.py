@@ -20,6 +20,14 @@ def sort0(x: np.ndarray) -> np.ndarray:
     return np.sort(np.ascontiguousarray(x.T), axis=1).T
 
 
+def rows(x: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``x[mask]`` for a boolean ``mask`` over the leading axes of ``x`` ((N, k) or (H, W, k)):
+    the selected rows in order, as (M, k). ``np.compress`` is 4-10x faster than boolean
+    indexing when rows are short."""
+    lead = mask.ndim
+    return np.compress(mask.reshape(-1), x.reshape((-1,) + x.shape[lead:]), axis=0)
+
+
 def min0(x: np.ndarray) -> np.ndarray:
     """``x.min(0)`` of an (N, k) array by reducing contiguous columns (NumPy's axis-0
     reduction over a few columns is an order of magnitude slower)."""

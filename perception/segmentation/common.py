@@ -54,7 +54,7 @@ def estimate_up(normals: np.ndarray, rng: np.random.Generator, angle_deg: float,
     sub = normals[rng.choice(len(normals), min(sample, len(normals)), replace=False)]
     g = cand[int(np.argmax((sub @ cand.T > cos).sum(0)))]
     for _ in range(2):
-        inl = normals[normals @ g > cos]
+        inl = fastnp.rows(normals, normals @ g > cos)
         g = inl.mean(0)
         g = g / np.linalg.norm(g)
     return g
@@ -84,7 +84,7 @@ def fit_support_plane(points: np.ndarray, up: np.ndarray, distance: float,
         k = _highest_surface(h, areas, edges, k, min_area, min_share)
     plane = np.array([*up, -0.5 * (edges[k] + edges[k + 1])])
     for band in (3 * bin_size, 2 * distance, distance):
-        inl = points[np.abs(points @ plane[:3] + plane[3]) < band]
+        inl = fastnp.rows(points, np.abs(points @ plane[:3] + plane[3]) < band)
         if len(inl) < 3:
             break
         c = inl.mean(0)

@@ -15,6 +15,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from perception import fastnp
 from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_transform, grid_normals, norm3, open3x3,
                               valid_depth)
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
@@ -55,9 +56,9 @@ def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.rand
     offset = max(1, int(round(cfg.normal_radius * intr.fx / max(float(np.median(grid[gok, 2])), 0.3)
                               / NORMAL_STRIDE)))
     nrm, nok = grid_normals(grid, gok, offset=offset)
-    normals, gpts = nrm[nok], grid[nok]
+    normals, gpts = fastnp.rows(nrm, nok), fastnp.rows(grid, nok)
     up = estimate_up(normals, rng, cfg.gravity_angle_deg)
-    cand = gpts[normals @ up > np.cos(np.radians(cfg.gravity_angle_deg))]
+    cand = fastnp.rows(gpts, normals @ up > np.cos(np.radians(cfg.gravity_angle_deg)))
     areas = point_areas(cand, up, NORMAL_STRIDE, intr.fx) if cfg.support == "highest" else None
     plane = fit_support_plane(cand, up, cfg.plane_distance, areas=areas)
     height = cloud.heights(plane).reshape(h, w)
