@@ -208,3 +208,33 @@ def test_a_containers_floor_patch_goes_back_to_it_but_nothing_else_does():
     assert sizes == [60, 300, 1260], sizes          # box + its floor patch; the block; the patch outside
     red = segments[1].pixels
     assert any(np.array_equal(s.pixels, red) for s in out)
+
+
+def test_pieces_give_ufunc_at_minima_maxima_and_mask_members():
+    from perception.segmentation.fast import Pieces
+
+    rng = np.random.default_rng(5)
+    lab = rng.permutation(np.repeat(np.arange(9), rng.integers(1, 40, 9)))
+    vals = rng.normal(size=(len(lab), 3))
+    pieces = Pieces(lab)
+    lo, hi = np.full((9, 3), np.inf), np.full((9, 3), -np.inf)
+    np.minimum.at(lo, lab, vals)
+    np.maximum.at(hi, lab, vals)
+    assert np.array_equal(pieces.min(vals), lo) and np.array_equal(pieces.max(vals), hi)
+    assert all(np.array_equal(pieces.members(k), np.flatnonzero(lab == k)) for k in range(9))
+
+
+def test_nearest_within_reach_matches_a_tree_of_all_targets():
+    from scipy.spatial import cKDTree
+
+    from perception.segmentation.edges import _nearest
+
+    rng = np.random.default_rng(6)
+    pts = rng.uniform(-0.3, 0.3, (4000, 3)).astype(np.float32)
+    targets = np.arange(0, 4000, 2)
+    groups = [np.arange(1, 400, 2), np.arange(2001, 2101, 2)]
+    for reach in (0.01, 0.03):
+        d_all, j_all = cKDTree(pts[targets]).query(pts[np.concatenate(groups)], k=1, distance_upper_bound=reach)
+        d, j = (np.concatenate(v) for v in zip(*_nearest(pts, targets, groups, reach)))
+        found = np.isfinite(d_all)
+        assert np.array_equal(d, d_all) and np.array_equal(j[found], targets[j_all[found]]) and (j[~found] == -1).all()

@@ -92,3 +92,12 @@ def test_open3x3_equals_scipy_opening():
     for _ in range(20):
         m = rng.random((23, 31)) < 0.6
         assert np.array_equal(open3x3(m), ndimage.binary_opening(m, np.ones((3, 3), bool)))
+
+
+def test_rows_is_boolean_row_indexing():
+    rng = np.random.default_rng(3)
+    for shape in ((50, 3), (7, 9, 3), (0, 2)):
+        x = rng.normal(size=shape).astype(np.float32)
+        mask = rng.random(shape[:-1]) < 0.4
+        got = fastnp.rows(x, mask)
+        assert got.dtype == x.dtype and np.array_equal(got, x[mask])

@@ -76,3 +76,20 @@ def test_a_plausible_one_colour_tower_is_cut_at_the_lit_ledge_of_its_lower_block
     assert len(objects) == 1 and plausible(views[0], "block")
     out, _ = split_towers(objects, views, geo, voxel, frame, _by_size)
     assert sorted(o.id for o in out) == ["base", "top"]
+
+
+def test_window_medians_match_nanmedian():
+    import warnings
+
+    from numpy.lib.stride_tricks import sliding_window_view
+
+    from perception.towers import window_nanmedians
+
+    rng = np.random.default_rng(2)
+    for k in (1, 2, 3, 5):
+        x = np.round(rng.normal(50, 20, 40), 1)
+        x[rng.random(40) < 0.4] = np.nan
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            want = np.nanmedian(sliding_window_view(x, k), axis=1)
+        assert np.array_equal(window_nanmedians(x, k), want, equal_nan=True)
