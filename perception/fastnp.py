@@ -20,6 +20,14 @@ def sort0(x: np.ndarray) -> np.ndarray:
     return np.sort(np.ascontiguousarray(x.T), axis=1).T
 
 
+def rows(x: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """``x[mask]`` for a boolean ``mask`` over the leading axes of ``x`` ((N, k) or (H, W, k)):
+    the selected rows in order, as (M, k). ``np.compress`` is 4-10x faster than boolean
+    indexing when rows are short."""
+    lead = mask.ndim
+    return np.compress(mask.reshape(-1), x.reshape((-1,) + x.shape[lead:]), axis=0)
+
+
 def min0(x: np.ndarray) -> np.ndarray:
     """``x.min(0)`` of an (N, k) array by reducing contiguous columns (NumPy's axis-0
     reduction over a few columns is an order of magnitude slower)."""
@@ -57,8 +65,15 @@ def percentile_sorted(s: np.ndarray, q) -> np.ndarray:
 
 
 def percentile(x: np.ndarray, q) -> np.ndarray:
-    """``np.percentile(x, q, axis=0)`` for small arrays (one sort, no dispatch layers)."""
-    return percentile_sorted(sort0(x), q)
+    """``np.percentile(x, q, axis=0)`` without dispatch layers: each column partitioned at the
+    ranks the percentiles read (``percentile_sorted`` reads nothing else), not sorted."""
+    n = x.shape[0]
+    if n == 0:
+        return percentile_sorted(x, q)
+    ranks = sorted({i for v in ([q] if isinstance(q, (int, float)) else q) for i in _index(n, float(v))[:2]})
+    if x.ndim == 1:
+        return percentile_sorted(np.partition(x, ranks), q)
+    return percentile_sorted(np.partition(np.ascontiguousarray(x.T), ranks, axis=1).T, q)
 
 
 def median_sorted(s: np.ndarray) -> np.ndarray:

@@ -15,6 +15,7 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from perception import fastnp
 from perception.cloud import (OrganisedCloud, block_points, gravity_aligned_transform, grid_normals, norm3, open3x3,
                               valid_depth)
 from perception.segmentation.common import (Segment, SegmentationResult, estimate_up, fit_support_plane,
@@ -55,9 +56,9 @@ def support_stage(depth: np.ndarray, intr, cfg: SegmentationConfig, rng: np.rand
     offset = max(1, int(round(cfg.normal_radius * intr.fx / max(float(np.median(grid[gok, 2])), 0.3)
                               / NORMAL_STRIDE)))
     nrm, nok = grid_normals(grid, gok, offset=offset)
-    normals, gpts = nrm[nok], grid[nok]
+    normals, gpts = fastnp.rows(nrm, nok), fastnp.rows(grid, nok)
     up = estimate_up(normals, rng, cfg.gravity_angle_deg)
-    cand = gpts[normals @ up > np.cos(np.radians(cfg.gravity_angle_deg))]
+    cand = fastnp.rows(gpts, normals @ up > np.cos(np.radians(cfg.gravity_angle_deg)))
     areas = point_areas(cand, up, NORMAL_STRIDE, intr.fx) if cfg.support == "highest" else None
     plane = fit_support_plane(cand, up, cfg.plane_distance, areas=areas)
     height = cloud.heights(plane).reshape(h, w)
@@ -92,12 +93,35 @@ def components(n: int, r: np.ndarray, c: np.ndarray) -> np.ndarray:
     return connected_components(graph, directed=False)[1]
 
 
+class Pieces:
+    """Nodes grouped by a dense label (every label 0..n-1 has a node): one stable sort, then each
+    piece's members and exact per-piece minima and maxima by ``reduceat`` (``ufunc.at`` is ~10x
+    slower, and masks ``lab == k`` per piece cost a pass over all nodes each)."""
+
+    def __init__(self, lab: np.ndarray) -> None:
+        self.n = int(lab.max()) + 1 if len(lab) else 0
+        self.size = np.bincount(lab, minlength=self.n)
+        self.order = np.argsort(lab, kind="stable")
+        self.start = np.cumsum(self.size) - self.size
+
+    def members(self, k: int) -> np.ndarray:
+        """Node indices of piece ``k`` in ascending order (``np.flatnonzero(lab == k)``)."""
+        s = int(self.start[k])
+        return self.order[s:s + int(self.size[k])]
+
+    def min(self, values: np.ndarray) -> np.ndarray:
+        """(n, ...) per-piece minimum of the nodes' ``values`` (in their dtype)."""
+        return np.minimum.reduceat(values[self.order], self.start, axis=0)
+
+    def max(self, values: np.ndarray) -> np.ndarray:
+        """(n, ...) per-piece maximum of the nodes' ``values``."""
+        return np.maximum.reduceat(values[self.order], self.start, axis=0)
+
+
 def label_parts(flat_idx: np.ndarray, lab: np.ndarray, min_pixels: int) -> list[np.ndarray]:
     """Pixel sets (flat indices) of the labels with at least ``min_pixels`` nodes."""
-    counts = np.bincount(lab)
-    order = np.argsort(lab, kind="stable")
-    bounds = np.concatenate([[0], np.cumsum(counts)])
-    return [flat_idx[order[bounds[k]:bounds[k + 1]]] for k in range(len(counts)) if counts[k] >= min_pixels]
+    pieces = Pieces(lab)
+    return [flat_idx[pieces.members(k)] for k in np.flatnonzero(pieces.size >= min_pixels)]
 
 
 def finish_segments(groups: list[np.ndarray], rgb: np.ndarray, cloud, plane: np.ndarray,
