@@ -15,7 +15,7 @@ import pytest
 from bench.questions import load_questions, score_questions
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "questions"
-ORACLE_FLOOR = 0.86           # measured 202/227 = 89.0 % at a95ab1c (docs/DIALOG.md)
+ORACLE_FLOOR = 0.89  # measured 208/227 = 91.6 % at 602c147 (docs/DIALOG.md)
 
 
 @pytest.mark.parametrize("folder", ["heldout", "tune"])

@@ -18,7 +18,7 @@ DATA = Path(__file__).resolve().parents[1] / "data" / "language"
 ORACLE_FLOORS = {'between': 0.86, 'counting': 0.94, 'distance': 0.89, 'groups': 0.65, 'middle': 0.80, 'negation': 0.83,
                  'ordinal': 0.92, 'polite': 0.95, 'size': 0.88, 'support': 0.82, 'typos': 0.86, 'viewpoint': 0.86,
                  'all': 0.86}
-FULL_FLOOR = 0.88             # measured 643/706 = 91.1 % at 7f1a6fe (docs/LANGUAGE.md)
+FULL_FLOOR = 0.88             # measured 644/706 = 91.2 % at 602c147 (docs/LANGUAGE.md)
 
 
 def _checker():
