@@ -166,6 +166,12 @@ def under(q: Question, ctx: AnswerContext) -> Answer:
 
 
 def relation(q: Question, ctx: AnswerContext) -> Answer:
+    if q.relation == "between" and q.y is not None and (q.y.plural or (q.y.count or 0) == 2):
+        pair = ctx.many(replace(q.y, count=None))   # "what's between the two boxes?": there are two
+        if len(pair) != 2:
+            return Answer(q.form, f"I see {len(pair)} {_plural(head_words(q.y))}, so I can't tell which two "
+                                  "you mean.", refused=True, count=len(pair))
+        return _between(q, ctx, pair[0], pair[1])
     land = ctx.one("y", q.y)
     if isinstance(land, Answer):
         return replace(land, form=q.form)
@@ -292,6 +298,10 @@ def between(q: Question, ctx: AnswerContext) -> Answer:
     for side in (a, b):
         if isinstance(side, Answer):
             return replace(side, form=q.form)
+    return _between(q, ctx, a, b)
+
+
+def _between(q: Question, ctx: AnswerContext, a: PerceivedObject, b: PerceivedObject) -> Answer:
     lay = ctx.layout
     t = between_tensor(lay.metrics, lay.geometry)
     ia, ib = lay.index[a.segment], lay.index[b.segment]

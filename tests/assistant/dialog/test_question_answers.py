@@ -76,6 +76,20 @@ def test_between_two_stacks_and_two_objects(ask):
     assert ids(ask("what is between the orange block and the cup")) == ["o7"]
 
 
+def test_between_one_plural_landmark_of_two(config):
+    """"What's between the two boxes?" takes the boxes as the two landmarks; three boxes is no pair."""
+    resolver = Resolver(config, load_lexicon(config))
+    two = Percept([obj(0, -0.2, 0.7, "brown", "box", w=0.16, h=0.07), obj(1, 0.2, 0.7, "white", "box", w=0.16, h=0.07),
+                   obj(2, 0.0, 0.7, "green", "pear"), obj(3, 0.0, 0.55, "red")])
+
+    def ask(percept, text):
+        return answer_question(parse_question(text, config=config), AnswerContext(percept, resolver))
+    assert ids(ask(two, "what's between the two boxes?")) == ["o2"]
+    three = Percept(list(two.objects) + [obj(4, 0.0, 0.9, "blue", "box", w=0.16, h=0.07)])
+    a = ask(three, "what's between the two boxes?")
+    assert a.refused and "3 boxes" in a.sentence, a.sentence
+
+
 def test_same_attribute(ask):
     assert ask("does the black block have the same colour as the orange block?").yes is False
     assert ask("is the blue block the same shape as the orange block?").yes is True
