@@ -358,9 +358,12 @@ class PutDown(Skill):
                 arm.open_gripper()                  # one finger, it would be carried up)
             run_up(arm, plan, reached)
             if _carried(arm, body):                 # wedged on a pad as the hand rose: take it back
-                reached = run_down(arm, plan, lambda: resting(arm, body), context.faults, self.stage)
-                arm.open_gripper()                  # down, open fully, rise again
-                run_up(arm, plan, reached)
+                try:                                # down, open fully, rise again
+                    reached = run_down(arm, plan, lambda: resting(arm, body), context.faults, self.stage)
+                    arm.open_gripper()
+                    run_up(arm, plan, reached)
+                except UnreachableError:
+                    pass                            # reported below: it is still on a pad
                 if _carried(arm, body):
                     arm.home()
                     return SkillResult(Status.FAILURE, f"{_clause_name(name)} stuck to my fingers as I let go of it "
