@@ -95,7 +95,7 @@ class Resolver:
                 q = clarification_question(head_words(ref), objs, percept, self.config)
                 return Resolved(question=q, candidates=objs, grounding=g)
         word = misfit(ref, g.target, self.lexicon, kinds=("name",))
-        if word is not None and set(_covers(self.lexicon, "name", word)) <= set(NAMES):
+        if word is not None and set(self.lexicon.label_weights("name", word)) <= set(NAMES):
             # the best of what is there is no block: say so, don't take it (a taught name that fits
             # weakly is asked about instead: assistant/dialog/also_name.py)
             return Resolved(refusal=f"I see no {word}; the closest is {name_of(g.target)}.", grounding=g)
@@ -133,14 +133,6 @@ class Resolver:
         return Resolved(objects=[best])
 
 
-def _covers(lexicon, kind: str, word: str) -> dict[str, float]:
-    """The classifier labels ``word`` covers; none for a word the lexicon holds otherwise (taught)."""
-    try:
-        return lexicon.label_weights(kind, word)
-    except (KeyError, AttributeError):
-        return {}
-
-
 def misfit(ref: Reference | None, obj: PerceivedObject, lexicon,
            kinds: tuple[str, ...] = ("color", "name")) -> str | None:
     """The word of ``ref``'s own description (its colour or name) that ``obj`` is believed not to
@@ -156,8 +148,8 @@ def misfit(ref: Reference | None, obj: PerceivedObject, lexicon,
     for kind in kinds:
         words = node_words(node, kind)
         probs = obj.labels.get(kind) or {}
-        if not words or not probs or not all(set(_covers(lexicon, kind, w)) & set(probs) for w in words):
-            continue            # a taught name is no label of the classifiers: its own likelihood decides
+        if not words or not probs or not all(set(lexicon.label_weights(kind, w)) & set(probs) for w in words):
+            continue            # a word none of whose labels this object was read for: nothing to judge
         fit = float(attribute_likelihood([obj], kind, words, lexicon)[0])
         best = max(probs, key=probs.get)
         covers = max((lexicon.label_weights(kind, w).get(best, 0.0) for w in words), default=0.0)
