@@ -373,7 +373,8 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         lab = components(len(flat_idx), np.concatenate([na[strong], nba[bridged]]),
                          np.concatenate([nb[strong], nbb[bridged]]))
         lab = join_pieces(lab, na[continuous], nb[continuous], code, cfg.split_color_delta)
-        q = transform(pts, gravity_aligned_transform(plane))
+        to_plane = gravity_aligned_transform(plane)
+        q = transform(pts, to_plane)
         xy = q[:, :2]
         lab = join_nested(lab, np.concatenate([na, nba]), np.concatenate([nb, nbb]), q, code, cfg.split_color_delta)
         lab = join_glass(lab, pts, flat_idx, sup.valid, code, cfg.split_color_delta)
@@ -382,6 +383,6 @@ def segment_edges(rgb: np.ndarray, depth: np.ndarray, intr, cfg: SegmentationCon
         groups = label_parts(flat_idx, lab, MIN_PART_PIXELS)
         segments = finish_segments(groups, rgb, cloud, plane, cfg, CONTINUITY_TOLERANCE,
                                    absorb_below=FRAGMENT_PIXELS)
-        segments = absorb_floor_patches(segments, rgb, cloud, gravity_aligned_transform(plane), cfg.split_color_delta)
+        segments = absorb_floor_patches(segments, rgb, cloud, to_plane, cfg.split_color_delta)
     return SegmentationResult(segments=segments, plane=plane, up=plane[:3].copy(), cloud=cloud,
                               timing_ms={"plane": sup.ms, "clusters": ms_since(t1)})
